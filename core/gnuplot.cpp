@@ -1,15 +1,18 @@
 #include "core/gnuplot.h"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-
+#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <cstring>
+#include <map>
 #include <string>
 
 #include "core/atomic_file.h"
@@ -17,30 +20,195 @@
 namespace simchair {
 namespace {
 
-constexpr const char* kDoneMarker = "simchair: plot complete";
+constexpr const char* kMarker = "simchair: plot ";  // "simchair: plot <n> status <GPVAL_ERRNO>"
 
-// Runs `gnuplot script_file` directly (no shell: a plot costs one process, not
-// three) with stderr into err_file. -1 when gnuplot cannot be started (not
-// installed), else its exit status.
-int RunGnuplot(const std::filesystem::path& script_file, const std::filesystem::path& err_file) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  const std::string program = "gnuplot", script = script_file.string();
-  char* argv[] = {const_cast<char*>(program.c_str()), const_cast<char*>(script.c_str()), nullptr};
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return -1;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+struct PlotOutcome {
+  bool finished = false;
+  int status = -1;       // gnuplot's GPVAL_ERRNO after the plot: 0 = no error
+  std::string messages;  // what gnuplot wrote to stderr while drawing it
+};
+
+// Parses "simchair: plot <n> status <s>"; false for any other line.
+bool ParseMarker(const std::string& line, long* plot, int* status) {
+  if (line.rfind(kMarker, 0) != 0) return false;
+  return std::sscanf(line.c_str() + std::char_traits<char>::length(kMarker), "%ld status %d", plot, status) == 2;
 }
 
 }  // namespace
+
+GnuplotSession::GnuplotSession(const Log& log, Start start, double timeout_s) : log_(log), timeout_s_(timeout_s) {
+  if (start == Start::kNow) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    StartProcess();
+  }
+}
+
+GnuplotSession::~GnuplotSession() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  Stop();
+}
+
+void GnuplotSession::StartProcess() {
+  int commands[2] = {-1, -1}, messages[2] = {-1, -1};
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, commands) != 0) return;
+  if (::pipe2(messages, O_CLOEXEC) != 0) {
+    ::close(commands[0]);
+    ::close(commands[1]);
+    return;
+  }
+  // No shell: gnuplot itself, stdin from our socket, stderr into our pipe.
+  // The originals are close-on-exec, so the child keeps only its 0, 1, 2.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, commands[1], STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, messages[1], STDERR_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  const std::string program = "gnuplot";
+  char* argv[] = {const_cast<char*>(program.c_str()), nullptr};
+  pid_t pid = -1;
+  const int spawned = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(commands[1]);
+  ::close(messages[1]);
+  if (spawned != 0) {
+    ::close(commands[0]);
+    ::close(messages[0]);
+    not_installed_ = spawned == ENOENT;
+    if (!not_installed_) log_.Warning(std::string("gnuplot could not be started: ") + std::strerror(spawned));
+    return;
+  }
+  pid_ = pid;
+  commands_fd_ = commands[0];
+  messages_fd_ = messages[0];
+}
+
+void GnuplotSession::Stop() {
+  if (pid_ < 0) return;
+  ::close(commands_fd_);  // end of input: gnuplot exits
+  ::close(messages_fd_);
+  commands_fd_ = messages_fd_ = -1;
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+}
+
+int GnuplotSession::Render(const std::vector<SvgPlot>& plots) {
+  if (plots.empty()) return 0;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (pid_ < 0 && !not_installed_) StartProcess();
+  if (pid_ < 0) {
+    for (const SvgPlot& p : plots) {
+      log_.Warning(not_installed_ ? "gnuplot not found (Debian package gnuplot-nox); plot " + p.svg_file.string() + " skipped"
+                                  : "gnuplot is not running; plot " + p.svg_file.string() + " skipped");
+    }
+    return 0;
+  }
+
+  const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  std::vector<std::filesystem::path> temporaries, scripts;
+  std::map<long, PlotOutcome> outcomes;
+  const long first = next_plot_;
+  std::string commands;
+  for (const SvgPlot& p : plots) {
+    temporaries.push_back(p.svg_file.string() + suffix);
+    scripts.push_back(p.svg_file.string() + ".gp" + suffix);
+    const long n = next_plot_++;
+    outcomes[n];
+    // The plot's commands go through a file: gnuplot reads a pipe one byte
+    // per read(), a file buffered (a passage plot has ~200 kB of inline
+    // data). Every plot from gnuplot's defaults; an error ends the `load`,
+    // GPVAL_ERRNO says so, `reset errors` clears it for the next plot.
+    WriteFileAtomically(scripts.back(), "reset\nset terminal svg size " + p.size +
+                                            " dynamic enhanced font 'Helvetica,12' background rgb 'white'\n"
+                                            "set output '" + temporaries.back().string() + "'\n" + p.script + "\n");
+    commands += "load '" + scripts.back().string() + "'\nunset output\nprint sprintf('" + kMarker +
+                std::to_string(n) + " status %d', GPVAL_ERRNO)\nreset errors\n";
+  }
+  const long last = next_plot_ - 1;
+
+  // Write the commands and read gnuplot's stderr at the same time: a plot
+  // with many warnings could otherwise fill the pipe while we still write.
+  std::size_t written_bytes = 0;
+  std::string partial_line;
+  long current = first;
+  bool dead = false, timed_out = false;
+  auto last_progress = std::chrono::steady_clock::now();
+  while (!outcomes[last].finished && !dead) {
+    pollfd fds[2] = {{messages_fd_, POLLIN, 0}, {commands_fd_, POLLOUT, 0}};
+    const nfds_t count = written_bytes < commands.size() ? 2 : 1;
+    const int ready = ::poll(fds, count, 1000);
+    if (ready < 0 && errno != EINTR) {
+      dead = true;
+      break;
+    }
+    if (ready > 0 && count == 2 && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
+      const ssize_t n = ::send(commands_fd_, commands.data() + written_bytes, commands.size() - written_bytes,
+                               MSG_NOSIGNAL | MSG_DONTWAIT);
+      if (n > 0) {
+        written_bytes += static_cast<std::size_t>(n);
+        last_progress = std::chrono::steady_clock::now();
+      } else if (n < 0 && errno != EAGAIN && errno != EINTR) {
+        dead = true;  // gnuplot closed its input: it has exited
+      }
+    }
+    if (ready > 0 && (fds[0].revents & (POLLIN | POLLHUP | POLLERR))) {
+      char buffer[4096];
+      const ssize_t n = ::read(messages_fd_, buffer, sizeof buffer);
+      if (n <= 0) {
+        if (n == 0 || (errno != EINTR && errno != EAGAIN)) dead = true;
+      } else {
+        last_progress = std::chrono::steady_clock::now();
+        partial_line.append(buffer, static_cast<std::size_t>(n));
+        std::size_t begin = 0, end = 0;
+        while ((end = partial_line.find('\n', begin)) != std::string::npos) {
+          const std::string line = partial_line.substr(begin, end - begin);
+          begin = end + 1;
+          long plot = -1;
+          int status = -1;
+          if (ParseMarker(line, &plot, &status) && outcomes.count(plot)) {
+            outcomes[plot].finished = true;
+            outcomes[plot].status = status;
+            current = plot + 1;
+          } else if (outcomes.count(current) && !line.empty()) {
+            outcomes[current].messages += line + "\n";
+          }
+        }
+        partial_line.erase(0, begin);
+      }
+    }
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_progress).count() > timeout_s_) {
+      timed_out = dead = true;
+    }
+  }
+  if (dead) {
+    if (timed_out) ::kill(pid_, SIGKILL);
+    Stop();  // the next Render() starts a new gnuplot
+  }
+
+  int svgs = 0;
+  std::error_code ec;
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    const PlotOutcome& outcome = outcomes[first + static_cast<long>(i)];
+    const std::filesystem::path& svg = plots[i].svg_file;
+    if (outcome.finished && outcome.status == 0 && std::filesystem::exists(temporaries[i])) {
+      std::filesystem::rename(temporaries[i], svg, ec);
+      if (!ec) {
+        ++svgs;
+        continue;
+      }
+      log_.Warning("could not write " + svg.string() + ": " + ec.message());
+    } else if (outcome.finished) {
+      log_.Warning("gnuplot failed for " + svg.string() + ": " + outcome.messages);
+    } else {
+      log_.Warning("gnuplot " + std::string(timed_out ? "did not answer within the timeout" : "exited") +
+                   " while drawing " + svg.string() + (outcome.messages.empty() ? "" : ": " + outcome.messages));
+    }
+    std::filesystem::remove(temporaries[i], ec);
+  }
+  for (const std::filesystem::path& script : scripts) std::filesystem::remove(script, ec);
+  return svgs;
+}
 
 bool RenderSvgPlot(const std::filesystem::path& svg_file, const std::string& script, const Log& log,
                    const std::string& size) {
@@ -49,52 +217,8 @@ bool RenderSvgPlot(const std::filesystem::path& svg_file, const std::string& scr
 
 int RenderSvgPlots(const std::vector<SvgPlot>& plots, const Log& log) {
   if (plots.empty()) return 0;
-  const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  const std::filesystem::path script_file = plots.front().svg_file.string() + ".gp" + suffix;
-  const std::filesystem::path err_file = script_file.string() + ".err";
-  std::vector<std::filesystem::path> temporaries;
-  std::string full;
-  for (const SvgPlot& p : plots) {
-    temporaries.push_back(p.svg_file.string() + suffix);
-    full += "reset\nset terminal svg size " + p.size +
-            " dynamic enhanced font 'Helvetica,12' background rgb 'white'\n";
-    // gnuplot stops at the first error; the marker on stderr says which
-    // plots were complete before it.
-    full += "set output '" + temporaries.back().string() + "'\n" + p.script + "\nunset output\nprint '" +
-            kDoneMarker + "'\n";
-  }
-  WriteFileAtomically(script_file, full);
-  const int status = RunGnuplot(script_file, err_file);
-  std::error_code ec;
-  std::string message;
-  std::size_t complete = 0;
-  if (status >= 0) {
-    std::ifstream err(err_file);
-    std::string line;
-    while (std::getline(err, line)) {
-      if (line == kDoneMarker) ++complete;
-      else message += line + "\n";
-    }
-  }
-  int written = 0;
-  for (std::size_t i = 0; i < plots.size(); ++i) {
-    const std::filesystem::path& svg = plots[i].svg_file;
-    if (status < 0) {
-      log.Warning("gnuplot not found (Debian package gnuplot-nox); plot " + svg.string() + " skipped");
-    } else if (i >= complete || !std::filesystem::exists(temporaries[i])) {
-      log.Warning("gnuplot failed for " + svg.string() + ": " + (i == complete ? message : "an earlier plot failed"));
-    } else {
-      std::filesystem::rename(temporaries[i], svg, ec);
-      if (!ec) {
-        ++written;
-        continue;
-      }
-    }
-    std::filesystem::remove(temporaries[i], ec);
-  }
-  std::filesystem::remove(script_file, ec);
-  std::filesystem::remove(err_file, ec);
-  return written;
+  GnuplotSession session(log);
+  return session.Render(plots);
 }
 
 }  // namespace simchair

@@ -1,11 +1,15 @@
 #include "core/spring_table.h"
 
+#include <algorithm>
+#include <bit>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <cstdint>
 #include <iterator>
 #include <sstream>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -187,11 +191,18 @@ namespace {
 // ("0.333333333", "-2.5e+07"): the digits are the integer nearest to
 // |v| 10^k, computed as one correctly rounded product with an exact power of
 // ten. |v| 10^k < 10^12 carries an error below 1.2e-4, so the digits are
-// %g's except within 1.2e-4 of a tie. Written by hand: 2x faster than
-// to_chars with a precision, which is slower than the shortest round trip.
+// %g's except within 1.2e-4 of a tie. Written by hand, digit pairs from a
+// table, straight into the caller's buffer (at least 24 chars): a 1 ms time
+// series is ~435 000 numbers, and to_chars with a precision is slower than
+// the shortest round trip. nullptr for what it does not cover (subnormals,
+// |v| 10^k outside 10^+-22): the caller falls back to to_chars.
 char* FormatSignificantDigits(char* out, double v, int digits) {
   static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  static constexpr char kDigitPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
   if (v == 0.0) {
     *out++ = '0';
     return out;
@@ -200,14 +211,16 @@ char* FormatSignificantDigits(char* out, double v, int digits) {
     *out++ = '-';
     v = -v;
   }
-  int binary_exponent = 0;
-  std::frexp(v, &binary_exponent);
-  int e10 = static_cast<int>(std::floor((binary_exponent - 1) * 0.30102999566398120));  // may be one low
+  const int biased_exponent = static_cast<int>((std::bit_cast<std::uint64_t>(v) >> 52) & 0x7ff);
+  if (biased_exponent == 0) return nullptr;  // subnormal
+  // floor(log10(2) (biased_exponent - 1023)), may be one low; 78913 / 2^18
+  // is log10(2) to 6e-8, exact for these exponents (no libm call).
+  int e10 = ((biased_exponent - 1023) * 78913) >> 18;
   auto scaled = [&](int e) {
     const int k = digits - 1 - e;  // v 10^k has `digits` digits before the point
     return k >= 0 ? v * kPow10[k] : v / kPow10[-k];
   };
-  if (digits - 1 - e10 > 22 || digits - 1 - e10 < -22) return nullptr;  // caller falls back
+  if (digits - 1 - e10 > 22 || digits - 1 - e10 < -22) return nullptr;
   const double upper = kPow10[digits];
   double x = scaled(e10);
   if (x >= upper - 0.5) {
@@ -215,36 +228,49 @@ char* FormatSignificantDigits(char* out, double v, int digits) {
     if (digits - 1 - e10 < -22) return nullptr;
     x = scaled(e10);
   }
-  std::uint64_t n = static_cast<std::uint64_t>(std::nearbyint(x));
+  // nearbyint for 0 <= x < 2^52 (round half to even), without a libm call.
+  constexpr double kTwoTo52 = 4503599627370496.0;
+  std::uint64_t n = static_cast<std::uint64_t>((x + kTwoTo52) - kTwoTo52);
   if (n >= static_cast<std::uint64_t>(upper)) {  // rounded up to 10^digits
     n /= 10;
     ++e10;
   }
-  char d[24];
-  for (int i = digits - 1; i >= 0; --i) {
-    d[i] = static_cast<char>('0' + n % 10);
+  int last = digits - 1;  // trailing zeros dropped, as %g does
+  while (last > 0 && n % 10 == 0) {
     n /= 10;
+    --last;
   }
-  int last = digits - 1;
-  while (last > 0 && d[last] == '0') --last;  // trailing zeros dropped, as %g does
-  if (e10 >= -5 && e10 < digits) {  // fixed notation, as %g
+  char d[24];
+  for (int i = last; i > 0; i -= 2) {
+    const auto pair = static_cast<unsigned>(n % 100);
+    n /= 100;
+    d[i - 1] = kDigitPairs[2 * pair];
+    d[i] = kDigitPairs[2 * pair + 1];
+  }
+  if (last % 2 == 0) d[0] = static_cast<char>('0' + n);
+  const auto copy = [&out, &d](int from, int to) {  // d[from..to]
+    std::memcpy(out, d + from, static_cast<std::size_t>(to - from + 1));
+    out += to - from + 1;
+  };
+  if (e10 >= -4 && e10 < digits) {  // fixed notation, as %g (exponent -4 .. digits-1)
     if (e10 < 0) {
       *out++ = '0';
       *out++ = '.';
       for (int i = 0; i < -e10 - 1; ++i) *out++ = '0';
-      for (int i = 0; i <= last; ++i) *out++ = d[i];
+      copy(0, last);
+    } else if (last > e10) {
+      copy(0, e10);
+      *out++ = '.';
+      copy(e10 + 1, last);
     } else {
-      for (int i = 0; i <= e10; ++i) *out++ = d[i];
-      if (last > e10) {
-        *out++ = '.';
-        for (int i = e10 + 1; i <= last; ++i) *out++ = d[i];
-      }
+      copy(0, last);
+      for (int i = last; i < e10; ++i) *out++ = '0';
     }
   } else {  // scientific: d.ddde+XX
     *out++ = d[0];
     if (last > 0) {
       *out++ = '.';
-      for (int i = 1; i <= last; ++i) *out++ = d[i];
+      copy(1, last);
     }
     *out++ = 'e';
     *out++ = e10 < 0 ? '-' : '+';
@@ -275,30 +301,41 @@ std::string FormatSpringTable(const SpringTable& table, int significant_digits) 
     os += table.columns[c];
   }
   os += '\n';
-  // Appended straight into one reserved string: a time series is several MB,
-  // and a stream's growth and final copy cost more than the formatting.
-  const int per_value = significant_digits == kRoundTripDigits ? 24 : significant_digits + 8;
-  os.reserve(os.size() + static_cast<std::size_t>(table.values.size()) * static_cast<std::size_t>(per_value + 1));
-  char buffer[64];
+  // Formatted row by row into a small buffer that stays in cache and appended
+  // to one reserved string: a time series is several MB, and growth copies,
+  // an append per number or touching a worst-case-sized buffer (every fresh
+  // page is a fault) cost more than the formatting.
+  constexpr std::size_t kMaxValueChars = 24 + 1;  // "-1.2345678901234567e-308" and a separator
+  const std::size_t row_chars = static_cast<std::size_t>(table.values.cols()) * kMaxValueChars + 1;
+  const int typical = significant_digits == kRoundTripDigits ? 24 : significant_digits + 8;
+  os.reserve(os.size() + static_cast<std::size_t>(table.values.size()) * static_cast<std::size_t>(typical + 1));
+  std::vector<char> chunk(std::max<std::size_t>(row_chars, 1 << 16));
+  char* const chunk_end = chunk.data() + chunk.size();
+  char* p = chunk.data();
   for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
+    if (static_cast<std::size_t>(chunk_end - p) < row_chars) {
+      os.append(chunk.data(), static_cast<std::size_t>(p - chunk.data()));
+      p = chunk.data();
+    }
     for (Eigen::Index c = 0; c < table.values.cols(); ++c) {
       const double v = table.values(r, c);
       if (!std::isfinite(v))
         throw std::logic_error("FormatSpringTable: non-finite value in column " + table.columns[c] + " row " +
                                std::to_string(r + 1));
+      if (c) *p++ = ',';
       char* end = nullptr;
       if (significant_digits != kRoundTripDigits && significant_digits <= 12)
-        end = FormatSignificantDigits(buffer, v, significant_digits);
+        end = FormatSignificantDigits(p, v, significant_digits);
       if (end == nullptr) {
         end = significant_digits == kRoundTripDigits || significant_digits == 17
-                  ? std::to_chars(buffer, buffer + sizeof(buffer), v).ptr  // 17 digits always round-trip
-                  : std::to_chars(buffer, buffer + sizeof(buffer), v, std::chars_format::general, significant_digits).ptr;
+                  ? std::to_chars(p, p + 24, v).ptr  // 17 digits always round-trip
+                  : std::to_chars(p, p + 24, v, std::chars_format::general, significant_digits).ptr;
       }
-      if (c) os += ',';
-      os.append(buffer, static_cast<std::size_t>(end - buffer));
+      p = end;
     }
-    os += '\n';
+    *p++ = '\n';
   }
+  os.append(chunk.data(), static_cast<std::size_t>(p - chunk.data()));
   return os;
 }
 

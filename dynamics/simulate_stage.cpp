@@ -1,15 +1,18 @@
 #include "dynamics/simulate_stage.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "core/content_hash.h"
 #include "core/error.h"
+#include "core/plot_decimation.h"
 #include "core/gnuplot.h"
 #include "core/mass_properties.h"
 #include "simchair/version.h"
@@ -359,17 +362,22 @@ std::string SummaryJson(const PassageSummary& summary) {
 
 namespace {
 
-// Inline gnuplot data: every k-th sample, at most ~4000 rows.
+// Inline gnuplot data for an 800-pixel-wide plot: the envelope rows of the
+// 1 ms series (core/plot_decimation.h), every peak kept.
 std::string DataBlock(const PassageResult& result, const std::vector<std::function<double(const PassageSample&)>>& f) {
+  constexpr std::size_t kPlotBuckets = 400;
+  const Eigen::Index n = static_cast<Eigen::Index>(result.samples.size()), m = static_cast<Eigen::Index>(f.size());
+  Eigen::MatrixXd values(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const PassageSample& sample = result.samples[static_cast<std::size_t>(i)];
+    for (Eigen::Index c = 0; c < m; ++c) values(i, c) = f[static_cast<std::size_t>(c)](sample);
+  }
   std::ostringstream out;
   out.precision(8);
   out << "$d << EOD\n";
-  const size_t n = result.samples.size();
-  const size_t stride = std::max<size_t>(1, n / 4000);
-  for (size_t i = 0; i < n; i += stride) {
-    const PassageSample& s = result.samples[i];
-    out << s.t_s;
-    for (const auto& g : f) out << ' ' << g(s);
+  for (const Eigen::Index i : EnvelopeRows(values, kPlotBuckets)) {
+    out << result.samples[static_cast<std::size_t>(i)].t_s;
+    for (Eigen::Index c = 0; c < m; ++c) out << ' ' << values(i, c);
     out << '\n';
   }
   out << "EOD\n";
@@ -387,11 +395,11 @@ std::string PhaseMarks(const PassageSummary& summary) {
 }
 
 void WritePlots(const PassageResult& result, const PassageSummary& summary, const std::filesystem::path& out_dir,
-                const Log& log) {
+                GnuplotSession& plotter) {
   constexpr double kDeg = 180.0 / M_PI;
   std::ostringstream title;
   title << "LC" << summary.load_case_id << ", v = " << summary.speed_m_per_s << " m/s";
-  RenderSvgPlots(
+  plotter.Render(
       {{out_dir / "displacements.svg", DataBlock(result, {[](const PassageSample& s) { return s.q(0) * kDeg; },
                                                           [](const PassageSample& s) { return s.q(1) * kDeg; },
                                                           [](const PassageSample& s) { return s.q(2) * kDeg; }}) +
@@ -409,8 +417,7 @@ void WritePlots(const PassageResult& result, const PassageSummary& summary, cons
                            [](const PassageSample& s) { return s.joint.MC_1.z(); }}) +
             PhaseMarks(summary) + "set title 'Moments in joint C (body-1 axes), " + title.str() +
             " (paper Fig. 22)'\nset ylabel 'moment [N m]'\n"
-            "plot $d u 1:2 w l t 'M_Cx (pin, = 0)', $d u 1:3 w l t 'M_Cy', $d u 1:4 w l t 'M_Cz'\n"}},
-      log);
+            "plot $d u 1:2 w l t 'M_Cx (pin, = 0)', $d u 1:3 w l t 'M_Cy', $d u 1:4 w l t 'M_Cz'\n"}});
 }
 
 }  // namespace
@@ -420,6 +427,9 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   CheckSpeed(options.speed_m_per_s);
   installation.FindLoadCase(options.load_case_id);
   const PassageTables tables = ReadPassageTables(options);
+  // A gnuplot of our own starts now, so that its start-up overlaps the passage.
+  std::optional<GnuplotSession> own_plotter;
+  if (options.write_plots && options.plotter == nullptr) own_plotter.emplace(log);
   const std::string input_hash = SimulateStageInputHash(installation, options);
   PassageSimulation simulation = SimulatePassage(installation, options, tables);
   simulation.summary.input_hash = input_hash;
@@ -437,7 +447,8 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   WriteSpringTable(out_dir / "timeseries.csv", TimeseriesTable(simulation.result, metadata),
                    kTimeseriesSignificantDigits);
   WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
-  if (options.write_plots) WritePlots(simulation.result, summary, out_dir, log);
+  if (options.write_plots)
+    WritePlots(simulation.result, summary, out_dir, options.plotter ? *options.plotter : *own_plotter);
   std::ostringstream message;
   message << "simulate LC" << summary.load_case_id << " at " << summary.speed_m_per_s << " m/s: "
           << summary.statistics.accepted_steps << " steps, " << summary.statistics.rhs_evaluations

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/gnuplot.h"
 #include "core/installation.h"
 #include "core/log.h"
 #include "core/spring_table.h"
@@ -30,6 +31,7 @@ struct SimulateOptions {
   double output_interval_s = 0.0;                       // 0: [simulation] output_interval, else 1 ms
   std::optional<double> relative_tolerance, absolute_tolerance;  // default: [simulation], else the study's
   bool write_plots = true;                              // the SVGs (gnuplot) of RunSimulateStage
+  GnuplotSession* plotter = nullptr;                    // draws them; nullptr: a gnuplot of the run's own
 };
 
 // The spring tables of one run, already read (the rings' only when switched on).

@@ -1,5 +1,6 @@
 #include "fe/ring_stage.h"
 
+#include <optional>
 #include <chrono>
 #include <cstdio>
 #include <numbers>
@@ -120,6 +121,10 @@ void RunRingStage(const Installation& installation, const std::filesystem::path&
 void RunRingStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log,
                   const RingStageOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  // gnuplot's start (it loads ~100 shared libraries) costs as much as the
+  // whole ring; started first, it overlaps the solution.
+  std::optional<GnuplotSession> own_plotter;
+  if (options.plot && options.plotter == nullptr) own_plotter.emplace(log);
   const GuideRingSteelParameters& steel = installation.guide_ring.steel;
   GuideRingStiffness k;
   try {
@@ -136,7 +141,10 @@ void RunRingStage(const Installation& installation, const std::filesystem::path&
   WriteSpringTable(out_dir / "guide_ring_k1.csv", table);
   WriteVtu(out_dir / "ring_theta0.vtu", at_foot);
   WriteVtu(out_dir / "ring_mid.vtu", at_mid);
-  if (options.plot) RenderSvgPlot(out_dir / "guide_ring_k1.svg", PlotScript(table, steel.feet), log);
+  if (options.plot) {
+    GnuplotSession& plotter = options.plotter ? *options.plotter : *own_plotter;
+    plotter.Render({{out_dir / "guide_ring_k1.svg", PlotScript(table, steel.feet)}});
+  }
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto& foot = k.points.front().k1_N_per_m;

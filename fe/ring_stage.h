@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/gnuplot.h"
 #include "core/installation.h"
 #include "core/log.h"
 #include "core/spring_table.h"
@@ -27,7 +28,8 @@ std::string RingStageInputHash(const Installation& installation);
 SpringTable GuideRingK1Table(const GuideRingStiffness& stiffness, const std::string& input_hash);
 
 struct RingStageOptions {
-  bool plot = true;  // guide_ring_k1.svg (a gnuplot process: half the stage's time)
+  bool plot = true;                   // guide_ring_k1.svg
+  GnuplotSession* plotter = nullptr;  // draws it; nullptr: a gnuplot of the stage's own, started first
 };
 
 // Computes k1 and writes the four files into out_dir (created if needed).

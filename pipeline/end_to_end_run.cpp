@@ -98,9 +98,14 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   fs::create_directories(out);
   RunOutcome outcome;
   const StageContext context{options.force, options.stage_cache_dir, log};
+  // One gnuplot for every picture of the run (a start costs ~50 ms, a plot a
+  // few), started only if something is drawn.
+  GnuplotSession plotter(log, GnuplotSession::Start::kAtFirstPlot);
 
   outcome.stages.push_back(RunStage("ring", out / "ring", RingStageInputHash(installation), context,
-                                    [&](const fs::path& dir) { RunRingStage(installation, dir, log); }));
+                                    [&](const fs::path& dir) {
+                                      RunRingStage(installation, dir, log, RingStageOptions{.plotter = &plotter});
+                                    }));
   outcome.stages.push_back(RunStage("rubber", out / "rubber", RubberStageInputHash(installation), context,
                                     [&](const fs::path& dir) { RunRubberStage(installation, dir, log, options.jobs); }));
   outcome.stages.push_back(RunStage("fit-liner", out / "fit-liner", FitLinerStageInputHash(installation),
@@ -141,6 +146,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
       job.options.load_case_id = id;
       job.options.speed_m_per_s = v;
       job.options.write_plots = v == plotted_speed;
+      job.options.plotter = &plotter;
       job.options.liner_table = out / "fit-liner" / "liner_moment.csv";
       job.options.hold_down_table = out / "combine" / "hold_down_ring.csv";
       job.options.guide_ring_table = out / "combine" / "guide_ring_effective.csv";
@@ -185,7 +191,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   }
   outcome.summary_csv = out / "summary.csv";
   WriteSpringTable(outcome.summary_csv, SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex())));
-  if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, log);
+  if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, plotter);
 
   const std::size_t reused = static_cast<std::size_t>(
       std::count_if(outcome.stages.begin(), outcome.stages.end(), [](const StageOutcome& s) { return s.reused; }));

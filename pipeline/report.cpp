@@ -100,7 +100,7 @@ std::size_t WorstCase(const std::vector<SummaryRow>& rows) {
 }
 
 fs::path WriteReport(const Installation& installation, const fs::path& run_dir, const std::vector<SummaryRow>& rows,
-                     const Log& log) {
+                     GnuplotSession& plotter) {
   const fs::path report_dir = run_dir / "report";
   fs::create_directories(report_dir);
   const auto& names = SummaryPeakNames();
@@ -124,7 +124,7 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
     plot += std::string(i ? ", " : "") + "$lc" + std::to_string(ids[i]) + " with linespoints lw 2 title 'LC " +
             std::to_string(ids[i]) + "'";
   plot += "\n";
-  RenderSvgPlot(report_dir / "peak_joint_moment_vs_speed.svg", plot, log);
+  plotter.Render({{report_dir / "peak_joint_moment_vs_speed.svg", plot}});
 
   const std::size_t worst = rows.empty() ? 0 : WorstCase(rows);
   std::ostringstream html;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/gnuplot.h"
 #include "core/installation.h"
 #include "core/log.h"
 #include "pipeline/peak_summary.h"
@@ -15,9 +16,10 @@
 namespace simchair {
 
 // Returns the path of index.html. The worst case is the run with the largest
-// resultant joint moment at C (|M_C|, the load that bends the grip).
+// resultant joint moment at C (|M_C|, the load that bends the grip). Its
+// one picture of its own is drawn by `plotter`.
 std::filesystem::path WriteReport(const Installation& installation, const std::filesystem::path& run_dir,
-                                  const std::vector<SummaryRow>& rows, const Log& log);
+                                  const std::vector<SummaryRow>& rows, GnuplotSession& plotter);
 
 // Index of the worst row by that measure.
 std::size_t WorstCase(const std::vector<SummaryRow>& rows);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace simchair {
 namespace {
@@ -52,7 +53,7 @@ TEST(Gnuplot, AScriptErrorIsAWarningAndLeavesNoFile) {
 }
 
 // One process, several plots, each from a reset state (an arrow of the first
-// is not in the second); a failing plot is reported, those before it kept.
+// is not in the second); a failing plot is reported, those around it drawn.
 TEST(Gnuplot, SeveralPlotsFromOneProcess) {
   const fs::path dir = FreshDir("gnuplot_several");
   std::ostringstream out;
@@ -71,10 +72,60 @@ TEST(Gnuplot, SeveralPlotsFromOneProcess) {
   EXPECT_EQ(FilesIn(dir), 2);
   EXPECT_EQ(out.str(), "");
   const fs::path bad = FreshDir("gnuplot_several_bad");
-  EXPECT_EQ(RenderSvgPlots({{bad / "a.svg", "plot x\n"}, {bad / "b.svg", "plot no_such_function(x)\n"}}, log), 1);
+  EXPECT_EQ(RenderSvgPlots({{bad / "a.svg", "plot x\n"},
+                            {bad / "b.svg", "plot no_such_function(x)\n"},
+                            {bad / "c.svg", "plot '-' using 1:2 with lines\n0 0\n1 1\ne\n"}},
+                           log),
+            2);
   EXPECT_TRUE(fs::exists(bad / "a.svg"));
+  EXPECT_TRUE(fs::exists(bad / "c.svg"));
   EXPECT_NE(out.str().find("gnuplot failed for " + (bad / "b.svg").string()), std::string::npos) << out.str();
-  EXPECT_EQ(FilesIn(bad), 1);
+  EXPECT_NE(out.str().find("no_such_function"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("c.svg"), std::string::npos) << out.str();
+  EXPECT_EQ(FilesIn(bad), 2);
+}
+
+// One session serves several batches, from two threads at once.
+TEST(Gnuplot, ASessionServesBatchesFromSeveralThreads) {
+  const fs::path dir = FreshDir("gnuplot_session");
+  std::ostringstream out;
+  const Log log(Log::Level::kNormal, out, false);
+  GnuplotSession session(log);
+  const auto svg = [&dir](const char* stem, int i) {  // a stream, not operator+: GCC 12 warns falsely on that chain
+    std::ostringstream name;
+    name << stem << i << ".svg";
+    return dir / name.str();
+  };
+  int written[2] = {0, 0};
+  std::thread a([&] {
+    for (int i = 0; i < 3; ++i) written[0] += session.Render({{svg("a", i), "plot x\n"}});
+  });
+  std::thread b([&] {
+    for (int i = 0; i < 3; ++i)
+      written[1] += session.Render({{svg("b", i), "plot sin(x)\n"}, {svg("c", i), "plot cos(x)\n"}});
+  });
+  a.join();
+  b.join();
+  EXPECT_EQ(written[0], 3);
+  EXPECT_EQ(written[1], 6);
+  EXPECT_EQ(FilesIn(dir), 9);
+  EXPECT_EQ(out.str(), "");
+}
+
+// A plot that keeps gnuplot busy beyond the timeout (here a 5 s sleep) is a
+// timeout warning, not a hang: gnuplot is killed, and the session starts a
+// new one for the next plot.
+TEST(Gnuplot, AHungPlotTimesOutAndTheSessionRecovers) {
+  const fs::path dir = FreshDir("gnuplot_hung");
+  std::ostringstream out;
+  const Log log(Log::Level::kNormal, out, false);
+  GnuplotSession session(log, GnuplotSession::Start::kAtFirstPlot, 1.0);
+  EXPECT_EQ(session.Render({{dir / "hung.svg", "system('sleep 5')\nplot x\n"}}), 0);
+  EXPECT_NE(out.str().find("did not answer within the timeout while drawing " + (dir / "hung.svg").string()),
+            std::string::npos)
+      << out.str();
+  EXPECT_EQ(session.Render({{dir / "next.svg", "plot x\n"}}), 1);
+  EXPECT_EQ(FilesIn(dir), 1);
 }
 
 TEST(Gnuplot, WithoutGnuplotThePlotIsSkippedWithAWarning) {

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <random>
+#include <sstream>
 
 #include "core/error.h"
 
@@ -102,6 +104,45 @@ namespace simchair {
 namespace {
 // FormatSpringTable(table, significant_digits): fewer digits for time series;
 // the default stays the bit-exact shortest round trip.
+// The hand-written formatter (1..12 digits) writes the very text of printf's
+// %.<d>g: random magnitudes 1e-30 .. 1e30, both signs, values with trailing
+// zeros and integers, over every digit count. Skipped: values within 2e-4 of
+// a rounding tie in the last digit, where the formatter's one rounded product
+// may round the other way (its documented limit).
+TEST(SpringTable, SignificantDigitsTextEqualsPrintf) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0), exponent(-30.0, 30.0);
+  std::vector<double> values = {0.5, 1000.0, 120.0, 1.0, -7.0, 1e-5, 1.25e-5, 123456789.0, 1e11, 99.99, 0.1,
+                                2.5e-6, 9.9999999e8};
+  for (int i = 0; i < 4000; ++i) values.push_back(mantissa(random) * std::pow(10.0, std::floor(exponent(random))));
+  for (int i = 0; i < 500; ++i) values.push_back(std::round(mantissa(random) * 1e4));  // integers
+  SpringTable table;
+  table.columns = {"x"};
+  table.values.resize(static_cast<Eigen::Index>(values.size()), 1);
+  for (size_t i = 0; i < values.size(); ++i) table.values(static_cast<Eigen::Index>(i), 0) = values[i];
+  table.metadata = NewTableMetadata("simchair test", "0");
+  int compared = 0;
+  for (int digits = 1; digits <= 12; ++digits) {
+    std::istringstream text(FormatSpringTable(table, digits));
+    std::string line;
+    while (std::getline(text, line) && line != "x") {
+    }
+    for (const double v : values) {
+      ASSERT_TRUE(std::getline(text, line));
+      const long double a = std::fabs(static_cast<long double>(v));
+      if (a == 0) continue;
+      const int e10 = static_cast<int>(std::floor(std::log10(a)));
+      const long double scaled = a * std::pow(10.0L, digits - 1 - e10);
+      if (std::fabs(scaled - std::floor(scaled) - 0.5L) < 2e-4L) continue;
+      char reference[64];
+      std::snprintf(reference, sizeof(reference), "%.*g", digits, v);
+      EXPECT_EQ(line, reference) << digits << " digits";
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 12 * 4000);
+}
+
 TEST(SpringTable, SignificantDigitsBoundTheRelativeError) {
   SpringTable table;
   table.columns = {"t_s", "M_Nm"};
