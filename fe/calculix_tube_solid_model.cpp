@@ -338,7 +338,8 @@ CircularTubeDimensions CircularTubeDimensionsOf(const std::string& designation, 
 CalculixSolidDeck CalculixTubeCantileverInput(const CalculixTubeCantilever& c) {
   CheckMesh(c.mesh, "tube cantilever");
   if (!(c.length_m > 0.0)) throw InputError("tube cantilever: length " + Number(c.length_m) + " m, expected > 0");
-  const int along = std::max(1, static_cast<int>(std::ceil(c.length_m / c.mesh.max_element_length_m - 1e-9)));
+  int along = std::max(1, static_cast<int>(std::ceil(c.length_m / c.mesh.max_element_length_m - 1e-9)));
+  if (c.clamped_clamped) along += along % 2;  // a section at mid-length
   std::vector<TubeStation> stations;
   for (int k = 0; k <= 2 * along; ++k) {
     stations.push_back({Eigen::Vector3d(c.length_m * k / (2 * along), 0, 0), Eigen::Vector3d::UnitY(),
@@ -350,26 +351,42 @@ CalculixSolidDeck CalculixTubeCantileverInput(const CalculixTubeCantilever& c) {
   CalculixSolidDeck deck;
   deck.node_count = static_cast<int>(g.p_nodes_m.size());
   deck.element_count = static_cast<int>(g.elements.size());
-  const int tip = g.AddNode(Eigen::Vector3d(c.length_m, 0, 0));
-  const int root = g.AddNode(Eigen::Vector3d::Zero());
+  const size_t load_section = c.clamped_clamped ? static_cast<size_t>(along / 2) : static_cast<size_t>(along);
+  const double x_load = c.clamped_clamped ? 0.5 * c.length_m : c.length_m;
+  const int tip = g.AddNode(Eigen::Vector3d(x_load, 0, 0));
+  const int tip_rotation = g.AddNode(Eigen::Vector3d(x_load, 0, 0));
   deck.reference_nodes = {tip};
 
   std::ostringstream out;
   out << "** simchair: CHS " << Number(2e3 * c.tube.outer_radius_m) << "x" << Number(1e3 * c.tube.wall_m)
-      << " cantilever, L = " << Number(c.length_m) << " m, hex20 continuum\n*NODE, NSET=NALL\n";
-  WriteNodes(out, g.p_nodes_m, 1, root);
+      << (c.clamped_clamped ? " clamped-clamped" : " cantilever") << ", L = " << Number(c.length_m)
+      << " m, hex20 continuum\n*NODE, NSET=NALL\n";
+  WriteNodes(out, g.p_nodes_m, 1, tip_rotation);
   WriteElements(out, g, tube.elements, c.element, "EALL");
   WriteNodeSet(out, "NTIP", {tip});
   WriteMaterial(out, c.youngs_modulus_Pa, c.poisson_ratio);
   out << "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n";
-  WriteMeanDisplacementEquations(out, tip, SectionWeights(g, tube.section_faces.back()));
-  if (c.root == CantileverRoot::kSectionMeanClamp) {
-    WriteBeamClampEquations(out, g, SectionWeights(g, tube.section_faces.front()));
-    out << "*BOUNDARY\n" << root << ", 1, 3\n";
+  if (c.rigid_load_section) {
+    WriteNodeSet(out, "LOADSECTION", tube.section_nodes[load_section]);
+    out << "*RIGID BODY, NSET=LOADSECTION, REF NODE=" << tip << ", ROT NODE=" << tip_rotation << "\n";
   } else {
-    WriteNodeSet(out, "ROOT", tube.section_nodes.front());
-    out << "*BOUNDARY\nROOT, 1, 3\n" << root << ", 1, 3\n";  // the unused root reference node held too
+    WriteMeanDisplacementEquations(out, tip, SectionWeights(g, tube.section_faces[load_section]));
   }
+  std::vector<size_t> supported = {0};
+  if (c.clamped_clamped) supported.push_back(static_cast<size_t>(along));
+  std::vector<int> clamped_nodes;
+  for (size_t section : supported) {
+    if (c.root == CantileverRoot::kSectionMeanClamp) {
+      WriteBeamClampEquations(out, g, SectionWeights(g, tube.section_faces[section]));
+    } else {
+      clamped_nodes.insert(clamped_nodes.end(), tube.section_nodes[section].begin(), tube.section_nodes[section].end());
+    }
+  }
+  if (!clamped_nodes.empty()) {
+    WriteNodeSet(out, "ROOT", clamped_nodes);
+    out << "*BOUNDARY\nROOT, 1, 3\n";
+  }
+  if (!c.rigid_load_section) out << "*BOUNDARY\n" << tip_rotation << ", 1, 3\n";  // unused node held
   out << "*STEP\n*STATIC\n*CLOAD\n" << tip << ", 2, 1.\n*NODE PRINT, NSET=NTIP\nU\n*END STEP\n";
   const std::string text = out.str();
   deck.input = text;
@@ -378,20 +395,24 @@ CalculixSolidDeck CalculixTubeCantileverInput(const CalculixTubeCantilever& c) {
 
 CalculixSolidDeck CalculixPipeBeamCantileverInput(const CalculixTubeCantilever& c, int elements) {
   if (elements < 1 || !(c.length_m > 0.0)) throw InputError("pipe beam cantilever: need >= 1 element and L > 0");
+  if (c.clamped_clamped) elements += elements % 2;  // a node at mid-length
   std::ostringstream out;
-  out << "** simchair: CHS cantilever as B32R PIPE beams\n*NODE, NSET=NALL\n";
+  out << "** simchair: CHS " << (c.clamped_clamped ? "clamped-clamped beam" : "cantilever")
+      << " as B32R PIPE beams\n*NODE, NSET=NALL\n";
   for (int n = 0; n <= 2 * elements; ++n) out << n + 1 << ", " << Number(c.length_m * n / (2 * elements)) << ", 0, 0\n";
   out << "*ELEMENT, TYPE=B32R, ELSET=EALL\n";
   for (int e = 0; e < elements; ++e) out << e + 1 << ", " << 2 * e + 1 << ", " << 2 * e + 2 << ", " << 2 * e + 3 << "\n";
-  const int tip = 2 * elements + 1;
+  const int tip = c.clamped_clamped ? elements + 1 : 2 * elements + 1;
   out << "*NSET, NSET=NTIP\n" << tip << "\n";
   WriteMaterial(out, c.youngs_modulus_Pa, c.poisson_ratio);
   out << "*BEAM SECTION, ELSET=EALL, MATERIAL=STEEL, SECTION=PIPE\n"
       << Number(c.tube.outer_radius_m) << ", " << Number(c.tube.wall_m) << "\n0, 0, 1\n";
-  out << "*BOUNDARY\n1, 1, 6\n*STEP\n*STATIC\n*CLOAD\n" << tip << ", 2, 1.\n*NODE PRINT, NSET=NTIP\nU\n*END STEP\n";
+  out << "*BOUNDARY\n1, 1, 6\n";
+  if (c.clamped_clamped) out << 2 * elements + 1 << ", 1, 6\n";
+  out << "*STEP\n*STATIC\n*CLOAD\n" << tip << ", 2, 1.\n*NODE PRINT, NSET=NTIP\nU\n*END STEP\n";
   CalculixSolidDeck deck;
   deck.input = out.str();
-  deck.node_count = tip;
+  deck.node_count = 2 * elements + 1;
   deck.element_count = elements;
   deck.reference_nodes = {tip};
   return deck;
@@ -488,15 +509,18 @@ CalculixSolidDeck CalculixSolidGuideRingInput(const GuideRingSteelParameters& st
   }
   struct LoadSection {
     int reference_node;
+    int rotation_node;  // used by rigid_load_sections only
     int section;    // ring section; -1 at a foot (load on the joint's reference node)
   };
   std::vector<LoadSection> load_sections;
   for (double t : load_theta_rad) {
     const double theta = std::clamp(t, 0.0, segment);
     if (theta <= merge || theta >= segment - merge) {
-      load_sections.push_back({joint_reference[theta <= merge ? 0 : 1 % steel.feet], -1});
+      load_sections.push_back({joint_reference[theta <= merge ? 0 : 1 % steel.feet], -1, -1});
     } else {
-      load_sections.push_back({g.AddNode(steel.radius_m * RingRadialUnit(theta)), section_at(theta)});
+      const int reference = g.AddNode(steel.radius_m * RingRadialUnit(theta));
+      const int rotation = options.rigid_load_sections ? g.AddNode(steel.radius_m * RingRadialUnit(theta)) : -1;
+      load_sections.push_back({reference, rotation, section_at(theta)});
     }
     deck.reference_nodes.push_back(load_sections.back().reference_node);
   }
@@ -527,6 +551,13 @@ CalculixSolidDeck CalculixSolidGuideRingInput(const GuideRingSteelParameters& st
   }
   for (size_t p = 0; p < load_sections.size(); ++p) {
     if (load_sections[p].section < 0) continue;
+    if (options.rigid_load_sections) {
+      const std::string name = "LOADSECTION" + std::to_string(p);
+      WriteNodeSet(out, name, ring_part.section_nodes[static_cast<size_t>(load_sections[p].section)]);
+      out << "*RIGID BODY, NSET=" << name << ", REF NODE=" << load_sections[p].reference_node
+          << ", ROT NODE=" << load_sections[p].rotation_node << "\n";
+      continue;
+    }
     WriteMeanDisplacementEquations(
         out, load_sections[p].reference_node,
         SectionWeights(g, ring_part.section_faces[static_cast<size_t>(load_sections[p].section)]));

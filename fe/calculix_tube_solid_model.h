@@ -71,6 +71,12 @@ struct CalculixTubeCantilever {
   TubeSolidMeshResolution mesh;
   CalculixSolidElement element = CalculixSolidElement::kC3D20R;
   CantileverRoot root = CantileverRoot::kClampedFace;
+  // Both ends supported as `root`, the load at mid-length instead of the tip
+  // (a clamped-clamped beam: shear is a fifth of its deflection).
+  bool clamped_clamped = false;
+  // The loaded section rigid (*RIGID BODY) instead of the load spread over it
+  // as a uniform traction (diagnosis of the load introduction).
+  bool rigid_load_section = false;
 };
 
 // A ccx deck and what to read from its .dat file.
@@ -81,14 +87,16 @@ struct CalculixSolidDeck {
   std::vector<int> reference_nodes;  // the nodes whose displacements answer the question
 };
 
-// Tube along +x from the root (x = 0), one *STEP: a 1 N tip load along +y on
-// the tip reference node (reference_nodes[0], on the axis at x = length).
+// Tube along +x from the root (x = 0), one *STEP: a 1 N load along +y on the
+// reference node of the tip section (reference_nodes[0], on the axis at
+// x = length), or of the mid-length section if clamped_clamped.
 // Throws InputError for a non-positive length or a mesh with fewer than 4
 // elements around.
 CalculixSolidDeck CalculixTubeCantileverInput(const CalculixTubeCantilever& cantilever);
 
-// The same cantilever as `elements` B32R PIPE beams, clamped at x = 0, 1 N
-// along +y at the tip node (reference_nodes[0]).
+// The same cantilever (or clamped-clamped beam) as `elements` B32R PIPE
+// beams, clamped at x = 0 (and x = length), 1 N along +y at the tip (or
+// mid-length) node, reference_nodes[0].
 CalculixSolidDeck CalculixPipeBeamCantileverInput(const CalculixTubeCantilever& cantilever, int elements);
 
 // Runs a one-step cantilever deck in `work_dir` and returns the tip reference
@@ -96,9 +104,13 @@ CalculixSolidDeck CalculixPipeBeamCantileverInput(const CalculixTubeCantilever& 
 double CalculixCantileverTipDeflection(const CalculixSolidDeck& deck, const std::string& work_dir);
 
 struct CalculixSolidRingOptions {
-  TubeSolidMeshResolution ring_mesh{16, 1, 0.05};
+  TubeSolidMeshResolution ring_mesh{12, 1, 0.05};
   TubeSolidMeshResolution foot_mesh{12, 1, 0.03};
   CalculixSolidElement element = CalculixSolidElement::kC3D20R;
+  // Diagnosis of the load introduction: the ring's cross-section at a load
+  // angle made rigid (*RIGID BODY, the load on its reference node) instead of
+  // the load spread as a uniform traction over a deformable section.
+  bool rigid_load_sections = false;
 };
 
 // The ring and feet of `steel` (CHS sections, clamped feet only), unit loads
