@@ -5,6 +5,8 @@
 // and the golden-file regression of load case 6.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -109,9 +111,11 @@ TEST_F(PaperFindings, LoadCase6LoadsTheGripMostOfTheSix) {
 // (phi0 ~ -7 degrees). However, these cause the large constrained forces in
 // joint C." Stress on the grip: the section forces at A-A and the joint
 // loads at C (Fig. 22); "at entry": within 0.1 s of the entry instant.
+constexpr const char* kEntryLoads[] = {"MC_abs_Nm", "MC_y_Nm", "C_abs_N", "Mb_AA_y_Nm", "N_AA_N", "Q_AA_x_N"};
+
 void ExpectGreatestLoadsAtEntry(const PassageSimulation& p) {
   const double t0 = p.summary.t_entry_s;
-  for (const char* name : {"MC_abs_Nm", "MC_y_Nm", "C_abs_N", "Mb_AA_y_Nm", "N_AA_N", "Q_AA_x_N"}) {
+  for (const char* name : kEntryLoads) {
     const PeakValue& peak = p.summary.Peak(name);
     EXPECT_GE(peak.t_s, t0) << name << " peak " << peak.value << " at " << peak.t_s << " s, entry " << t0 << " s";
     EXPECT_LE(peak.t_s, t0 + 0.1) << name << " peak " << peak.value << " at " << peak.t_s << " s, entry " << t0 << " s";
@@ -120,22 +124,24 @@ void ExpectGreatestLoadsAtEntry(const PassageSimulation& p) {
 
 // NOT REPRODUCED on the reference installation with its stage tables
 // (tests/dynamics/reference_tables). The cause is the assumed geometry, not
-// the model: LC5 enters the wheel (t = 1.923 s) at phi = -8.05 deg (phi0
+// the model: LC5 enters the wheel (t = 1.923 s) at phi = -8.18 deg (phi0
 // -7.02 deg plus the swing of phase 1: the assumed masses put LC5's hanging
-// equilibrium near -7.75 deg, not at the paper's phi0), 2.95 deg short of the
+// equilibrium near -7.75 deg, not at the paper's phi0), 2.82 deg short of the
 // ASSUMED hold-down contact angle of -11 deg. The first contact begins 0.53 s
 // after entry (2.454 .. 3.087 s); the carrier swings deeper in the second
 // contact (3.546 .. 4.243 s, phi -13.6 deg against -12.9 deg) and every load
 // peaks there, at 3.894 s: |M_C| 4121 N m, |C| 12159 N, Mb_AA_y 2261 N m
 // (at entry: |M_C| 1330 N m). The paper's entry peak needs the ring pressed
 // at the instant of entry; LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry
-// shows that our model gives it then.
+// shows that our model gives it then, and
+// NoHoldDownAngleGivesLoadCase5ItsEntryPeakAndLeavesLoadCase1Free that no
+// contact angle gives it without putting the empty chair on the ring.
 TEST_F(PaperFindings, DISABLED_LoadCase5GreatestLoadAtEntry) { ExpectGreatestLoadsAtEntry(Run(5, 2.6)); }
 
 // The paper's mechanism, on the reference with one assumed value changed: the
 // hold-down contact angle -11 -> -5 deg (the table shifted with it, as the
 // combine stage builds it: phi = contact_angle - depth / lever), so that LC5
-// enters 3.05 deg inside the ring. The ring's moment jumps from 0 to ~3 kN m
+// enters 3.18 deg inside the ring. The ring's moment jumps from 0 to ~3 kN m
 // at entry and every load peaks at entry. (Scanning the angle: -6 deg and
 // above peak at entry; -6.5 .. -8 deg are in contact from entry but peak
 // later on the wheel; -9 and -11 deg touch the ring only after entry.)
@@ -160,6 +166,49 @@ TEST_F(PaperFindings, LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry
   const PassageSimulation reference = Run(5, 2.6);
   ASSERT_FALSE(reference.summary.contacts.empty());
   EXPECT_GT(reference.summary.contacts.front().t_on_s, reference.summary.t_entry_s + 0.3);
+}
+
+// Why no value of the assumed hold-down contact angle reproduces the LC5
+// finding without breaking another: scanning the angle from -11 to -4 deg
+// (the table shifted with it), LC5's loads peak at entry only from -6 deg up,
+// and from -8 deg up the empty chair (LC1, which swings to -8.18 deg on the
+// wheel) touches the hold-down ring -- against the paper's finding that it
+// touches neither ring. (Through the whole pipeline, -6 and -5 deg also make
+// LC4, not LC6, the largest |M_C|: 10 235 / 10 746 N m against 9 122 / 9 145.)
+// If this test fails, the data have changed so that an angle exists:
+// re-examine DISABLED_LoadCase5GreatestLoadAtEntry.
+bool GreatestLoadsAtEntry(const PassageSimulation& p) {
+  const double t0 = p.summary.t_entry_s;
+  for (const char* name : kEntryLoads) {
+    const PeakValue& peak = p.summary.Peak(name);
+    if (peak.t_s < t0 || peak.t_s > t0 + 0.1) return false;
+  }
+  return true;
+}
+
+TEST_F(PaperFindings, NoHoldDownAngleGivesLoadCase5ItsEntryPeakAndLeavesLoadCase1Free) {
+  int entry_peaks = 0, lc1_free = 0;
+  for (double angle_deg = -11.0; angle_deg <= -4.0 + 1e-9; angle_deg += 0.5) {
+    Installation installation = *installation_;
+    const double shift = testing::Deg(angle_deg) - installation.hold_down_ring.contact_angle_rad;
+    installation.hold_down_ring.contact_angle_rad += shift;
+    PassageTables tables = *tables_;
+    tables.hold_down->values.col(tables.hold_down->ColumnIndex("phi_rad")).array() += shift;
+    SimulateOptions o;
+    o.speed_m_per_s = 2.6;
+    o.output_interval_s = 1e-3;
+    o.load_case_id = 5;
+    const bool lc5_entry_peak = GreatestLoadsAtEntry(SimulatePassage(installation, o, tables));
+    o.load_case_id = 1;
+    const bool lc1_touches_nothing = SimulatePassage(installation, o, tables).summary.contacts.empty();
+    std::printf("hold-down contact at %5.1f deg: LC5 peaks at entry %-3s  LC1 touches no ring %s\n", angle_deg,
+                lc5_entry_peak ? "yes" : "no", lc1_touches_nothing ? "yes" : "no");
+    EXPECT_FALSE(lc5_entry_peak && lc1_touches_nothing) << angle_deg << " deg";
+    entry_peaks += lc5_entry_peak;
+    lc1_free += lc1_touches_nothing;
+  }
+  EXPECT_GT(entry_peaks, 0);  // the scan reaches both regimes
+  EXPECT_GT(lc1_free, 0);
 }
 
 TEST_F(PaperFindings, EmptyChairAtNominalSpeedTouchesNeitherRing) {
