@@ -1,5 +1,6 @@
 #include "core/vtk_writer.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,6 +9,13 @@
 
 namespace simchair {
 namespace {
+
+// The shortest text that reads back as the same double (to_chars: several
+// times faster than a stream's printf path, and exact).
+void WriteNumber(std::ostringstream& os, double v) {
+  char buffer[32];
+  os.write(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr - buffer);
+}
 
 void WriteArray(std::ostringstream& os, const VtkField& field, Eigen::Index expected_rows, const char* where) {
   if (field.values.rows() != expected_rows)
@@ -20,7 +28,8 @@ void WriteArray(std::ostringstream& os, const VtkField& field, Eigen::Index expe
     os << "         ";
     for (Eigen::Index c = 0; c < components; ++c) {
       const double v = field.values(r, c);
-      os << ' ' << (std::isfinite(v) ? v : 0.0);
+      os << ' ';
+      WriteNumber(os, std::isfinite(v) ? v : 0.0);
     }
     os << "\n";
   }
@@ -44,8 +53,14 @@ void WriteVtu(const std::filesystem::path& file, const VtkUnstructuredGrid& grid
   for (const VtkField& f : grid.cell_data) WriteArray(os, f, static_cast<Eigen::Index>(grid.cells.size()), "cell");
   os << "      </CellData>\n      <Points>\n"
      << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (Eigen::Index r = 0; r < grid.points.rows(); ++r)
-    os << "          " << grid.points(r, 0) << ' ' << grid.points(r, 1) << ' ' << grid.points(r, 2) << "\n";
+  for (Eigen::Index r = 0; r < grid.points.rows(); ++r) {
+    os << "         ";
+    for (Eigen::Index c = 0; c < 3; ++c) {
+      os << ' ';
+      WriteNumber(os, grid.points(r, c));
+    }
+    os << "\n";
+  }
   os << "        </DataArray>\n      </Points>\n      <Cells>\n"
      << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (const auto& cell : grid.cells) {
