@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Measures the full reference pipeline, whole process: cold (empty output
-# directory) and warm (nothing changed, every stage reused), N times each.
+# directory) and warm (nothing changed, every stage reused), N times each;
+# then the 30 passages alone (6 load cases x 5 speeds, issue 6): a rerun after
+# a [simulation] key changed, which reruns the 30 simulate stages and the
+# report and reuses the rest.
 # Usage: scripts/bench-pipeline.sh [N]   (results go in docs/performance.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,4 +23,16 @@ done
 for stage in ring rubber fit-liner combine; do
   printf '  stage %-10s %s s (cold, from stage.json)\n' "$stage" \
     "$(grep -o '"elapsed_s": [0-9.e+-]*' "$out/run/$stage/stage.json" | cut -d' ' -f2)"
+done
+
+# The 30 passages: a copy of the reference with absolute pull-test paths and a
+# [simulation] absolute_tolerance that differs in the 8th digit on every run.
+sed "s#= \"\\(pull[^\"]*\\)\"#= \"$PWD/data/reference/\\1\"#" "$file" > "$out/base.toml"
+tolerance() { printf '\n[simulation]\nabsolute_tolerance = 1.000000%de-10\n' "$1"; }
+{ cat "$out/base.toml"; tolerance 0; } > "$out/sim.toml"
+$bin --quiet run "$out/sim.toml" --out "$out/run"
+for i in $(seq 1 "$n"); do
+  { cat "$out/base.toml"; tolerance "$i"; } > "$out/sim.toml"
+  t0=$(now); $bin --quiet run "$out/sim.toml" --out "$out/run"; t1=$(now)
+  printf '30 passages (simulate stages + report) %d: %.3f s\n' "$i" "$(awk "BEGIN{print $t1 - $t0}")"
 done

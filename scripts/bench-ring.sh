@@ -21,15 +21,19 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 reference=data/reference/saloberkopf-like.toml
 
-# "best_wall median_wall median_cpu" in seconds of a command run $n times;
-# cpu = user + system of the process and the children it waited for (gnuplot).
+# "best_wall median_wall median_cpu" in seconds of a command run $n times.
+# Wall from the nanosecond clock (a ring run is ~50 ms: /usr/bin/time's 10 ms
+# steps would be 20 %); cpu = user + system of the process and the children
+# it waited for (gnuplot), from /usr/bin/time (10 ms steps).
 time_runs() {
   local n="$1"; shift
-  local walls=() cpus=()
+  local walls=() cpus=() t0 t1
   for ((i = 0; i < n; ++i)); do
-    /usr/bin/time -o "$work/time.txt" -f "%e %U %S" "$@" >/dev/null 2>&1
-    walls+=("$(awk '{print $1}' "$work/time.txt")")
-    cpus+=("$(awk '{print $2 + $3}' "$work/time.txt")")
+    t0=$(date +%s%N)
+    /usr/bin/time -o "$work/time.txt" -f "%U %S" "$@" >/dev/null 2>&1
+    t1=$(date +%s%N)
+    walls+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.4f", (b - a) / 1e9}')")
+    cpus+=("$(awk '{print $1 + $2}' "$work/time.txt")")
   done
   local best median cpu
   best=$(printf '%s\n' "${walls[@]}" | sort -g | head -1)
