@@ -32,8 +32,9 @@ TEST(CheckCommand, BadFileExitsNonZeroWithTheMessage) {
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   text.replace(text.find("mass = 14.0"), 11, "mass = -1.0");
   // Keep the pull-test paths valid from the temporary directory.
-  text.replace(text.find("\"pulltest/liner"), 15, "\"" + SourcePath("data/reference/pulltest/liner"));
-  text.replace(text.find("\"pulltest/pulltest-geometry"), 27, "\"" + SourcePath("data/reference/pulltest/pulltest-geometry"));
+  text.replace(text.find("\"pulltest/liner"), 15, testing::Concat("\"", SourcePath("data/reference/pulltest/liner")));
+  text.replace(text.find("\"pulltest/pulltest-geometry"), 27,
+               testing::Concat("\"", SourcePath("data/reference/pulltest/pulltest-geometry")));
   std::ofstream(dir / "bad.toml") << text;
   const auto result = RunSimchair("check " + (dir / "bad.toml").string());
   EXPECT_EQ(result.exit_code, 2);

@@ -6,9 +6,20 @@
 
 #include <array>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 namespace simchair::testing {
+
+// The parts as one string, through a stream: GCC 12 warns falsely
+// (-Warray-bounds, -Wstringop-overflow) on chains of std::string operator+
+// that start with a short literal.
+template <typename... Parts>
+std::string Concat(const Parts&... parts) {
+  std::ostringstream s;
+  (s << ... << parts);
+  return s.str();
+}
 
 struct CommandResult {
   int exit_code = -1;
@@ -27,9 +38,9 @@ inline CommandResult RunShell(const std::string& command) {
 }
 
 inline CommandResult RunSimchair(const std::string& arguments) {
-  return RunShell(std::string("'") + SIMCHAIR_BINARY + "' " + arguments);
+  return RunShell(Concat("'", SIMCHAIR_BINARY, "' ", arguments));
 }
 
-inline std::string SourcePath(const std::string& relative) { return std::string(SIMCHAIR_SOURCE_DIR) + "/" + relative; }
+inline std::string SourcePath(const std::string& relative) { return Concat(SIMCHAIR_SOURCE_DIR, "/", relative); }
 
 }  // namespace simchair::testing
