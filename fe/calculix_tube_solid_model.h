@@ -5,8 +5,9 @@
 // model", Figs. 11-12; docs/ring-model.md, "CalculiX comparison and its
 // residual"):
 //
-//  - a straight CHS cantilever meshed with 20-node hexahedra (C3D20R or
-//    C3D20) with a transverse tip load spread over the tip section as a
+//  - a straight CHS cantilever (or clamped-clamped beam, loaded at
+//    mid-length) meshed with 20-node hexahedra (C3D20R or C3D20) with a
+//    transverse tip load spread over the tip section as a
 //    uniform traction by a reference node whose displacement is the section's
 //    mean (a distributing coupling with area weights, written as *EQUATIONs:
 //    ccx 2.20's *COUPLING/*DISTRIBUTING turns the force into nodal loads but
