@@ -22,9 +22,11 @@ trap 'rm -rf "$work"' EXIT
 reference=data/reference/saloberkopf-like.toml
 
 # "best_wall median_wall median_cpu" in seconds of a command run $n times.
-# Wall from the nanosecond clock (a ring run is ~50 ms: /usr/bin/time's 10 ms
-# steps would be 20 %); cpu = user + system of the process and the children
-# it waited for (gnuplot), from /usr/bin/time (10 ms steps).
+# Wall from the nanosecond clock around each run (a ring run is ~50 ms:
+# /usr/bin/time's 10 ms steps would be 20 %); cpu = user + system of the
+# process and the children it waited for (gnuplot), from /usr/bin/time (10 ms
+# steps). With perf installed, mean_wall_perf adds perf stat's mean over $n
+# runs (no wrapper process at all).
 time_runs() {
   local n="$1"; shift
   local walls=() cpus=() t0 t1
@@ -41,6 +43,11 @@ time_runs() {
   cpu=$(printf '%s\n' "${cpus[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}')
   echo "$best $median $cpu"
 }
+mean_wall_perf() {
+  local n="$1"; shift
+  command -v perf >/dev/null || { echo "-"; return; }
+  perf stat -r "$n" "$@" 2>&1 >/dev/null | awk '/seconds time elapsed/ {printf "%.4f", $1}'
+}
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo "ccx: $(dpkg-query -W -f='${Version}' calculix-ccx 2>/dev/null || echo unknown)"
@@ -52,6 +59,11 @@ read -r s_best s_median s_cpu < <(time_runs "$runs" "$simchair" -q ring "$refere
 read -r n_best n_median n_cpu < <(time_runs "$runs" "$simchair" -q ring "$reference" --out "$work/out2" --no-plot)
 read -r u1_best u1_median u1_cpu < <(cd "$work" && time_runs "$ccx_runs" ccx -i ring_u1)
 read -r b32_best b32_median b32_cpu < <(cd "$work" && time_runs 1 ccx -i ring_b32r)
+
+p_s=$(mean_wall_perf "$runs" "$simchair" -q ring "$reference" --out "$work/out3")
+p_n=$(mean_wall_perf "$runs" "$simchair" -q ring "$reference" --out "$work/out4" --no-plot)
+p_u1=$(cd "$work" && mean_wall_perf "$ccx_runs" ccx -i ring_u1)
+p_gnuplot=$(mean_wall_perf "$runs" gnuplot -e exit)
 
 ratio() { echo "$1 / $2" | bc -l | xargs printf '%.0fx'; }
 echo
@@ -66,6 +78,11 @@ printf '| ccx U1 beams (%d runs) | %s | %s | %s | %s / %s | %s / %s |\n' "$ccx_r
 printf '| ccx B32R PIPE beams (1 run) | %s | %s | %s | %s / %s | %s / %s |\n' "$b32_best" "$b32_median" "$b32_cpu" \
   "$(ratio "$b32_median" "$s_median")" "$(ratio "$b32_median" "$n_median")" "$(ratio "$b32_cpu" "$s_cpu")" "$(ratio "$b32_cpu" "$n_cpu")"
 echo "(ratios: against the run with SVG / against --no-plot)"
+if [ "$p_s" != "-" ]; then
+  echo
+  echo "perf stat, mean wall: simchair ring $p_s s, --no-plot $p_n s, ccx U1 $p_u1 s:" \
+    "$(ratio "$p_u1" "$p_s") / $(ratio "$p_u1" "$p_n"); gnuplot's own start and exit ('gnuplot -e exit') $p_gnuplot s"
+fi
 echo
 echo "k1 computation against mesh refinement (ring_bench):"
 "$bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=console 2>/dev/null |
