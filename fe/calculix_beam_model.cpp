@@ -1,7 +1,6 @@
 #include "fe/calculix_beam_model.h"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,32 +8,15 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "fe/calculix_tube_solid_model.h"
 #include "meshes/beam_section.h"
 
 namespace simchair {
 namespace {
 
-struct PipeDimensions {
-  double outer_radius_m;
-  double wall_m;
-};
-
-// CHS outer diameter and wall from the section (exact inverse of beam_section.cpp).
-PipeDimensions PipeOf(const BeamSection& s, const std::string& key) {
-  if (s.designation.rfind("CHS ", 0) != 0) {
-    throw InputError("[guide_ring.steel]." + key + " = \"" + s.designation +
-                     "\": the CalculiX peer model takes circular hollow sections (CHS) only");
-  }
-  double D_mm = 0, t_mm = 0;
-  if (std::sscanf(s.designation.c_str() + 4, "%lfx%lf", &D_mm, &t_mm) != 2) {
-    throw InputError("[guide_ring.steel]." + key + ": cannot read \"" + s.designation + "\"");
-  }
-  return {0.5e-3 * D_mm, 1e-3 * t_mm};
-}
-
 void WriteSection(std::ostringstream& out, CalculixBeamElement element, const std::string& elset,
                   const BeamSection& s, const std::string& key, const Eigen::Vector3d& direction_1) {
-  const PipeDimensions pipe = PipeOf(s, key);
+  const CircularTubeDimensions pipe = CircularTubeDimensionsOf(s.designation, "[guide_ring.steel]." + key);
   if (element == CalculixBeamElement::kB32RPipe) {
     out << "*BEAM SECTION, ELSET=" << elset << ", MATERIAL=STEEL, SECTION=PIPE\n"
         << pipe.outer_radius_m << ", " << pipe.wall_m << "\n";

@@ -324,13 +324,12 @@ void WriteMaterial(std::ostringstream& out, double E, double nu) {
 }  // namespace
 
 CircularTubeDimensions CircularTubeDimensionsOf(const std::string& designation, const std::string& where) {
-  // The same reading as fe/calculix_beam_model.cpp (kept local: that file's helper is private).
   double D_mm = 0, t_mm = 0;
   char kind[4] = {};
   if (std::sscanf(designation.c_str(), "%3s %lfx%lf", kind, &D_mm, &t_mm) != 3 || std::string(kind) != "CHS" ||
       !(D_mm > 0) || !(t_mm > 0) || !(2 * t_mm < D_mm)) {
     throw InputError(where + " = \"" + designation +
-                     "\": the CalculiX continuum model takes circular hollow sections \"CHS DxT\" (mm) only");
+                     "\": the CalculiX models take circular hollow sections \"CHS DxT\" (mm) only");
   }
   return {0.5e-3 * D_mm, 1e-3 * t_mm};
 }

@@ -43,8 +43,9 @@
 
 namespace simchair {
 
-// Outer radius and wall of a "CHS DxT" designation (mm in, m out). Throws
-// InputError naming `where` for any other section.
+// Outer radius and wall of a "CHS DxT" designation (mm in, m out), for the
+// CalculiX decks (this one and fe/calculix_beam_model.h). Throws InputError
+// naming `where` for any other section.
 struct CircularTubeDimensions {
   double outer_radius_m = 0.0;
   double wall_m = 0.0;
