@@ -28,6 +28,13 @@ struct PlotOutcome {
   std::string messages;  // what gnuplot wrote to stderr while drawing it
 };
 
+// A path as a gnuplot single-quoted string (a quote inside is doubled).
+std::string Quoted(const std::filesystem::path& path) {
+  std::string quoted = "'";
+  for (const char c : path.string()) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+  return quoted + "'";
+}
+
 // Parses "simchair: plot <n> status <s>"; false for any other line.
 bool ParseMarker(const std::string& line, long* plot, int* status) {
   if (line.rfind(kMarker, 0) != 0) return false;
@@ -121,8 +128,8 @@ int GnuplotSession::Render(const std::vector<SvgPlot>& plots) {
     // GPVAL_ERRNO says so, `reset errors` clears it for the next plot.
     WriteFileAtomically(scripts.back(), "reset\nset terminal svg size " + p.size +
                                             " dynamic enhanced font 'Helvetica,12' background rgb 'white'\n"
-                                            "set output '" + temporaries.back().string() + "'\n" + p.script + "\n");
-    commands += "load '" + scripts.back().string() + "'\nunset output\nprint sprintf('" + kMarker +
+                                            "set output " + Quoted(temporaries.back()) + "\n" + p.script + "\n");
+    commands += "load " + Quoted(scripts.back()) + "\nunset output\nprint sprintf('" + kMarker +
                 std::to_string(n) + " status %d', GPVAL_ERRNO)\nreset errors\n";
   }
   const long last = next_plot_ - 1;

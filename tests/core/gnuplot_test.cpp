@@ -85,6 +85,17 @@ TEST(Gnuplot, SeveralPlotsFromOneProcess) {
   EXPECT_EQ(FilesIn(bad), 2);
 }
 
+// A directory with a quote and a space in its name (gnuplot's strings are
+// quoted).
+TEST(Gnuplot, PathsWithQuotesAndSpaces) {
+  const fs::path dir = FreshDir("gnuplot it's here");
+  std::ostringstream out;
+  const Log log(Log::Level::kNormal, out, false);
+  EXPECT_TRUE(RenderSvgPlot(dir / "a plot.svg", "plot x\n", log)) << out.str();
+  EXPECT_TRUE(fs::exists(dir / "a plot.svg"));
+  EXPECT_EQ(FilesIn(dir), 1);
+}
+
 // One session serves several batches, from two threads at once.
 TEST(Gnuplot, ASessionServesBatchesFromSeveralThreads) {
   const fs::path dir = FreshDir("gnuplot_session");
