@@ -12,9 +12,9 @@
 #include "core/atomic_file.h"
 #include "core/content_hash.h"
 #include "core/error.h"
-#include "core/plot_decimation.h"
 #include "core/gnuplot.h"
 #include "core/mass_properties.h"
+#include "core/plot_decimation.h"
 #include "simchair/version.h"
 
 namespace simchair {
