@@ -12,8 +12,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <map>
 #include <string>
+#include <vector>
 
 #include "core/atomic_file.h"
 
@@ -106,22 +106,24 @@ int GnuplotSession::Render(const std::vector<SvgPlot>& plots) {
   if (pid_ < 0 && !not_installed_) StartProcess();
   if (pid_ < 0) {
     for (const SvgPlot& p : plots) {
-      log_.Warning(not_installed_ ? "gnuplot not found (Debian package gnuplot-nox); plot " + p.svg_file.string() + " skipped"
-                                  : "gnuplot is not running; plot " + p.svg_file.string() + " skipped");
+      log_.Warning((not_installed_ ? "gnuplot not found (Debian package gnuplot-nox); plot "
+                                   : "gnuplot is not running; plot ") +
+                   p.svg_file.string() + " skipped");
     }
     return 0;
   }
 
   const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
   std::vector<std::filesystem::path> temporaries, scripts;
-  std::map<long, PlotOutcome> outcomes;
+  // Plot numbers run on over the session's batches, so that a marker is
+  // never mistaken for one of another batch; outcomes[n - first].
   const long first = next_plot_;
+  std::vector<PlotOutcome> outcomes(plots.size());
   std::string commands;
   for (const SvgPlot& p : plots) {
     temporaries.push_back(p.svg_file.string() + suffix);
     scripts.push_back(p.svg_file.string() + ".gp" + suffix);
     const long n = next_plot_++;
-    outcomes[n];
     // The plot's commands go through a file: gnuplot reads a pipe one byte
     // per read(), a file buffered (a passage plot has ~200 kB of inline
     // data). Every plot from gnuplot's defaults; an error ends the `load`,
@@ -132,16 +134,15 @@ int GnuplotSession::Render(const std::vector<SvgPlot>& plots) {
     commands += "load " + Quoted(scripts.back()) + "\nunset output\nprint sprintf('" + kMarker +
                 std::to_string(n) + " status %d', GPVAL_ERRNO)\nreset errors\n";
   }
-  const long last = next_plot_ - 1;
 
   // Write the commands and read gnuplot's stderr at the same time: a plot
   // with many warnings could otherwise fill the pipe while we still write.
   std::size_t written_bytes = 0;
   std::string partial_line;
-  long current = first;
+  std::size_t current = 0;  // the plot being drawn: stderr text belongs to it
   bool dead = false, timed_out = false;
   auto last_progress = std::chrono::steady_clock::now();
-  while (!outcomes[last].finished && !dead) {
+  while (!outcomes.back().finished && !dead) {
     pollfd fds[2] = {{messages_fd_, POLLIN, 0}, {commands_fd_, POLLOUT, 0}};
     const nfds_t count = written_bytes < commands.size() ? 2 : 1;
     const int ready = ::poll(fds, count, 1000);
@@ -173,11 +174,12 @@ int GnuplotSession::Render(const std::vector<SvgPlot>& plots) {
           begin = end + 1;
           long plot = -1;
           int status = -1;
-          if (ParseMarker(line, &plot, &status) && outcomes.count(plot)) {
-            outcomes[plot].finished = true;
-            outcomes[plot].status = status;
-            current = plot + 1;
-          } else if (outcomes.count(current) && !line.empty()) {
+          if (ParseMarker(line, &plot, &status) && plot >= first && plot - first < static_cast<long>(outcomes.size())) {
+            current = static_cast<std::size_t>(plot - first);
+            outcomes[current].finished = true;
+            outcomes[current].status = status;
+            ++current;
+          } else if (current < outcomes.size() && !line.empty()) {
             outcomes[current].messages += line + "\n";
           }
         }
@@ -196,7 +198,7 @@ int GnuplotSession::Render(const std::vector<SvgPlot>& plots) {
   int svgs = 0;
   std::error_code ec;
   for (std::size_t i = 0; i < plots.size(); ++i) {
-    const PlotOutcome& outcome = outcomes[first + static_cast<long>(i)];
+    const PlotOutcome& outcome = outcomes[i];
     const std::filesystem::path& svg = plots[i].svg_file;
     if (outcome.finished && outcome.status == 0 && std::filesystem::exists(temporaries[i])) {
       std::filesystem::rename(temporaries[i], svg, ec);

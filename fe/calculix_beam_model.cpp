@@ -1,5 +1,7 @@
 #include "fe/calculix_beam_model.h"
+#include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -112,6 +114,25 @@ std::vector<CalculixDisplacementBlock> ParseCalculixDisplacements(std::string_vi
   }
   if (blocks.empty()) throw SolverError("CalculiX .dat file has no displacement blocks");
   return blocks;
+}
+
+Eigen::Matrix2d CalculixRingK1(const CalculixDisplacementBlock& radial_load,
+                               const CalculixDisplacementBlock& vertical_load, int node, double theta_rad,
+                               const std::string& where) {
+  const Eigen::Vector3d radial = RingRadialUnit(theta_rad);
+  Eigen::Matrix2d compliance_m_per_N;
+  const CalculixDisplacementBlock* blocks[2] = {&radial_load, &vertical_load};
+  for (int c = 0; c < 2; ++c) {
+    const CalculixDisplacementBlock& b = *blocks[c];
+    const auto it = std::find(b.nodes.begin(), b.nodes.end(), node);
+    if (it == b.nodes.end()) {
+      throw SolverError(where + ": no displacement of node " + std::to_string(node) + " in the ccx .dat");
+    }
+    const Eigen::Vector3d& u = b.u_m[static_cast<size_t>(it - b.nodes.begin())];
+    compliance_m_per_N(0, c) = radial.dot(u);
+    compliance_m_per_N(1, c) = u.z();
+  }
+  return compliance_m_per_N.inverse();
 }
 
 std::string RunCalculix(const std::string& input, const std::string& work_dir) {

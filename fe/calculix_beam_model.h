@@ -45,6 +45,14 @@ struct CalculixDisplacementBlock {
 };
 std::vector<CalculixDisplacementBlock> ParseCalculixDisplacements(std::string_view dat_text);
 
+// k1 (2x2 in N/m; r radial outward at theta_rad, z up) at CalculiX node
+// `node` from the blocks of a unit radial and a unit vertical load there:
+// the inverse of the (r, z) compliance. SolverError naming `where` when a
+// block lacks the node.
+Eigen::Matrix2d CalculixRingK1(const CalculixDisplacementBlock& radial_load,
+                               const CalculixDisplacementBlock& vertical_load, int node, double theta_rad,
+                               const std::string& where);
+
 // Writes `input` as job.inp in `work_dir`, runs `ccx -i job` there and returns
 // the .dat text. Throws SolverError when ccx is missing or fails.
 std::string RunCalculix(const std::string& input, const std::string& work_dir);

@@ -108,7 +108,7 @@ TubePart AddTube(SolidGeometry& g, const std::vector<TubeStation>& stations, boo
     }
   }
   // Keep the faces of one side only (the elements before the section, after
-  // it at the first section): ccx's coupling wants one layer of faces.
+  // it at the first section): the section's area weights want one layer.
   for (int c = 0; c < sections; ++c) {
     auto& faces = part.section_faces[static_cast<size_t>(c)];
     const size_t per_slice = static_cast<size_t>(around * through_wall);
@@ -587,20 +587,8 @@ std::vector<Eigen::Matrix2d> CalculixSolidGuideRingK1(const GuideRingSteelParame
   }
   std::vector<Eigen::Matrix2d> k1;
   for (size_t p = 0; p < load_theta_rad.size(); ++p) {
-    const Eigen::Vector3d radial = RingRadialUnit(load_theta_rad[p]);
-    Eigen::Matrix2d C;
-    for (int c = 0; c < 2; ++c) {
-      const CalculixDisplacementBlock& b = blocks[2 * p + static_cast<size_t>(c)];
-      bool found = false;
-      for (size_t r = 0; r < b.nodes.size(); ++r) {
-        if (b.nodes[r] != deck.reference_nodes[p]) continue;
-        C(0, c) = radial.dot(b.u_m[r]);
-        C(1, c) = b.u_m[r].z();
-        found = true;
-      }
-      if (!found) throw SolverError("ccx .dat in " + work_dir + " lacks the load node of point " + std::to_string(p));
-    }
-    k1.push_back(C.inverse());
+    k1.push_back(CalculixRingK1(blocks[2 * p], blocks[2 * p + 1], deck.reference_nodes[p], load_theta_rad[p],
+                                "solid ring model in " + work_dir + ", load point " + std::to_string(p)));
   }
   return k1;
 }

@@ -98,8 +98,10 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   fs::create_directories(out);
   RunOutcome outcome;
   const StageContext context{options.force, options.stage_cache_dir, log};
-  // One gnuplot for every picture of the run (a start costs ~50 ms, a plot a
-  // few), started only if something is drawn.
+  // One gnuplot for the ring, passage and report pictures of the run (a start
+  // costs ~30 ms, a plot a few), started only if something is drawn. The
+  // rubber, fit-liner and combine stages draw with a gnuplot of their own:
+  // one start each, on a cold run only.
   GnuplotSession plotter(log, GnuplotSession::Start::kAtFirstPlot);
 
   outcome.stages.push_back(RunStage("ring", out / "ring", RingStageInputHash(installation), context,

@@ -50,19 +50,8 @@ std::map<int, Eigen::Matrix2d> CalculixK1(const GuideRingStiffness& k, const Gui
   std::map<int, Eigen::Matrix2d> result;
   for (size_t p = 0; p < points.size() && 2 * p + 1 < blocks.size(); ++p) {
     const int i = points[p];
-    const int node = k.mesh.load_nodes[static_cast<size_t>(i)] + 1;
-    const double theta = k.mesh.load_theta_rad[static_cast<size_t>(i)];
-    Eigen::Matrix2d C;
-    for (int c = 0; c < 2; ++c) {
-      const CalculixDisplacementBlock& b = blocks[2 * p + static_cast<size_t>(c)];
-      Eigen::Vector3d u = Eigen::Vector3d::Constant(NAN);
-      for (size_t r = 0; r < b.nodes.size(); ++r) {
-        if (b.nodes[r] == node) u = b.u_m[r];
-      }
-      C(0, c) = RingRadialUnit(theta).dot(u);
-      C(1, c) = u.z();
-    }
-    result[i] = C.inverse();
+    result[i] = CalculixRingK1(blocks[2 * p], blocks[2 * p + 1], k.mesh.load_nodes[static_cast<size_t>(i)] + 1,
+                               k.mesh.load_theta_rad[static_cast<size_t>(i)], name);
   }
   std::filesystem::remove_all(dir);
   return result;
