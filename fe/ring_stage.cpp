@@ -156,8 +156,8 @@ void RunRingStage(const Installation& installation, const std::filesystem::path&
                 k.mesh.node_count(), k.mesh.elements.size(), foot(0, 0), foot(1, 1), foot(0, 1), centre(0, 0),
                 centre(1, 1), centre(0, 1), seconds);
   log.Info(line);
-  log.Verbose("ring: wrote " + (out_dir / "guide_ring_k1.csv").string() + ", ring_theta0.vtu, ring_mid.vtu, "
-              "guide_ring_k1.svg");
+  log.Verbose("ring: wrote " + (out_dir / "guide_ring_k1.csv").string() + ", ring_theta0.vtu, ring_mid.vtu" +
+              (options.plot ? ", guide_ring_k1.svg" : ""));
 }
 
 }  // namespace simchair

@@ -7,7 +7,9 @@
 //                      theta): k3_rr k3_rz k3_rt k3_zr k3_zz k3_zt k3_tr k3_tz k3_tt
 //   ring_theta0.vtu    deformed ring under a 1 N outward radial load at a foot
 //   ring_mid.vtu       the same at mid-segment
-//   guide_ring_k1.svg  the matrix elements over theta (Fig. 12)
+//   guide_ring_k1.svg  the matrix elements over theta (Fig. 12), if options.plot
+//                      (the command draws it only with --plot: gnuplot's start
+//                      doubles the run, docs/performance-ring.md)
 #pragma once
 
 #include <filesystem>
@@ -32,7 +34,7 @@ struct RingStageOptions {
   GnuplotSession* plotter = nullptr;  // draws it; nullptr: a gnuplot of the stage's own, started first
 };
 
-// Computes k1 and writes the four files into out_dir (created if needed).
+// Computes k1 and writes the files into out_dir (created if needed).
 // Throws InputError for bad `[guide_ring.steel]` values, SolverError (and
 // writes nothing) if the model cannot be solved.
 void RunRingStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log);

@@ -24,16 +24,20 @@ Command RegisterRingCommand(CLI::App& parent) {
       "  ring_theta0.vtu    deformed ring under a 1 N outward radial load at a foot (displacement_m,\n"
       "                     rotation_rad; ParaView: Warp By Vector)\n"
       "  ring_mid.vtu       the same at mid-segment\n"
-      "  guide_ring_k1.svg  the matrix elements over theta (paper Fig. 12)");
+      "  guide_ring_k1.svg  with --plot: the matrix elements over theta (paper Fig. 12); `simchair run`\n"
+      "                     always draws it into its report");
   auto file = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  auto no_plot = std::make_shared<bool>(false);
+  auto plot = std::make_shared<bool>(false);
   app->add_option("FILE", *file, kInstallationFileHelp)->required();
   app->add_option("--out", *out, "output directory (created if needed)")->required();
-  app->add_flag("--no-plot", *no_plot, "do not draw guide_ring_k1.svg (saves the gnuplot run, e.g. in sweeps)");
-  return {app, [file, out, no_plot](const Log& log) {
+  // The picture is on request: gnuplot's own start (~30 ms, ~80 shared
+  // libraries) is as long as the whole ring computation and would double
+  // the run that the issue times against CalculiX (docs/performance-ring.md).
+  app->add_flag("--plot", *plot, "also draw guide_ring_k1.svg (gnuplot; adds ~25 ms)");
+  return {app, [file, out, plot](const Log& log) {
             const Installation installation = LoadInstallation(*file);
-            RunRingStage(installation, *out, log, RingStageOptions{.plot = !*no_plot});
+            RunRingStage(installation, *out, log, RingStageOptions{.plot = *plot});
             return 0;
           }};
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Guide-ring k1 performance (docs/performance-ring.md), run by hand:
 #   1. the whole `simchair ring` process on the reference installation (parse,
-#      mesh, CHOLMOD factorisation, 93 unit loads, CSV + 2 VTU + SVG written),
+#      mesh, CHOLMOD factorisation, 93 unit loads, CSV + 2 VTU written), and
+#      the same with --plot (+ the gnuplot SVG),
 #   2. the same model in CalculiX `ccx`: U1 Timoshenko beams (not expanded, the
 #      same DOFs as simchair) and B32R PIPE beams (expanded into bricks), each
 #      with one *STEP per unit load (93 steps),
@@ -13,10 +14,9 @@ build="${BUILD_DIR:-build}"
 runs="${1:-10}"
 simchair="$build/simchair"
 bench="$build/bench/ring_bench"
-for f in "$simchair" "$bench"; do
-  [ -x "$f" ] || { echo "missing $f: cmake --build $build --target simchair ring_bench" >&2; exit 1; }
-done
-command -v ccx >/dev/null || { echo "ccx not found (Debian package calculix-ccx)" >&2; exit 1; }
+. scripts/bench-common.sh
+require_built "$build" simchair bench/ring_bench
+require_ccx
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 reference=data/reference/saloberkopf-like.toml
@@ -55,13 +55,13 @@ echo "ccx: $(dpkg-query -W -f='${Version}' calculix-ccx 2>/dev/null || echo unkn
 ccx_runs=$(( runs < 3 ? runs : 3 ))
 
 read -r s_best s_median s_cpu < <(time_runs "$runs" "$simchair" -q ring "$reference" --out "$work/out")
-# The same without the picture: gnuplot is a separate process (~half the run).
-read -r n_best n_median n_cpu < <(time_runs "$runs" "$simchair" -q ring "$reference" --out "$work/out2" --no-plot)
+# The same with the picture: gnuplot is a separate process (~half the run).
+read -r n_best n_median n_cpu < <(time_runs "$runs" "$simchair" -q ring "$reference" --out "$work/out2" --plot)
 read -r u1_best u1_median u1_cpu < <(cd "$work" && time_runs "$ccx_runs" ccx -i ring_u1)
 read -r b32_best b32_median b32_cpu < <(cd "$work" && time_runs 1 ccx -i ring_b32r)
 
 p_s=$(mean_wall_perf "$runs" "$simchair" -q ring "$reference" --out "$work/out3")
-p_n=$(mean_wall_perf "$runs" "$simchair" -q ring "$reference" --out "$work/out4" --no-plot)
+p_n=$(mean_wall_perf "$runs" "$simchair" -q ring "$reference" --out "$work/out4" --plot)
 p_u1=$(cd "$work" && mean_wall_perf "$ccx_runs" ccx -i ring_u1)
 p_gnuplot=$(mean_wall_perf "$runs" gnuplot -e exit)
 
@@ -71,19 +71,39 @@ echo "uptime: $(uptime)"
 echo
 echo "| run (reference, 93 unit loads) | best wall s | median wall s | median CPU s | ccx / simchair, wall | ccx / simchair, CPU |"
 echo "| --- | --- | --- | --- | --- | --- |"
-printf '| simchair ring, whole process with SVG (%d runs) | %s | %s | %s | 1 | 1 |\n' "$runs" "$s_best" "$s_median" "$s_cpu"
-printf '| simchair ring --no-plot (%d runs) | %s | %s | %s | 1 | 1 |\n' "$runs" "$n_best" "$n_median" "$n_cpu"
+printf '| simchair ring, whole process: CSV + 2 VTU (%d runs) | %s | %s | %s | 1 | 1 |\n' "$runs" "$s_best" "$s_median" "$s_cpu"
+printf '| simchair ring --plot, also the SVG (%d runs) | %s | %s | %s | 1 | 1 |\n' "$runs" "$n_best" "$n_median" "$n_cpu"
 printf '| ccx U1 beams (%d runs) | %s | %s | %s | %s / %s | %s / %s |\n' "$ccx_runs" "$u1_best" "$u1_median" "$u1_cpu" \
   "$(ratio "$u1_median" "$s_median")" "$(ratio "$u1_median" "$n_median")" "$(ratio "$u1_cpu" "$s_cpu")" "$(ratio "$u1_cpu" "$n_cpu")"
 printf '| ccx B32R PIPE beams (1 run) | %s | %s | %s | %s / %s | %s / %s |\n' "$b32_best" "$b32_median" "$b32_cpu" \
   "$(ratio "$b32_median" "$s_median")" "$(ratio "$b32_median" "$n_median")" "$(ratio "$b32_cpu" "$s_cpu")" "$(ratio "$b32_cpu" "$n_cpu")"
-echo "(ratios: against the run with SVG / against --no-plot)"
+echo "(ratios: against the default run / against --plot)"
 if [ "$p_s" != "-" ]; then
   echo
-  echo "perf stat, mean wall: simchair ring $p_s s, --no-plot $p_n s, ccx U1 $p_u1 s:" \
+  echo "perf stat, mean wall: simchair ring $p_s s, --plot $p_n s, ccx U1 $p_u1 s:" \
     "$(ratio "$p_u1" "$p_s") / $(ratio "$p_u1" "$p_n"); gnuplot's own start and exit ('gnuplot -e exit') $p_gnuplot s"
 fi
 echo
 echo "k1 computation against mesh refinement (ring_bench):"
-"$bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=console 2>/dev/null |
-  grep -E "median|Benchmark|---"
+"$bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_format=console \
+  --benchmark_out="$work/scaling.csv" --benchmark_out_format=csv 2>/dev/null | grep -E "median|Benchmark|---"
+# "elements cpu_s" per refinement, from the medians (csv: name,iterations,
+# real_time,cpu_time,time_unit,...,dofs,elements at the end of the header).
+awk -F, '/^"BM_GuideRingK1\/[0-9]+_median"/ {print $NF, $4 / 1000}' "$work/scaling.csv" > "$work/scaling.txt"
+if command -v gnuplot >/dev/null && [ -s "$work/scaling.txt" ]; then
+  read -r e1 t1 < "$work/scaling.txt"
+  gnuplot <<GP
+set terminal svg size 720,480 dynamic font "sans,12"
+set output "docs/performance-ring-elements.svg.tmp"
+set title "Guide ring k1 (31 load points, 93 unit loads) against mesh refinement 1x .. 64x"
+set logscale xy
+set xlabel "frame elements"
+set ylabel "CPU time of ComputeGuideRingStiffness [s]"
+set grid
+set key top left
+plot "$work/scaling.txt" using 1:2 with linespoints lw 2 pt 7 title "simchair (ring\\_bench, median of 3)", \
+     $t1 * x / $e1 with lines dt 2 lc rgb "gray40" title "slope 1 (linear in elements)"
+GP
+  mv docs/performance-ring-elements.svg.tmp docs/performance-ring-elements.svg
+  echo "wrote docs/performance-ring-elements.svg"
+fi

@@ -29,10 +29,9 @@ cd "$(dirname "$0")/.."
 build="${1:-build}"
 simchair="$build/simchair"
 bench="$build/bench/rubber_bench"
-for f in "$simchair" "$bench"; do
-  [ -x "$f" ] || { echo "missing $f: cmake --build $build --target simchair rubber_bench" >&2; exit 1; }
-done
-command -v ccx >/dev/null || { echo "ccx not found (Debian package calculix-ccx)" >&2; exit 1; }
+. scripts/bench-common.sh
+require_built "$build" simchair bench/rubber_bench
+require_ccx
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 reference=data/reference/saloberkopf-like.toml

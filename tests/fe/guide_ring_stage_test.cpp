@@ -101,9 +101,12 @@ TEST(RingCommand, RunsOnTheReferenceAndExplainsUnits) {
   for (const char* f : {"guide_ring_k1.csv", "ring_theta0.vtu", "ring_mid.vtu"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
-  ASSERT_EQ(RunShell(binary + " -q ring " + reference + " --no-plot --out " + (dir / "np").string()), 0);
-  EXPECT_TRUE(fs::exists(dir / "np" / "guide_ring_k1.csv"));
-  EXPECT_FALSE(fs::exists(dir / "np" / "guide_ring_k1.svg"));
+  EXPECT_FALSE(fs::exists(dir / "guide_ring_k1.svg"));  // the picture is on request
+  ASSERT_EQ(RunShell(binary + " -q ring " + reference + " --plot --out " + (dir / "plot").string()), 0);
+  EXPECT_TRUE(fs::exists(dir / "plot" / "guide_ring_k1.csv"));
+  if (RunShell("command -v gnuplot > /dev/null") == 0) {
+    EXPECT_TRUE(fs::exists(dir / "plot" / "guide_ring_k1.svg"));
+  }
   ASSERT_EQ(RunShell(binary + " ring --help > " + (dir / "help.txt").string()), 0);
   const std::string help = ReadText(dir / "help.txt");
   for (const char* word : {"N_per_m", "theta_deg", "radial", "mm", "Pa", "--out"}) {
