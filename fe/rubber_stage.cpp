@@ -183,11 +183,18 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& gr, double off
   return s;
 }
 
-IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
-                                const std::filesystem::path& vtk_dir) {
+namespace {
+
+// Constructing the model checks its mesh and that the indenter starts clear
+// of the rubber (InputError).
+RubberContactModel IndentationModel(const IndentationSetup& setup, const Log& log) {
   RubberContactProblem problem = setup.problem;
   if (log.level() == Log::Level::kVerbose) problem.newton.verbose = true;
-  RubberContactModel model(problem);
+  return RubberContactModel(std::move(problem));
+}
+
+IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactModel& model, int increments,
+                                  const Log& log, const std::filesystem::path& vtk_dir) {
   IndentationCurve curve;
   curve.elements = static_cast<int>(setup.problem.mesh.triangles.size());
   std::vector<PvdEntry> pvd;
@@ -239,6 +246,14 @@ IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, c
   return curve;
 }
 
+}  // namespace
+
+IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
+                                const std::filesystem::path& vtk_dir) {
+  RubberContactModel model = IndentationModel(setup, log);
+  return SolveIndentation(setup, model, increments, log, vtk_dir);
+}
+
 std::string RubberStageInputHash(const Installation& inst) {
   ContentHash h;
   h.Add(kStageVersion).Add(kVersion);
@@ -281,10 +296,14 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
     cushions.push_back(GuideRingCushionSetup(inst.guide_ring, offsets[i]));
     cushions.back().name = "guide_ring_cushion_offset_" + std::to_string(i);
   }
-  // Constructing a model checks its mesh and that the indenter starts clear
-  // of the rubber: every such error before any solve.
-  RubberContactModel{insert.problem};
-  for (const auto& c : cushions) RubberContactModel{c.problem};
+  std::vector<const IndentationSetup*> setups = {&insert};
+  std::vector<int> increments = {inst.hold_down_ring.model.depth_increments};
+  for (const auto& c : cushions) setups.push_back(&c), increments.push_back(inst.guide_ring.model.depth_increments);
+  // Every model built, and so checked, before any is solved or anything is
+  // written: input errors first.
+  std::vector<RubberContactModel> models;
+  models.reserve(setups.size());
+  for (const IndentationSetup* setup : setups) models.push_back(IndentationModel(*setup, log));
   // Solve everything into memory, VTK into a scratch directory renamed at the
   // end, so that a SolverError leaves no partial output.
   const std::filesystem::path vtk_tmp = out_dir / ".rubber_vtk.tmp";
@@ -293,9 +312,6 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
   // The insert and each cushion offset are independent models: solved on
   // `jobs` threads, each model deterministic, so the tables do not depend on
   // the number of threads.
-  std::vector<const IndentationSetup*> models = {&insert};
-  std::vector<int> increments = {inst.hold_down_ring.model.depth_increments};
-  for (const auto& c : cushions) models.push_back(&c), increments.push_back(inst.guide_ring.model.depth_increments);
   std::vector<IndentationCurve> curves(models.size());
   std::vector<std::exception_ptr> failures(models.size());
   {
@@ -303,9 +319,9 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
     auto worker = [&] {
       for (std::size_t i = next++; i < models.size(); i = next++) {
         try {
-          log.Info("rubber: " + models[i]->name + ", " + std::to_string(models[i]->problem.mesh.triangles.size()) +
+          log.Info("rubber: " + setups[i]->name + ", " + std::to_string(setups[i]->problem.mesh.triangles.size()) +
                    " elements");
-          curves[i] = RunIndentation(*models[i], increments[i], log, vtk_tmp);
+          curves[i] = SolveIndentation(*setups[i], models[i], increments[i], log, vtk_tmp);
         } catch (...) {
           failures[i] = std::current_exception();
         }
