@@ -14,6 +14,13 @@ endif()
 if(SIMCHAIR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12-14 with -fsanitize=address at -O1 warn "may be used uninitialized"
+    # inside libstdc++'s <regex> for any std::regex (GCC bug 105616; GoogleMock
+    # and three of our files use it). The normal build, without the
+    # sanitizers, keeps the warning and is the build that has to be clean.
+    target_compile_options(simchair_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # simchair_layer(NAME <layer> DEPENDS <public deps...> PRIVATE <private deps...>)

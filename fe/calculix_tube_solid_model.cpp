@@ -323,17 +323,6 @@ void WriteMaterial(std::ostringstream& out, double E, double nu) {
 
 }  // namespace
 
-CircularTubeDimensions CircularTubeDimensionsOf(const std::string& designation, const std::string& where) {
-  double D_mm = 0, t_mm = 0;
-  char kind[4] = {};
-  if (std::sscanf(designation.c_str(), "%3s %lfx%lf", kind, &D_mm, &t_mm) != 3 || std::string(kind) != "CHS" ||
-      !(D_mm > 0) || !(t_mm > 0) || !(2 * t_mm < D_mm)) {
-    throw InputError(where + " = \"" + designation +
-                     "\": the CalculiX models take circular hollow sections \"CHS DxT\" (mm) only");
-  }
-  return {0.5e-3 * D_mm, 1e-3 * t_mm};
-}
-
 CalculixSolidDeck CalculixTubeCantileverInput(const CalculixTubeCantilever& c) {
   CheckMesh(c.mesh, "tube cantilever");
   if (!(c.length_m > 0.0)) throw InputError("tube cantilever: length " + Number(c.length_m) + " m, expected > 0");

@@ -40,17 +40,10 @@
 #include <vector>
 
 #include "core/installation.h"
+#include "meshes/beam_section.h"
 
 namespace simchair {
 
-// Outer radius and wall of a "CHS DxT" designation (mm in, m out), for the
-// CalculiX decks (this one and fe/calculix_beam_model.h). Throws InputError
-// naming `where` for any other section.
-struct CircularTubeDimensions {
-  double outer_radius_m = 0.0;
-  double wall_m = 0.0;
-};
-CircularTubeDimensions CircularTubeDimensionsOf(const std::string& designation, const std::string& where);
 
 enum class CalculixSolidElement { kC3D20R, kC3D20 };
 

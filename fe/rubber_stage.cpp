@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <regex>
 #include <sstream>
 
 #include "core/content_hash.h"
@@ -15,6 +14,7 @@
 #include "core/gnuplot.h"
 #include "core/spring_table.h"
 #include "core/vtk_writer.h"
+#include "meshes/beam_section.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -78,14 +78,8 @@ std::string Format(double v) {
 }  // namespace
 
 double TubeOuterRadius_m(const std::string& ring_section) {
-  static const std::regex chs(R"(\s*CHS\s+([0-9]*\.?[0-9]+)\s*[xX]\s*([0-9]*\.?[0-9]+)\s*)");
-  std::smatch m;
-  if (!std::regex_match(ring_section, m, chs))
-    throw InputError("guide_ring.steel.ring_section = \"" + ring_section +
-                     "\": the rubber cushion model needs a circular tube \"CHS DxT\" (mm)");
-  const double d = std::stod(m[1].str()) * 1e-3;
-  RequirePositive(d, "guide_ring.steel.ring_section", "a positive tube diameter");
-  return 0.5 * d;
+  return CircularTubeDimensionsOf(ring_section, "guide_ring.steel.ring_section (the rubber cushion model)")
+      .outer_radius_m;
 }
 
 IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {

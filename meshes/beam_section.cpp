@@ -1,9 +1,11 @@
 #include "meshes/beam_section.h"
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <numbers>
-#include <regex>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -79,24 +81,62 @@ BeamSection RectangularHollowSection(double H_mm, double B_mm, double t_mm, cons
 
 }  // namespace
 
-BeamSection BeamSectionFromDesignation(const std::string& designation, double poisson_ratio,
-                                       const std::string& where) {
-  static const std::regex kPattern(
-      R"(^\s*([A-Za-z]+)\s*([0-9]+(?:\.[0-9]*)?|\.[0-9]+)\s*[xX*]\s*([0-9]+(?:\.[0-9]*)?|\.[0-9]+))"
-      R"((?:\s*[xX*]\s*([0-9]+(?:\.[0-9]*)?|\.[0-9]+))?\s*$)");
-  std::smatch match;
-  if (!std::regex_match(designation, match, kPattern)) {
+SectionDesignation ParseSectionDesignation(const std::string& designation, const std::string& where) {
+  // "<letters> <number> x <number> [x <number>]": spaces around the parts,
+  // 'x', 'X' or '*' between the numbers, plain decimals (no sign or exponent).
+  std::string_view rest = designation;
+  const auto skip_spaces = [&rest] {
+    while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.front()))) rest.remove_prefix(1);
+  };
+  SectionDesignation parsed;
+  skip_spaces();
+  while (!rest.empty() && std::isalpha(static_cast<unsigned char>(rest.front()))) {
+    parsed.kind += static_cast<char>(std::toupper(static_cast<unsigned char>(rest.front())));
+    rest.remove_prefix(1);
+  }
+  while (!parsed.kind.empty()) {
+    skip_spaces();
+    if (!parsed.dimensions_mm.empty()) {
+      if (rest.empty()) break;
+      if (rest.front() != 'x' && rest.front() != 'X' && rest.front() != '*') parsed.kind.clear();
+      if (parsed.kind.empty()) break;
+      rest.remove_prefix(1);
+      skip_spaces();
+    }
+    const bool plain = !rest.empty() && (std::isdigit(static_cast<unsigned char>(rest.front())) || rest.front() == '.');
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), value, std::chars_format::fixed);
+    if (!plain || error != std::errc() || parsed.dimensions_mm.size() == 3) {
+      parsed.kind.clear();
+      break;
+    }
+    parsed.dimensions_mm.push_back(value);
+    rest.remove_prefix(static_cast<std::size_t>(end - rest.data()));
+  }
+  if (parsed.kind.empty() || parsed.dimensions_mm.size() < 2) {
     ThrowUnknown(where, designation, "is not a known designation");
   }
-  std::string kind = match[1].str();
-  for (char& c : kind) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  std::vector<double> dims;
-  for (int i = 2; i <= 4; ++i) {
-    if (match[i].matched) dims.push_back(std::stod(match[i].str()));
-  }
-  for (double v : dims) {
+  for (double v : parsed.dimensions_mm) {
     if (!(v > 0.0) || !std::isfinite(v)) ThrowUnknown(where, designation, "has a non-positive dimension");
   }
+  return parsed;
+}
+
+CircularTubeDimensions CircularTubeDimensionsOf(const std::string& designation, const std::string& where) {
+  const SectionDesignation parsed = ParseSectionDesignation(designation, where);
+  if (parsed.kind != "CHS" || parsed.dimensions_mm.size() != 2) {
+    ThrowUnknown(where, designation, "is not a circular tube, which is needed here");
+  }
+  const double D_mm = parsed.dimensions_mm[0], t_mm = parsed.dimensions_mm[1];
+  if (!(2.0 * t_mm < D_mm)) ThrowUnknown(where, designation, "has a wall thicker than half the diameter");
+  return {0.5 * D_mm * kMillimetre, t_mm * kMillimetre};
+}
+
+BeamSection BeamSectionFromDesignation(const std::string& designation, double poisson_ratio,
+                                       const std::string& where) {
+  const SectionDesignation parsed = ParseSectionDesignation(designation, where);
+  const std::string& kind = parsed.kind;
+  std::vector<double> dims = parsed.dimensions_mm;
   if (!(poisson_ratio > -1.0 && poisson_ratio < 0.5)) {
     throw InputError(where + ": Poisson's ratio " + std::to_string(poisson_ratio) +
                      " (from E and G) is outside (-1, 0.5)");

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace simchair {
 
@@ -31,6 +32,25 @@ struct BeamSection {
   double shear_area_y_m2 = 0.0;
   double shear_area_z_m2 = 0.0;
 };
+
+// A designation split into its kind (upper case) and its dimensions in mm:
+// "chs 114.3 x 5" -> {"CHS", {114.3, 5}}. Throws InputError naming `where`,
+// the designation and the accepted forms unless it is letters followed by
+// two or three positive decimals separated by 'x', 'X' or '*'.
+struct SectionDesignation {
+  std::string kind;
+  std::vector<double> dimensions_mm;
+};
+SectionDesignation ParseSectionDesignation(const std::string& designation, const std::string& where);
+
+// Outer radius and wall of a circular tube "CHS DxT" (mm in, m out): for the
+// models that need a round tube (the rubber cushion around the guide ring,
+// the CalculiX decks). InputError as above for any other section.
+struct CircularTubeDimensions {
+  double outer_radius_m = 0.0;
+  double wall_m = 0.0;
+};
+CircularTubeDimensions CircularTubeDimensionsOf(const std::string& designation, const std::string& where);
 
 // Parses "CHS 114.3x5" or "RHS 120x80x6" (case-insensitive kind, 'x' or '*'
 // between dimensions, optional spaces). Poisson's ratio enters the CHS shear

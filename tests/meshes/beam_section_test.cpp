@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 
@@ -78,9 +80,47 @@ TEST(BeamSection, RhsTorsionIsBredtOnCentreLine) {
 
 TEST(BeamSection, UnknownDesignationsAreInputErrors) {
   for (const char* bad : {"IPE 200", "CHS 114.3", "RHS 120x80", "CHS 10x6", "CHS 0x1", "", "CHS axb",
-                          "RHS 100x50x30", "CHS 114.3x5x2"}) {
+                          "RHS 100x50x30", "CHS 114.3x5x2", "CHS 1e2x5", "CHS -5x1", "CHS 114.3x5x",
+                          "CHS 114.3xx5", "CHS 114.3x5 mm", "RHS 1x2x3x4", "CHS nanx2", "114.3x5"}) {
     try {
       BeamSectionFromDesignation(bad, kSteelNu, "ring.toml: [guide_ring.steel].ring_section");
+      ADD_FAILURE() << "accepted \"" << bad << "\"";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("[guide_ring.steel].ring_section"), std::string::npos) << what;
+      EXPECT_NE(what.find(std::string("\"") + bad + "\""), std::string::npos) << what;
+      EXPECT_NE(what.find("CHS DxT"), std::string::npos) << what;
+    }
+  }
+}
+
+TEST(BeamSection, DesignationsParseInEveryAcceptedSpelling) {
+  const std::vector<std::pair<const char*, SectionDesignation>> cases = {
+      {"CHS 114.3x5", {"CHS", {114.3, 5.0}}},
+      {"chs114.3X5", {"CHS", {114.3, 5.0}}},
+      {"  RHS 120 x 80 * 6 ", {"RHS", {120.0, 80.0, 6.0}}},
+      {"SHS 100x5", {"SHS", {100.0, 5.0}}},
+      {"CHS .5x5.", {"CHS", {0.5, 5.0}}},
+  };
+  for (const auto& [text, expected] : cases) {
+    const SectionDesignation parsed = ParseSectionDesignation(text, "test");
+    EXPECT_EQ(parsed.kind, expected.kind) << text;
+    EXPECT_EQ(parsed.dimensions_mm, expected.dimensions_mm) << text;
+  }
+  // SHS BxT is an RHS BxBxT.
+  const BeamSection shs = BeamSectionFromDesignation("SHS 100x5", kSteelNu, "test");
+  const BeamSection rhs = BeamSectionFromDesignation("RHS 100x100x5", kSteelNu, "test");
+  EXPECT_EQ(shs.area_m2, rhs.area_m2);
+  EXPECT_EQ(shs.J_m4, rhs.J_m4);
+}
+
+TEST(BeamSection, CircularTubeDimensionsOnlyForAChs) {
+  const CircularTubeDimensions tube = CircularTubeDimensionsOf("CHS 114.3x5", "test");
+  EXPECT_DOUBLE_EQ(tube.outer_radius_m, 0.05715);
+  EXPECT_DOUBLE_EQ(tube.wall_m, 0.005);
+  for (const char* bad : {"RHS 120x80x6", "SHS 100x5", "CHS 10x5", "CHS 114.3x5x2", "CHS 114.3"}) {
+    try {
+      CircularTubeDimensionsOf(bad, "[guide_ring.steel].ring_section");
       ADD_FAILURE() << "accepted \"" << bad << "\"";
     } catch (const InputError& e) {
       const std::string what = e.what();
