@@ -34,7 +34,8 @@ Command RegisterRingCommand(CLI::App& parent) {
   // The picture is on request: gnuplot's own start (~30 ms, ~80 shared
   // libraries) is as long as the whole ring computation and would double
   // the run that the issue times against CalculiX (docs/performance-ring.md).
-  app->add_flag("--plot", *plot, "also draw guide_ring_k1.svg (gnuplot; adds ~25 ms)");
+  app->add_flag("--plot,!--no-plot", *plot,
+                "draw guide_ring_k1.svg too (gnuplot, ~25 ms more); the default is --no-plot");
   return {app, [file, out, plot](const Log& log) {
             const Installation installation = LoadInstallation(*file);
             RunRingStage(installation, *out, log, RingStageOptions{.plot = *plot});

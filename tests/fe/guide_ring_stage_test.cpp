@@ -107,6 +107,9 @@ TEST(RingCommand, RunsOnTheReferenceAndExplainsUnits) {
   if (RunShell("command -v gnuplot > /dev/null") == 0) {
     EXPECT_TRUE(fs::exists(dir / "plot" / "guide_ring_k1.svg"));
   }
+  ASSERT_EQ(RunShell(binary + " -q ring " + reference + " --no-plot --out " + (dir / "np").string()), 0);
+  EXPECT_TRUE(fs::exists(dir / "np" / "guide_ring_k1.csv"));
+  EXPECT_FALSE(fs::exists(dir / "np" / "guide_ring_k1.svg"));
   ASSERT_EQ(RunShell(binary + " ring --help > " + (dir / "help.txt").string()), 0);
   const std::string help = ReadText(dir / "help.txt");
   for (const char* word : {"N_per_m", "theta_deg", "radial", "mm", "Pa", "--out"}) {
