@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -79,12 +80,10 @@ BeamSection RectangularHollowSection(double H_mm, double B_mm, double t_mm, cons
   return s;
 }
 
-}  // namespace
-
-SectionDesignation ParseSectionDesignation(const std::string& designation, const std::string& where) {
-  // "<letters> <number> x <number> [x <number>]": spaces around the parts,
-  // 'x', 'X' or '*' between the numbers, plain decimals (no sign or exponent).
-  std::string_view rest = designation;
+// "<letters> <number> x <number> [x <number>]": spaces around the parts,
+// 'x', 'X' or '*' between the numbers, plain decimals (no sign, no exponent);
+// nullopt for anything else.
+std::optional<SectionDesignation> SplitDesignation(std::string_view rest) {
   const auto skip_spaces = [&rest] {
     while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.front()))) rest.remove_prefix(1);
   };
@@ -94,32 +93,31 @@ SectionDesignation ParseSectionDesignation(const std::string& designation, const
     parsed.kind += static_cast<char>(std::toupper(static_cast<unsigned char>(rest.front())));
     rest.remove_prefix(1);
   }
-  while (!parsed.kind.empty()) {
+  if (parsed.kind.empty()) return std::nullopt;
+  while (true) {
     skip_spaces();
-    if (!parsed.dimensions_mm.empty()) {
-      if (rest.empty()) break;
-      if (rest.front() != 'x' && rest.front() != 'X' && rest.front() != '*') parsed.kind.clear();
-      if (parsed.kind.empty()) break;
-      rest.remove_prefix(1);
-      skip_spaces();
-    }
     const bool plain = !rest.empty() && (std::isdigit(static_cast<unsigned char>(rest.front())) || rest.front() == '.');
     double value = 0.0;
     const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), value, std::chars_format::fixed);
-    if (!plain || error != std::errc() || parsed.dimensions_mm.size() == 3) {
-      parsed.kind.clear();
-      break;
-    }
+    if (!plain || error != std::errc() || parsed.dimensions_mm.size() == 3) return std::nullopt;
     parsed.dimensions_mm.push_back(value);
     rest.remove_prefix(static_cast<std::size_t>(end - rest.data()));
+    skip_spaces();
+    if (rest.empty()) return parsed;
+    if (rest.front() != 'x' && rest.front() != 'X' && rest.front() != '*') return std::nullopt;
+    rest.remove_prefix(1);
   }
-  if (parsed.kind.empty() || parsed.dimensions_mm.size() < 2) {
-    ThrowUnknown(where, designation, "is not a known designation");
-  }
-  for (double v : parsed.dimensions_mm) {
+}
+
+}  // namespace
+
+SectionDesignation ParseSectionDesignation(const std::string& designation, const std::string& where) {
+  const std::optional<SectionDesignation> parsed = SplitDesignation(designation);
+  if (!parsed || parsed->dimensions_mm.size() < 2) ThrowUnknown(where, designation, "is not a known designation");
+  for (double v : parsed->dimensions_mm) {
     if (!(v > 0.0) || !std::isfinite(v)) ThrowUnknown(where, designation, "has a non-positive dimension");
   }
-  return parsed;
+  return *parsed;
 }
 
 CircularTubeDimensions CircularTubeDimensionsOf(const std::string& designation, const std::string& where) {

@@ -20,24 +20,12 @@
 
 #include "core/error.h"
 #include "core/installation.h"
+#include "tests/fe/reference_hold_down_insert.h"
 
 namespace simchair {
 namespace {
 
-HoldDownRingParameters Insert() {
-  HoldDownRingParameters hd;
-  hd.head_radius_m = 0.03;
-  hd.insert_thickness_m = 0.025;
-  hd.insert_width_m = 0.06;
-  hd.contact_length_m = 0.08;
-  hd.friction = 0.0;
-  hd.rubber = RubberMaterial{"hold_down_rubber", RubberMaterial::Model::kMooneyRivlin, 0.55e6, 0.14e6, 1.0e9};
-  hd.model.element_size_m = 0.025 / 3.0;
-  hd.model.contact_element_size_m = 0.025 / 6.0;
-  hd.model.max_depth_fraction = 0.2;
-  hd.model.depth_increments = 4;
-  return hd;
-}
+HoldDownRingParameters Insert() { return testing::CoarseReferenceInsert(); }
 
 void ExpectInputError(const std::function<void()>& f, const std::string& fragment) {
   try {

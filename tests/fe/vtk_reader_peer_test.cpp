@@ -32,6 +32,7 @@
 #include "fe/guide_ring_stiffness.h"
 #include "fe/ring_stage.h"
 #include "fe/rubber_stage.h"
+#include "tests/fe/reference_hold_down_insert.h"
 
 namespace simchair {
 namespace {
@@ -178,15 +179,7 @@ TEST(VtkReaderPeer, ReadsTheDeformedRingsWithTheCompliance) {
 }
 
 TEST(VtkReaderPeer, ReadsEveryIncrementOfARubberCollection) {
-  HoldDownRingParameters hd;
-  hd.head_radius_m = 0.03;
-  hd.insert_thickness_m = 0.025;
-  hd.insert_width_m = 0.06;
-  hd.contact_length_m = 0.08;
-  hd.rubber = RubberMaterial{"hold_down_rubber", RubberMaterial::Model::kMooneyRivlin, 0.55e6, 0.14e6, 1.0e9};
-  hd.model.element_size_m = 0.025 / 3.0;
-  hd.model.contact_element_size_m = 0.025 / 6.0;
-  hd.model.max_depth_fraction = 0.2;
+  HoldDownRingParameters hd = testing::CoarseReferenceInsert();
   constexpr int kIncrements = 3;
   hd.model.depth_increments = kIncrements;
   const IndentationSetup setup = HoldDownInsertSetup(hd);
