@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <utility>
 #include <vector>
@@ -78,19 +79,26 @@ TEST(BeamSection, RhsTorsionIsBredtOnCentreLine) {
   EXPECT_NEAR(s.J_m4 / (s.Iy_m4 + s.Iz_m4), 0.75, 0.01);
 }
 
+// `parse` throws an InputError naming the key, the designation in quotes and
+// the accepted forms.
+void ExpectRejected(const std::function<void()>& parse, const std::string& designation) {
+  try {
+    parse();
+    ADD_FAILURE() << "accepted \"" << designation << "\"";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("[guide_ring.steel].ring_section"), std::string::npos) << what;
+    EXPECT_NE(what.find("\"" + designation + "\""), std::string::npos) << what;
+    EXPECT_NE(what.find("CHS DxT"), std::string::npos) << what;
+  }
+}
+
 TEST(BeamSection, UnknownDesignationsAreInputErrors) {
   for (const char* bad : {"IPE 200", "CHS 114.3", "RHS 120x80", "CHS 10x6", "CHS 0x1", "", "CHS axb",
                           "RHS 100x50x30", "CHS 114.3x5x2", "CHS 1e2x5", "CHS -5x1", "CHS 114.3x5x",
                           "CHS 114.3xx5", "CHS 114.3x5 mm", "RHS 1x2x3x4", "CHS nanx2", "114.3x5"}) {
-    try {
-      BeamSectionFromDesignation(bad, kSteelNu, "ring.toml: [guide_ring.steel].ring_section");
-      ADD_FAILURE() << "accepted \"" << bad << "\"";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("[guide_ring.steel].ring_section"), std::string::npos) << what;
-      EXPECT_NE(what.find(std::string("\"") + bad + "\""), std::string::npos) << what;
-      EXPECT_NE(what.find("CHS DxT"), std::string::npos) << what;
-    }
+    ExpectRejected([bad] { BeamSectionFromDesignation(bad, kSteelNu, "ring.toml: [guide_ring.steel].ring_section"); },
+                   bad);
   }
 }
 
@@ -119,15 +127,7 @@ TEST(BeamSection, CircularTubeDimensionsOnlyForAChs) {
   EXPECT_DOUBLE_EQ(tube.outer_radius_m, 0.05715);
   EXPECT_DOUBLE_EQ(tube.wall_m, 0.005);
   for (const char* bad : {"RHS 120x80x6", "SHS 100x5", "CHS 10x5", "CHS 114.3x5x2", "CHS 114.3"}) {
-    try {
-      CircularTubeDimensionsOf(bad, "[guide_ring.steel].ring_section");
-      ADD_FAILURE() << "accepted \"" << bad << "\"";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("[guide_ring.steel].ring_section"), std::string::npos) << what;
-      EXPECT_NE(what.find(std::string("\"") + bad + "\""), std::string::npos) << what;
-      EXPECT_NE(what.find("CHS DxT"), std::string::npos) << what;
-    }
+    ExpectRejected([bad] { CircularTubeDimensionsOf(bad, "[guide_ring.steel].ring_section"); }, bad);
   }
 }
 
