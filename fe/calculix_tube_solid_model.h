@@ -44,7 +44,6 @@
 
 namespace simchair {
 
-
 enum class CalculixSolidElement { kC3D20R, kC3D20 };
 
 struct TubeSolidMeshResolution {

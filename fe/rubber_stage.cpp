@@ -277,27 +277,33 @@ std::string RubberStageInputHash(const Installation& inst) {
 
 void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs) {
   const std::string hash = RubberStageInputHash(inst);
-  // Build and check every model before solving anything (input errors first).
-  const IndentationSetup insert = HoldDownInsertSetup(inst.hold_down_ring);
-  std::vector<double> offsets = inst.guide_ring.approach_offsets_m;
-  if (offsets.empty()) throw InputError("guide_ring.cushion.approach_offsets: expected at least one offset");
-  std::sort(offsets.begin(), offsets.end());
-  for (size_t i = 1; i < offsets.size(); ++i)
-    if (offsets[i] == offsets[i - 1])
-      throw InputError("guide_ring.cushion.approach_offsets: offset " + Format(offsets[i]) + " m given twice");
+  // Every setup and model built, and so checked, before any is solved or
+  // anything is written: input errors first, named with the installation file.
+  std::vector<double> offsets = inst.guide_ring.approach_offsets_m;  // sorted: the cushion table's order
+  IndentationSetup insert;
   std::vector<IndentationSetup> cushions;
-  for (size_t i = 0; i < offsets.size(); ++i) {
-    cushions.push_back(GuideRingCushionSetup(inst.guide_ring, offsets[i]));
-    cushions.back().name = "guide_ring_cushion_offset_" + std::to_string(i);
+  std::vector<RubberContactModel> models;
+  try {
+    insert = HoldDownInsertSetup(inst.hold_down_ring);
+    if (offsets.empty()) throw InputError("guide_ring.cushion.approach_offsets: expected at least one offset");
+    std::sort(offsets.begin(), offsets.end());
+    for (size_t i = 1; i < offsets.size(); ++i)
+      if (offsets[i] == offsets[i - 1])
+        throw InputError("guide_ring.cushion.approach_offsets: offset " + Format(offsets[i]) + " m given twice");
+    for (size_t i = 0; i < offsets.size(); ++i) {
+      cushions.push_back(GuideRingCushionSetup(inst.guide_ring, offsets[i]));
+      cushions.back().name = "guide_ring_cushion_offset_" + std::to_string(i);
+    }
+    models.reserve(1 + cushions.size());
+    models.push_back(IndentationModel(insert, log));
+    for (const IndentationSetup& c : cushions) models.push_back(IndentationModel(c, log));
+  } catch (const InputError& e) {
+    if (inst.source.empty()) throw;
+    throw InputError(inst.source.string() + ": " + e.what());
   }
   std::vector<const IndentationSetup*> setups = {&insert};
   std::vector<int> increments = {inst.hold_down_ring.model.depth_increments};
   for (const auto& c : cushions) setups.push_back(&c), increments.push_back(inst.guide_ring.model.depth_increments);
-  // Every model built, and so checked, before any is solved or anything is
-  // written: input errors first.
-  std::vector<RubberContactModel> models;
-  models.reserve(setups.size());
-  for (const IndentationSetup* setup : setups) models.push_back(IndentationModel(*setup, log));
   // Solve everything into memory, VTK into a scratch directory renamed at the
   // end, so that a SolverError leaves no partial output.
   const std::filesystem::path vtk_tmp = out_dir / ".rubber_vtk.tmp";

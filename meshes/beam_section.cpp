@@ -122,11 +122,15 @@ SectionDesignation ParseSectionDesignation(const std::string& designation, const
 
 CircularTubeDimensions CircularTubeDimensionsOf(const std::string& designation, const std::string& where) {
   const SectionDesignation parsed = ParseSectionDesignation(designation, where);
-  if (parsed.kind != "CHS" || parsed.dimensions_mm.size() != 2) {
-    ThrowUnknown(where, designation, "is not a circular tube, which is needed here");
+  const bool tube = parsed.kind == "CHS" && parsed.dimensions_mm.size() == 2;
+  if (!tube || !(2.0 * parsed.dimensions_mm[1] < parsed.dimensions_mm[0])) {
+    // Only a round tube will do here: the message names that form alone.
+    throw InputError(where + ": section \"" + designation + "\" " +
+                     (tube ? "has a wall thicker than half the diameter" : "is not a circular tube") +
+                     "; expected \"CHS DxT\" (circular hollow section, outer diameter x wall, mm), "
+                     "e.g. \"CHS 114.3x5\"");
   }
   const double D_mm = parsed.dimensions_mm[0], t_mm = parsed.dimensions_mm[1];
-  if (!(2.0 * t_mm < D_mm)) ThrowUnknown(where, designation, "has a wall thicker than half the diameter");
   return {0.5 * D_mm * kMillimetre, t_mm * kMillimetre};
 }
 

@@ -56,12 +56,12 @@ ccx_runs=$(( runs < 3 ? runs : 3 ))
 
 read -r s_best s_median s_cpu < <(time_runs "$runs" "$simchair" -q ring "$reference" --out "$work/out")
 # The same with the picture: gnuplot is a separate process (~half the run).
-read -r n_best n_median n_cpu < <(time_runs "$runs" "$simchair" -q ring "$reference" --out "$work/out2" --plot)
+read -r svg_best svg_median svg_cpu < <(time_runs "$runs" "$simchair" -q ring "$reference" --out "$work/out2" --plot)
 read -r u1_best u1_median u1_cpu < <(cd "$work" && time_runs "$ccx_runs" ccx -i ring_u1)
 read -r b32_best b32_median b32_cpu < <(cd "$work" && time_runs 1 ccx -i ring_b32r)
 
 p_s=$(mean_wall_perf "$runs" "$simchair" -q ring "$reference" --out "$work/out3")
-p_n=$(mean_wall_perf "$runs" "$simchair" -q ring "$reference" --out "$work/out4" --plot)
+p_svg=$(mean_wall_perf "$runs" "$simchair" -q ring "$reference" --out "$work/out4" --plot)
 p_u1=$(cd "$work" && mean_wall_perf "$ccx_runs" ccx -i ring_u1)
 p_gnuplot=$(mean_wall_perf "$runs" gnuplot -e exit)
 
@@ -72,16 +72,16 @@ echo
 echo "| run (reference, 93 unit loads) | best wall s | median wall s | median CPU s | ccx / simchair, wall | ccx / simchair, CPU |"
 echo "| --- | --- | --- | --- | --- | --- |"
 printf '| simchair ring, whole process: CSV + 2 VTU (%d runs) | %s | %s | %s | 1 | 1 |\n' "$runs" "$s_best" "$s_median" "$s_cpu"
-printf '| simchair ring --plot, also the SVG (%d runs) | %s | %s | %s | 1 | 1 |\n' "$runs" "$n_best" "$n_median" "$n_cpu"
+printf '| simchair ring --plot, also the SVG (%d runs) | %s | %s | %s | 1 | 1 |\n' "$runs" "$svg_best" "$svg_median" "$svg_cpu"
 printf '| ccx U1 beams (%d runs) | %s | %s | %s | %s / %s | %s / %s |\n' "$ccx_runs" "$u1_best" "$u1_median" "$u1_cpu" \
-  "$(ratio "$u1_median" "$s_median")" "$(ratio "$u1_median" "$n_median")" "$(ratio "$u1_cpu" "$s_cpu")" "$(ratio "$u1_cpu" "$n_cpu")"
+  "$(ratio "$u1_median" "$s_median")" "$(ratio "$u1_median" "$svg_median")" "$(ratio "$u1_cpu" "$s_cpu")" "$(ratio "$u1_cpu" "$svg_cpu")"
 printf '| ccx B32R PIPE beams (1 run) | %s | %s | %s | %s / %s | %s / %s |\n' "$b32_best" "$b32_median" "$b32_cpu" \
-  "$(ratio "$b32_median" "$s_median")" "$(ratio "$b32_median" "$n_median")" "$(ratio "$b32_cpu" "$s_cpu")" "$(ratio "$b32_cpu" "$n_cpu")"
+  "$(ratio "$b32_median" "$s_median")" "$(ratio "$b32_median" "$svg_median")" "$(ratio "$b32_cpu" "$s_cpu")" "$(ratio "$b32_cpu" "$svg_cpu")"
 echo "(ratios: against the default run / against --plot)"
 if [ "$p_s" != "-" ]; then
   echo
-  echo "perf stat, mean wall: simchair ring $p_s s, --plot $p_n s, ccx U1 $p_u1 s:" \
-    "$(ratio "$p_u1" "$p_s") / $(ratio "$p_u1" "$p_n"); gnuplot's own start and exit ('gnuplot -e exit') $p_gnuplot s"
+  echo "perf stat, mean wall: simchair ring $p_s s, --plot $p_svg s, ccx U1 $p_u1 s:" \
+    "$(ratio "$p_u1" "$p_s") / $(ratio "$p_u1" "$p_svg"); gnuplot's own start and exit ('gnuplot -e exit') $p_gnuplot s"
 fi
 echo
 echo "k1 computation against mesh refinement (ring_bench):"

@@ -182,6 +182,9 @@ TEST(RubberCommand, BadInputsAreInputErrorsNamingTheKey) {
        {"hold_down_ring.model.profile", "self-intersecting"}},
       {"zero_thickness", edited("thickness = 0.020 ", "thickness = 0.0 "), {"guide_ring.cushion.thickness", "got 0"}},
       {"negative_modulus", edited("c10 = 0.40e6", "c10 = -0.40e6"), {"rubbers.guide_ring_rubber.c10", "-400000"}},
+      // Found by the stage, not the loader: still named with the file.
+      {"rectangular_ring", edited("ring_section = \"CHS 114.3x5\"", "ring_section = \"RHS 120x80x6\""),
+       {"rectangular_ring.toml: ", "guide_ring.steel.ring_section", "\"RHS 120x80x6\" is not a circular tube"}},
   };
   const std::string binary = SIMCHAIR_BINARY;
   for (const Case& c : cases) {
