@@ -62,7 +62,14 @@ class K1Table {
                            name + ": " + columns[c] + "(theta_deg)");
     }
   }
+  // A position within rounding of the table's ends (180/feet deg written from
+  // radians, e.g. 11.249999999999998 for 16 feet) is the end itself; anything
+  // further out is still a range error.
   Eigen::Matrix2d At(double theta_deg) const {
+    const double first = theta_deg_(0), last = theta_deg_(theta_deg_.size() - 1);
+    const double rounding = 1e-9 * std::max(1.0, last - first);
+    if (theta_deg < first && theta_deg > first - rounding) theta_deg = first;
+    if (theta_deg > last && theta_deg < last + rounding) theta_deg = last;
     Eigen::Matrix2d k;
     k << curves_[0].Value(theta_deg), curves_[1].Value(theta_deg), curves_[2].Value(theta_deg),
         curves_[3].Value(theta_deg);

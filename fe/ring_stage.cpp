@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
@@ -90,7 +91,15 @@ SpringTable GuideRingK1Table(const GuideRingStiffness& k, const std::string& inp
   table.values.resize(rows, static_cast<Eigen::Index>(table.columns.size()));
   for (Eigen::Index i = 0; i < rows; ++i) {
     const GuideRingStiffnessPoint& p = k.points[static_cast<size_t>(i)];
-    table.values(i, 0) = p.theta_rad / kDegree;
+    // theta in degrees from the load point's index where the load points are
+    // evenly spaced over the half segment, so that the last row reads 180/feet
+    // exactly (from radians 16 feet gave 11.249999999999998 and combine's
+    // range check failed at mid-segment).
+    const double theta_deg = p.theta_rad / kDegree;
+    const double feet = static_cast<double>(k.mesh.support_nodes.size());
+    const double even_deg =
+        feet > 0 && rows > 1 ? 180.0 / feet * static_cast<double>(i) / static_cast<double>(rows - 1) : theta_deg;
+    table.values(i, 0) = std::abs(even_deg - theta_deg) < 1e-9 ? even_deg : theta_deg;
     table.values(i, 1) = p.k1_N_per_m(0, 0);
     table.values(i, 2) = p.k1_N_per_m(0, 1);
     table.values(i, 3) = p.k1_N_per_m(1, 0);

@@ -210,6 +210,38 @@ TEST(CombineStage, StaleAndMissingTablesNameTheCommand) {
   fs::remove_all(dir);
 }
 
+// Issue 15: a k1 table whose theta was written from radians ends a rounding
+// below 180/feet (11.249999999999998 for 16 feet); the default load position,
+// mid-segment, is still inside it, for every feet count.
+TEST(CombineStage, MidSegmentWithinRoundingOfTheK1TableEndIsAccepted) {
+  for (const int feet : {3, 4, 8, 13, 16, 32, 64}) {
+    const fs::path dir = FreshDirectory("feet" + std::to_string(feet));
+    Installation inst = TestInstallation(dir);
+    inst.guide_ring.steel.feet = feet;
+    inst.guide_ring.position_rad = 180.0 / feet * kDeg;  // the reader's default
+    WriteInputs(inst, dir);
+    TableReadOptions k1_read;
+    k1_read.required_columns = {"theta_deg"};
+    SpringTable k1 = ReadSpringTable(dir / "guide_ring_k1.csv", k1_read);
+    const Eigen::Index n = k1.values.rows();
+    for (Eigen::Index i = 0; i < n; ++i)
+      k1.values(i, 0) = (std::numbers::pi / feet) * static_cast<double>(i) / static_cast<double>(n - 1) / kDeg;
+    WriteSpringTable(dir / "guide_ring_k1.csv", k1);
+    EXPECT_NO_THROW(RunCombineStage(inst, CombineInputs::InDirectory(dir), dir, Log(Log::Level::kQuiet)))
+        << feet << " feet";
+    EXPECT_TRUE(fs::exists(dir / "guide_ring_effective.csv")) << feet;
+    fs::remove_all(dir);
+  }
+  // Beyond rounding the range check still holds: the table covers 0 .. 15 deg.
+  const fs::path dir = FreshDirectory("beyond");
+  Installation inst = TestInstallation(dir);
+  inst.guide_ring.steel.feet = 8;  // mid-segment 22.5 deg
+  inst.guide_ring.position_rad = 22.5 * kDeg;
+  WriteInputs(inst, dir);
+  EXPECT_THROW(RunCombineStage(inst, CombineInputs::InDirectory(dir), dir, Log(Log::Level::kQuiet)), InputError);
+  fs::remove_all(dir);
+}
+
 TEST(CombineStage, InputHashFollowsWhatCombineReads) {
   const fs::path dir = FreshDirectory("hash");
   const Installation a = TestInstallation(dir);

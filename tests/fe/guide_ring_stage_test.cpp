@@ -75,6 +75,26 @@ TEST(RingStage, WritesTheK1TableAndPictures) {
   fs::remove_all(dir);
 }
 
+// Issue 15: with 16 feet the last theta was written 11.249999999999998 (from
+// radians) and combine refused mid-segment. Every feet count of 3..64 writes
+// 0 .. 180/feet exactly, and reads back so.
+TEST(RingStage, ThetaColumnEndsAtExactlyHalfASegmentForEveryFeetCount) {
+  for (int feet = 3; feet <= 64; ++feet) {
+    GuideRingSteelParameters steel = testing::ReferenceGuideRingSteel();
+    steel.feet = feet;
+    steel.load_points = 5;
+    steel.elements_per_segment = 8;
+    steel.elements_per_foot = 1;
+    const SpringTable written = GuideRingK1Table(ComputeGuideRingStiffness(steel), "0123456789abcdef");
+    const SpringTable table = ParseSpringTable(FormatSpringTable(written), "k1.csv", {});
+    const Eigen::VectorXd theta = table.Column("theta_deg");
+    ASSERT_EQ(theta.size(), 5) << feet;
+    EXPECT_EQ(theta(0), 0.0) << feet;
+    EXPECT_EQ(theta(4), 180.0 / feet) << feet << " feet";
+    EXPECT_EQ(theta(2), 180.0 / feet * 2.0 / 4.0) << feet << " feet";
+  }
+}
+
 TEST(RingStage, InputHashFollowsTheSteelSection) {
   Installation a = ReferenceInstallation();
   Installation b = a;
