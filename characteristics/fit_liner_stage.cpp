@@ -181,6 +181,7 @@ void RunFitLinerStage(const Installation& installation, const std::filesystem::p
     throw InputError("rope.tension = " + std::to_string(tension) + " N; expected a positive rope tension");
   }
   const PullTest test = ReadPullTest(installation.liner.pulltest, 12);
+  for (const std::string& warning : test.warnings) log.Warning("fit-liner: " + warning);
   const PullTestGeometry geometry = ReadPullTestGeometry(installation.liner.pulltest_geometry);
   std::vector<LinerMomentSample> samples;
   for (const PullTestPoint& p : test.points) {

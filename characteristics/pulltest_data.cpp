@@ -97,6 +97,9 @@ PullTest ReadPullTest(const std::filesystem::path& file, int minimum_points) {
 PullTest ParsePullTest(std::string_view text, const std::string& file_name, int minimum_points) {
   PullTest test;
   test.file_name = file_name;
+  // A UTF-8 byte-order mark (Excel's "CSV UTF-8") is no part of the header.
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) text.remove_prefix(kByteOrderMark.size());
   std::array<int, kColumns.size()> index;
   index.fill(-1);
   std::size_t header_cells = 0;
@@ -126,6 +129,18 @@ PullTest ParsePullTest(std::string_view text, const std::string& file_name, int 
       }
       for (std::size_t k = 0; k < kColumns.size(); ++k) {
         if (index[k] < 0) {
+          // A header in one cell that holds the names with another separator
+          // is a file saved with the wrong delimiter (Excel in a locale with a
+          // decimal comma writes ';').
+          for (const char separator : {';', '\t', '|'}) {
+            if (cells.size() == 1 && trimmed.find(separator) != std::string_view::npos &&
+                trimmed.find("series") != std::string_view::npos) {
+              const std::string name = separator == ';' ? "semicolons (;)" : separator == '\t' ? "tabs" : "'|'";
+              throw InputError(file_name + ":" + std::to_string(line_number) + ": the header is separated by " + name +
+                               "; expected commas: series,rope_tension_N,F_pull_N,gamma_deg,phi_deg,beta_deg "
+                               "(numbers with a decimal point; save as \"CSV (comma delimited)\")");
+            }
+          }
           throw InputError(file_name + ":" + std::to_string(line_number) + ": header lacks column '" +
                            kColumns[k] +
                            "'; expected series,rope_tension_N,F_pull_N,gamma_deg,phi_deg,beta_deg");
@@ -175,6 +190,17 @@ PullTest ParsePullTest(std::string_view text, const std::string& file_name, int 
 
   // One tension per series: a row with a different value means a series lost
   // its tension (or two series share an id).
+  // A row measured twice is most often a row pasted twice: fitted as it is
+  // (it weighs double), but said.
+  std::map<std::array<double, 6>, int> seen;
+  for (const PullTestPoint& p : test.points) {
+    const std::array<double, 6> key = {static_cast<double>(p.series), p.rope_tension_N, p.F_pull_N,
+                                       p.gamma_rad, p.phi_rad, p.beta_rad};
+    const auto [it, inserted] = seen.emplace(key, p.line);
+    if (!inserted)
+      test.warnings.push_back(file_name + ":" + std::to_string(p.line) + ": the same measurement as line " +
+                              std::to_string(it->second) + " (pasted twice?); both rows are fitted, so it weighs double");
+  }
   std::map<int, const PullTestPoint*> first_of_series;
   std::map<int, std::pair<double, double>> phi_range;
   for (const PullTestPoint& p : test.points) {

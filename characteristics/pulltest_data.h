@@ -32,6 +32,7 @@ struct PullTestPoint {
 struct PullTest {
   std::string file_name;
   std::vector<PullTestPoint> points;
+  std::vector<std::string> warnings;  // accepted but suspicious rows (a duplicate), "file:line: ..."
 
   // The distinct series ids with their rope tension, in order of first appearance.
   std::vector<std::pair<int, double>> Series() const;

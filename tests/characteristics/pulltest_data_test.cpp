@@ -118,6 +118,36 @@ const std::string kGeometry =
     "G1 = 137.34\nr1 = 0.117\nphi1_deg = 68\nG2 = 441.45\nr2 = 1\nphi2_deg = 1.7\nG3 = 1119.62\n"
     "r2p = 2.05\nphi2s_deg = 2.9\nr3 = 0.3\nr3p = 0.25\nl = 0.35\n";
 
+// Issue 15: a CSV saved by Excel (UTF-8 BOM) was "header lacks column
+// 'series'"; a semicolon-separated one the same; duplicated rows were fitted
+// silently.
+TEST(PullTestData, ExcelByteOrderMarkIsAcceptedAndAnotherDelimiterIsNamed) {
+  const PullTest bom = ParsePullTest("\xEF\xBB\xBF" + kHeader + Rows(10), "pull.csv");
+  EXPECT_EQ(bom.points.size(), 10u);
+  EXPECT_TRUE(bom.warnings.empty());
+  std::string semicolons = kHeader + Rows(10);
+  for (char& c : semicolons)
+    if (c == ',') c = ';';
+  const std::string message = ErrorOf(semicolons);
+  EXPECT_NE(message.find("pull.csv:1: the header is separated by semicolons (;); expected commas"),
+            std::string::npos)
+      << message;
+  std::string tabs = kHeader;
+  for (char& c : tabs)
+    if (c == ',') c = '\t';
+  EXPECT_NE(ErrorOf(tabs + Rows(10)).find("separated by tabs"), std::string::npos);
+}
+
+TEST(PullTestData, DuplicatedRowsAreWarned) {
+  const std::string rows = Rows(10);
+  const std::string third = rows.substr(0, rows.find('\n') + 1);
+  const PullTest test = ParsePullTest(kHeader + rows + third, "pull.csv");
+  EXPECT_EQ(test.points.size(), 11u);  // still fitted
+  ASSERT_EQ(test.warnings.size(), 1u);
+  EXPECT_EQ(test.warnings[0], "pull.csv:12: the same measurement as line 2 (pasted twice?); both rows are fitted, "
+                              "so it weighs double");
+}
+
 TEST(PullTestData, GeometryErrors) {
   EXPECT_EQ(GeometryErrorOf(kGeometry), "no error");
   std::string e = GeometryErrorOf(kGeometry.substr(0, kGeometry.find("l = ")));
