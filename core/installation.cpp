@@ -5,12 +5,14 @@
 #include "core/installation.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <vector>
 #include <toml++/toml.h>
 
 #include "core/error.h"
@@ -43,6 +45,35 @@ std::string Format(double value) {
 
 enum class Sign { kAny, kPositive, kNonNegative, kNegative };
 
+// Edits (insert, delete, substitute, swap two neighbours) between a and b.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// The candidate nearest to `key` if it is close enough to be a misspelling
+// of it (at most a third of the longer name edited), else "".
+std::string NearestKey(const std::string& key, const std::set<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = 0;
+  for (const std::string& c : candidates) {
+    const std::size_t distance = EditDistance(key, c);
+    if (distance * 3 <= std::max(key.size(), c.size()) && (best.empty() || distance < best_distance)) {
+      best = c;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
 class TableReader {
  public:
   TableReader(const toml::table& table, std::string path, std::string file)
@@ -53,11 +84,28 @@ class TableReader {
   }
   std::string KeyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const std::string& file() const { return file_; }
-  bool Has(const std::string& key) const { return table_.contains(key); }
+  // Every key the program asks for, present or not (optional keys through
+  // Has), is a known key of this table: the unknown ones are what is left.
+  bool Has(const std::string& key) const {
+    known_.insert(key);
+    return table_.contains(key);
+  }
 
   const toml::node& Node(const std::string& key) {
+    known_.insert(key);
     const toml::node* node = table_.get(key);
-    if (node == nullptr) Fail(key, "missing key");
+    if (node == nullptr) {
+      // A key of the file that nobody has read and that is near the missing
+      // one is most likely it, misspelled: name that.
+      std::set<std::string> unread;
+      for (const auto& [k, _] : table_)
+        if (!known_.count(std::string(k.str()))) unread.insert(std::string(k.str()));
+      const std::string misspelled = NearestKey(key, unread);
+      if (!misspelled.empty())
+        Fail(misspelled, "unknown key (value " + Describe(*table_.get(misspelled)) + "); did you mean '" + key +
+                             "'? ('" + key + "' is missing)");
+      Fail(key, "missing key");
+    }
     used_.insert(key);
     return *node;
   }
@@ -164,15 +212,19 @@ class TableReader {
     for (const auto& [key, node] : table_) {
       const std::string name(key.str());
       if (!used_.count(name)) {
+        const std::string nearest = NearestKey(name, known_);
         std::string known;
-        for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
-        Fail(name, "unknown key (value " + Describe(node) + "); keys read here: " + known);
+        for (const auto& k : known_) known += (known.empty() ? "" : ", ") + k;
+        Fail(name, "unknown key (value " + Describe(node) + ")" +
+                       (nearest.empty() ? std::string() : "; did you mean '" + nearest + "'?") +
+                       (known.empty() ? std::string("; this table takes no keys") : "; the keys here: " + known));
       }
     }
   }
 
  private:
   const toml::table& table_;
+  mutable std::set<std::string> known_;  // asked for (Has, Node): present or optional
   std::string path_;
   std::string file_;
   std::set<std::string> used_;
