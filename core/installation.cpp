@@ -326,6 +326,13 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
     inst.rope.tension_N = r.Number("tension", Sign::kPositive);
     inst.rope.speed_m_per_s = r.Number("speed", Sign::kPositive);
     inst.rope.speeds_m_per_s = r.Numbers("speeds", Sign::kPositive, 1);
+    auto check_speed = [&](const std::string& key, double v) {
+      if (std::string warning = CheckRopeSpeed(v, file_name + ": " + r.KeyPath(key)); !warning.empty())
+        inst.warnings.push_back(std::move(warning));
+    };
+    check_speed("speed", inst.rope.speed_m_per_s);
+    for (std::size_t i = 0; i < inst.rope.speeds_m_per_s.size(); ++i)
+      check_speed("speeds[" + std::to_string(i) + "]", inst.rope.speeds_m_per_s[i]);
     r.Finish();
   }
   {
@@ -498,7 +505,7 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
       lc.description = r.String("description");
       lc.total_mass_kg = r.Number("total_mass", Sign::kPositive);
       const double phi0_deg = r.Number("phi0_deg");
-      CheckAngle(r, "phi0_deg", phi0_deg, -45.0, 45.0);
+      CheckAngle(r, "phi0_deg", phi0_deg, -kMaximumPhi0_deg, kMaximumPhi0_deg);
       lc.phi0_rad = phi0_deg * kDegree;
       const toml::array& payload = r.Array("payload");
       double mass_sum = inst.grip.mass_kg + inst.hanger_chair.mass_kg;
@@ -542,6 +549,19 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
 }
 
 }  // namespace
+
+std::string CheckRopeSpeed(double speed_m_per_s, const std::string& what) {
+  const std::string range = "expected a rope speed of " + Format(kMinimumRopeSpeed_m_per_s) + " .. " +
+                            Format(kMaximumRopeSpeed_m_per_s) + " m/s (the modelled range; chair lifts run at " +
+                            Format(kUsualRopeSpeedMin_m_per_s) + " .. " + Format(kUsualRopeSpeedMax_m_per_s) + " m/s)";
+  if (!std::isfinite(speed_m_per_s) || speed_m_per_s < kMinimumRopeSpeed_m_per_s ||
+      speed_m_per_s > kMaximumRopeSpeed_m_per_s)
+    throw InputError(what + " = " + Format(speed_m_per_s) + " m/s: " + range);
+  if (speed_m_per_s < kUsualRopeSpeedMin_m_per_s || speed_m_per_s > kUsualRopeSpeedMax_m_per_s)
+    return what + ": " + Format(speed_m_per_s) + " m/s is outside the usual chair-lift range " +
+           Format(kUsualRopeSpeedMin_m_per_s) + " .. " + Format(kUsualRopeSpeedMax_m_per_s) + " m/s";
+  return "";
+}
 
 std::string Installation::CanonicalSection(const std::string& dotted_path) const {
   const auto it = canonical_sections.find(dotted_path);

@@ -167,6 +167,9 @@ struct Installation {
   std::map<std::string, RubberMaterial> rubbers;
   std::vector<LoadCase> load_cases;
   SimulationControls simulation;
+  // Accepted but unusual values (a speed outside the usual band): each
+  // command that reads the file logs them as warnings.
+  std::vector<std::string> warnings;
 
   // Canonical text of a table or array of the file by its dotted path
   // ("guide_ring.steel", "rubbers.hold_down_rubber", "load_cases"), as written
@@ -177,6 +180,25 @@ struct Installation {
 
   const LoadCase& FindLoadCase(int id) const;  // throws InputError naming the ids there are
 };
+
+// Rope speeds simchair models. A chair lift's rope runs at 0.5 .. 7 m/s
+// (fixed grips up to ~2.8, detachables to ~6); outside that band a run warns.
+// Below 0.2 m/s a passage lasts minutes of simulated time and its time series
+// grows past any useful size; above 12 m/s the entry jolt is beyond what the
+// model's contact tables were derived for: both are refused as bad input.
+inline constexpr double kUsualRopeSpeedMin_m_per_s = 0.5;
+inline constexpr double kUsualRopeSpeedMax_m_per_s = 7.0;
+inline constexpr double kMinimumRopeSpeed_m_per_s = 0.2;
+inline constexpr double kMaximumRopeSpeed_m_per_s = 12.0;
+
+// Initial side swing phi0 (load cases' phi0_deg, simulate --phi0-deg): at most
+// this many degrees either way (Table 1's largest is ~6 deg).
+inline constexpr double kMaximumPhi0_deg = 45.0;
+
+// Throws InputError "<what> = V m/s: expected ..." for a speed outside
+// kMinimum .. kMaximumRopeSpeed (or not finite); returns a warning text for a
+// speed outside the usual band, else "".
+std::string CheckRopeSpeed(double speed_m_per_s, const std::string& what);
 
 // Parses and validates; every failure is an InputError naming the file, the
 // key path, the value and what was expected (syntax errors: line and column).

@@ -85,6 +85,40 @@ TEST(InstallationErrors, UnknownKey) {
                     HasSubstr("3")));
 }
 
+// Issue 15: a misspelled key or table was reported as the right one missing.
+// The unknown key is named with the nearest key the reader knows there.
+TEST(InstallationErrors, MisspelledKeyNamesTheNearestValidKey) {
+  EXPECT_THAT(ErrorOf(Edited("load_points = 31", "load_point = 31")),
+              AllOf(HasSubstr("saloberkopf-like.toml: guide_ring.steel.load_point: unknown key (value 31)"),
+                    HasSubstr("did you mean 'load_points'?")));
+  EXPECT_THAT(ErrorOf(Edited("[guide_ring.cushion]", "[guide_ring.cusion]")),
+              AllOf(HasSubstr("guide_ring.cusion: unknown key (value a table)"), HasSubstr("did you mean 'cushion'?")));
+  // An optional key misspelled: found when the table is finished.
+  EXPECT_THAT(ErrorOf(Edited("load_points = 31", "load_points = 31\nelements_per_segmnt = 12")),
+              AllOf(HasSubstr("guide_ring.steel.elements_per_segmnt: unknown key (value 12)"),
+                    HasSubstr("did you mean 'elements_per_segment'?")));
+  EXPECT_THAT(ErrorOf(Edited("[rope]", "[simulation]\noutput_intervall = 0.01\n\n[rope]")),
+              AllOf(HasSubstr("simulation.output_intervall: unknown key"), HasSubstr("did you mean 'output_interval'?")));
+  // A whole section misspelled at the top level.
+  EXPECT_THAT(ErrorOf(Edited("[rope]", "[simulaton]\noutput_interval = 0.01\n\n[rope]")),
+              AllOf(HasSubstr("simulaton: unknown key"), HasSubstr("did you mean 'simulation'?")));
+  // Nothing near: no guess.
+  EXPECT_THAT(ErrorOf(Edited("feet = 12", "feet = 12\ncolour = 3")),
+              AllOf(HasSubstr("guide_ring.steel.colour: unknown key"), ::testing::Not(HasSubstr("did you mean"))));
+}
+
+// Rope speeds: refused outside the modelled range, warned outside the usual band.
+TEST(InstallationErrors, RopeSpeedsOutsideTheModelledRange) {
+  EXPECT_THAT(ErrorOf(Edited("speeds = [1.4, 1.8, 2.2, 2.6, 2.8]", "speeds = [1.4, 0.05]")),
+              AllOf(HasSubstr("rope.speeds[1] = 0.05 m/s: expected a rope speed of 0.2 .. 12 m/s")));
+  EXPECT_THAT(ErrorOf(Edited("speed = 2.6 ", "speed = 1e308 ")), HasSubstr("rope.speed = 1e+308 m/s"));
+  const Installation slow = ParseInstallation(Edited("speeds = [1.4, 1.8, 2.2, 2.6, 2.8]", "speeds = [0.3, 2.6]"),
+                                              kReference);
+  ASSERT_EQ(slow.warnings.size(), 1u);
+  EXPECT_THAT(slow.warnings[0], HasSubstr("rope.speeds[0]: 0.3 m/s is outside the usual chair-lift range 0.5 .. 7 m/s"));
+  EXPECT_TRUE(ParseInstallation(ReferenceText(), kReference).warnings.empty());
+}
+
 TEST(InstallationErrors, MissingKey) {
   EXPECT_THAT(ErrorOf(Edited("rope_radius = 2.40", "")),
               AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("bull_wheel.rope_radius"), HasSubstr("missing key")));
