@@ -73,6 +73,7 @@ SpringTable ParseSpringTable(std::string_view text, const std::string& file, con
   std::string line;
   int line_number = 0;
   bool have_header = false;
+  long declared_rows = -1;  // "# rows: N", written by simchair: -1 when absent (a table from elsewhere)
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
     ++line_number;
@@ -88,7 +89,11 @@ SpringTable ParseSpringTable(std::string_view text, const std::string& file, con
       if (key == "producer") table.metadata.producer = value;
       else if (key == "version") table.metadata.version = value;
       else if (key == "input_hash") table.metadata.input_hash = value;
-      else table.metadata.entries.emplace_back(key, value);
+      else if (key == "rows") {
+        const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), declared_rows);
+        if (error != std::errc() || end != value.data() + value.size() || declared_rows < 0)
+          throw InputError(Where(file, line_number, 1) + ": '# rows: " + value + "', expected a row count");
+      } else table.metadata.entries.emplace_back(key, value);
       continue;
     }
     const std::vector<std::string> cells = SplitCells(line);
@@ -154,6 +159,14 @@ SpringTable ParseSpringTable(std::string_view text, const std::string& file, con
       throw InputError(file + ": header (line of column names) lacks the column '" + required + "'; it has " + known);
     }
   }
+  // A table cut short at a line boundary parses as a shorter table: the row
+  // count written with it says so.
+  if (declared_rows >= 0 && static_cast<long>(rows.size()) != declared_rows)
+    throw InputError(file + ": " + std::to_string(rows.size()) + " data rows, but its '# rows:' line says " +
+                     std::to_string(declared_rows) +
+                     (static_cast<long>(rows.size()) < declared_rows ? "; the file was cut short (rewrite it with the "
+                                                                        "command that produced it)"
+                                                                      : "; rows were added by hand"));
   if (static_cast<Eigen::Index>(rows.size()) < options.minimum_rows)
     throw InputError(file + ": " + std::to_string(rows.size()) + " data rows, expected at least " +
                      std::to_string(options.minimum_rows));
@@ -295,7 +308,9 @@ std::string FormatSpringTable(const SpringTable& table, int significant_digits) 
   os += "# producer: " + table.metadata.producer + "\n";
   os += "# version: " + table.metadata.version + "\n";
   os += "# input_hash: " + table.metadata.input_hash + "\n";
-  for (const auto& [key, value] : table.metadata.entries) os += "# " + key + ": " + value + "\n";
+  for (const auto& [key, value] : table.metadata.entries)
+    if (key != "rows") os += "# " + key + ": " + value + "\n";
+  os += "# rows: " + std::to_string(table.values.rows()) + "\n";
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
     if (c) os += ',';
     os += table.columns[c];

@@ -10,7 +10,11 @@
 //   theta_deg,k_rr_N_per_m,k_rz_N_per_m
 //   0,1.25e+07,-3.1e+05
 //
-// The reader validates everything and names file, line and column on failure.
+// The writer adds "# rows: N" (the data rows); a reader that finds the line
+// refuses a table with another number of rows, so that a file cut short at a
+// line boundary is not read as a shorter table (tables from elsewhere need not
+// carry it). The reader validates everything and names file, line and column
+// on failure.
 #pragma once
 
 #include <Eigen/Core>

@@ -15,6 +15,7 @@
 #include "core/gnuplot.h"
 #include "core/mass_properties.h"
 #include "core/plot_decimation.h"
+#include "dynamics/passage_table_checks.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -149,10 +150,20 @@ IntegratorSettings SettingsFor(const Installation& installation, const SimulateO
   return settings;
 }
 
-void CheckSpeed(double speed) {
-  if (!std::isfinite(speed) || speed <= 0.0) {
+// The modelled range (core/installation.h); the warning band is the caller's.
+void CheckSpeed(double speed) { CheckRopeSpeed(speed, "--speed"); }
+
+// The samples a passage keeps are bounded (kMaximumTimeseriesRows): a clear
+// error before integrating instead of an allocation failure or hours of output.
+void CheckTimeseriesRows(double duration_s, double output_interval_s, int load_case_id, double speed_m_per_s) {
+  const double rows = std::floor(duration_s / output_interval_s) + 1.0;
+  if (!(rows <= static_cast<double>(kMaximumTimeseriesRows))) {
     std::ostringstream message;
-    message << "--speed = " << speed << " m/s: expected a rope speed > 0";
+    message << "LC" << load_case_id << " at " << speed_m_per_s << " m/s: a passage of " << duration_s
+            << " s sampled every " << output_interval_s << " s gives " << rows << " time-series rows, more than the "
+            << kMaximumTimeseriesRows << " simchair keeps; expected a larger output interval (--dt-out, "
+               "[simulation] output_interval) of at least "
+            << duration_s / static_cast<double>(kMaximumTimeseriesRows - 1) << " s";
     throw InputError(message.str());
   }
 }
@@ -182,13 +193,16 @@ PassageTables ReadPassageTables(const SimulateOptions& options) {
   PassageTables tables;
   tables.liner = ReadTable(options.liner_table, {"phi_rad", "M_Nm"}, "--liner-table");
   tables.liner_name = options.liner_table.string();
+  CheckLinerTable(*tables.liner, tables.liner_name);
   if (options.hold_down_ring_on) {
     tables.hold_down = ReadTable(options.hold_down_table, {"phi_rad", "M_Nm"}, "--hold-down-table");
     tables.hold_down_name = options.hold_down_table.string();
+    CheckHoldDownTable(*tables.hold_down, tables.hold_down_name);
   }
   if (options.guide_ring_on) {
     tables.guide_ring = ReadTable(options.guide_ring_table, {"depth_m", "F_h_N", "F_v_N"}, "--guide-ring-table");
     tables.guide_ring_name = options.guide_ring_table.string();
+    CheckGuideRingTable(*tables.guide_ring, tables.guide_ring_name);
   }
   return tables;
 }
@@ -239,6 +253,7 @@ PassageSimulation SimulatePassage(const Installation& installation, const Simula
   const double beta0 = options.beta0_rad.value_or(0.0);
   const double chi0 = options.chi0_rad.value_or(StaticChi_rad(model.geometry, phi0, beta0));
   const IntegratorSettings settings = SettingsFor(installation, options);
+  CheckTimeseriesRows(path.duration_s(), settings.output_interval_s, load_case.id, options.speed_m_per_s);
 
   PassageSimulation simulation;
   simulation.result = IntegratePassage(model, path, Eigen::Vector3d(phi0, beta0, chi0), Eigen::Vector3d::Zero(), settings);
@@ -297,6 +312,7 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
     if (v) hash.Add(*v); else hash.Add("default");
   }
   hash.Add(options.output_interval_s);
+  hash.Add(options.full_timeseries ? "timeseries: every sample" : "timeseries: every 10 ms");
   // Table contents.
   hash.AddFile(options.liner_table);
   if (options.hold_down_ring_on) hash.AddFile(options.hold_down_table);
@@ -304,13 +320,33 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
   return hash.Hex();
 }
 
-SpringTable TimeseriesTable(const PassageResult& result, const TableMetadata& metadata) {
+SpringTable TimeseriesTable(const PassageResult& result, const TableMetadata& metadata, std::size_t stride) {
   const std::vector<Column>& columns = TimeseriesColumns();
+  const std::size_t n = result.samples.size();
+  // Every stride-th sample, the last, and each column's largest magnitude
+  // (so that the written series still holds every peak of the samples).
+  std::vector<char> keep(n, 0);
+  for (std::size_t i = 0; i < n; i += std::max<std::size_t>(stride, 1)) keep[i] = 1;
+  if (n > 0) keep[n - 1] = 1;
+  if (stride > 1) {
+    for (const Column& c : columns) {
+      std::size_t best = 0;
+      double largest = -1.0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (const double v = std::abs(c.get(result.samples[i])); v > largest) largest = v, best = i;
+      if (n > 0) keep[best] = 1;
+    }
+  }
   SpringTable table;
   for (const Column& c : columns) table.columns.push_back(c.name);
-  table.values.resize(static_cast<Eigen::Index>(result.samples.size()), static_cast<Eigen::Index>(columns.size()));
-  for (size_t i = 0; i < result.samples.size(); ++i)
-    for (size_t j = 0; j < columns.size(); ++j) table.values(i, j) = columns[j].get(result.samples[i]);
+  table.values.resize(static_cast<Eigen::Index>(std::count(keep.begin(), keep.end(), 1)),
+                      static_cast<Eigen::Index>(columns.size()));
+  Eigen::Index row = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!keep[i]) continue;
+    for (size_t j = 0; j < columns.size(); ++j) table.values(row, static_cast<Eigen::Index>(j)) = columns[j].get(result.samples[i]);
+    ++row;
+  }
   table.metadata = metadata;
   return table;
 }
@@ -444,7 +480,19 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   metadata.entries.push_back({"axes", "C, MC: body 1 on body 2 at C, body-1 axes; C2, MC2: body-2 axes; "
                                       "A, MA: rope on grip at A, body-1 axes; AA: section A-A, normal z1"});
   metadata.entries.push_back({"significant_digits", std::to_string(kTimeseriesSignificantDigits)});
-  WriteSpringTable(out_dir / "timeseries.csv", TimeseriesTable(simulation.result, metadata),
+  // Every sample on request; by default one per kWrittenTimeseriesInterval_s
+  // (the peaks in summary.json are of every sample and event either way).
+  const double sample_interval_s = SettingsFor(installation, options).output_interval_s;
+  const std::size_t stride =
+      options.full_timeseries
+          ? 1
+          : static_cast<std::size_t>(std::max(1.0, std::round(kWrittenTimeseriesInterval_s / sample_interval_s)));
+  std::ostringstream rows_note;
+  rows_note << (stride == 1 ? "every sample" : "every " + std::to_string(stride) + "th sample")
+            << " (sampled every " << sample_interval_s << " s), each column's largest magnitude and the last instant"
+            << (stride == 1 ? "" : "; --full-timeseries writes every sample");
+  metadata.entries.push_back({"rows_written", rows_note.str()});
+  WriteSpringTable(out_dir / "timeseries.csv", TimeseriesTable(simulation.result, metadata, stride),
                    kTimeseriesSignificantDigits);
   WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
   if (options.write_plots)

@@ -30,6 +30,7 @@ struct SimulateOptions {
   std::optional<double> lift_m, phi0_rad, beta0_rad, chi0_rad;
   double output_interval_s = 0.0;                       // 0: [simulation] output_interval, else 1 ms
   std::optional<double> relative_tolerance, absolute_tolerance;  // default: [simulation], else the study's
+  bool full_timeseries = false;                         // timeseries.csv: every sample, not every 10 ms
   bool write_plots = true;                              // the SVGs (gnuplot) of RunSimulateStage
   GnuplotSession* plotter = nullptr;                    // draws them; nullptr: a gnuplot of the run's own
 };
@@ -99,8 +100,20 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
 // written exactly): half the size and formatting time of the round trip.
 inline constexpr int kTimeseriesSignificantDigits = 9;
 
-// The timeseries table (columns as documented in docs/dynamics.md).
-SpringTable TimeseriesTable(const PassageResult& result, const TableMetadata& metadata);
+// A passage keeps at most this many samples (about 140 MB of timeseries.csv):
+// more is refused as bad input, naming the output interval that would do.
+inline constexpr long kMaximumTimeseriesRows = 200000;
+
+// timeseries.csv holds one row per this interval by default (plus each
+// column's peak sample and the last instant): a full reference run's 30
+// passages wrote 164 MB at the 1 ms sampling. SimulateOptions::full_timeseries
+// (--full-timeseries) writes every sample.
+inline constexpr double kWrittenTimeseriesInterval_s = 0.01;
+
+// The timeseries table (columns as documented in docs/dynamics.md): every
+// `stride`-th sample, the last, and for stride > 1 each column's sample of
+// largest magnitude.
+SpringTable TimeseriesTable(const PassageResult& result, const TableMetadata& metadata, std::size_t stride = 1);
 std::string SummaryJson(const PassageSummary& summary);
 
 }  // namespace simchair

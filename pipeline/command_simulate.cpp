@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
@@ -26,8 +27,9 @@ struct SimulateCommandOptions {
   std::string liner_table, hold_down_table, guide_ring_table;
   std::string hold_down_ring = "on", guide_ring = "on";
   std::optional<double> lift_m, phi0_deg, beta0_deg, chi0_deg;
-  double dt_out_s = 0.0;
+  std::optional<double> dt_out_s;
   bool no_plot = false;
+  bool full_timeseries = false;
 };
 
 std::filesystem::path TableFile(const std::string& given, const std::string& tables_dir,
@@ -35,6 +37,13 @@ std::filesystem::path TableFile(const std::string& given, const std::string& tab
   if (!given.empty()) return given;
   if (!tables_dir.empty()) return std::filesystem::path(tables_dir) / name;
   return out_dir.parent_path() / stage / name;
+}
+
+std::string Number(double value) {
+  std::ostringstream s;
+  s.precision(10);
+  s << value;
+  return s.str();
 }
 
 std::optional<double> DegreesToRadians(const std::optional<double>& degrees) {
@@ -68,8 +77,13 @@ Command RegisterSimulateCommand(CLI::App& parent) {
   app->add_option("--chi0-deg", o->chi0_deg, "initial longitudinal swing in degrees (default: static equilibrium)");
   app->add_option("--dt-out", o->dt_out_s, "output interval in s (default [simulation] output_interval, else 0.001)");
   app->add_flag("--no-plot", o->no_plot, "do not draw the SVG plots (Figs. 20-22)");
+  app->add_flag("--full-timeseries", o->full_timeseries,
+                "write every sample to timeseries.csv (default: one row per 10 ms plus each column's peak)");
   return {app, [o](const Log& log) {
             const Installation installation = LoadInstallation(o->installation_file);
+            for (const std::string& warning : installation.warnings) log.Warning(warning);
+            if (const std::string warning = CheckRopeSpeed(o->speed_m_per_s, "--speed"); !warning.empty())
+              log.Warning(warning + "; the results are outside what the model was checked for");
             SimulateOptions options;
             options.load_case_id = o->load_case;
             options.speed_m_per_s = o->speed_m_per_s;
@@ -82,14 +96,22 @@ Command RegisterSimulateCommand(CLI::App& parent) {
             options.hold_down_ring_on = o->hold_down_ring == "on";
             options.guide_ring_on = o->guide_ring == "on";
             options.lift_m = o->lift_m;
+            if (o->phi0_deg && !(std::abs(*o->phi0_deg) <= kMaximumPhi0_deg)) {
+              throw InputError("--phi0-deg = " + Number(*o->phi0_deg) + " deg: expected an initial side swing in [-" +
+                               Number(kMaximumPhi0_deg) + ", " + Number(kMaximumPhi0_deg) +
+                               "] deg (the limit of the installation file's phi0_deg)");
+            }
             options.phi0_rad = DegreesToRadians(o->phi0_deg);
             options.beta0_rad = DegreesToRadians(o->beta0_deg);
             options.chi0_rad = DegreesToRadians(o->chi0_deg);
-            if (o->dt_out_s < 0.0 || !std::isfinite(o->dt_out_s)) {
-              throw InputError("--dt-out = " + std::to_string(o->dt_out_s) + " s: expected a positive interval");
+            if (o->dt_out_s && !(*o->dt_out_s > 0.0 && std::isfinite(*o->dt_out_s))) {
+              throw InputError("--dt-out = " + Number(*o->dt_out_s) +
+                               " s: expected a positive output interval in s (default [simulation] output_interval, "
+                               "else 0.001)");
             }
-            options.output_interval_s = o->dt_out_s;
+            options.output_interval_s = o->dt_out_s.value_or(0.0);
             options.write_plots = !o->no_plot;
+            options.full_timeseries = o->full_timeseries;
             RunSimulateStage(installation, options, out_dir, log);
             return 0;
           }};

@@ -127,7 +127,7 @@ TEST_F(SimulateStageTest, BadInputIsAClearErrorAndWritesNothing) {
   const fs::path out = dir_ / "out";
   EXPECT_NE(ErrorOf([&] { RunSimulateStage(installation_, Options(6, 0.0), out, log_); }).find("--speed = 0 m/s"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] { RunSimulateStage(installation_, Options(6, -2.6), out, log_); }).find("expected a rope speed > 0"),
+  EXPECT_NE(ErrorOf([&] { RunSimulateStage(installation_, Options(6, -2.6), out, log_); }).find("expected a rope speed of 0.2 .. 12 m/s"),
             std::string::npos);
   const std::string lc = ErrorOf([&] { RunSimulateStage(installation_, Options(9, 2.6), out, log_); });
   EXPECT_NE(lc.find("no load case with id 9"), std::string::npos) << lc;
@@ -216,6 +216,117 @@ TEST_F(SimulateStageTest, CommandLine) {
             2);
   EXPECT_NE(output.find("--speed = 0 m/s"), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+// Issue 15: speeds that cannot be computed (1e-9 ended in bad_alloc, 0.001
+// ran for minutes, 0.05 wrote 258 MB, 1e308 was a "solver failure") are bad
+// input, exit 2, before anything is integrated or written; speeds inside the
+// modelled range but outside the usual 0.5 .. 7 m/s run with a warning.
+TEST_F(SimulateStageTest, SpeedsOutsideTheModelledRangeAreBadInput) {
+  const std::string base = std::string(SIMCHAIR_BINARY) + " simulate " + testing::ReferenceInstallationFile().string() +
+                           " --load-case 6 --no-plot --tables " + (dir_ / "tables").string();
+  std::string output;
+  for (const char* speed : {"1e-9", "0.001", "0.05", "1e308", "13"}) {
+    EXPECT_EQ(RunCommand(base + " --speed " + speed + " --out " + (dir_ / "bad").string(), &output), 2) << speed;
+    EXPECT_NE(output.find("expected a rope speed of 0.2 .. 12 m/s"), std::string::npos) << speed << ": " << output;
+    EXPECT_FALSE(fs::exists(dir_ / "bad")) << speed;
+  }
+  EXPECT_EQ(RunCommand(base + " --speed 0.3 --dt-out 0.01 --out " + (dir_ / "slow").string(), &output), 0) << output;
+  EXPECT_NE(output.find("warning: --speed: 0.3 m/s is outside the usual chair-lift range 0.5 .. 7 m/s"),
+            std::string::npos)
+      << output;
+  EXPECT_TRUE(fs::exists(dir_ / "slow/summary.json"));
+  EXPECT_EQ(RunCommand(base + " --speed 2.6 --dt-out 0.01 --out " + (dir_ / "usual").string(), &output), 0) << output;
+  EXPECT_EQ(output.find("warning"), std::string::npos) << output;
+}
+
+// The rows a passage keeps are bounded: a clear error naming the interval
+// that would do, never an allocation failure.
+TEST_F(SimulateStageTest, TooManyTimeseriesRowsIsBadInput) {
+  SimulateOptions o = Options(6, 2.6);
+  o.output_interval_s = 1e-5;
+  const std::string message = ErrorOf([&] { RunSimulateStage(installation_, o, dir_ / "rows", log_); });
+  EXPECT_NE(message.find("time-series rows, more than the 200000 simchair keeps"), std::string::npos) << message;
+  EXPECT_NE(message.find("expected a larger output interval (--dt-out, [simulation] output_interval)"),
+            std::string::npos)
+      << message;
+  EXPECT_FALSE(fs::exists(dir_ / "rows"));
+}
+
+// --dt-out 0 was taken as "not given" (1 ms); --phi0-deg 170 passed though the
+// file's phi0_deg stops at 45 deg.
+TEST_F(SimulateStageTest, CommandLineValuesAreCheckedLikeTheFile) {
+  const std::string base = std::string(SIMCHAIR_BINARY) + " simulate " + testing::ReferenceInstallationFile().string() +
+                           " --load-case 6 --speed 2.6 --no-plot --tables " + (dir_ / "tables").string() + " --out " +
+                           (dir_ / "bad").string();
+  std::string output;
+  EXPECT_EQ(RunCommand(base + " --dt-out 0", &output), 2);
+  EXPECT_NE(output.find("--dt-out = 0 s: expected a positive output interval"), std::string::npos) << output;
+  EXPECT_EQ(RunCommand(base + " --dt-out -1", &output), 2);
+  EXPECT_EQ(RunCommand(base + " --phi0-deg 170", &output), 2);
+  EXPECT_NE(output.find("--phi0-deg = 170 deg: expected an initial side swing in [-45, 45] deg"), std::string::npos)
+      << output;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+// Tables that are wrong but parse: refused with what a physical one looks like.
+TEST_F(SimulateStageTest, UnphysicalOrTruncatedTablesAreRefused) {
+  const PassageTables good = testing::SyntheticTables(installation_);
+  auto expect_refused = [&](const std::string& what, const std::string& message_part) {
+    const std::string message = ErrorOf([&] { RunSimulateStage(installation_, Options(6, 2.6), dir_ / "out", log_); });
+    EXPECT_NE(message.find(message_part), std::string::npos) << what << ": " << message;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << what;
+  };
+  SpringTable liner = *good.liner;
+  liner.values.col(liner.ColumnIndex("M_Nm")) *= -1.0;
+  WriteSpringTable(dir_ / "tables/liner_moment.csv", liner);
+  expect_refused("liner sign flipped", "expected the liner's righting moment, M_Nm <= 0 for phi_rad > 0");
+  WriteSpringTable(dir_ / "tables/liner_moment.csv", *good.liner);
+
+  SpringTable hold_down = *good.hold_down;
+  const Eigen::Index M = hold_down.ColumnIndex("M_Nm");
+  ASSERT_GE(hold_down.values.rows(), 3);
+  std::swap(hold_down.values(0, M), hold_down.values(1, M));
+  WriteSpringTable(dir_ / "tables/hold_down_ring.csv", hold_down);
+  expect_refused("hold-down non-monotone", "expected M_Nm non-increasing in phi_rad");
+  WriteSpringTable(dir_ / "tables/hold_down_ring.csv", *good.hold_down);
+
+  // Cut short at a line boundary: the "# rows:" line written with it says so.
+  std::ifstream in(dir_ / "tables/guide_ring_effective.csv");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string full = text.str();
+  full.erase(full.rfind('\n', full.size() - 2) + 1);
+  std::ofstream(dir_ / "tables/guide_ring_effective.csv") << full;
+  expect_refused("truncated", "but its '# rows:' line says");
+  WriteSpringTable(dir_ / "tables/guide_ring_effective.csv", *good.guide_ring);
+  EXPECT_NO_THROW(RunSimulateStage(installation_, Options(6, 2.6), dir_ / "out", log_));
+}
+
+// Issue 15: a reference run wrote 164 MB of 1 ms time series. By default a
+// row per 10 ms is written, plus each column's peak sample, so that no peak
+// of the samples is lost from the file; --full-timeseries writes them all.
+TEST_F(SimulateStageTest, TimeseriesIsWrittenEvery10MsWithEveryPeakUnlessFullIsAsked) {
+  SimulateOptions o = Options(6, 2.6);
+  o.output_interval_s = 1e-3;
+  o.write_plots = false;
+  const PassageSummary summary = RunSimulateStage(installation_, o, dir_ / "default", log_);
+  o.full_timeseries = true;
+  RunSimulateStage(installation_, o, dir_ / "full", log_);
+  const SpringTable thin = ReadTimeseries(dir_ / "default/timeseries.csv");
+  const SpringTable full = ReadTimeseries(dir_ / "full/timeseries.csv");
+  const auto every_10ms = static_cast<Eigen::Index>(std::floor(summary.duration_s / 0.01)) + 2;
+  EXPECT_GE(thin.values.rows(), every_10ms - 1);
+  EXPECT_LE(thin.values.rows(), every_10ms + static_cast<Eigen::Index>(thin.columns.size()));
+  EXPECT_EQ(full.values.rows(), static_cast<Eigen::Index>(std::floor(summary.duration_s / 1e-3 + 1e-9)) + 2);
+  EXPECT_LT(fs::file_size(dir_ / "default/timeseries.csv"), fs::file_size(dir_ / "full/timeseries.csv") / 6);
+  for (const char* name : {"MC_y_Nm", "C_z_N", "phi_rad", "Mb_AA_x_Nm", "guide_ring_F_h_N"}) {
+    EXPECT_EQ(thin.Column(name).cwiseAbs().maxCoeff(), full.Column(name).cwiseAbs().maxCoeff()) << name;
+  }
+  EXPECT_EQ(thin.values(thin.values.rows() - 1, 0), full.values(full.values.rows() - 1, 0));
+  SimulateOptions thin_options = o;
+  thin_options.full_timeseries = false;
+  EXPECT_NE(SimulateStageInputHash(installation_, o), SimulateStageInputHash(installation_, thin_options));
 }
 
 }  // namespace
