@@ -8,6 +8,7 @@
 #include "core/installation.h"
 #include "core/mass_properties.h"
 #include "pipeline/command.h"
+#include "pipeline/input_checks.h"
 
 namespace simchair {
 
@@ -18,6 +19,8 @@ Command RegisterCheckCommand(CLI::App& parent) {
   app->add_option("FILE", *file, kInstallationFileHelp)->required();
   return {app, [file](const Log& log) {
             const Installation inst = LoadInstallation(*file);
+            CheckStageInputs(inst);
+            for (const std::string& warning : inst.warnings) log.Warning(warning);
             const double deg = 180.0 / std::numbers::pi;
             if (log.level() == Log::Level::kQuiet) return 0;
             std::printf("%s: valid installation \"%s\", %zu load cases\n", file->c_str(), inst.name.c_str(),

@@ -23,9 +23,13 @@ Command RegisterRunCommand(CLI::App& parent) {
   app->add_flag("--force", args->options.force, "rerun every stage even if its inputs are unchanged");
   app->add_option("--jobs", args->options.jobs, "threads for the rubber models and the simulate runs (default: all cores)")
       ->check(CLI::NonNegativeNumber);
-  app->add_option("--speeds", args->options.speeds_m_per_s, "rope speeds to simulate, m/s (default: rope.speeds)")
-      ->check(CLI::PositiveNumber);
+  // Checked by RunEndToEnd against the modelled range, with a message of ours
+  // (CLI11's PositiveNumber named a 309-digit upper bound).
+  app->add_option("--speeds", args->options.speeds_m_per_s,
+                  "rope speeds to simulate, m/s, 0.2 .. 12 (default: rope.speeds)");
   app->add_option("--load-cases", args->options.load_case_ids, "load case ids to simulate (default: all)");
+  app->add_flag("--full-timeseries", args->options.full_timeseries,
+                "write every sample to each timeseries.csv (default: one row per 10 ms plus each column's peak)");
   return {app, [args](const Log& log) {
             const Installation inst = LoadInstallation(args->file);
             args->options.out_dir = args->out;

@@ -58,6 +58,7 @@ std::vector<double> SweepGrid::Point(std::size_t index) const {
 SweepGrid LoadSweepGrid(const fs::path& grid_file) {
   const toml::table root = ParseToml(grid_file);
   SweepGrid grid;
+  grid.file = grid_file;
   for (const auto& [key, node] : root) {
     if (key != "grid" && key != "run")
       throw InputError(grid_file.string() + ": " + std::string(key.str()) + ": unknown table, expected [grid] or [run]");
@@ -155,11 +156,34 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
   for (const std::string& name : SummaryPeakNames()) table.columns.push_back(name);
   ContentHash hash;
   hash.AddFile(base_file);
+  // Every point of the shard is made and validated in memory before anything
+  // is written or run: an error is the grid file's (a key the installation
+  // does not have, a value outside its range), not a generated file's.
+  const std::string grid_name = grid.file.empty() ? std::string("the sweep grid") : grid.file.string();
+  std::map<std::size_t, std::string> point_texts;
   for (std::size_t i = 0; i < points; ++i) {
     if (static_cast<int>(i % static_cast<std::size_t>(shard.count)) != shard.index - 1) continue;
+    std::string text;
+    try {
+      text = SweepPointInstallation(base_file, grid, i);
+      ParseInstallation(text, fs::absolute(base_file).lexically_normal());
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      for (const std::string& key : grid.keys)
+        if (message.find(key + ": unknown key") != std::string::npos)
+          throw InputError(grid_name + ": grid.\"" + key + "\": not a key of the installation " +
+                           base_file.string() + " (" + message + ")");
+      const std::vector<double> point = grid.Point(i);
+      std::ostringstream where;
+      for (std::size_t k = 0; k < grid.keys.size(); ++k) where << (k ? ", " : "") << grid.keys[k] << " = " << point[k];
+      throw InputError(grid_name + ": grid point " + std::to_string(i) + " (" + where.str() + "): " + message);
+    }
+    point_texts.emplace(i, std::move(text));
+  }
+  for (const auto& [i, text] : point_texts) {
     const fs::path point_dir = out_dir / "points" / ("point-" + std::to_string(i));
     const fs::path point_file = point_dir / "installation.toml";
-    WriteFileAtomically(point_file, SweepPointInstallation(base_file, grid, i));
+    WriteFileAtomically(point_file, text);
     const Installation inst = LoadInstallation(point_file);
     log.Progress("sweep", "point " + std::to_string(i + 1) + " of " + std::to_string(points));
     RunOptions options;

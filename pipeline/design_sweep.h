@@ -22,6 +22,7 @@
 namespace simchair {
 
 struct SweepGrid {
+  std::filesystem::path file;                  // the grid file, for messages (empty: built in code)
   std::vector<std::string> keys;               // dotted installation keys
   std::vector<std::vector<double>> values;     // per key
   std::vector<int> load_case_ids;              // empty: all

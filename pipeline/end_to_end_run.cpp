@@ -1,12 +1,18 @@
 #include "pipeline/end_to_end_run.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <sstream>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -15,10 +21,12 @@
 #include "characteristics/combine_stage.h"
 #include "characteristics/fit_liner_stage.h"
 #include "core/content_hash.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "dynamics/simulate_stage.h"
 #include "fe/ring_stage.h"
 #include "fe/rubber_stage.h"
+#include "pipeline/input_checks.h"
 #include "pipeline/peak_summary.h"
 #include "pipeline/report.h"
 #include "pipeline/stage_stamp.h"
@@ -84,7 +92,81 @@ StageOutcome RunStage(const std::string& stage, const fs::path& dir, const std::
   return {stage, false, stamp.elapsed_s};
 }
 
+std::string Now() {
+  const std::time_t now = std::time(nullptr);
+  char text[64];
+  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M:%S %Z", std::localtime(&now));
+  return text;
+}
+
+// An exclusive flock on DIR/.simchair-lock for the whole run: a second run
+// into the same directory says who holds it and waits for it to end (the
+// kernel drops the lock of a killed run).
+class RunDirectoryLock {
+ public:
+  RunDirectoryLock(const fs::path& dir, const Log& log) {
+    const fs::path file = dir / ".simchair-lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError(file.string() + ": cannot create the run directory's lock file");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      std::ifstream in(file);
+      std::string holder;
+      std::getline(in, holder);
+      log.Warning(dir.string() + " is in use by another run (" + (holder.empty() ? "unknown process" : holder) +
+                  "); waiting for it to finish");
+      while (::flock(fd_, LOCK_EX) != 0) {
+        if (errno != EINTR) throw InputError(file.string() + ": cannot lock the run directory");
+      }
+      log.Info("the other run has finished; going on");
+    }
+    char host[256] = "?";
+    ::gethostname(host, sizeof(host) - 1);
+    const std::string holder = "simchair run, pid " + std::to_string(static_cast<long>(::getpid())) + " on " + host +
+                               ", since " + Now() + "\n";
+    if (::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, holder.data(), holder.size(), 0) < 0) {
+      // The holder's description is for people only.
+    }
+  }
+  ~RunDirectoryLock() { ::close(fd_); }
+  RunDirectoryLock(const RunDirectoryLock&) = delete;
+  RunDirectoryLock& operator=(const RunDirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Temporary stage directories ("rubber.tmp.PID") of a run that was killed or
+// interrupted: nothing else writes there while we hold the lock.
+void RemoveLeftovers(const fs::path& out, const Log& log) {
+  for (const fs::path& dir : {out, out / "simulate"}) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> leftovers;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec))
+      if (entry.path().filename().string().find(".tmp.") != std::string::npos) leftovers.push_back(entry.path());
+    for (const fs::path& leftover : leftovers) {
+      fs::remove_all(leftover, ec);
+      log.Info("removed " + leftover.string() + ", left by an interrupted run");
+    }
+  }
+}
+
 }  // namespace
+
+void CheckRunFinished(const fs::path& dir) {
+  const fs::path marker = dir / kRunIncompleteFile;
+  if (fs::exists(marker)) {
+    std::ifstream in(marker);
+    std::string first, line, last;
+    std::getline(in, first);
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    throw InputError(dir.string() + ": its last run did not finish (" + marker.string() + ": " + first +
+                     (last.empty() ? "" : "; " + last) + "); rerun `simchair run` into it first");
+  }
+  if (!fs::exists(dir / "summary.csv"))
+    throw InputError(dir.string() + ": no summary.csv; expected the directory of a finished `simchair run`");
+}
 
 std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
   char name[64];
@@ -92,10 +174,54 @@ std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
   return name;
 }
 
+namespace {
+RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
+                     const std::vector<int>& ids, const std::vector<double>& speeds);
+}  // namespace
+
 RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& options, const Log& log) {
-  const auto start = std::chrono::steady_clock::now();
+  // Every choice is checked before any stage runs (the stages take a minute).
+  std::vector<int> ids = options.load_case_ids;
+  if (ids.empty())
+    for (const LoadCase& lc : installation.load_cases) ids.push_back(lc.id);
+  for (const int id : ids) installation.FindLoadCase(id);  // InputError naming the ids there are
+  const bool own_speeds = !options.speeds_m_per_s.empty();
+  const std::vector<double> speeds = own_speeds ? options.speeds_m_per_s : installation.rope.speeds_m_per_s;
+  if (speeds.empty()) throw InputError(installation.source.string() + ": no rope speeds to simulate");
+  for (const std::string& warning : installation.warnings) log.Warning(warning);
+  for (const double v : speeds)
+    if (own_speeds)
+      if (const std::string warning = CheckRopeSpeed(v, "--speeds"); !warning.empty()) log.Warning(warning);
+  CheckStageInputs(installation);
+
   const fs::path& out = options.out_dir;
   fs::create_directories(out);
+  const RunDirectoryLock lock(out, log);
+  RemoveLeftovers(out, log);
+  // From here until the summary is written, the directory holds no summary or
+  // report that could pass for this run's, and the marker says so.
+  const fs::path marker = out / kRunIncompleteFile;
+  WriteFileAtomically(marker, "run started " + Now() + " (pid " + std::to_string(static_cast<long>(::getpid())) +
+                                  ") for " + installation.source.string() +
+                                  "\nsummary.csv and report/ are written when every stage has succeeded; while "
+                                  "this file exists they are absent and `simchair compare` refuses the directory\n");
+  fs::remove(out / "summary.csv");
+  fs::remove_all(out / "report");
+  try {
+    RunOutcome outcome = RunStages(installation, options, log, ids, speeds);
+    fs::remove(marker);
+    return outcome;
+  } catch (const std::exception& e) {
+    std::ofstream(marker, std::ios::app) << "failed: " << e.what() << "\n";
+    throw;
+  }
+}
+
+namespace {
+RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
+                     const std::vector<int>& ids, const std::vector<double>& speeds) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path& out = options.out_dir;
   RunOutcome outcome;
   const StageContext context{options.force, options.stage_cache_dir, log};
   // One gnuplot for the ring, passage and report pictures of the run (a start
@@ -125,11 +251,6 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   // Simulate: every load case at every speed, on `jobs` threads. Each run has
   // its own directory and stamp; results are gathered in job order, so the
   // summary does not depend on the thread count.
-  std::vector<int> ids = options.load_case_ids;
-  if (ids.empty())
-    for (const LoadCase& lc : installation.load_cases) ids.push_back(lc.id);
-  const std::vector<double> speeds =
-      options.speeds_m_per_s.empty() ? installation.rope.speeds_m_per_s : options.speeds_m_per_s;
   struct Job {
     SimulateOptions options;
     fs::path dir;
@@ -142,12 +263,12 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
       plotted_speed = v;
   std::vector<Job> jobs;
   for (const int id : ids) {
-    installation.FindLoadCase(id);  // InputError for an unknown id before anything runs
     for (const double v : speeds) {
       Job job;
       job.options.load_case_id = id;
       job.options.speed_m_per_s = v;
       job.options.write_plots = v == plotted_speed;
+      job.options.full_timeseries = options.full_timeseries;
       job.options.plotter = &plotter;
       job.options.liner_table = out / "fit-liner" / "liner_moment.csv";
       job.options.hold_down_table = out / "combine" / "hold_down_ring.csv";
@@ -160,6 +281,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   fs::create_directories(out / "simulate");
   std::vector<StageOutcome> simulate_outcomes(jobs.size());
   std::vector<std::exception_ptr> failures(jobs.size());
+  std::vector<std::string> input_hashes(jobs.size());
   std::atomic<std::size_t> next{0}, done{0};
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t threads =
@@ -168,8 +290,8 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       try {
         const Job& job = jobs[i];
-        simulate_outcomes[i] = RunStage("simulate/" + job.name, job.dir,
-                                        SimulateStageInputHash(installation, job.options), context,
+        input_hashes[i] = SimulateStageInputHash(installation, job.options);
+        simulate_outcomes[i] = RunStage("simulate/" + job.name, job.dir, input_hashes[i], context,
                                         [&](const fs::path& dir) { RunSimulateStage(installation, job.options, dir, log); });
       } catch (...) {
         failures[i] = std::current_exception();
@@ -203,5 +325,6 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   log.Info(reused == outcome.stages.size() ? std::string("nothing changed: every stage reused; ") + line : line);
   return outcome;
 }
+}  // namespace
 
 }  // namespace simchair

@@ -27,6 +27,7 @@ struct RunOptions {
   std::vector<double> speeds_m_per_s; // empty: rope.speeds of the installation
   std::vector<int> load_case_ids;     // empty: every load case
   bool write_report = true;
+  bool full_timeseries = false;       // every sample in timeseries.csv (default: every 10 ms and the peaks)
   // Optional content-addressed store of stage results shared between runs
   // (a sweep's points): CACHE/<stage>/<input hash>/.
   std::filesystem::path stage_cache_dir;
@@ -44,7 +45,17 @@ struct RunOutcome {
   std::filesystem::path report_html;
 };
 
+// Checks every choice (load cases, speeds, sections) before any stage, then
+// takes the directory's lock (waiting for another run there), removes what an
+// interrupted run left, and marks the directory DIR/run-incomplete.txt with
+// summary.csv and report/ removed until every stage has succeeded; a failed
+// run leaves the marker with its error and the stages that did finish.
 RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& options, const Log& log);
+
+inline constexpr const char* kRunIncompleteFile = "run-incomplete.txt";
+
+// InputError unless `dir` holds a finished run: a summary.csv and no marker.
+void CheckRunFinished(const std::filesystem::path& dir);
 
 // The directory name of one simulate run, e.g. "lc6_v2.60".
 std::string SimulateRunName(int load_case_id, double speed_m_per_s);

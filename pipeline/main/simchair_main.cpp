@@ -2,15 +2,18 @@
 // around the bull wheel (Luger, SIMCHAIR). One executable, one subcommand per
 // stage: check, ring, rubber, fit-liner, combine, simulate, run, compare, sweep.
 #include <malloc.h>
+#include <signal.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "core/error.h"
@@ -39,6 +42,29 @@ void BackTheHeapWithHugePages() {
     if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
   }
   std::free(probe);
+}
+
+// Ctrl-C (SIGINT) or a kill (SIGTERM, SIGHUP) ends the process at once with
+// one line saying so: a stage's temporary directory ("rubber.tmp.PID") is
+// what is left, and the next `simchair run` into the directory removes it.
+// Only write(2) and _exit here (async-signal-safe).
+char interrupted_message[256] = "simchair: interrupted\n";
+
+void OnInterrupt(int signal_number) {
+  const ssize_t written = ::write(STDERR_FILENO, interrupted_message, std::strlen(interrupted_message));
+  (void)written;
+  ::_exit(128 + signal_number);
+}
+
+void ReportInterrupts(const std::string& command) {
+  const std::string message = "\nsimchair " + command +
+                              ": interrupted; no stage that was running wrote its results (the next `simchair run` "
+                              "removes what it left)\n";
+  std::strncpy(interrupted_message, message.c_str(), sizeof(interrupted_message) - 1);
+  struct sigaction action {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(signal_number, &action, nullptr);
 }
 
 }  // namespace
@@ -77,6 +103,7 @@ int main(int argc, char** argv) {
   const Log log(quiet ? Log::Level::kQuiet : verbose ? Log::Level::kVerbose : Log::Level::kNormal);
   for (const Command& command : commands) {
     if (!command.app->parsed()) continue;
+    ReportInterrupts(command.app->get_name());
     try {
       return command.run(log);
     } catch (const InputError& e) {
