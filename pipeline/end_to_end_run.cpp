@@ -309,12 +309,17 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
 
   std::vector<SummaryRow> rows;
   ContentHash summary_hash;
-  for (const Job& job : jobs) {
-    rows.push_back(ReadSummaryRow(job.dir / "summary.json"));
-    summary_hash.AddFile(job.dir / "summary.json");
+  // The summary's hash is of its inputs (each passage's input hash), not of
+  // the summary.json files: those hold compute times, and two correct runs
+  // must give the same summary.csv byte for byte.
+  summary_hash.Add("simchair run summary");
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    rows.push_back(ReadSummaryRow(jobs[i].dir / "summary.json"));
+    summary_hash.Add(input_hashes[i]);
   }
   outcome.summary_csv = out / "summary.csv";
-  WriteSpringTable(outcome.summary_csv, SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex())));
+  WriteSpringTable(outcome.summary_csv, SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex())),
+                   kSummarySignificantDigits);
   if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, plotter);
 
   const std::size_t reused = static_cast<std::size_t>(

@@ -40,10 +40,12 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
   for (const std::string& name : SummaryPeakNames()) {
     if (name == "phi_min_rad" || name == "phi_max_rad") {
       row.peaks.push_back(entry(j.value(name, nlohmann::json::object()), name));
-    } else if (name == "hold_down_M_Nm") {
-      row.peaks.push_back(entry(j.value("peak_hold_down_moment_Nm", nlohmann::json::object()), "peak_hold_down_moment_Nm"));
-    } else if (name == "guide_ring_F_N") {
-      row.peaks.push_back(entry(j.value("peak_guide_ring_force_N", nlohmann::json::object()), "peak_guide_ring_force_N"));
+    } else if (name == "hold_down_M_Nm" || name == "guide_ring_F_N") {
+      const std::string key = name == "hold_down_M_Nm" ? "peak_hold_down_moment_Nm" : "peak_guide_ring_force_N";
+      PeakEntry peak = entry(j.value(key, nlohmann::json::object()), key);
+      // A ring never touched has no peak: phase 0, "no contact" (was 0 at 0 s "before").
+      if (peak.value == 0.0) peak = {0.0, 0.0, kNoContactPhase};
+      row.peaks.push_back(peak);
     } else {
       const nlohmann::json peaks = j.value("peaks", nlohmann::json::object());
       if (!peaks.contains(name)) throw InputError(summary_json.string() + ": peaks." + name + " missing");
@@ -56,7 +58,12 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
 SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadata& metadata) {
   SpringTable table;
   table.metadata = metadata;
-  table.metadata.entries.push_back({"phase", "1 = straight rope before the wheel, 2 = on the wheel, 3 = after"});
+  table.metadata.entries.push_back(
+      {"phase", "1 = straight rope before the wheel, 2 = on the wheel, 3 = after; 0 = no contact (a ring never "
+                "touched: value and time 0)"});
+  table.metadata.entries.push_back(
+      {"significant_digits", std::to_string(kSummarySignificantDigits) + " (the integrator's relative tolerance is "
+                             "1e-7; summary.json has every peak exactly)"});
   table.metadata.entries.push_back({"peaks", "signed value of largest magnitude; C, A in body-1 axes, N, Q, T, Mb at A-A"});
   table.columns = {"load_case_id", "speed_m_per_s"};
   for (const std::string& name : SummaryPeakNames()) {

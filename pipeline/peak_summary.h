@@ -4,7 +4,8 @@
 //
 // Columns: load_case_id, speed_m_per_s, then for every peak P in
 // SummaryPeakNames(): P (the signed value of largest magnitude), P_t_s (when)
-// and P_phase (1 = straight before, 2 = on the wheel, 3 = straight after).
+// and P_phase (1 = straight before, 2 = on the wheel, 3 = straight after,
+// 0 = no contact: a ring that was never touched).
 #pragma once
 
 #include <filesystem>
@@ -18,6 +19,14 @@ namespace simchair {
 // The peaks of summary.csv (units in the names): |C|, the joint moments, the
 // section forces at A-A, the ring loads, the extreme side swing.
 const std::vector<std::string>& SummaryPeakNames();
+
+// Phase of a ring peak that never happened (the ring was not touched).
+inline constexpr int kNoContactPhase = 0;
+
+// summary.csv's digits: as many as a peak has (the integrator's relative
+// tolerance is 1e-7), so that times on the 1 ms output grid read 4.201, not
+// 4.2010000000000005; summary.json keeps every peak to the last bit.
+inline constexpr int kSummarySignificantDigits = 7;
 
 struct PeakEntry {
   double value = 0.0;

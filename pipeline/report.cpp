@@ -133,7 +133,14 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
        << "body{font-family:sans-serif;margin:2em;max-width:1400px}figure{display:inline-block;margin:0.5em;"
           "vertical-align:top}img{width:640px;max-width:100%;border:1px solid #ccc}table{border-collapse:collapse;font-size:0.8em}"
           "td,th{border:1px solid #bbb;padding:2px 5px;text-align:right}tr.worst{background:#fdd;font-weight:bold}"
-          "pre{background:#f6f6f6;padding:1em;overflow:auto;font-size:0.8em}.note{color:#666}\n"
+          "pre{background:#f6f6f6;padding:1em;overflow:auto;font-size:0.8em}.note{color:#666}"
+          // The peak table is wider than a 1400 px window: it scrolls inside
+          // its box, with the key columns (load case, speed) kept in view.
+          ".wide{overflow-x:auto;max-width:100%}#peaks th,#peaks td{white-space:nowrap}"
+          "#peaks th:nth-child(-n+2),#peaks td:nth-child(-n+2){position:sticky;background:#fff;z-index:1;"
+          "box-sizing:border-box;width:4em;min-width:4em;max-width:4em}"
+          "#peaks th:nth-child(1),#peaks td:nth-child(1){left:0}#peaks th:nth-child(2),#peaks td:nth-child(2){left:4em}"
+          "#peaks tr.worst td{background:#fdd}td.none{color:#888}\n"
        << "</style></head><body>\n";
   html << "<h1>simchair report: " << Escape(installation.name) << "</h1>\n";
   html << "<p>Dynamic loads on the rope grip of a fixed-grip chair passing around the bull wheel (after Luger, "
@@ -142,18 +149,23 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   html << "<h2>Peak loads</h2>\n<p>Signed value of largest magnitude per run; time and phase in the passage below "
           "each value. Joint C: force and moment of body 1 (grip) on body 2 (hanger), body-1 axes. A-A: section "
           "forces of the grip. The worst case (largest |M_C|) is marked.</p>\n";
-  html << "<table id=\"peaks\"><thead><tr><th>load_case_id</th><th>speed_m_per_s</th>";
+  html << "<div class=\"wide\"><table id=\"peaks\"><thead><tr><th title=\"load_case_id\">LC</th>"
+          "<th title=\"speed_m_per_s\">v m/s</th>";
   for (const std::string& n : names) html << "<th>" << Escape(n) << "</th>";
   html << "</tr></thead><tbody>\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
     html << "<tr" << (r == worst ? " class=\"worst\" title=\"worst case\"" : "") << "><td>" << rows[r].load_case_id
          << "</td><td>" << Number(rows[r].speed_m_per_s) << "</td>";
-    for (const PeakEntry& p : rows[r].peaks)
-      html << "<td data-value=\"" << Number(p.value) << "\">" << Number(p.value) << "<br><small>" << Number(p.t_s)
-           << " s, " << PhaseName(p.phase) << "</small></td>";
+    for (const PeakEntry& p : rows[r].peaks) {
+      if (p.phase == kNoContactPhase)
+        html << "<td data-value=\"0\" class=\"none\">no contact</td>";
+      else
+        html << "<td data-value=\"" << Number(p.value) << "\">" << Number(p.value) << "<br><small>" << Number(p.t_s)
+             << " s, " << PhaseName(p.phase) << "</small></td>";
+    }
     html << "</tr>\n";
   }
-  html << "</tbody></table>\n" << Figures(report_dir);
+  html << "</tbody></table></div>\n" << Figures(report_dir);
 
   html << "<h2>Characteristic curves</h2>\n";
   html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << Figures(run_dir / "fit-liner");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <unistd.h>
 
 #include "pipeline/peak_summary.h"
@@ -92,10 +93,28 @@ TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
       else if (names[p] == "hold_down_M_Nm") peak = &j.at("peak_hold_down_moment_Nm");
       else if (names[p] == "guide_ring_F_N") peak = &j.at("peak_guide_ring_force_N");
       else peak = &j.at("peaks").at(names[p]);
-      // Both are shortest round-trip decimal forms of the same double: exact.
-      EXPECT_EQ(row.peaks[p].value, peak->at("value").get<double>()) << name << " " << names[p];
-      EXPECT_EQ(row.peaks[p].t_s, peak->at("t_s").get<double>()) << name << " " << names[p];
+      // summary.csv has 7 significant digits (issue 15: 17 were noise), the
+      // JSON every bit. A ring never touched reads phase 0, "no contact".
+      const double value = peak->at("value").get<double>(), t = peak->at("t_s").get<double>();
+      EXPECT_NEAR(row.peaks[p].value, value, 5e-7 * std::abs(value)) << name << " " << names[p];
+      if (value == 0.0 && (names[p] == "hold_down_M_Nm" || names[p] == "guide_ring_F_N")) {
+        EXPECT_EQ(row.peaks[p].phase, kNoContactPhase) << name << " " << names[p];
+      } else {
+        EXPECT_NEAR(row.peaks[p].t_s, t, 5e-7 * t) << name << " " << names[p];
+        EXPECT_EQ(row.peaks[p].phase, peak->at("phase").get<int>()) << name << " " << names[p];
+      }
     }
+  }
+  // No number in summary.csv carries more than 7 significant digits.
+  std::string text;  // the data rows (the metadata holds a hex hash)
+  std::istringstream lines(ReadText(root_ / "out" / "summary.csv"));
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty() && line[0] != '#') text += line + "\n";
+  static const std::regex long_number(R"([0-9]\.?[0-9]{7,})");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), long_number); it != std::sregex_iterator(); ++it) {
+    std::string digits = std::regex_replace(it->str(), std::regex(R"(\.)"), "");
+    digits.erase(0, digits.find_first_not_of('0'));  // leading zeros are not significant
+    EXPECT_LE(digits.size(), 7u) << it->str();
   }
 }
 
@@ -106,6 +125,15 @@ TEST_F(EndToEnd, ReportTableEqualsSummaryCsv) {
   EXPECT_THAT(html, Not(HasSubstr("http://")));  // self-contained
   EXPECT_THAT(html, Not(HasSubstr("https://")));
   EXPECT_THAT(html, HasSubstr("class=\"worst\""));
+  // Issue 15: the peak table scrolls in its box with the load case and speed
+  // columns kept in view; a ring never touched reads "no contact".
+  EXPECT_THAT(html, HasSubstr("<div class=\"wide\"><table id=\"peaks\">"));
+  EXPECT_THAT(html, HasSubstr("position:sticky"));
+  bool any_no_contact = false;
+  for (const SummaryRow& row : rows)
+    for (const PeakEntry& p : row.peaks) any_no_contact = any_no_contact || p.phase == kNoContactPhase;
+  if (any_no_contact) EXPECT_THAT(html, HasSubstr(">no contact</td>"));
+  EXPECT_THAT(html, Not(HasSubstr("<small>0 s, before</small>")));
   std::vector<double> cells;
   static const std::regex pattern(R"re(data-value="([^"]+)")re");
   for (auto it = std::sregex_iterator(html.begin(), html.end(), pattern); it != std::sregex_iterator(); ++it)
@@ -189,6 +217,10 @@ TEST_F(EndToEnd, ForceRerunsAllAndJobsDoNotChangeResults) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t r = 0; r < a.size(); ++r)
     for (std::size_t p = 0; p < a[r].peaks.size(); ++p) EXPECT_EQ(a[r].peaks[p].value, b[r].peaks[p].value);
+  // Issue 15: summary.csv's input_hash followed each summary.json's
+  // compute_time_s, so two correct runs never matched byte for byte.
+  EXPECT_EQ(ReadText(root_ / "out" / "summary.csv"), ReadText(serial / "summary.csv"));
+  EXPECT_FALSE(fs::exists(serial / "run-incomplete.txt"));
 }
 
 TEST_F(EndToEnd, ReportOpensInHeadlessChromium) {
