@@ -214,6 +214,28 @@ TEST_F(RunDirectory, AnInterruptedRunSaysSoAndTheNextRunCleansUp) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
+// The rubber stage's progress (model, increment, depth) is shown on a
+// terminal, one line rewritten in place, and not written to a log or pipe.
+TEST_F(RunDirectory, RubberProgressOnATerminalOnly) {
+  if (RunShell("command -v script").exit_code != 0) GTEST_SKIP() << "script(1) is not installed";
+  // Tiny models (two increments, one cushion approach): the progress, not the rubber, is tested.
+  const fs::path file = Design(
+      "design", {{"contact_element_size = 0.005, depth_increments = 5", "contact_element_size = 0.0125, "
+                                                                         "depth_increments = 2"},
+                 {"model = { element_size = 0.01, contact_element_size = 0.004, depth_increments = 5 }",
+                  "approach_offsets = [0.0]\nmodel = { element_size = 0.02, contact_element_size = 0.01, "
+                  "depth_increments = 2 }"}});
+  const auto tty = RunShell(Concat("script -qec \"'", SIMCHAIR_BINARY, "' rubber '", file.string(), "' --out '",
+                                   (root_ / "tty").string(), "' --jobs 1\" /dev/null"));
+  EXPECT_EQ(tty.exit_code, 0) << tty.output;
+  EXPECT_THAT(tty.output, AllOf(HasSubstr("hold_down_insert: increment 1/2, depth"),
+                                HasSubstr("guide_ring_cushion_offset_0: increment 2/2"), HasSubstr("\r\033[K")));
+  const auto piped = RunSimchair(Concat("rubber ", file, " --out ", root_ / "piped", " --jobs 1"));
+  EXPECT_EQ(piped.exit_code, 0) << piped.output;
+  EXPECT_THAT(piped.output, AllOf(HasSubstr("rubber: hold_down_insert"), Not(HasSubstr("increment")),
+                                  Not(HasSubstr("\033[K"))));
+}
+
 // An unknown grid key was reported against points/point-0/installation.toml,
 // and that file was left behind.
 TEST_F(RunDirectory, SweepNamesAnUnknownGridKeyAgainstTheGridFile) {
