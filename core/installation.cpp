@@ -19,6 +19,8 @@ namespace simchair {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+// Default [bull_wheel.entry] transition_length: the reference's grip jaw length.
+constexpr double kDefaultTransitionLength_m = 0.30;
 
 std::string Describe(const toml::node& node) {
   std::ostringstream os;
@@ -287,10 +289,25 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
     TableReader entry = r.Sub("entry");
     inst.bull_wheel.entry_lift_m = entry.Number("lift", Sign::kNonNegative);
     inst.bull_wheel.entry_ramp_length_m = entry.Number("ramp_length", Sign::kPositive);
+    const std::string switch_name = entry.Has("switch") ? entry.String("switch") : "momentum";
+    if (switch_name == "momentum") inst.bull_wheel.entry_switch = BullWheelParameters::Switch::kMomentum;
+    else if (switch_name == "paper") inst.bull_wheel.entry_switch = BullWheelParameters::Switch::kPaper;
+    else entry.Fail("switch", "got \"" + switch_name + "\", expected \"momentum\" or \"paper\"");
+    // The paper's switch is sudden by definition: without the key its transition is 0.
+    const bool paper = inst.bull_wheel.entry_switch == BullWheelParameters::Switch::kPaper;
+    inst.bull_wheel.entry_transition_length_m =
+        entry.NumberOr("transition_length", paper ? 0.0 : kDefaultTransitionLength_m, Sign::kNonNegative);
+    if (paper && inst.bull_wheel.entry_transition_length_m > 0.0)
+      entry.Fail("transition_length", "got " + Format(inst.bull_wheel.entry_transition_length_m) +
+                                          " m with switch = \"paper\": the paper's switch is sudden, expected 0 "
+                                          "(or switch = \"momentum\" for a finite transition)");
     const double arc_m = inst.bull_wheel.rope_radius_m * inst.bull_wheel.wrap_angle_rad;
     if (2.0 * inst.bull_wheel.entry_ramp_length_m > arc_m)
       entry.Fail("ramp_length", "got " + Format(inst.bull_wheel.entry_ramp_length_m) +
                                     " m, expected at most half the arc on the wheel (" + Format(arc_m / 2) + " m)");
+    if (inst.bull_wheel.entry_transition_length_m > arc_m)
+      entry.Fail("transition_length", "got " + Format(inst.bull_wheel.entry_transition_length_m) +
+                                          " m, expected at most the arc on the wheel (" + Format(arc_m) + " m)");
     entry.Finish();
     r.Finish();
   }
@@ -429,6 +446,14 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
       sim.relative_tolerance = r->NumberOr("relative_tolerance", sim.relative_tolerance, Sign::kPositive);
       sim.absolute_tolerance = r->NumberOr("absolute_tolerance", sim.absolute_tolerance, Sign::kPositive);
       sim.output_interval_s = r->NumberOr("output_interval", sim.output_interval_s, Sign::kPositive);
+      if (r->Has("initial_state")) {
+        const std::string state = r->String("initial_state");
+        if (state == "entry") sim.initial_state = SimulationControls::InitialState::kEntry;
+        else if (state == "start") sim.initial_state = SimulationControls::InitialState::kStart;
+        else r->Fail("initial_state", "got \"" + state + "\", expected \"entry\" or \"start\"");
+      }
+      sim.entry_swing_phases =
+          r->IntegerOr("entry_swing_phases", 0, 0, SimulationControls::kMaxEntrySwingPhases);
       r->Finish();
     }
   }

@@ -34,6 +34,15 @@ struct BullWheelParameters {
   double straight_after_m = 0.0;            // phase 3 length
   double entry_lift_m = 0.0;                // intended outward movement of A (paper Fig. 4)
   double entry_ramp_length_m = 0.0;         // travel over which it builds up / decays
+  // Entry and exit of the accompanying frame K0 (docs/dynamics.md "Entry and
+  // exit"): K0 takes the heading of the chord of the rope path over this
+  // length centred on A; 0 = the sudden switch of Omega.
+  double entry_transition_length_m = 0.0;
+  // At a sudden switch (transition length 0): kMomentum keeps the generalized
+  // momenta dT/dq' continuous (the limit of a finite transition); kPaper keeps
+  // the rates q' continuous (the paper's SIMCHAIR; an impulse no spring can give).
+  enum class Switch { kMomentum, kPaper };
+  Switch entry_switch = Switch::kMomentum;
 };
 
 struct LinerParameters {
@@ -151,6 +160,13 @@ struct SimulationControls {                 // extension table [simulation]
   double relative_tolerance = 0.0;
   double absolute_tolerance = 0.0;
   double output_interval_s = 0.0;
+  // Where the load case's phi0 (and zero rates) holds: kEntry at the instant
+  // the chair reaches the wheel (the start of the entry transition), phase 1
+  // computed backwards from there; kStart at the start of phase 1.
+  enum class InitialState { kEntry, kStart };
+  InitialState initial_state = InitialState::kEntry;
+  int entry_swing_phases = 0;               // 0: off; N: envelope over N phases of the entry swing
+  static constexpr int kMaxEntrySwingPhases = 360;
 };
 
 struct Installation {

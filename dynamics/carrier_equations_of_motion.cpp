@@ -57,6 +57,13 @@ double MechanicalEnergy_J(const CarrierModel& model, const CarrierKinematics& k,
   return kinetic + potential;
 }
 
+Eigen::Vector3d GeneralizedMomenta(const CarrierMassModel& mass, const CarrierKinematics& k) {
+  const Eigen::Matrix3d I1_0 = InertiaInK0(k.body1.R_0_i, mass.I_G1_1);
+  const Eigen::Matrix3d I2_0 = InertiaInK0(k.body2.R_0_i, mass.I_G2_2);
+  return mass.grip_mass_kg * k.G1.J_0.transpose() * k.G1.v_0 + k.body1.J_0.transpose() * (I1_0 * k.body1.w_0) +
+         mass.body2_mass_kg * k.G2.J_0.transpose() * k.G2.v_0 + k.body2.J_0.transpose() * (I2_0 * k.body2.w_0);
+}
+
 double StaticChi_rad(const CarrierGeometry& geometry, double phi_rad, double beta_rad) {
   // Body 2's potential about the pin: V(chi) ~ g1 . Rx(chi) p with p = p_CG2_2
   // and g1 = R_0_1^T z0 = c B + s A; its minimum is at chi = atan2(-A, -B).

@@ -66,6 +66,11 @@ CarrierEvaluation EvaluateCarrier(const CarrierModel& model, const AccompanyingF
 double MechanicalEnergy_J(const CarrierModel& model, const CarrierKinematics& kinematics,
                           const Eigen::Vector3d& v_A_0);
 
+// Generalized momenta p = dT/dq' = sum m J_T^T v_G + J_R^T I w, T the kinetic
+// energy in the ground frame (v_G, w inertial: the kinematics' v_0, w_0).
+// Affine in q' with slope M(q): the sudden switch keeps p continuous.
+Eigen::Vector3d GeneralizedMomenta(const CarrierMassModel& mass, const CarrierKinematics& kinematics);
+
 // Inertia tensor of body i in K0 axes.
 inline Eigen::Matrix3d InertiaInK0(const Eigen::Matrix3d& R_0_i, const Eigen::Matrix3d& I_i) {
   return R_0_i * I_i * R_0_i.transpose();

@@ -1,5 +1,6 @@
 #include "dynamics/passage_integrator.h"
 
+#include <Eigen/Cholesky>
 #include <array>
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/util/odeint_error.hpp>
@@ -132,71 +133,171 @@ PassageSample EvaluateSample(const CarrierModel& model, const BullWheelPath& pat
   return s;
 }
 
-PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& path, const Eigen::Vector3d& q0,
-                               const Eigen::Vector3d& q_dot0, const IntegratorSettings& settings) {
-  if (!(settings.relative_tolerance > 0.0) || !(settings.absolute_tolerance > 0.0)) {
-    throw InputError("simulation tolerances must be positive (relative " + std::to_string(settings.relative_tolerance) +
-                     ", absolute " + std::to_string(settings.absolute_tolerance) + ")");
-  }
-  if (!(settings.output_interval_s > 0.0)) {
-    throw InputError("output interval = " + std::to_string(settings.output_interval_s) + " s: expected > 0");
-  }
-  PassageResult result;
-  IntegratorStatistics& stats = result.statistics;
-  State x{q0(0), q0(1), q0(2), q_dot0(0), q_dot0(1), q_dot0(2)};
-  if (!AllFinite(x)) throw InputError("initial state is not finite");
+namespace {
 
-  const double dt_out = settings.output_interval_s;
-  long next_sample = 0;  // index k of the next sample time k * dt_out
-  const double t_final = path.duration_s();
-  auto sample_time = [dt_out](long k) { return static_cast<double>(k) * dt_out; };
-  result.samples.reserve(static_cast<size_t>(t_final / dt_out) + 2);
-  result.boundary_samples.reserve(4 * path.segments().size() + 16);
+// The reversed ODE on a phase-1 segment, tau = t_start - t: dy/dtau = -f(y, t).
+struct ReversedSegmentOde {
+  SegmentOde forward;
+  double t_start;
+  void operator()(const State& y, State& dydtau, double tau) const {
+    forward(y, dydtau, t_start - tau);
+    for (double& v : dydtau) v = -v;
+  }
+};
 
-  auto emit = [&](const PathSegment& segment, const ContactState& contact, double t, const State& state,
-                  std::vector<PassageSample>* into) {
-    ++stats.sample_evaluations;
-    into->push_back(EvaluateSample(model, path, segment, contact, t, Positions(state), Rates(state)));
-    const PassageSample& s = into->back();
-    if (!s.joint.C_1.allFinite() || !s.joint.MC_1.allFinite() || !s.q_ddot.allFinite()) {
-      throw SolverError("non-finite joint force at t = " + std::to_string(t) + " s");
+// One passage being integrated: the shared state of the forward and backward
+// sweeps (samples, contact intervals, statistics) and their steps.
+class PassageRun {
+ public:
+  PassageRun(const CarrierModel& model, const BullWheelPath& path, const IntegratorSettings& settings)
+      : model_(model), path_(path), settings_(settings), open_contact_{-1, -1} {
+    result_.samples.reserve(static_cast<size_t>(path.duration_s() / settings.output_interval_s) + 2);
+    result_.boundary_samples.reserve(4 * path.segments().size() + 16);
+  }
+
+  // Phase 1 before t_start, backwards (no ring acts there).
+  void Backward(double t_start, const State& x_start);
+  // Every segment after t_start, forwards.
+  void Forward(double t_start, State x);
+  PassageResult Finish();
+
+ private:
+  double SampleTime(long k) const { return static_cast<double>(k) * settings_.output_interval_s; }
+  void Emit(const PathSegment& segment, const ContactState& contact, double t, const State& state,
+            std::vector<PassageSample>* into);
+  void Open(Ring ring, double t);
+  void Close(Ring ring, double t);
+  void ApplySuddenSwitch(const PathSegment& previous, const PathSegment& segment, State* x);
+
+  const CarrierModel& model_;
+  const BullWheelPath& path_;
+  const IntegratorSettings& settings_;
+  PassageResult result_;
+  long next_sample_ = 0;  // index k of the next forward sample time k * dt_out
+  double dt_ = 0.0;
+  int open_contact_[2];   // index into result_.contacts of the open interval per ring
+  State x_final_{};
+};
+
+void PassageRun::Emit(const PathSegment& segment, const ContactState& contact, double t, const State& state,
+                      std::vector<PassageSample>* into) {
+  ++result_.statistics.sample_evaluations;
+  into->push_back(EvaluateSample(model_, path_, segment, contact, t, Positions(state), Rates(state)));
+  const PassageSample& s = into->back();
+  if (!s.joint.C_1.allFinite() || !s.joint.MC_1.allFinite() || !s.q_ddot.allFinite()) {
+    throw SolverError("non-finite joint force at t = " + std::to_string(t) + " s");
+  }
+}
+
+void PassageRun::Open(Ring ring, double t) {
+  // A contact that goes on across a segment boundary (a lift ramp's end) is one interval.
+  std::vector<ContactInterval>& contacts = result_.contacts;
+  for (int i = static_cast<int>(contacts.size()) - 1; i >= 0; --i) {
+    if (contacts[i].ring != ring) continue;
+    if (contacts[i].t_off_s == t) {
+      open_contact_[static_cast<int>(ring)] = i;
+      return;
     }
-  };
+    break;
+  }
+  open_contact_[static_cast<int>(ring)] = static_cast<int>(contacts.size());
+  contacts.push_back({ring, t, t});
+}
 
-  double dt = settings.initial_step_s;
-  std::vector<int> open_contact(2, -1);  // index into result.contacts of the open interval per ring
-  for (const PathSegment& segment : path.segments()) {
-    const double t_begin = segment.t_begin_s;
-    const double t_end = segment.t_end_s;
-    EventValues g_old = EvaluateEvents(model, segment, x);
-    ContactState contact = ContactFromEvents(g_old);
-    auto open = [&](Ring ring, double t) {
-      // A contact that goes on across a segment boundary (a lift ramp's end) is one interval.
-      for (int i = static_cast<int>(result.contacts.size()) - 1; i >= 0; --i) {
-        if (result.contacts[i].ring != ring) continue;
-        if (result.contacts[i].t_off_s == t) {
-          open_contact[static_cast<int>(ring)] = i;
-          return;
-        }
-        break;
+void PassageRun::Close(Ring ring, double t) {
+  int& index = open_contact_[static_cast<int>(ring)];
+  if (index >= 0) result_.contacts[index].t_off_s = t;
+  index = -1;
+}
+
+void PassageRun::ApplySuddenSwitch(const PathSegment& previous, const PathSegment& segment, State* x) {
+  if (!segment.frame_rate_jumps_at_begin || settings_.sudden_switch != SuddenSwitch::kMomentum) return;
+  const double t = segment.t_begin_s;
+  const Eigen::Vector3d q_dot_before = Rates(*x);
+  const Eigen::Vector3d q_dot_after = RatesAfterMomentumSwitch(model_, path_.StateAt(previous, t),
+                                                               path_.StateAt(segment, t), Positions(*x), q_dot_before);
+  for (int i = 0; i < 3; ++i) (*x)[3 + i] = q_dot_after(i);
+  result_.rate_jumps.push_back({t, q_dot_before, q_dot_after});
+}
+
+void PassageRun::Backward(double t_start, const State& x_start) {
+  const double dt_out = settings_.output_interval_s;
+  std::vector<PassageSample> samples, boundaries;  // in reverse time order
+  long k = static_cast<long>(std::ceil(t_start / dt_out - 1e-9)) - 1;  // the last grid time before t_start
+  State y = x_start;
+  const std::vector<PathSegment>& segments = path_.segments();
+  for (auto it = segments.rbegin(); it != segments.rend(); ++it) {
+    const PathSegment& segment = *it;
+    if (segment.t_begin_s >= t_start) continue;
+    const double t_hi = std::min(segment.t_end_s, t_start), t_lo = segment.t_begin_s;
+    Emit(segment, ContactState{}, t_hi, y, &boundaries);
+    auto dense = odeint::make_dense_output(settings_.absolute_tolerance, settings_.relative_tolerance,
+                                           settings_.max_step_s, odeint::runge_kutta_dopri5<State>());
+    ReversedSegmentOde ode{SegmentOde{&model_, &path_, &segment, ContactState{}, &result_.statistics.rhs_evaluations},
+                           t_start};
+    const double tau_end = t_start - t_lo;
+    double tau = t_start - t_hi;
+    dense.initialize(y, tau, std::min(settings_.initial_step_s, tau_end - tau));
+    while (tau < tau_end) {
+      std::pair<double, double> step;
+      try {
+        step = dense.do_step(ode);
+      } catch (const odeint::odeint_error& e) {
+        std::ostringstream message;
+        message << "Dormand-Prince step size control failed at t = " << t_start - tau << " s, backwards ("
+                << e.what() << ")";
+        throw SolverError(message.str());
       }
-      open_contact[static_cast<int>(ring)] = static_cast<int>(result.contacts.size());
-      result.contacts.push_back({ring, t, t});
-    };
-    auto close = [&](Ring ring, double t) {
-      int& index = open_contact[static_cast<int>(ring)];
-      if (index >= 0) result.contacts[index].t_off_s = t;
-      index = -1;
-    };
-    if (contact.hold_down) open(Ring::kHoldDown, t_begin);
-    if (contact.guide_ring) open(Ring::kGuideRing, t_begin);
-    CheckTablesCover(model, segment, contact, x, t_begin);
-    emit(segment, contact, t_begin, x, &result.boundary_samples);
+      if (++result_.statistics.accepted_steps > settings_.max_steps) {
+        throw SolverError("more than " + std::to_string(settings_.max_steps) + " steps; the motion is too stiff");
+      }
+      if (!AllFinite(dense.current_state())) {
+        throw SolverError("the state became non-finite at t = " + std::to_string(t_start - step.second) + " s");
+      }
+      const double tau_stop = std::min(step.second, tau_end);
+      while (k >= 0 && t_start - SampleTime(k) <= tau_stop + 1e-12 * dt_out) {
+        Emit(segment, ContactState{}, SampleTime(k), StateAt(dense, std::min(t_start - SampleTime(k), tau_stop)),
+             &samples);
+        --k;
+      }
+      y = step.second <= tau_end ? dense.current_state() : StateAt(dense, tau_stop);
+      tau = tau_stop;
+    }
+    Emit(segment, ContactState{}, t_lo, y, &boundaries);
+    ++result_.statistics.restarts;
+  }
+  // Forward order, before everything the forward sweep adds.
+  result_.samples.insert(result_.samples.begin(), samples.rbegin(), samples.rend());
+  result_.boundary_samples.insert(result_.boundary_samples.begin(), boundaries.rbegin(), boundaries.rend());
+}
 
-    auto dense = odeint::make_dense_output(settings.absolute_tolerance, settings.relative_tolerance, settings.max_step_s,
-                                           odeint::runge_kutta_dopri5<State>());
-    SegmentOde ode{&model, &path, &segment, contact, &stats.rhs_evaluations};
-    dense.initialize(x, t_begin, std::min(dt, t_end - t_begin));
+void PassageRun::Forward(double t_start, State x) {
+  const double dt_out = settings_.output_interval_s;
+  const double t_final = path_.duration_s();
+  next_sample_ = static_cast<long>(std::ceil(t_start / dt_out - 1e-9));
+  if (next_sample_ < 0) next_sample_ = 0;
+  dt_ = settings_.initial_step_s;
+  const PathSegment* previous = nullptr;
+  for (const PathSegment& segment : path_.segments()) {
+    if (segment.t_end_s <= t_start) {
+      previous = &segment;
+      continue;
+    }
+    if (previous != nullptr && segment.t_begin_s >= t_start) ApplySuddenSwitch(*previous, segment, &x);
+    previous = &segment;
+    const double t_begin = std::max(segment.t_begin_s, t_start);
+    const double t_end = segment.t_end_s;
+    EventValues g_old = EvaluateEvents(model_, segment, x);
+    ContactState contact = ContactFromEvents(g_old);
+    if (contact.hold_down) Open(Ring::kHoldDown, t_begin);
+    if (contact.guide_ring) Open(Ring::kGuideRing, t_begin);
+    CheckTablesCover(model_, segment, contact, x, t_begin);
+    Emit(segment, contact, t_begin, x, &result_.boundary_samples);
+
+    auto dense = odeint::make_dense_output(settings_.absolute_tolerance, settings_.relative_tolerance,
+                                           settings_.max_step_s, odeint::runge_kutta_dopri5<State>());
+    SegmentOde ode{&model_, &path_, &segment, contact, &result_.statistics.rhs_evaluations};
+    dense.initialize(x, t_begin, std::min(dt_, t_end - t_begin));
     double t = t_begin;
     while (t < t_end) {
       std::pair<double, double> step;
@@ -207,9 +308,8 @@ PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& p
         message << "Dormand-Prince step size control failed at t = " << t << " s (" << e.what() << ")";
         throw SolverError(message.str());
       }
-      ++stats.accepted_steps;
-      if (stats.accepted_steps > settings.max_steps) {
-        throw SolverError("more than " + std::to_string(settings.max_steps) + " steps; the motion is too stiff");
+      if (++result_.statistics.accepted_steps > settings_.max_steps) {
+        throw SolverError("more than " + std::to_string(settings_.max_steps) + " steps; the motion is too stiff");
       }
       if (!AllFinite(dense.current_state())) {
         throw SolverError("the state became non-finite at t = " + std::to_string(step.second) + " s");
@@ -218,7 +318,7 @@ PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& p
       State x_stop = step.second <= t_end ? dense.current_state() : StateAt(dense, t_stop);
 
       // Events in (t, t_stop]: the earliest sign change against the frozen contact.
-      const EventValues g_new = EvaluateEvents(model, segment, x_stop);
+      const EventValues g_new = EvaluateEvents(model_, segment, x_stop);
       double t_event = t_stop;
       int which = -1;  // 0 hold-down, 1 guide ring
       auto consider = [&](int index, double g0, double g1, bool in_contact, auto g_of_state) {
@@ -231,13 +331,13 @@ PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& p
         }
       };
       if (segment.phase == PassagePhase::kBullWheel) {
-        if (model.forces.hold_down) {
+        if (model_.forces.hold_down) {
           consider(0, g_old.hold_down, g_new.hold_down, contact.hold_down,
-                   [&](const State& s) { return HoldDownPenetration_rad(model.forces, Positions(s)); });
+                   [&](const State& s) { return HoldDownPenetration_rad(model_.forces, Positions(s)); });
         }
-        if (model.forces.guide_ring_h) {
+        if (model_.forces.guide_ring_h) {
           consider(1, g_old.guide_ring, g_new.guide_ring, contact.guide_ring, [&](const State& s) {
-            return GuideRingDepth_m(model.forces, CarrierConfigurationAt(model.geometry, Positions(s)).p_AP_0);
+            return GuideRingDepth_m(model_.forces, CarrierConfigurationAt(model_.geometry, Positions(s)).p_AP_0);
           });
         }
       }
@@ -245,47 +345,161 @@ PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& p
       const double t_reached = which >= 0 ? t_event : t_stop;
 
       // Samples on (t, t_reached] with the model of this step.
-      while (sample_time(next_sample) <= t_reached + 1e-12 * dt_out && sample_time(next_sample) <= t_final) {
-        const double ts = std::min(sample_time(next_sample), t_reached);
+      while (SampleTime(next_sample_) <= t_reached + 1e-12 * dt_out && SampleTime(next_sample_) <= t_final) {
+        const double ts = std::min(SampleTime(next_sample_), t_reached);
         const State xs = StateAt(dense, ts);
-        CheckTablesCover(model, segment, contact, xs, ts);
-        emit(segment, contact, ts, xs, &result.samples);
-        ++next_sample;
+        CheckTablesCover(model_, segment, contact, xs, ts);
+        Emit(segment, contact, ts, xs, &result_.samples);
+        ++next_sample_;
       }
-      CheckTablesCover(model, segment, contact, x_stop, t_reached);
+      CheckTablesCover(model_, segment, contact, x_stop, t_reached);
       t = t_reached;
-      dt = dense.current_time_step();
+      dt_ = dense.current_time_step();
       if (which >= 0) {
-        ++stats.events;
-        ++stats.restarts;
-        emit(segment, contact, t, x_stop, &result.boundary_samples);
+        ++result_.statistics.events;
+        ++result_.statistics.restarts;
+        Emit(segment, contact, t, x_stop, &result_.boundary_samples);
         const Ring ring = which == 0 ? Ring::kHoldDown : Ring::kGuideRing;
         bool& state_of_ring = which == 0 ? contact.hold_down : contact.guide_ring;
         state_of_ring = !state_of_ring;
-        if (state_of_ring) open(ring, t); else close(ring, t);
-        emit(segment, contact, t, x_stop, &result.boundary_samples);
+        if (state_of_ring) Open(ring, t); else Close(ring, t);
+        Emit(segment, contact, t, x_stop, &result_.boundary_samples);
         ode.contact = contact;
-        g_old = EvaluateEvents(model, segment, x_stop);
+        g_old = EvaluateEvents(model_, segment, x_stop);
         // Keep the new side's sign exactly (the root is located on the new side).
         if (which == 0) g_old.hold_down = contact.hold_down ? std::max(g_old.hold_down, 0.0) : std::min(g_old.hold_down, 0.0);
         if (which == 1) g_old.guide_ring = contact.guide_ring ? std::max(g_old.guide_ring, 0.0) : std::min(g_old.guide_ring, 0.0);
-        dense.initialize(x_stop, t, std::min(dt, std::max(t_end - t, 1e-12)));
+        dense.initialize(x_stop, t, std::min(dt_, std::max(t_end - t, 1e-12)));
       } else {
         g_old = g_new;
       }
       x = x_stop;
     }
-    emit(segment, contact, t_end, x, &result.boundary_samples);
-    close(Ring::kHoldDown, t_end);
-    close(Ring::kGuideRing, t_end);
-    ++stats.restarts;
+    Emit(segment, contact, t_end, x, &result_.boundary_samples);
+    Close(Ring::kHoldDown, t_end);
+    Close(Ring::kGuideRing, t_end);
+    ++result_.statistics.restarts;
   }
   // The final instant, when the output grid does not end on it.
-  if (result.samples.empty() || result.samples.back().t_s < t_final - 1e-9 * dt_out) {
-    if (!path.segments().empty()) emit(path.segments().back(), ContactState{}, t_final, x, &result.samples);
+  if (result_.samples.empty() || result_.samples.back().t_s < t_final - 1e-9 * dt_out) {
+    if (!path_.segments().empty()) Emit(path_.segments().back(), ContactState{}, t_final, x, &result_.samples);
   }
-  for (int i = 0; i < 6; ++i) result.final_state(i) = x[i];
-  return result;
+  x_final_ = x;
+}
+
+PassageResult PassageRun::Finish() {
+  for (int i = 0; i < 6; ++i) result_.final_state(i) = x_final_[i];
+  return std::move(result_);
+}
+
+void CheckSettings(const IntegratorSettings& settings) {
+  if (!(settings.relative_tolerance > 0.0) || !(settings.absolute_tolerance > 0.0)) {
+    throw InputError("simulation tolerances must be positive (relative " + std::to_string(settings.relative_tolerance) +
+                     ", absolute " + std::to_string(settings.absolute_tolerance) + ")");
+  }
+  if (!(settings.output_interval_s > 0.0)) {
+    throw InputError("output interval = " + std::to_string(settings.output_interval_s) + " s: expected > 0");
+  }
+}
+
+}  // namespace
+
+PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& path, const PassageStart& start,
+                               const IntegratorSettings& settings) {
+  CheckSettings(settings);
+  const State x{start.q(0), start.q(1), start.q(2), start.q_dot(0), start.q_dot(1), start.q_dot(2)};
+  if (!AllFinite(x)) throw InputError("initial state is not finite");
+  if (!(start.t_s >= 0.0 && start.t_s <= path.duration_s())) {
+    throw InputError("the initial state's instant t = " + std::to_string(start.t_s) + " s is outside the path [0, " +
+                     std::to_string(path.duration_s()) + "] s");
+  }
+  if (start.t_s > 0.0 && start.t_s > path.t_entry_s()) {
+    throw InputError("the initial state's instant t = " + std::to_string(start.t_s) +
+                     " s is after the entry (" + std::to_string(path.t_entry_s()) +
+                     " s): only phase 1, where no ring acts, is integrated backwards");
+  }
+  PassageRun run(model, path, settings);
+  if (start.t_s > 0.0) run.Backward(start.t_s, x);
+  run.Forward(start.t_s, x);
+  return run.Finish();
+}
+
+PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& path, const Eigen::Vector3d& q0,
+                               const Eigen::Vector3d& q_dot0, const IntegratorSettings& settings) {
+  return IntegratePassage(model, path, PassageStart{0.0, q0, q_dot0}, settings);
+}
+
+Eigen::Vector3d RatesAfterMomentumSwitch(const CarrierModel& model, const AccompanyingFrameState& frame_before,
+                                         const AccompanyingFrameState& frame_after, const Eigen::Vector3d& q,
+                                         const Eigen::Vector3d& q_dot_before) {
+  const CarrierKinematics before = EvaluateCarrierKinematics(model.geometry, q, q_dot_before, frame_before, false, false);
+  const CarrierKinematics after = EvaluateCarrierKinematics(model.geometry, q, q_dot_before, frame_after, false, false);
+  const Eigen::Vector3d p_before = GeneralizedMomenta(model.mass, before);
+  const Eigen::Vector3d p_after = GeneralizedMomenta(model.mass, after);
+  // p_after(q') = M q' + b_after is affine with slope M(q): one solve is exact.
+  const Eigen::Matrix3d M = AssembleEquationsOfMotion(model.mass, after, Eigen::Vector3d::Zero()).M;
+  const Eigen::LLT<Eigen::Matrix3d> llt(M);
+  if (llt.info() != Eigen::Success) {
+    throw SolverError("the mass matrix M(q) is not positive definite at the switch (phi = " + std::to_string(q(0)) +
+                      " rad)");
+  }
+  return q_dot_before + llt.solve(p_before - p_after);
+}
+
+FreeSwing FreeSwingOnTheStraight(const CarrierModel& model, const BullWheelPath& path, const Eigen::Vector3d& q0,
+                                 int phases, const IntegratorSettings& settings) {
+  CheckSettings(settings);
+  if (phases < 1) throw InputError("entry swing phases = " + std::to_string(phases) + ": expected at least 1");
+  // The straight rope of phase 1 (K0 translating, no ring, no liner), for as
+  // long as it takes; its formulas hold for any t.
+  const PathSegment straight{PassagePhase::kStraightBefore, LiftShape::kNone, 0.0, 1e9};
+  long evaluations = 0;
+  const SegmentOde ode{&model, &path, &straight, ContactState{}, &evaluations};
+  auto dense = odeint::make_dense_output(settings.absolute_tolerance, settings.relative_tolerance, settings.max_step_s,
+                                         odeint::runge_kutta_dopri5<State>());
+  const State x0{q0(0), q0(1), q0(2), 0.0, 0.0, 0.0};
+  dense.initialize(x0, 0.0, settings.initial_step_s);
+  // From the turning point q0, phi' keeps one sign for half a period and the
+  // other for the next half: the period ends at phi''s second sign change.
+  constexpr double kMaxPeriod_s = 60.0;
+  double phi_dot_old = 0.0;
+  int sign_changes = 0, first_sign = 0;
+  double period = 0.0;
+  long steps = 0;
+  while (period == 0.0) {
+    const std::pair<double, double> step = dense.do_step(ode);
+    if (++steps > settings.max_steps || step.second > kMaxPeriod_s) {
+      throw SolverError("the free swing on the straight from phi0 did not return within " +
+                        std::to_string(kMaxPeriod_s) + " s (is the chair at rest at phi0?)");
+    }
+    const double phi_dot = dense.current_state()[3];
+    if (first_sign == 0) {
+      if (phi_dot != 0.0) first_sign = phi_dot > 0.0 ? 1 : -1;
+    } else {
+      const bool changed = (phi_dot > 0.0) != (phi_dot_old > 0.0);
+      if (changed && ++sign_changes == 2) {
+        period = LocateEvent(dense, [](const State& s) { return s[3]; }, step.first, phi_dot_old, step.second,
+                             phi_dot);
+      }
+    }
+    phi_dot_old = phi_dot;
+  }
+  if (first_sign == 0) throw SolverError("the chair does not swing from phi0");
+  // The states at k T / N, on a fresh pass so that each is an interpolation
+  // of the same accurate solution.
+  FreeSwing swing;
+  swing.period_s = period;
+  auto sampler = odeint::make_dense_output(settings.absolute_tolerance, settings.relative_tolerance,
+                                           settings.max_step_s, odeint::runge_kutta_dopri5<State>());
+  sampler.initialize(x0, 0.0, settings.initial_step_s);
+  for (int k = 0; k < phases; ++k) {
+    const double t_k = period * k / phases;
+    while (sampler.current_time() < t_k) sampler.do_step(ode);
+    const State x = k == 0 ? x0 : StateAt(sampler, t_k);
+    swing.q.push_back(Positions(x));
+    swing.q_dot.push_back(Rates(x));
+  }
+  return swing;
 }
 
 }  // namespace simchair

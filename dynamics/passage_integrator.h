@@ -16,8 +16,16 @@
 // step the event functions (hold-down: phi_c - phi; guide ring: depth) are
 // checked, a sign change is located on the dense output to 1e-12 s by the
 // Illinois method, and integration restarts at the event with the contact
-// switched. q and q' are continuous at every restart (the paper: the end state
-// of one phase is the initial state of the next).
+// switched. q is continuous at every restart, and q' too (the paper: the end
+// state of one phase is the initial state of the next) except where K0's
+// angular velocity jumps (a sudden switch at entry or exit, bull_wheel_path.h):
+// there the rule of `SuddenSwitch` applies.
+//
+// The state may be given at any instant t_start (the "entry" initial state
+// holds when the chair arrives at the wheel): phase 1 before it is integrated
+// backwards in time (the reversed ODE, tau = t_start - t, on the same
+// Dormand-Prince stepper), the rest forwards; both write the same sample grid
+// k * output_interval from t = 0.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,6 +43,17 @@ namespace simchair {
 inline constexpr double kDefaultRelativeTolerance = 1e-8;
 inline constexpr double kDefaultAbsoluteTolerance = 1e-10;  // = the schema's [simulation] defaults
 
+// What is continuous where K0's angular velocity jumps by dOmega (a sudden
+// switch at entry or exit, transition length 0):
+//  - kMomentum: the generalized momenta p = dT/dq' (T the kinetic energy in
+//    the ground frame) - the limit of a finite transition, since no spring or
+//    damper can deliver an impulse; only the prescribed directions (the rope's
+//    hold on the grip: A's position and K0's heading) take one. The jump is
+//    M(q) dq' = -(b_after - b_before), b = p at q' = 0.
+//  - kPaper: the rates q' relative to K0 (the paper's SIMCHAIR); the bodies'
+//    absolute yaw rate then jumps by dOmega with no torque to cause it.
+enum class SuddenSwitch { kMomentum, kPaper };
+
 struct IntegratorSettings {
   double relative_tolerance = kDefaultRelativeTolerance;
   double absolute_tolerance = kDefaultAbsoluteTolerance;  // rad, rad/s
@@ -42,6 +61,7 @@ struct IntegratorSettings {
   double max_step_s = 0.02;      // so that no contact shorter than this is stepped over
   double initial_step_s = 1e-4;
   long max_steps = 2'000'000;
+  SuddenSwitch sudden_switch = SuddenSwitch::kMomentum;
 };
 
 struct IntegratorStatistics {
@@ -74,19 +94,55 @@ struct PassageSample {
   double energy_J = 0.0;
 };
 
+// The jump of the rates q' at a sudden switch (kMomentum).
+struct RateJump {
+  double t_s = 0.0;
+  Eigen::Vector3d q_dot_before = Eigen::Vector3d::Zero(), q_dot_after = Eigen::Vector3d::Zero();
+};
+
+// Where and in which state a passage starts.
+struct PassageStart {
+  double t_s = 0.0;  // in [0, duration]; phase 1 before it is integrated backwards
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();
+  Eigen::Vector3d q_dot = Eigen::Vector3d::Zero();
+};
+
 struct PassageResult {
   std::vector<PassageSample> samples;           // every output_interval_s, and the final instant
   std::vector<PassageSample> boundary_samples;  // both sides of every segment boundary and event
   std::vector<ContactInterval> contacts;
+  std::vector<RateJump> rate_jumps;
   IntegratorStatistics statistics;
   Eigen::Matrix<double, 6, 1> final_state = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
-// Integrates from (q0, q_dot0) at t = 0 to the end of the path. Throws
-// SolverError when the integrator fails (no partial result), InputError when
-// the motion leaves a table whose policy is "error".
+// Integrates the whole path from the state `start` holds at start.t_s
+// (backwards to t = 0 over phase 1, forwards to the end). Throws SolverError
+// when the integrator fails (no partial result), InputError when the motion
+// leaves a table whose policy is "error" or when start.t_s is not in phase 1
+// (a ring could act before it) or outside the path.
+PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& path, const PassageStart& start,
+                               const IntegratorSettings& settings);
+// From (q0, q_dot0) at t = 0.
 PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& path, const Eigen::Vector3d& q0,
                                const Eigen::Vector3d& q_dot0, const IntegratorSettings& settings);
+
+// q' just after a sudden switch from frame_before to frame_after at fixed q,
+// keeping the generalized momenta continuous (SuddenSwitch::kMomentum).
+Eigen::Vector3d RatesAfterMomentumSwitch(const CarrierModel& model, const AccompanyingFrameState& frame_before,
+                                         const AccompanyingFrameState& frame_after, const Eigen::Vector3d& q,
+                                         const Eigen::Vector3d& q_dot_before);
+
+// The free swing on the straight rope before the wheel, from q0 at rest:
+// the period (time from the turning point q0 back to the next one on the same
+// side, located on the dense output) and the states at N equally spaced phases
+// of it (phase 0 = q0 at rest). Used for the entry-swing envelope.
+struct FreeSwing {
+  double period_s = 0.0;
+  std::vector<Eigen::Vector3d> q, q_dot;  // N states
+};
+FreeSwing FreeSwingOnTheStraight(const CarrierModel& model, const BullWheelPath& path, const Eigen::Vector3d& q0,
+                                 int phases, const IntegratorSettings& settings);
 
 // The full sample (joint and section forces included) at one state.
 PassageSample EvaluateSample(const CarrierModel& model, const BullWheelPath& path, const PathSegment& segment,

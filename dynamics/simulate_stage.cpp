@@ -228,6 +228,58 @@ CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase&
   return model;
 }
 
+namespace {
+
+// The instant and kind of the initial state.
+double InitialStateInstant_s(const Installation& installation, const BullWheelPath& path) {
+  if (installation.simulation.initial_state == SimulationControls::InitialState::kStart) return 0.0;
+  const double t = path.t_arrival_s();
+  if (t < 0.0) {
+    std::ostringstream message;
+    message << installation.source.string() << ": bull_wheel.straight_before = "
+            << installation.bull_wheel.straight_before_m
+            << " m: expected at least half the entry transition (bull_wheel.entry.transition_length / 2 = "
+            << 0.5 * installation.bull_wheel.entry_transition_length_m
+            << " m) for [simulation] initial_state = \"entry\", which holds phi0 where the transition begins";
+    throw InputError(message.str());
+  }
+  return t;
+}
+
+void KeepLarger(PeakValue* envelope, const PeakValue& peak, int k) {
+  if (std::abs(peak.value) > std::abs(envelope->value)) {
+    const std::string name = envelope->name;
+    *envelope = peak;
+    envelope->name = name;
+    envelope->entry_swing_phase = k;
+  }
+}
+
+// Adds passage k's peaks to the envelope (k = 0 initialises it).
+void AddToEnvelope(EntrySwingEnvelope* envelope, const PassageSummary& summary, int k) {
+  if (k == 0) {
+    envelope->peaks = summary.peaks;
+    envelope->phi_min = summary.phi_min;
+    envelope->phi_max = summary.phi_max;
+    envelope->hold_down_moment_peak = summary.hold_down_moment_peak;
+    envelope->guide_ring_force_peak = summary.guide_ring_force_peak;
+    return;
+  }
+  for (std::size_t i = 0; i < summary.peaks.size(); ++i) KeepLarger(&envelope->peaks[i], summary.peaks[i], k);
+  KeepLarger(&envelope->hold_down_moment_peak, summary.hold_down_moment_peak, k);
+  KeepLarger(&envelope->guide_ring_force_peak, summary.guide_ring_force_peak, k);
+  if (summary.phi_min.value < envelope->phi_min.value) {
+    envelope->phi_min = summary.phi_min;
+    envelope->phi_min.entry_swing_phase = k;
+  }
+  if (summary.phi_max.value > envelope->phi_max.value) {
+    envelope->phi_max = summary.phi_max;
+    envelope->phi_max.entry_swing_phase = k;
+  }
+}
+
+}  // namespace
+
 PassageSimulation SimulatePassage(const Installation& installation, const SimulateOptions& options,
                                   const PassageTables& tables) {
   const auto start = std::chrono::steady_clock::now();
@@ -238,20 +290,69 @@ PassageSimulation SimulatePassage(const Installation& installation, const Simula
   const double phi0 = options.phi0_rad.value_or(load_case.phi0_rad);
   const double beta0 = options.beta0_rad.value_or(0.0);
   const double chi0 = options.chi0_rad.value_or(StaticChi_rad(model.geometry, phi0, beta0));
-  const IntegratorSettings settings = SettingsFor(installation, options);
+  IntegratorSettings settings = SettingsFor(installation, options);
+  settings.sudden_switch = installation.bull_wheel.entry_switch == BullWheelParameters::Switch::kPaper
+                               ? SuddenSwitch::kPaper
+                               : SuddenSwitch::kMomentum;
+  const double t_initial = InitialStateInstant_s(installation, path);
+  const int phases = options.entry_swing_phases.value_or(installation.simulation.entry_swing_phases);
+  if (phases < 0 || phases > SimulationControls::kMaxEntrySwingPhases) {
+    throw InputError("entry swing phases = " + std::to_string(phases) + ": expected 0 (off) .. " +
+                     std::to_string(SimulationControls::kMaxEntrySwingPhases));
+  }
+  const Eigen::Vector3d q0(phi0, beta0, chi0);
 
   PassageSimulation simulation;
-  simulation.result = IntegratePassage(model, path, Eigen::Vector3d(phi0, beta0, chi0), Eigen::Vector3d::Zero(), settings);
+  simulation.result = IntegratePassage(model, path, PassageStart{t_initial, q0, Eigen::Vector3d::Zero()}, settings);
   simulation.summary = Summarize(simulation.result);
   PassageSummary& summary = simulation.summary;
   summary.load_case_id = load_case.id;
   summary.speed_m_per_s = options.speed_m_per_s;
-  summary.q0 = Eigen::Vector3d(phi0, beta0, chi0);
+  summary.q0 = q0;
+  summary.t_initial_s = t_initial;
+  summary.initial_state =
+      installation.simulation.initial_state == SimulationControls::InitialState::kStart ? "start" : "entry";
+  summary.transition_length_m = path.parameters().transition_length_m;
+  summary.entry_switch = summary.transition_length_m > 0.0                 ? "transition"
+                         : settings.sudden_switch == SuddenSwitch::kPaper ? "paper"
+                                                                           : "momentum";
+  summary.rate_jumps = simulation.result.rate_jumps;
   summary.t_entry_s = path.t_entry_s();
   summary.t_exit_s = path.t_exit_s();
   summary.duration_s = path.duration_s();
   summary.relative_tolerance = settings.relative_tolerance;
   summary.absolute_tolerance = settings.absolute_tolerance;
+  if (phases > 0) {
+    // Phase 0 is the passage above; phases 1 .. N-1 start from the free swing.
+    // A chair entering at (numerically) its rest angle does not swing: every
+    // phase is then the entry state itself.
+    const double phi_rest = StaticPoseOnStraightRope(installation, load_case).phi_rad;
+    constexpr double kNoSwing_rad = 1e-6;
+    FreeSwing swing;
+    if (std::abs(phi0 - phi_rest) > kNoSwing_rad) {
+      swing = FreeSwingOnTheStraight(model, path, q0, phases, settings);
+    } else {
+      swing.q.assign(static_cast<std::size_t>(phases), q0);
+      swing.q_dot.assign(static_cast<std::size_t>(phases), Eigen::Vector3d::Zero());
+    }
+    EntrySwingEnvelope envelope;
+    envelope.phases = phases;
+    envelope.phi_rest_rad = phi_rest;
+    envelope.amplitude_rad = std::abs(phi0 - phi_rest);
+    envelope.period_s = swing.period_s;
+    envelope.q_entry = swing.q;
+    envelope.q_dot_entry = swing.q_dot;
+    AddToEnvelope(&envelope, summary, 0);
+    for (int k = 1; k < phases; ++k) {
+      const PassageResult result =
+          IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k]}, settings);
+      AddToEnvelope(&envelope, Summarize(result), k);
+      summary.statistics.accepted_steps += result.statistics.accepted_steps;
+      summary.statistics.rhs_evaluations += result.statistics.rhs_evaluations;
+      summary.statistics.sample_evaluations += result.statistics.sample_evaluations;
+    }
+    summary.envelope = std::move(envelope);
+  }
   summary.compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return simulation;
 }
@@ -261,8 +362,9 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
   hash.Add("simchair simulate").Add(kVersion);
   const BullWheelParameters& w = installation.bull_wheel;
   for (double v : {w.rope_radius_m, w.wrap_angle_rad, w.straight_before_m, w.straight_after_m, w.entry_lift_m,
-                   w.entry_ramp_length_m})
+                   w.entry_ramp_length_m, w.entry_transition_length_m})
     hash.Add(v);
+  hash.Add(w.entry_switch == BullWheelParameters::Switch::kPaper ? "switch paper" : "switch momentum");
   const LinerParameters& l = installation.liner;
   for (double v : {l.torsion_stiffness_Nm_per_rad, l.torsion_damping_Nms_per_rad, l.rope_torsion_stiffness_Nm_per_rad,
                    l.rope_torsion_damping_Nms_per_rad, l.swing_damping_Nms_per_rad})
@@ -289,6 +391,8 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
   }
   const SimulationControls& sim = installation.simulation;
   hash.Add(sim.relative_tolerance).Add(sim.absolute_tolerance).Add(sim.output_interval_s);
+  hash.Add(sim.initial_state == SimulationControls::InitialState::kStart ? "initial state start" : "initial state entry");
+  hash.Add(static_cast<double>(options.entry_swing_phases.value_or(sim.entry_swing_phases)));
   // Options.
   hash.Add(options.speed_m_per_s).Add(options.hold_down_ring_on ? "hold-down on" : "hold-down off");
   hash.Add(options.guide_ring_on ? "guide ring on" : "guide ring off");
@@ -321,13 +425,26 @@ std::string SummaryJson(const PassageSummary& summary) {
     return json{{"value", p.value}, {"t_s", p.t_s}, {"phase", static_cast<int>(p.phase)},
                 {"phase_name", PhaseName(p.phase)}};
   };
+  auto vector_json = [](const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); };
   json j;
   j["producer"] = "simchair simulate";
   j["version"] = kVersion;
   j["input_hash"] = summary.input_hash;
   j["load_case"] = summary.load_case_id;
   j["speed_m_per_s"] = summary.speed_m_per_s;
-  j["initial_state"] = {{"phi_rad", summary.q0(0)}, {"beta_rad", summary.q0(1)}, {"chi_rad", summary.q0(2)}};
+  j["initial_state"] = {{"kind", summary.initial_state},
+                        {"t_s", summary.t_initial_s},
+                        {"phi_rad", summary.q0(0)},
+                        {"beta_rad", summary.q0(1)},
+                        {"chi_rad", summary.q0(2)},
+                        {"rates", "zero (relative to K0)"}};
+  j["entry_exit"] = {{"switch", summary.entry_switch}, {"transition_length_m", summary.transition_length_m}};
+  json jumps = json::array();
+  for (const RateJump& r : summary.rate_jumps) {
+    jumps.push_back({{"t_s", r.t_s}, {"q_dot_before_rad_s", vector_json(r.q_dot_before)},
+                     {"q_dot_after_rad_s", vector_json(r.q_dot_after)}});
+  }
+  j["entry_exit"]["rate_jumps"] = jumps;
   j["t_entry_s"] = summary.t_entry_s;
   j["t_exit_s"] = summary.t_exit_s;
   j["duration_s"] = summary.duration_s;
@@ -347,6 +464,34 @@ std::string SummaryJson(const PassageSummary& summary) {
   j["peak_guide_ring_force_N"] = peak_json(summary.guide_ring_force_peak);
   j["checks"] = {{"max_abs_MC_x_over_max_abs_MC", summary.mc_pin_axis_ratio},
                  {"max_abs_MA_free_axes_over_max_abs_MA", summary.ma_free_axes_ratio}};
+  if (summary.envelope) {
+    const EntrySwingEnvelope& e = *summary.envelope;
+    auto envelope_peak_json = [&](const PeakValue& p) {
+      json value = peak_json(p);
+      value["entry_swing_phase"] = p.entry_swing_phase;
+      value["entry_swing_phase_deg"] = 360.0 * p.entry_swing_phase / e.phases;
+      return value;
+    };
+    json env;
+    env["phases"] = e.phases;
+    env["period_s"] = e.period_s;
+    env["phi_rest_rad"] = e.phi_rest_rad;
+    env["amplitude_rad"] = e.amplitude_rad;
+    json states = json::array();
+    for (std::size_t k = 0; k < e.q_entry.size(); ++k) {
+      states.push_back({{"phase_deg", 360.0 * static_cast<double>(k) / e.phases}, {"q_rad", vector_json(e.q_entry[k])},
+                        {"q_dot_rad_s", vector_json(e.q_dot_entry[k])}});
+    }
+    env["entry_states"] = states;
+    json peaks_env = json::object();
+    for (const PeakValue& p : e.peaks) peaks_env[p.name] = envelope_peak_json(p);
+    env["peaks"] = peaks_env;
+    env["phi_min_rad"] = envelope_peak_json(e.phi_min);
+    env["phi_max_rad"] = envelope_peak_json(e.phi_max);
+    env["peak_hold_down_moment_Nm"] = envelope_peak_json(e.hold_down_moment_peak);
+    env["peak_guide_ring_force_N"] = envelope_peak_json(e.guide_ring_force_peak);
+    j["entry_swing_envelope"] = env;
+  }
   const IntegratorStatistics& st = summary.statistics;
   j["integrator"] = {{"method", "Boost.Odeint runge_kutta_dopri5, controlled, dense output"},
                      {"relative_tolerance", summary.relative_tolerance},

@@ -28,6 +28,7 @@ struct SimulateOptions {
   std::filesystem::path liner_table, hold_down_table, guide_ring_table;
   bool hold_down_ring_on = true, guide_ring_on = true;
   std::optional<double> lift_m, phi0_rad, beta0_rad, chi0_rad;
+  std::optional<int> entry_swing_phases;                // default: [simulation] entry_swing_phases
   double output_interval_s = 0.0;                       // 0: [simulation] output_interval, else 1 ms
   std::optional<double> relative_tolerance, absolute_tolerance;  // default: [simulation], else the study's
   bool write_plots = true;                              // the SVGs (gnuplot) of RunSimulateStage
@@ -51,13 +52,34 @@ struct PeakValue {
   double value = 0.0;
   double t_s = 0.0;
   PassagePhase phase = PassagePhase::kStraightBefore;
+  int entry_swing_phase = 0;  // in an envelope: the entry phase k (of N) whose passage gave it
+};
+
+// The worst case over the entry swing: N passages whose entry states lie on
+// the free swing on the straight from phi0 at rest (amplitude |phi0 - phi at
+// rest| about the rest angle) at the phases k / N of its period, k = 0 the
+// load case's own passage. Each peak is the largest magnitude over the N.
+struct EntrySwingEnvelope {
+  int phases = 0;
+  double period_s = 0.0;                  // of the free swing on the straight (0: no swing)
+  double phi_rest_rad = 0.0;              // rest angle on the straight (core StaticPoseOnStraightRope)
+  double amplitude_rad = 0.0;             // |phi0 - phi_rest|
+  std::vector<Eigen::Vector3d> q_entry, q_dot_entry;  // the N entry states
+  std::vector<PeakValue> peaks;           // as PassageSummary::peaks
+  PeakValue phi_min, phi_max, hold_down_moment_peak, guide_ring_force_peak;
 };
 
 struct PassageSummary {
   int load_case_id = 0;
   double speed_m_per_s = 0.0;
-  Eigen::Vector3d q0 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d q0 = Eigen::Vector3d::Zero();     // the initial state (rates zero) ...
+  double t_initial_s = 0.0;                         // ... holds at this instant
+  std::string initial_state = "entry";              // [simulation] initial_state
+  std::string entry_switch;                         // "transition", "momentum" or "paper"
+  double transition_length_m = 0.0;
   double t_entry_s = 0.0, t_exit_s = 0.0, duration_s = 0.0;
+  std::vector<RateJump> rate_jumps;                 // at a sudden momentum switch
+  std::optional<EntrySwingEnvelope> envelope;       // entry_swing_phases > 0
   std::vector<PeakValue> peaks;           // every load column, plus |C|, |M_C|
   PeakValue phi_min, phi_max;             // extreme side swing (signed minimum and maximum)
   std::vector<ContactInterval> contacts;

@@ -27,6 +27,7 @@ struct SimulateCommandOptions {
   std::string hold_down_ring = "on", guide_ring = "on";
   std::optional<double> lift_m, phi0_deg, beta0_deg, chi0_deg;
   double dt_out_s = 0.0;
+  std::optional<int> entry_swing_phases;
   bool no_plot = false;
 };
 
@@ -67,6 +68,10 @@ Command RegisterSimulateCommand(CLI::App& parent) {
   app->add_option("--beta0-deg", o->beta0_deg, "initial torsion in degrees (default 0)");
   app->add_option("--chi0-deg", o->chi0_deg, "initial longitudinal swing in degrees (default: static equilibrium)");
   app->add_option("--dt-out", o->dt_out_s, "output interval in s (default [simulation] output_interval, else 0.001)");
+  app->add_option("--entry-swing-phases", o->entry_swing_phases,
+                  "worst case over the entry swing: N passages entering at N phases of the free swing about the "
+                  "rest angle, 0 = off (default [simulation] entry_swing_phases)")
+      ->check(CLI::Range(0, SimulationControls::kMaxEntrySwingPhases));
   app->add_flag("--no-plot", o->no_plot, "do not draw the SVG plots (Figs. 20-22)");
   return {app, [o](const Log& log) {
             const Installation installation = LoadInstallation(o->installation_file);
@@ -89,6 +94,7 @@ Command RegisterSimulateCommand(CLI::App& parent) {
               throw InputError("--dt-out = " + std::to_string(o->dt_out_s) + " s: expected a positive interval");
             }
             options.output_interval_s = o->dt_out_s;
+            options.entry_swing_phases = o->entry_swing_phases;
             options.write_plots = !o->no_plot;
             RunSimulateStage(installation, options, out_dir, log);
             return 0;

@@ -1,5 +1,6 @@
 #include "pipeline/peak_summary.h"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -25,7 +26,8 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
   }
   auto entry = [&](const nlohmann::json& p, const std::string& key) {
     try {
-      return PeakEntry{p.at("value").get<double>(), p.at("t_s").get<double>(), p.at("phase").get<int>()};
+      return PeakEntry{p.at("value").get<double>(), p.at("t_s").get<double>(), p.at("phase").get<int>(),
+                       p.value("entry_swing_phase_deg", 0.0)};
     } catch (const nlohmann::json::exception& e) {
       throw InputError(summary_json.string() + ": key " + key + ": " + e.what());
     }
@@ -36,6 +38,16 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
     row.speed_m_per_s = j.at("speed_m_per_s").get<double>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(summary_json.string() + ": " + e.what());
+  }
+  // With an entry-swing envelope its peaks are the row's (the largest over the phases).
+  const bool envelope = j.contains("entry_swing_envelope");
+  if (envelope) {
+    try {
+      row.entry_swing_phases = j.at("entry_swing_envelope").at("phases").get<int>();
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(summary_json.string() + ": entry_swing_envelope: " + e.what());
+    }
+    j = j.at("entry_swing_envelope");
   }
   for (const std::string& name : SummaryPeakNames()) {
     if (name == "phi_min_rad" || name == "phi_max_rad") {
@@ -58,20 +70,26 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
   table.metadata = metadata;
   table.metadata.entries.push_back({"phase", "1 = straight rope before the wheel, 2 = on the wheel, 3 = after"});
   table.metadata.entries.push_back({"peaks", "signed value of largest magnitude; C, A in body-1 axes, N, Q, T, Mb at A-A"});
-  table.columns = {"load_case_id", "speed_m_per_s"};
+  table.metadata.entries.push_back(
+      {"entry_swing_phases", "0 = the single passage from the load case's entry state; N = each peak the largest over "
+                             "N passages entering at N phases of the free swing (P_entry_phase_deg: which)"});
+  table.columns = {"load_case_id", "speed_m_per_s", "entry_swing_phases"};
   for (const std::string& name : SummaryPeakNames()) {
     table.columns.push_back(name);
     table.columns.push_back(name + "_t_s");
     table.columns.push_back(name + "_phase");
+    table.columns.push_back(name + "_entry_phase_deg");
   }
   table.values.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(table.columns.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
     table.values(r, 0) = rows[r].load_case_id;
     table.values(r, 1) = rows[r].speed_m_per_s;
+    table.values(r, 2) = rows[r].entry_swing_phases;
     for (std::size_t p = 0; p < rows[r].peaks.size(); ++p) {
-      table.values(r, 2 + 3 * p) = rows[r].peaks[p].value;
-      table.values(r, 3 + 3 * p) = rows[r].peaks[p].t_s;
-      table.values(r, 4 + 3 * p) = rows[r].peaks[p].phase;
+      table.values(r, 3 + 4 * p) = rows[r].peaks[p].value;
+      table.values(r, 4 + 4 * p) = rows[r].peaks[p].t_s;
+      table.values(r, 5 + 4 * p) = rows[r].peaks[p].phase;
+      table.values(r, 6 + 4 * p) = rows[r].peaks[p].entry_phase_deg;
     }
   }
   return table;
@@ -89,9 +107,14 @@ std::vector<SummaryRow> ReadSummaryTable(const std::filesystem::path& summary_cs
     SummaryRow row;
     row.load_case_id = static_cast<int>(table.values(r, table.ColumnIndex("load_case_id")));
     row.speed_m_per_s = table.values(r, table.ColumnIndex("speed_m_per_s"));
+    // Tables written before the entry-swing envelope have neither column.
+    const bool has_envelope = std::find(table.columns.begin(), table.columns.end(), "entry_swing_phases") !=
+                              table.columns.end();
+    if (has_envelope) row.entry_swing_phases = static_cast<int>(table.values(r, table.ColumnIndex("entry_swing_phases")));
     for (const std::string& name : SummaryPeakNames()) {
       row.peaks.push_back({table.values(r, table.ColumnIndex(name)), table.values(r, table.ColumnIndex(name + "_t_s")),
-                           static_cast<int>(table.values(r, table.ColumnIndex(name + "_phase")))});
+                           static_cast<int>(table.values(r, table.ColumnIndex(name + "_phase"))),
+                           has_envelope ? table.values(r, table.ColumnIndex(name + "_entry_phase_deg")) : 0.0});
     }
     rows.push_back(std::move(row));
   }

@@ -4,7 +4,10 @@
 //
 // Columns: load_case_id, speed_m_per_s, then for every peak P in
 // SummaryPeakNames(): P (the signed value of largest magnitude), P_t_s (when)
-// and P_phase (1 = straight before, 2 = on the wheel, 3 = straight after).
+// and P_phase (1 = straight before, 2 = on the wheel, 3 = straight after),
+// P_entry_phase_deg (the entry-swing phase whose passage gave it; 0 for a
+// single passage); entry_swing_phases says which: 0 = the single passage from
+// the load case's entry state, N = the envelope over N entry-swing phases.
 #pragma once
 
 #include <filesystem>
@@ -23,11 +26,13 @@ struct PeakEntry {
   double value = 0.0;
   double t_s = 0.0;
   int phase = 0;
+  double entry_phase_deg = 0.0;
 };
 
 struct SummaryRow {
   int load_case_id = 0;
   double speed_m_per_s = 0.0;
+  int entry_swing_phases = 0;    // 0: single passage; N: envelope over N entry-swing phases
   std::vector<PeakEntry> peaks;  // in SummaryPeakNames() order
 };
 

@@ -142,6 +142,17 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   html << "<h2>Peak loads</h2>\n<p>Signed value of largest magnitude per run; time and phase in the passage below "
           "each value. Joint C: force and moment of body 1 (grip) on body 2 (hanger), body-1 axes. A-A: section "
           "forces of the grip. The worst case (largest |M_C|) is marked.</p>\n";
+  const int envelope_phases = rows.empty() ? 0 : rows.front().entry_swing_phases;
+  if (envelope_phases > 0) {
+    html << "<p><b>Envelope over " << envelope_phases << " entry-swing phases</b>: each value is the largest over "
+         << envelope_phases << " passages whose chair reaches the wheel at " << envelope_phases
+         << " equally spaced phases of its free swing about the rest angle (amplitude |phi0 - phi at rest|); the "
+            "phase (degrees of the swing period, 0 = at rest at phi0) that gave it is below the value.</p>\n";
+  } else {
+    html << "<p><b>Single passage</b> per run, from the load case's entry state (phi0 at rest where the chair "
+            "reaches the wheel); <code>[simulation] entry_swing_phases</code> gives the envelope over the entry "
+            "swing.</p>\n";
+  }
   html << "<table id=\"peaks\"><thead><tr><th>load_case_id</th><th>speed_m_per_s</th>";
   for (const std::string& n : names) html << "<th>" << Escape(n) << "</th>";
   html << "</tr></thead><tbody>\n";
@@ -150,7 +161,9 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
          << "</td><td>" << Number(rows[r].speed_m_per_s) << "</td>";
     for (const PeakEntry& p : rows[r].peaks)
       html << "<td data-value=\"" << Number(p.value) << "\">" << Number(p.value) << "<br><small>" << Number(p.t_s)
-           << " s, " << PhaseName(p.phase) << "</small></td>";
+           << " s, " << PhaseName(p.phase)
+           << (envelope_phases > 0 ? ", entry " + Number(p.entry_phase_deg) + "&deg;" : std::string())
+           << "</small></td>";
     html << "</tr>\n";
   }
   html << "</tbody></table>\n" << Figures(report_dir);

@@ -28,11 +28,22 @@ done
 # The 30 passages: a copy of the reference with absolute pull-test paths and a
 # [simulation] absolute_tolerance that differs in the 8th digit on every run.
 sed "s#= \"\\(pull[^\"]*\\)\"#= \"$PWD/data/reference/\\1\"#" "$file" > "$out/base.toml"
-tolerance() { printf '\n[simulation]\nabsolute_tolerance = 1.000000%de-10\n' "$1"; }
-{ cat "$out/base.toml"; tolerance 0; } > "$out/sim.toml"
+# with_simulation KEYS: the base file with KEYS added to its [simulation] table.
+with_simulation() { sed "s#^\\[simulation\\]\$#[simulation]\\n$1#" "$out/base.toml"; }
+tolerance() { printf 'absolute_tolerance = 1.000000%de-10' "$1"; }
+with_simulation "$(tolerance 0)" > "$out/sim.toml"
 $bin --quiet run "$out/sim.toml" --out "$out/run"
 for i in $(seq 1 "$n"); do
-  { cat "$out/base.toml"; tolerance "$i"; } > "$out/sim.toml"
+  with_simulation "$(tolerance "$i")" > "$out/sim.toml"
   t0=$(now); $bin --quiet run "$out/sim.toml" --out "$out/run"; t1=$(now)
   printf '30 passages (simulate stages + report) %d: %.3f s\n' "$i" "$(awk "BEGIN{print $t1 - $t0}")"
+done
+
+# The entry-swing envelope (issue 13): 6 load cases x 5 speeds x 16 entry
+# phases = 480 passages, the same rerun of the simulate stages and the report.
+for i in $(seq 1 "$n"); do
+  with_simulation "$(tolerance "$((i + 10))")\\nentry_swing_phases = 16" |
+    sed 's#^entry_swing_phases = 0 .*##' > "$out/sim.toml"
+  t0=$(now); $bin --quiet run "$out/sim.toml" --out "$out/run"; t1=$(now)
+  printf '480 passages (30 runs x 16 entry-swing phases) %d: %.3f s\n' "$i" "$(awk "BEGIN{print $t1 - $t0}")"
 done

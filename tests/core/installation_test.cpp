@@ -85,6 +85,51 @@ TEST(InstallationErrors, UnknownKey) {
                     HasSubstr("3")));
 }
 
+// The passage's entry and exit, initial state and envelope (docs/dynamics.md).
+TEST(Installation, EntryExitAndInitialStateKeysAndTheirDefaults) {
+  const Installation reference = ParseInstallation(ReferenceText(), kReference);
+  EXPECT_EQ(reference.bull_wheel.entry_transition_length_m, 0.30);
+  EXPECT_EQ(reference.bull_wheel.entry_switch, BullWheelParameters::Switch::kMomentum);
+  EXPECT_EQ(reference.simulation.initial_state, SimulationControls::InitialState::kEntry);
+  EXPECT_EQ(reference.simulation.entry_swing_phases, 0);
+  // Without the keys: the finite transition, the entry state, no envelope.
+  std::string bare = Edited("transition_length = 0.30", "");
+  for (const char* key : {"switch = \"momentum\"", "initial_state = \"entry\"", "entry_swing_phases = 0"}) {
+    bare.replace(bare.find(key), std::string(key).size(), "");
+  }
+  const Installation defaults = ParseInstallation(bare, kReference);
+  EXPECT_EQ(defaults.bull_wheel.entry_transition_length_m, 0.30);
+  EXPECT_EQ(defaults.bull_wheel.entry_switch, BullWheelParameters::Switch::kMomentum);
+  EXPECT_EQ(defaults.simulation.initial_state, SimulationControls::InitialState::kEntry);
+  // The paper's switch is sudden: no transition unless one is asked for (an error then).
+  const Installation paper = ParseInstallation(
+      Edited("transition_length = 0.30      # m, the grip jaw length (assumed, as ramp_length)\nswitch = \"momentum\"",
+             "switch = \"paper\""),
+      kReference);
+  EXPECT_EQ(paper.bull_wheel.entry_transition_length_m, 0.0);
+  EXPECT_EQ(paper.bull_wheel.entry_switch, BullWheelParameters::Switch::kPaper);
+}
+
+TEST(InstallationErrors, EntryExitAndInitialStateKeys) {
+  EXPECT_THAT(ErrorOf(Edited("transition_length = 0.30", "transition_length = -0.1")),
+              AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("bull_wheel.entry.transition_length"),
+                    HasSubstr("-0.1"), HasSubstr(">= 0")));
+  EXPECT_THAT(ErrorOf(Edited("transition_length = 0.30", "transition_length = 9.0")),
+              AllOf(HasSubstr("bull_wheel.entry.transition_length"), HasSubstr("at most the arc")));
+  EXPECT_THAT(ErrorOf(Edited("switch = \"momentum\"", "switch = \"impulse\"")),
+              AllOf(HasSubstr("bull_wheel.entry.switch"), HasSubstr("impulse"), HasSubstr("\"momentum\" or \"paper\"")));
+  EXPECT_THAT(ErrorOf(Edited("switch = \"momentum\"", "switch = \"paper\"")),
+              AllOf(HasSubstr("bull_wheel.entry.transition_length"), HasSubstr("0.3"), HasSubstr("paper")));
+  EXPECT_THAT(ErrorOf(Edited("initial_state = \"entry\"", "initial_state = \"rest\"")),
+              AllOf(HasSubstr("simulation.initial_state"), HasSubstr("rest"), HasSubstr("\"entry\" or \"start\"")));
+  EXPECT_THAT(ErrorOf(Edited("entry_swing_phases = 0", "entry_swing_phases = -1")),
+              AllOf(HasSubstr("simulation.entry_swing_phases"), HasSubstr("-1"), HasSubstr("0..360")));
+  EXPECT_THAT(ErrorOf(Edited("entry_swing_phases = 0", "entry_swing_phases = 361")),
+              AllOf(HasSubstr("simulation.entry_swing_phases"), HasSubstr("361"), HasSubstr("0..360")));
+  EXPECT_THAT(ErrorOf(Edited("entry_swing_phases = 0", "entry_swing_phases = 2.5")),
+              AllOf(HasSubstr("simulation.entry_swing_phases"), HasSubstr("expected an integer")));
+}
+
 TEST(InstallationErrors, MissingKey) {
   EXPECT_THAT(ErrorOf(Edited("rope_radius = 2.40", "")),
               AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("bull_wheel.rope_radius"), HasSubstr("missing key")));

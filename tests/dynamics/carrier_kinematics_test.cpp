@@ -15,8 +15,9 @@ namespace {
 
 using testing::AsymmetricModel;
 
-BullWheelPathParameters ReferencePath() {
+BullWheelPathParameters ReferencePath(double transition_length_m = 0.0) {
   BullWheelPathParameters p;
+  p.transition_length_m = transition_length_m;
   p.speed_m_per_s = 2.6;
   p.rope_radius_m = 2.4;
   p.wrap_angle_rad = M_PI;
@@ -72,7 +73,9 @@ TEST(BullWheelPath, PositionIsContinuousAndVelocityIsRopeSpeedAtBoundaries) {
 }
 
 TEST(BullWheelPath, VelocityAndAccelerationOfAAreExactDerivatives) {
-  const BullWheelPath path(ReferencePath());
+  for (const double L : {0.0, 0.3}) {
+  SCOPED_TRACE("transition length " + std::to_string(L));
+  const BullWheelPath path(ReferencePath(L));
   const double h = 1e-5;
   for (const PathSegment& seg : path.segments()) {
     for (double f : {0.2, 0.5, 0.8}) {
@@ -86,11 +89,76 @@ TEST(BullWheelPath, VelocityAndAccelerationOfAAreExactDerivatives) {
       EXPECT_LT((R_W0 * s.a_A_0 - a_fd).norm(), 2e-4);  // FD error ~ h^2 p'''' plus round-off eps/h^2
       const double th_fd = (path.StateAt(seg, t + h).theta_rad - path.StateAt(seg, t - h).theta_rad) / (2 * h);
       EXPECT_NEAR(s.w_0.z(), th_fd, 1e-9);
+      // Omega-dot (zero but on a transition) against differences of Omega.
+      const double w_fd = (path.StateAt(seg, t + h).w_0.z() - path.StateAt(seg, t - h).w_0.z()) / (2 * h);
+      EXPECT_NEAR(s.alpha_0.z(), w_fd, 1e-6);
+      EXPECT_EQ(s.alpha_0.head<2>().norm(), 0.0);
     }
   }
   // The lift reaches its full value after the ramp and goes back to zero at exit.
-  EXPECT_NEAR(path.StateAt(path.segments()[2], 0.5 * (path.t_entry_s() + path.t_exit_s())).lift_m, 0.006, 1e-15);
-  EXPECT_NEAR(path.StateAt(path.segments()[3], path.t_exit_s()).lift_m, 0.0, 1e-15);
+  const double t_mid = 0.5 * (path.t_entry_s() + path.t_exit_s());
+  for (const PathSegment& seg : path.segments()) {
+    if (seg.t_begin_s <= t_mid && t_mid <= seg.t_end_s) {
+      EXPECT_NEAR(path.StateAt(seg, t_mid).lift_m, 0.006, 1e-15);
+    }
+    if (seg.t_end_s == path.t_exit_s()) {
+      EXPECT_NEAR(path.StateAt(seg, path.t_exit_s()).lift_m, 0.0, 1e-15);
+    }
+  }
+  }
+}
+
+// The finite transition (docs/dynamics.md "Entry and exit"): Omega rises
+// continuously from 0 to v/R over the last and first L/2 of travel around the
+// entry and falls back likewise at exit; outside those windows K0 has A's own
+// heading; the chord heading is the mean of the chord ends' angles on the arc.
+TEST(BullWheelPath, FiniteTransitionTurnsK0ContinuouslyOverTheGripLength) {
+  const double L = 0.3, v = 2.6, R = 2.4;
+  const BullWheelPath path(ReferencePath(L));
+  const BullWheelPath sudden(ReferencePath(0.0));
+  const auto& seg = path.segments();
+  // straight, transition (2 pieces), ramp up (after the transition's second half ends at 0.15 m), hold,
+  // ramp down, transition (2 pieces), straight.
+  EXPECT_EQ(seg.size(), 9u);
+  EXPECT_NEAR(path.t_arrival_s(), path.t_entry_s() - 0.5 * L / v, 1e-15);
+  EXPECT_EQ(sudden.t_arrival_s(), sudden.t_entry_s());
+  for (size_t i = 1; i < seg.size(); ++i) {
+    const double t = seg[i].t_begin_s;
+    const AccompanyingFrameState before = path.StateAt(seg[i - 1], t), after = path.StateAt(seg[i], t);
+    EXPECT_NEAR(before.w_0.z(), after.w_0.z(), 1e-12) << "Omega jumps at t = " << t;
+    EXPECT_NEAR(before.theta_rad, after.theta_rad, 1e-12);
+    EXPECT_FALSE(seg[i].frame_rate_jumps_at_begin);
+  }
+  const double Omega = v / R;
+  auto state_at = [&](const BullWheelPath& p, double t) {
+    for (const PathSegment& s : p.segments())
+      if (s.t_begin_s <= t && t <= s.t_end_s) return p.StateAt(s, t);
+    return p.StateAt(p.segments().back(), t);
+  };
+  // Before the transition and on the arc away from it: as the sudden switch.
+  for (double t : {0.5 * path.t_arrival_s(), path.t_entry_s() + 1.0, path.t_exit_s() + 1.0}) {
+    const AccompanyingFrameState a = state_at(path, t), b = state_at(sudden, t);
+    EXPECT_NEAR(a.theta_rad, b.theta_rad, 1e-12) << t;
+    EXPECT_NEAR(a.w_0.z(), b.w_0.z(), 1e-12) << t;
+    EXPECT_LT((a.v_A_0 - b.v_A_0).norm(), 1e-12) << t;
+    EXPECT_LT((a.a_A_0 - b.a_A_0).norm(), 1e-10) << t;
+  }
+  // Over the entry transition Omega rises monotonically from 0 to v/R.
+  double previous = -1.0;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = path.t_arrival_s() + k * (L / v) / 20.0;
+    const double w = state_at(path, t).w_0.z();
+    EXPECT_GE(w, previous - 1e-15);
+    EXPECT_GE(w, -1e-15);
+    EXPECT_LE(w, Omega + 1e-12);
+    previous = w;
+  }
+  EXPECT_NEAR(state_at(path, path.t_arrival_s()).w_0.z(), 0.0, 1e-15);
+  EXPECT_NEAR(state_at(path, path.t_entry_s() + 0.5 * L / v).w_0.z(), Omega, 1e-12);
+  // Sudden switch: the segments after entry and exit are marked.
+  int jumps = 0;
+  for (const PathSegment& s : sudden.segments()) jumps += s.frame_rate_jumps_at_begin;
+  EXPECT_EQ(jumps, 2);
 }
 
 TEST(BullWheelPath, BadInputIsAnInputError) {
@@ -160,8 +228,10 @@ TEST(CarrierKinematics, JacobiansMatchCentralFiniteDifferences) {
 // differences of inertial positions, on every kind of segment (rotating K0,
 // lift ramp with accelerating A).
 TEST(CarrierKinematics, InertialAccelerationsMatchFiniteDifferencesOnEverySegment) {
+  for (const double L : {0.0, 0.3}) {
+  SCOPED_TRACE("transition length " + std::to_string(L));
   const CarrierGeometry g = AsymmetricModel().geometry;
-  const BullWheelPath path(ReferencePath());
+  const BullWheelPath path(ReferencePath(L));
   const Eigen::Vector3d q(0.21, 0.08, -0.15), q_dot(-0.5, 0.9, 0.6), q_ddot(1.3, -2.1, 0.7);
   const double h = 1e-4;
   for (const PathSegment& seg : path.segments()) {
@@ -205,6 +275,7 @@ TEST(CarrierKinematics, InertialAccelerationsMatchFiniteDifferencesOnEverySegmen
       EXPECT_LT((R_W0 * (bodies[b]->J_0 * q_ddot + bodies[b]->alpha_star_0) - alpha_fd).norm(), 1e-4)
           << "body " << b + 1 << " segment " << seg.t_begin_s;
     }
+  }
   }
 }
 

@@ -83,6 +83,7 @@ TEST(LagrangeReference, NewtonEulerFollowsTheSymbolicLagrangePassage) {
   settings.relative_tolerance = 1e-11;
   settings.absolute_tolerance = 1e-12;
   settings.output_interval_s = 0.01;
+  settings.sudden_switch = SuddenSwitch::kPaper;  // the sympy derivation keeps q' continuous at entry and exit
   const PassageResult r =
       IntegratePassage(ReferenceModel(), BullWheelPath(p), Eigen::Vector3d(0.15, 0.0, 0.02), Eigen::Vector3d::Zero(),
                        settings);

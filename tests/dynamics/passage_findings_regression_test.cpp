@@ -22,7 +22,14 @@ namespace {
 class PaperFindings : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    // The paper's conventions (docs/dynamics.md "Entry and exit", "Initial
+    // state"): the rates q' continuous at a sudden switch, phi0 at the start
+    // of phase 1. These findings and the golden file are those of the model
+    // as the paper built it; passage_entry_regression_test has the defaults.
     installation_ = new Installation(LoadInstallation(testing::ReferenceInstallationFile()));
+    installation_->bull_wheel.entry_transition_length_m = 0.0;
+    installation_->bull_wheel.entry_switch = BullWheelParameters::Switch::kPaper;
+    installation_->simulation.initial_state = SimulationControls::InitialState::kStart;
     tables_ = new PassageTables(testing::ReferenceTables());
   }
   static void TearDownTestSuite() {
@@ -220,10 +227,9 @@ TEST_F(PaperFindings, EmptyChairAtNominalSpeedTouchesNeitherRing) {
   EXPECT_FALSE(Run(6, 2.6).summary.contacts.empty());
 }
 
-// Golden regression: every peak of load case 6 at 2.6 m/s. Tolerance 1e-6
-// relative (+ 1e-6 of the largest peak of the same unit), far above the
-// integrator's reproducibility at the default tolerance and far below any
-// change of the model. SIMCHAIR_UPDATE_GOLDEN=1 rewrites the file.
+// Golden regression: every peak of load case 6 at 2.6 m/s in the paper's
+// conventions. Tolerance 1e-9 relative (+ 1e-9 of the largest peak of the same
+// unit): the same operations as when the file was written, to round-off. SIMCHAIR_UPDATE_GOLDEN=1 rewrites the file.
 TEST_F(PaperFindings, LoadCase6PeaksMatchTheGoldenFile) {
   const PassageSimulation p = Run(6, 2.6);
   const std::filesystem::path file =
@@ -267,8 +273,11 @@ TEST_F(PaperFindings, LoadCase6PeaksMatchTheGoldenFile) {
     ASSERT_TRUE(golden.count(v.name)) << v.name;
     const double g = golden[v.name].first;
     const bool newton = v.name.size() > 2 && v.name.substr(v.name.size() - 2) == "_N";
-    const double floor = newton ? 1e-6 * scale_N : v.name.find("_Nm") != std::string::npos ? 1e-6 * scale_Nm : 1e-9;
-    EXPECT_NEAR(v.value, g, 1e-6 * std::abs(g) + floor) << v.name;
+    // 1e-9: the paper's switch and start state reproduce the passage as it
+    // was before the momentum switch, the transition and the entry state
+    // existed (issue 13), to round-off.
+    const double floor = newton ? 1e-9 * scale_N : v.name.find("_Nm") != std::string::npos ? 1e-9 * scale_Nm : 1e-12;
+    EXPECT_NEAR(v.value, g, 1e-9 * std::abs(g) + floor) << v.name;
     if (std::abs(g) > 100.0 * floor) {
       EXPECT_NEAR(v.t_s, golden[v.name].second, 2e-3) << v.name;
     }

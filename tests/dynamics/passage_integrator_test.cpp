@@ -80,11 +80,19 @@ TEST(PassageIntegrator, StateIsContinuousAndStopsExactlyAtEveryPhaseChange) {
     for (const PassageSample& s : r.boundary_samples)
       if (s.t_s == t) at.push_back(&s);
     ASSERT_GE(at.size(), 2u) << "segment boundary " << t;
+    // q is continuous everywhere; q' too, but where the momentum switch
+    // jumps it (entry, exit: each side one recorded value).
+    const bool jump = path.segments()[i].frame_rate_jumps_at_begin;
     for (const PassageSample* s : at) {
       EXPECT_EQ(s->q, at.front()->q);
-      EXPECT_EQ(s->q_dot, at.front()->q_dot);
+      if (!jump) {
+        EXPECT_EQ(s->q_dot, at.front()->q_dot);
+      }
     }
   }
+  ASSERT_EQ(r.rate_jumps.size(), 2u);
+  EXPECT_EQ(r.rate_jumps[0].t_s, path.t_entry_s());
+  EXPECT_EQ(r.rate_jumps[1].t_s, path.t_exit_s());
   // Entry: Omega switches on; the joint force jumps (sudden centripetal acceleration).
   const double t_entry = path.t_entry_s();
   const PassageSample *before = nullptr, *after = nullptr;
@@ -117,7 +125,12 @@ TEST(PassageIntegrator, ResultsConvergeAsTheToleranceIsTightened) {
     }
     std::printf("rtol %.0e: %ld steps, %ld RHS, max |dq| %.2e rad, max |dM_C|/max|M_C| %.2e\n", rtol,
                 r.statistics.accepted_steps, r.statistics.rhs_evaluations, err_q, err_m / m_max);
-    EXPECT_LT(err_q, 1.5 * previous + 1e-12) << rtol;  // converges (monotone up to noise)
+    // Converges: monotone from the default down (above it the error is set by
+    // where the contact events land, within a few micro-radians).
+    if (rtol <= kDefaultRelativeTolerance) {
+      EXPECT_LT(err_q, 1.5 * previous + 1e-12) << rtol;
+    }
+    EXPECT_LT(err_q, 5e-6) << rtol;
     previous = err_q;
     if (rtol == kDefaultRelativeTolerance) {
       EXPECT_LT(err_q, 1e-6);          // the default: angles to a micro-radian

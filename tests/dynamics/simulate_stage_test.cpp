@@ -165,7 +165,19 @@ TEST_F(SimulateStageTest, RingsAndLiftCanBeSwitchedOffOneAtATime) {
   start.phi0_rad = 0.05;
   start.chi0_rad = -0.01;
   const PassageSimulation c = SimulatePassage(installation_, start, ReadPassageTables(start));
-  EXPECT_EQ(c.result.samples.front().q, Eigen::Vector3d(0.05, 0.0, -0.01));
+  // They hold where the chair reaches the wheel (the default "entry" state) ...
+  int found = 0;
+  for (const PassageSample& sample : c.result.boundary_samples) {
+    if (sample.t_s != c.summary.t_initial_s) continue;
+    EXPECT_EQ(sample.q, Eigen::Vector3d(0.05, 0.0, -0.01));
+    ++found;
+  }
+  EXPECT_GE(found, 1);
+  // ... or at the start of phase 1.
+  Installation at_start = installation_;
+  at_start.simulation.initial_state = SimulationControls::InitialState::kStart;
+  const PassageSimulation d = SimulatePassage(at_start, start, ReadPassageTables(start));
+  EXPECT_EQ(d.result.samples.front().q, Eigen::Vector3d(0.05, 0.0, -0.01));
 }
 
 TEST_F(SimulateStageTest, InputHashFollowsTableContents) {
@@ -210,6 +222,29 @@ TEST_F(SimulateStageTest, CommandLine) {
   std::ifstream in(dir_ / "run/simulate/summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_NEAR(j["initial_state"]["phi_rad"].get<double>(), -3.0 * M_PI / 180.0, 1e-15);
+  // The defaults: phi0 where the chair reaches the wheel, the finite transition.
+  EXPECT_EQ(j["initial_state"]["kind"], "entry");
+  EXPECT_NEAR(j["initial_state"]["t_s"].get<double>(), (5.0 - 0.15) / 1.4, 1e-12);
+  EXPECT_EQ(j["entry_exit"]["switch"], "transition");
+  EXPECT_FALSE(j.contains("entry_swing_envelope"));
+  // The entry-swing envelope from the command line.
+  EXPECT_EQ(RunCommand(base + " --load-case 5 --speed 1.4 --dt-out 0.01 --entry-swing-phases 3 --no-plot --out " +
+                           (dir_ / "run/envelope").string(),
+                       &output),
+            0)
+      << output;
+  std::ifstream envelope_in(dir_ / "run/envelope/summary.json");
+  const nlohmann::json e = nlohmann::json::parse(envelope_in);
+  ASSERT_TRUE(e.contains("entry_swing_envelope"));
+  EXPECT_EQ(e["entry_swing_envelope"]["phases"], 3);
+  EXPECT_EQ(e["entry_swing_envelope"]["entry_states"].size(), 3u);
+  EXPECT_GE(std::abs(e["entry_swing_envelope"]["peaks"]["MC_abs_Nm"]["value"].get<double>()),
+            std::abs(e["peaks"]["MC_abs_Nm"]["value"].get<double>()));
+  EXPECT_NE(RunCommand(base + " --load-case 5 --speed 1.4 --entry-swing-phases 400 --out " + (dir_ / "bad").string(),
+                       &output),
+            0);
+  EXPECT_NE(output.find("--entry-swing-phases"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
   EXPECT_EQ(RunCommand(base + " --load-case 1 --speed 0 --tables " + (dir_ / "tables").string() + " --out " +
                            (dir_ / "bad").string(),
                        &output),

@@ -139,6 +139,14 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
       {"feet = 12", "feet = 16", {"ring", "combine", "simulate"}},               // guide-ring steel
       {"torsion_stiffness = 2.4e4", "torsion_stiffness = 2.6e4", {"simulate"}},  // liner torsion only
       {"tension = 180.0e3", "tension = 150.0e3", {"fit-liner", "simulate"}},     // rope tension -> liner curve
+      // The passage model's entry and exit, initial state and envelope (issue 13).
+      {"transition_length = 0.30", "transition_length = 0.20", {"simulate"}},
+      {"transition_length = 0.30      # m, the grip jaw length (assumed, as ramp_length)\nswitch = \"momentum\"",
+       "transition_length = 0.0\nswitch = \"paper\"", {"simulate"}},
+      {"transition_length = 0.30      # m, the grip jaw length (assumed, as ramp_length)",
+       "transition_length = 0.0", {"simulate"}},
+      {"initial_state = \"entry\"", "initial_state = \"start\"", {"simulate"}},
+      {"entry_swing_phases = 0", "entry_swing_phases = 2", {"simulate"}},
   };
   for (const Case& c : cases) {
     const fs::path dir = root_ / ("changed_" + std::to_string(&c - cases.data()));
@@ -155,17 +163,27 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
 
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
   ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  // Both designs over 4 entry-swing phases: from Table 1's phi0 at entry no
+  // load case reaches the guide ring at these speeds, the worst entry phase does.
+  const std::pair<std::string, std::string> envelope = {"entry_swing_phases = 0", "entry_swing_phases = 4"};
+  const fs::path base = root_ / "feet12";
+  fs::create_directories(base);
+  fs::copy(root_ / "out", base / "out", fs::copy_options::recursive);
+  ASSERT_EQ(RunSimchair("run " + WriteCoarseInstallation(base, {envelope}).string() + " --out " +
+                        (base / "out").string())
+                .exit_code,
+            0);
   const fs::path dir = root_ / "feet16";
   fs::create_directories(dir);
   fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
-  const fs::path file = WriteCoarseInstallation(dir, {{"feet = 12", "feet = 16"}});
+  const fs::path file = WriteCoarseInstallation(dir, {{"feet = 12", "feet = 16"}, envelope});
   ASSERT_EQ(RunSimchair("run " + file.string() + " --out " + (dir / "out").string()).exit_code, 0);
-  const auto compare = RunSimchair("compare " + (root_ / "out").string() + " " + (dir / "out").string());
+  const auto compare = RunSimchair("compare " + (base / "out").string() + " " + (dir / "out").string());
   EXPECT_EQ(compare.exit_code, 0) << compare.output;
   EXPECT_THAT(compare.output, HasSubstr("guide_ring_F_N"));
   EXPECT_THAT(compare.output, HasSubstr("%"));
   // A stiffer ring changes the guide-ring force wherever the arm touched it.
-  const auto a = ReadSummaryTable(root_ / "out" / "summary.csv");
+  const auto a = ReadSummaryTable(base / "out" / "summary.csv");
   const auto b = ReadSummaryTable(dir / "out" / "summary.csv");
   const auto& names = SummaryPeakNames();
   const std::size_t ring = std::find(names.begin(), names.end(), "guide_ring_F_N") - names.begin();
