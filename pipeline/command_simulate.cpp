@@ -28,6 +28,7 @@ struct SimulateCommandOptions {
   std::string hold_down_ring = "on", guide_ring = "on";
   std::optional<double> lift_m, phi0_deg, beta0_deg, chi0_deg;
   std::optional<double> dt_out_s;
+  std::optional<int> entry_swing_phases;
   bool no_plot = false;
   bool full_timeseries = false;
 };
@@ -76,6 +77,10 @@ Command RegisterSimulateCommand(CLI::App& parent) {
   app->add_option("--beta0-deg", o->beta0_deg, "initial torsion in degrees (default 0)");
   app->add_option("--chi0-deg", o->chi0_deg, "initial longitudinal swing in degrees (default: static equilibrium)");
   app->add_option("--dt-out", o->dt_out_s, "output interval in s (default [simulation] output_interval, else 0.001)");
+  app->add_option("--entry-swing-phases", o->entry_swing_phases,
+                  "worst case over the entry swing: N passages entering at N phases of the free swing about the "
+                  "rest angle, 0 = off (default [simulation] entry_swing_phases)")
+      ->check(CLI::Range(0, SimulationControls::kMaxEntrySwingPhases));
   app->add_flag("--no-plot", o->no_plot, "do not draw the SVG plots (Figs. 20-22)");
   app->add_flag("--full-timeseries", o->full_timeseries,
                 "write every sample to timeseries.csv (default: one row per 10 ms plus each column's peak)");
@@ -110,6 +115,7 @@ Command RegisterSimulateCommand(CLI::App& parent) {
                                "else 0.001)");
             }
             options.output_interval_s = o->dt_out_s.value_or(0.0);
+            options.entry_swing_phases = o->entry_swing_phases;
             options.write_plots = !o->no_plot;
             options.full_timeseries = o->full_timeseries;
             RunSimulateStage(installation, options, out_dir, log);

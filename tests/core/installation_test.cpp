@@ -97,10 +97,10 @@ TEST(InstallationErrors, MisspelledKeyNamesTheNearestValidKey) {
   EXPECT_THAT(ErrorOf(Edited("load_points = 31", "load_points = 31\nelements_per_segmnt = 12")),
               AllOf(HasSubstr("guide_ring.steel.elements_per_segmnt: unknown key (value 12)"),
                     HasSubstr("did you mean 'elements_per_segment'?")));
-  EXPECT_THAT(ErrorOf(Edited("[rope]", "[simulation]\noutput_intervall = 0.01\n\n[rope]")),
+  EXPECT_THAT(ErrorOf(Edited("initial_state = \"entry\"", "initial_state = \"entry\"\noutput_intervall = 0.01")),
               AllOf(HasSubstr("simulation.output_intervall: unknown key"), HasSubstr("did you mean 'output_interval'?")));
   // A whole section misspelled at the top level.
-  EXPECT_THAT(ErrorOf(Edited("[rope]", "[simulaton]\noutput_interval = 0.01\n\n[rope]")),
+  EXPECT_THAT(ErrorOf(Edited("[simulation]", "[simulaton]")),
               AllOf(HasSubstr("simulaton: unknown key"), HasSubstr("did you mean 'simulation'?")));
   // Nothing near: no guess.
   EXPECT_THAT(ErrorOf(Edited("feet = 12", "feet = 12\ncolour = 3")),
@@ -117,6 +117,51 @@ TEST(InstallationErrors, RopeSpeedsOutsideTheModelledRange) {
   ASSERT_EQ(slow.warnings.size(), 1u);
   EXPECT_THAT(slow.warnings[0], HasSubstr("rope.speeds[0]: 0.3 m/s is outside the usual chair-lift range 0.5 .. 7 m/s"));
   EXPECT_TRUE(ParseInstallation(ReferenceText(), kReference).warnings.empty());
+}
+
+// The passage's entry and exit, initial state and envelope (docs/dynamics.md).
+TEST(Installation, EntryExitAndInitialStateKeysAndTheirDefaults) {
+  const Installation reference = ParseInstallation(ReferenceText(), kReference);
+  EXPECT_EQ(reference.bull_wheel.entry_transition_length_m, 0.30);
+  EXPECT_EQ(reference.bull_wheel.entry_switch, BullWheelParameters::Switch::kMomentum);
+  EXPECT_EQ(reference.simulation.initial_state, SimulationControls::InitialState::kEntry);
+  EXPECT_EQ(reference.simulation.entry_swing_phases, 0);
+  // Without the keys: the finite transition, the entry state, no envelope.
+  std::string bare = Edited("transition_length = 0.30", "");
+  for (const char* key : {"switch = \"momentum\"", "initial_state = \"entry\"", "entry_swing_phases = 0"}) {
+    bare.replace(bare.find(key), std::string(key).size(), "");
+  }
+  const Installation defaults = ParseInstallation(bare, kReference);
+  EXPECT_EQ(defaults.bull_wheel.entry_transition_length_m, 0.30);
+  EXPECT_EQ(defaults.bull_wheel.entry_switch, BullWheelParameters::Switch::kMomentum);
+  EXPECT_EQ(defaults.simulation.initial_state, SimulationControls::InitialState::kEntry);
+  // The paper's switch is sudden: no transition unless one is asked for (an error then).
+  const Installation paper = ParseInstallation(
+      Edited("transition_length = 0.30      # m, the grip jaw length (assumed, as ramp_length)\nswitch = \"momentum\"",
+             "switch = \"paper\""),
+      kReference);
+  EXPECT_EQ(paper.bull_wheel.entry_transition_length_m, 0.0);
+  EXPECT_EQ(paper.bull_wheel.entry_switch, BullWheelParameters::Switch::kPaper);
+}
+
+TEST(InstallationErrors, EntryExitAndInitialStateKeys) {
+  EXPECT_THAT(ErrorOf(Edited("transition_length = 0.30", "transition_length = -0.1")),
+              AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("bull_wheel.entry.transition_length"),
+                    HasSubstr("-0.1"), HasSubstr(">= 0")));
+  EXPECT_THAT(ErrorOf(Edited("transition_length = 0.30", "transition_length = 9.0")),
+              AllOf(HasSubstr("bull_wheel.entry.transition_length"), HasSubstr("at most the arc")));
+  EXPECT_THAT(ErrorOf(Edited("switch = \"momentum\"", "switch = \"impulse\"")),
+              AllOf(HasSubstr("bull_wheel.entry.switch"), HasSubstr("impulse"), HasSubstr("\"momentum\" or \"paper\"")));
+  EXPECT_THAT(ErrorOf(Edited("switch = \"momentum\"", "switch = \"paper\"")),
+              AllOf(HasSubstr("bull_wheel.entry.transition_length"), HasSubstr("0.3"), HasSubstr("paper")));
+  EXPECT_THAT(ErrorOf(Edited("initial_state = \"entry\"", "initial_state = \"rest\"")),
+              AllOf(HasSubstr("simulation.initial_state"), HasSubstr("rest"), HasSubstr("\"entry\" or \"start\"")));
+  EXPECT_THAT(ErrorOf(Edited("entry_swing_phases = 0", "entry_swing_phases = -1")),
+              AllOf(HasSubstr("simulation.entry_swing_phases"), HasSubstr("-1"), HasSubstr("0..360")));
+  EXPECT_THAT(ErrorOf(Edited("entry_swing_phases = 0", "entry_swing_phases = 361")),
+              AllOf(HasSubstr("simulation.entry_swing_phases"), HasSubstr("361"), HasSubstr("0..360")));
+  EXPECT_THAT(ErrorOf(Edited("entry_swing_phases = 0", "entry_swing_phases = 2.5")),
+              AllOf(HasSubstr("simulation.entry_swing_phases"), HasSubstr("expected an integer")));
 }
 
 TEST(InstallationErrors, MissingKey) {
