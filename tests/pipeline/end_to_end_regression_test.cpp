@@ -132,7 +132,9 @@ TEST_F(EndToEnd, ReportTableEqualsSummaryCsv) {
   bool any_no_contact = false;
   for (const SummaryRow& row : rows)
     for (const PeakEntry& p : row.peaks) any_no_contact = any_no_contact || p.phase == kNoContactPhase;
-  if (any_no_contact) EXPECT_THAT(html, HasSubstr(">no contact</td>"));
+  if (any_no_contact) {
+    EXPECT_THAT(html, HasSubstr(">no contact</td>"));
+  }
   EXPECT_THAT(html, Not(HasSubstr("<small>0 s, before</small>")));
   std::vector<double> cells;
   static const std::regex pattern(R"re(data-value="([^"]+)")re");
