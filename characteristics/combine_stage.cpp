@@ -10,6 +10,7 @@
 #include "characteristics/hold_down_ring_moment.h"
 #include "characteristics/series_spring.h"
 #include "core/content_hash.h"
+#include "core/table_provenance.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/interpolation.h"
@@ -304,6 +305,7 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   effective.metadata.entries.emplace_back("out_of_range", "linear_extension");
   effective.metadata.entries.emplace_back("out_of_range_note", "depth < 0 is no contact (zero force); beyond the "
                                                                "last depth the curve continues with its end slope");
+  AddProvenance(GuideRingTableProvenance(installation), &effective.metadata);
 
   SpringTable grid;
   grid.columns = kEffectiveColumns;
@@ -319,6 +321,7 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   grid.metadata = NewTableMetadata("simchair combine", hash);
   AddGuideRingMetadata(grid.metadata);
   grid.metadata.entries.emplace_back("position", "load position from a foot, 0 .. 180/feet deg (mid-segment)");
+  AddProvenance(GuideRingTableProvenance(installation), &grid.metadata);
 
   // Hold-down ring.
   const HoldDownRingParameters& hd = installation.hold_down_ring;
@@ -347,6 +350,7 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   m.emplace_back("out_of_range", "linear_extension");
   m.emplace_back("out_of_range_note", "phi above the contact angle is no contact (M = 0); below the deepest "
                                       "penetration the curve continues with its end slope");
+  AddProvenance(HoldDownTableProvenance(installation), &hold_down.metadata);
 
   for (const SpringTable* t : {&effective, &grid, &hold_down}) {
     if (!t->values.allFinite()) throw SolverError("combine: a result is not finite");

@@ -15,6 +15,7 @@
 #include "core/gnuplot.h"
 #include "core/mass_properties.h"
 #include "core/plot_decimation.h"
+#include "core/table_provenance.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -193,6 +194,23 @@ PassageTables ReadPassageTables(const SimulateOptions& options) {
   return tables;
 }
 
+void CheckTablesFitInstallation(const Installation& installation, const SimulateOptions& options,
+                                const PassageTables& tables) {
+  if (options.accept_table_mismatch) return;
+  auto check = [&](const std::optional<SpringTable>& table, const std::string& name, const TableProvenance& expected) {
+    if (!table) return;
+    const std::vector<std::string> mismatches = ProvenanceMismatches(table->metadata, expected);
+    if (mismatches.empty()) return;
+    std::string message = name + ": made for other installation values than " + installation.source.string() + ":";
+    for (const std::string& m : mismatches) message += "\n  " + m;
+    message += "\nrerun `simchair combine` (or `simchair run`) for this installation, or pass --accept-table-mismatch "
+               "to use the table on purpose";
+    throw InputError(message);
+  };
+  check(tables.hold_down, tables.hold_down_name, HoldDownTableProvenance(installation));
+  check(tables.guide_ring, tables.guide_ring_name, GuideRingTableProvenance(installation));
+}
+
 CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
                                const SimulateOptions& options, const PassageTables& tables) {
   const MassProperties grip = GripMassProperties(installation);
@@ -255,8 +273,27 @@ void KeepLarger(PeakValue* envelope, const PeakValue& peak, int k) {
   }
 }
 
+// The furthest and the longest excursion per table over several passages.
+void MergeExcursions(std::vector<TableExcursion>* into, const std::vector<TableExcursion>& more) {
+  for (const TableExcursion& e : more) {
+    TableExcursion* same = nullptr;
+    for (TableExcursion& i : *into)
+      if (i.table == e.table) same = &i;
+    if (same == nullptr) {
+      into->push_back(e);
+      continue;
+    }
+    const double duration = std::max(same->duration_s, e.duration_s);
+    const double first = std::min(same->t_first_s, e.t_first_s);
+    if (e.beyond_by > same->beyond_by) *same = e;
+    same->duration_s = duration;
+    same->t_first_s = first;
+  }
+}
+
 // Adds passage k's peaks to the envelope (k = 0 initialises it).
 void AddToEnvelope(EntrySwingEnvelope* envelope, const PassageSummary& summary, int k) {
+  MergeExcursions(&envelope->table_excursions, summary.table_excursions);
   if (k == 0) {
     envelope->peaks = summary.peaks;
     envelope->phi_min = summary.phi_min;
@@ -306,6 +343,7 @@ PassageSimulation SimulatePassage(const Installation& installation, const Simula
   simulation.result = IntegratePassage(model, path, PassageStart{t_initial, q0, Eigen::Vector3d::Zero()}, settings);
   simulation.summary = Summarize(simulation.result);
   PassageSummary& summary = simulation.summary;
+  summary.table_excursions = TableExcursions(model, simulation.result, settings.output_interval_s);
   summary.load_case_id = load_case.id;
   summary.speed_m_per_s = options.speed_m_per_s;
   summary.q0 = q0;
@@ -346,7 +384,9 @@ PassageSimulation SimulatePassage(const Installation& installation, const Simula
     for (int k = 1; k < phases; ++k) {
       const PassageResult result =
           IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k]}, settings);
-      AddToEnvelope(&envelope, Summarize(result), k);
+      PassageSummary phase_summary = Summarize(result);
+      phase_summary.table_excursions = TableExcursions(model, result, settings.output_interval_s);
+      AddToEnvelope(&envelope, phase_summary, k);
       summary.statistics.accepted_steps += result.statistics.accepted_steps;
       summary.statistics.rhs_evaluations += result.statistics.rhs_evaluations;
       summary.statistics.sample_evaluations += result.statistics.sample_evaluations;
@@ -401,6 +441,7 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
     if (v) hash.Add(*v); else hash.Add("default");
   }
   hash.Add(options.output_interval_s);
+  hash.Add(options.accept_table_mismatch ? "tables accepted as they are" : "tables checked");
   // Table contents.
   hash.AddFile(options.liner_table);
   if (options.hold_down_ring_on) hash.AddFile(options.hold_down_table);
@@ -426,6 +467,24 @@ std::string SummaryJson(const PassageSummary& summary) {
                 {"phase_name", PhaseName(p.phase)}};
   };
   auto vector_json = [](const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); };
+  auto excursions_json = [](const std::vector<TableExcursion>& excursions) {
+    json list = json::array();
+    for (const TableExcursion& e : excursions) {
+      json item = {{"table", e.table},
+                   {"argument", e.argument},
+                   {"computed_range", json::array({e.x_min, e.x_max})},
+                   {"reached", e.reached},
+                   {"beyond_by", e.beyond_by},
+                   {"first_t_s", e.t_first_s},
+                   {"duration_s", e.duration_s}};
+      if (e.table == "hold_down_ring") {
+        item["insert_depth_reached_m"] = e.depth_reached_m;
+        item["insert_depth_computed_m"] = e.depth_computed_m;
+      }
+      list.push_back(item);
+    }
+    return list;
+  };
   json j;
   j["producer"] = "simchair simulate";
   j["version"] = kVersion;
@@ -460,6 +519,8 @@ std::string SummaryJson(const PassageSummary& summary) {
                         {"t_off_s", c.t_off_s}});
   }
   j["ring_contacts"] = contacts;
+  // Where the tables' linear extension, not a computed curve, gave the force.
+  j["tables_beyond_range"] = excursions_json(summary.table_excursions);
   j["peak_hold_down_moment_Nm"] = peak_json(summary.hold_down_moment_peak);
   j["peak_guide_ring_force_N"] = peak_json(summary.guide_ring_force_peak);
   j["checks"] = {{"max_abs_MC_x_over_max_abs_MC", summary.mc_pin_axis_ratio},
@@ -490,6 +551,7 @@ std::string SummaryJson(const PassageSummary& summary) {
     env["phi_max_rad"] = envelope_peak_json(e.phi_max);
     env["peak_hold_down_moment_Nm"] = envelope_peak_json(e.hold_down_moment_peak);
     env["peak_guide_ring_force_N"] = envelope_peak_json(e.guide_ring_force_peak);
+    env["tables_beyond_range"] = excursions_json(e.table_excursions);
     j["entry_swing_envelope"] = env;
   }
   const IntegratorStatistics& st = summary.statistics;
@@ -572,6 +634,7 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   CheckSpeed(options.speed_m_per_s);
   installation.FindLoadCase(options.load_case_id);
   const PassageTables tables = ReadPassageTables(options);
+  CheckTablesFitInstallation(installation, options, tables);
   // A gnuplot of our own starts now, so that its start-up overlaps the passage.
   std::optional<GnuplotSession> own_plotter;
   if (options.write_plots && options.plotter == nullptr) own_plotter.emplace(log);
@@ -601,6 +664,21 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
           << summary.Peak("MC_abs_Nm").value << " N m at t = " << summary.Peak("MC_abs_Nm").t_s
           << " s; max|M_Cx|/max|M_C| = " << summary.mc_pin_axis_ratio;
   log.Info(message.str());
+  const std::vector<TableExcursion>& excursions =
+      summary.envelope ? summary.envelope->table_excursions : summary.table_excursions;
+  for (const TableExcursion& e : excursions) {
+    std::ostringstream warning;
+    warning.precision(4);
+    warning << "LC" << summary.load_case_id << " at " << summary.speed_m_per_s << " m/s: the " << e.table
+            << " table's linear extension, not a computed curve, acted for " << e.duration_s << " s from t = "
+            << e.t_first_s << " s: " << e.argument << " reached " << e.reached << ", the table covers [" << e.x_min
+            << ", " << e.x_max << "]";
+    if (e.table == "hold_down_ring") {
+      warning << " (insert depth " << 1e3 * e.depth_reached_m << " mm, computed to " << 1e3 * e.depth_computed_m
+              << " mm)";
+    }
+    log.Warning(warning.str());
+  }
   return summary;
 }
 

@@ -19,6 +19,7 @@
 #include "core/log.h"
 #include "core/spring_table.h"
 #include "dynamics/passage_integrator.h"
+#include "dynamics/table_coverage.h"
 
 namespace simchair {
 
@@ -32,6 +33,7 @@ struct SimulateOptions {
   double output_interval_s = 0.0;                       // 0: [simulation] output_interval, else 1 ms
   std::optional<double> relative_tolerance, absolute_tolerance;  // default: [simulation], else the study's
   bool write_plots = true;                              // the SVGs (gnuplot) of RunSimulateStage
+  bool accept_table_mismatch = false;  // use ring tables made for other installation values (made_for metadata)
   GnuplotSession* plotter = nullptr;                    // draws them; nullptr: a gnuplot of the run's own
 };
 
@@ -45,6 +47,12 @@ struct PassageTables {
 };
 
 PassageTables ReadPassageTables(const SimulateOptions& options);  // InputError naming the file
+
+// InputError naming the table file, every made_for value that differs from
+// the installation's, and the way out (core/table_provenance.h); nothing
+// when options.accept_table_mismatch. RunSimulateStage calls it.
+void CheckTablesFitInstallation(const Installation& installation, const SimulateOptions& options,
+                                const PassageTables& tables);
 
 // The largest magnitude a quantity reached (its signed value), when and where.
 struct PeakValue {
@@ -67,6 +75,7 @@ struct EntrySwingEnvelope {
   std::vector<Eigen::Vector3d> q_entry, q_dot_entry;  // the N entry states
   std::vector<PeakValue> peaks;           // as PassageSummary::peaks
   PeakValue phi_min, phi_max, hold_down_moment_peak, guide_ring_force_peak;
+  std::vector<TableExcursion> table_excursions;  // over all N: the furthest and longest per table
 };
 
 struct PassageSummary {
@@ -83,6 +92,7 @@ struct PassageSummary {
   std::vector<PeakValue> peaks;           // every load column, plus |C|, |M_C|
   PeakValue phi_min, phi_max;             // extreme side swing (signed minimum and maximum)
   std::vector<ContactInterval> contacts;
+  std::vector<TableExcursion> table_excursions;  // tables the motion left (their extension acted)
   PeakValue hold_down_moment_peak;        // zero when never in contact
   PeakValue guide_ring_force_peak;        // |F| of the ring on the arm
   double mc_pin_axis_ratio = 0.0;         // max |M_Cx| / max |M_C| (zero to round-off)

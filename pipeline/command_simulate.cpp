@@ -29,6 +29,7 @@ struct SimulateCommandOptions {
   double dt_out_s = 0.0;
   std::optional<int> entry_swing_phases;
   bool no_plot = false;
+  bool accept_table_mismatch = false;
 };
 
 std::filesystem::path TableFile(const std::string& given, const std::string& tables_dir,
@@ -72,6 +73,9 @@ Command RegisterSimulateCommand(CLI::App& parent) {
                   "worst case over the entry swing: N passages entering at N phases of the free swing about the "
                   "rest angle, 0 = off (default [simulation] entry_swing_phases)")
       ->check(CLI::Range(0, SimulationControls::kMaxEntrySwingPhases));
+  app->add_flag("--accept-table-mismatch", o->accept_table_mismatch,
+               "use ring tables whose made_for metadata names other installation values (contact angles, lever, "
+               "insert, ring) on purpose");
   app->add_flag("--no-plot", o->no_plot, "do not draw the SVG plots (Figs. 20-22)");
   return {app, [o](const Log& log) {
             const Installation installation = LoadInstallation(o->installation_file);
@@ -95,6 +99,7 @@ Command RegisterSimulateCommand(CLI::App& parent) {
             }
             options.output_interval_s = o->dt_out_s;
             options.entry_swing_phases = o->entry_swing_phases;
+            options.accept_table_mismatch = o->accept_table_mismatch;
             options.write_plots = !o->no_plot;
             RunSimulateStage(installation, options, out_dir, log);
             return 0;

@@ -15,6 +15,25 @@ const std::vector<std::string>& SummaryPeakNames() {
   return names;
 }
 
+const std::vector<std::string>& SummaryTableNames() {
+  static const std::vector<std::string> names = {"liner", "hold_down_ring", "guide_ring"};
+  return names;
+}
+
+namespace {
+
+std::string BeyondColumn(const std::string& table) {
+  return table + (table == "guide_ring" ? "_beyond_m" : "_beyond_rad");
+}
+
+}  // namespace
+
+bool SummaryRow::AnyTableBeyond() const {
+  for (const TableBeyond& b : beyond)
+    if (b.beyond_by > 0.0) return true;
+  return false;
+}
+
 SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
   std::ifstream in(summary_json);
   if (!in) throw InputError(summary_json.string() + ": cannot open (rerun `simchair simulate` or `simchair run`)");
@@ -49,6 +68,22 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
     }
     j = j.at("entry_swing_envelope");
   }
+  try {
+    for (const nlohmann::json& e : j.value("tables_beyond_range", nlohmann::json::array())) {
+      const std::string table = e.at("table").get<std::string>();
+      const auto& names = SummaryTableNames();
+      const auto at = std::find(names.begin(), names.end(), table);
+      if (at == names.end()) continue;
+      row.beyond[static_cast<std::size_t>(at - names.begin())] = {e.at("beyond_by").get<double>(),
+                                                                   e.at("duration_s").get<double>()};
+      if (table == "hold_down_ring") {
+        row.hold_down_insert_depth_reached_m = e.at("insert_depth_reached_m").get<double>();
+        row.hold_down_insert_depth_computed_m = e.at("insert_depth_computed_m").get<double>();
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(summary_json.string() + ": tables_beyond_range: " + e.what());
+  }
   for (const std::string& name : SummaryPeakNames()) {
     if (name == "phi_min_rad" || name == "phi_max_rad") {
       row.peaks.push_back(entry(j.value(name, nlohmann::json::object()), name));
@@ -80,6 +115,16 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
     table.columns.push_back(name + "_phase");
     table.columns.push_back(name + "_entry_phase_deg");
   }
+  table.metadata.entries.push_back(
+      {"beyond", "T_beyond_*: how far past table T's computed range the motion went (rad of phi, m of depth), "
+                 "T_beyond_time_s: how long its linear extension acted; 0 = never"});
+  const Eigen::Index first_beyond = static_cast<Eigen::Index>(table.columns.size());
+  for (const std::string& t : SummaryTableNames()) {
+    table.columns.push_back(BeyondColumn(t));
+    table.columns.push_back(t + "_beyond_time_s");
+  }
+  table.columns.push_back("hold_down_insert_depth_reached_m");
+  table.columns.push_back("hold_down_insert_depth_computed_m");
   table.values.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(table.columns.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
     table.values(r, 0) = rows[r].load_case_id;
@@ -91,6 +136,12 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
       table.values(r, 5 + 4 * p) = rows[r].peaks[p].phase;
       table.values(r, 6 + 4 * p) = rows[r].peaks[p].entry_phase_deg;
     }
+    for (std::size_t t = 0; t < rows[r].beyond.size(); ++t) {
+      table.values(r, first_beyond + 2 * static_cast<Eigen::Index>(t)) = rows[r].beyond[t].beyond_by;
+      table.values(r, first_beyond + 2 * static_cast<Eigen::Index>(t) + 1) = rows[r].beyond[t].duration_s;
+    }
+    table.values(r, first_beyond + 6) = rows[r].hold_down_insert_depth_reached_m;
+    table.values(r, first_beyond + 7) = rows[r].hold_down_insert_depth_computed_m;
   }
   return table;
 }
@@ -115,6 +166,18 @@ std::vector<SummaryRow> ReadSummaryTable(const std::filesystem::path& summary_cs
       row.peaks.push_back({table.values(r, table.ColumnIndex(name)), table.values(r, table.ColumnIndex(name + "_t_s")),
                            static_cast<int>(table.values(r, table.ColumnIndex(name + "_phase"))),
                            has_envelope ? table.values(r, table.ColumnIndex(name + "_entry_phase_deg")) : 0.0});
+    }
+    // Tables written before the coverage columns have none.
+    const auto& names = SummaryTableNames();
+    for (std::size_t t = 0; t < names.size(); ++t) {
+      if (std::find(table.columns.begin(), table.columns.end(), BeyondColumn(names[t])) == table.columns.end()) break;
+      row.beyond[t] = {table.values(r, table.ColumnIndex(BeyondColumn(names[t]))),
+                       table.values(r, table.ColumnIndex(names[t] + "_beyond_time_s"))};
+    }
+    if (std::find(table.columns.begin(), table.columns.end(), "hold_down_insert_depth_reached_m") !=
+        table.columns.end()) {
+      row.hold_down_insert_depth_reached_m = table.values(r, table.ColumnIndex("hold_down_insert_depth_reached_m"));
+      row.hold_down_insert_depth_computed_m = table.values(r, table.ColumnIndex("hold_down_insert_depth_computed_m"));
     }
     rows.push_back(std::move(row));
   }

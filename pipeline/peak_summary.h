@@ -8,6 +8,10 @@
 // P_entry_phase_deg (the entry-swing phase whose passage gave it; 0 for a
 // single passage); entry_swing_phases says which: 0 = the single passage from
 // the load case's entry state, N = the envelope over N entry-swing phases.
+// Then, per table T in SummaryTableNames(), T_beyond_<unit> and
+// T_beyond_time_s (how far past its computed range the motion went and how
+// long the table's linear extension acted; 0 = never), and the hold-down
+// insert's depth reached and computed when it went beyond.
 #pragma once
 
 #include <filesystem>
@@ -29,11 +33,23 @@ struct PeakEntry {
   double entry_phase_deg = 0.0;
 };
 
+// How far and for how long a run's motion went past each table's computed
+// range (its linear extension acted): argument units (rad for the liner and
+// the hold-down ring's phi, m for the guide ring's depth), 0 = inside.
+struct TableBeyond {
+  double beyond_by = 0.0;
+  double duration_s = 0.0;
+};
+const std::vector<std::string>& SummaryTableNames();  // liner, hold_down_ring, guide_ring
+
 struct SummaryRow {
   int load_case_id = 0;
   double speed_m_per_s = 0.0;
   int entry_swing_phases = 0;    // 0: single passage; N: envelope over N entry-swing phases
   std::vector<PeakEntry> peaks;  // in SummaryPeakNames() order
+  std::vector<TableBeyond> beyond = std::vector<TableBeyond>(3);  // in SummaryTableNames() order
+  double hold_down_insert_depth_reached_m = 0.0, hold_down_insert_depth_computed_m = 0.0;  // when beyond
+  bool AnyTableBeyond() const;
 };
 
 // Reads one simulate run's summary.json (InputError naming the file and key).

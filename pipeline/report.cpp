@@ -133,6 +133,7 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
        << "body{font-family:sans-serif;margin:2em;max-width:1400px}figure{display:inline-block;margin:0.5em;"
           "vertical-align:top}img{width:640px;max-width:100%;border:1px solid #ccc}table{border-collapse:collapse;font-size:0.8em}"
           "td,th{border:1px solid #bbb;padding:2px 5px;text-align:right}tr.worst{background:#fdd;font-weight:bold}"
+          "tr.beyond{background:#ffc}"
           "pre{background:#f6f6f6;padding:1em;overflow:auto;font-size:0.8em}.note{color:#666}\n"
        << "</style></head><body>\n";
   html << "<h1>simchair report: " << Escape(installation.name) << "</h1>\n";
@@ -157,8 +158,10 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   for (const std::string& n : names) html << "<th>" << Escape(n) << "</th>";
   html << "</tr></thead><tbody>\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    html << "<tr" << (r == worst ? " class=\"worst\" title=\"worst case\"" : "") << "><td>" << rows[r].load_case_id
-         << "</td><td>" << Number(rows[r].speed_m_per_s) << "</td>";
+    const bool beyond = rows[r].AnyTableBeyond();
+    html << "<tr" << (r == worst ? " class=\"worst\" title=\"worst case\"" : beyond ? " class=\"beyond\"" : "")
+         << "><td>" << rows[r].load_case_id << (beyond ? " *" : "") << "</td><td>" << Number(rows[r].speed_m_per_s)
+         << "</td>";
     for (const PeakEntry& p : rows[r].peaks)
       html << "<td data-value=\"" << Number(p.value) << "\">" << Number(p.value) << "<br><small>" << Number(p.t_s)
            << " s, " << PhaseName(p.phase)
@@ -166,7 +169,36 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
            << "</small></td>";
     html << "</tr>\n";
   }
-  html << "</tbody></table>\n" << Figures(report_dir);
+  html << "</tbody></table>\n";
+  // Where a spring table's linear extension, not a computed curve, gave a force.
+  std::ostringstream beyond_list;
+  for (const SummaryRow& row : rows) {
+    if (!row.AnyTableBeyond()) continue;
+    beyond_list << "<li>LC " << row.load_case_id << ", " << Number(row.speed_m_per_s) << " m/s:";
+    const auto& tables = SummaryTableNames();
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+      const TableBeyond& b = row.beyond[t];
+      if (!(b.beyond_by > 0.0)) continue;
+      beyond_list << " " << tables[t] << " ";
+      if (tables[t] == "hold_down_ring") {
+        beyond_list << "insert pressed " << Number(1e3 * row.hold_down_insert_depth_reached_m) << " mm deep, computed to "
+                    << Number(1e3 * row.hold_down_insert_depth_computed_m) << " mm";
+      } else if (tables[t] == "guide_ring") {
+        beyond_list << Number(1e3 * b.beyond_by) << " mm past the computed depth";
+      } else {
+        beyond_list << Number(b.beyond_by * 180.0 / M_PI) << " deg past the measured phi";
+      }
+      beyond_list << " (for " << Number(b.duration_s) << " s);";
+    }
+    beyond_list << "</li>\n";
+  }
+  if (!beyond_list.str().empty()) {
+    html << "<p class=\"beyond\"><b>* Rows whose loads rest on a table's linear extension</b> (the motion went past "
+            "the range the table was computed for; its end slope continued): treat them as estimates and extend the "
+            "table (for the rubber curves <code>model.max_depth_fraction</code>).</p>\n<ul>\n"
+         << beyond_list.str() << "</ul>\n";
+  }
+  html << Figures(report_dir);
 
   html << "<h2>Characteristic curves</h2>\n";
   html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << Figures(run_dir / "fit-liner");

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/table_provenance.h"
 #include "dynamics_test_support.h"
 
 namespace simchair {
@@ -178,6 +179,41 @@ TEST_F(SimulateStageTest, RingsAndLiftCanBeSwitchedOffOneAtATime) {
   at_start.simulation.initial_state = SimulationControls::InitialState::kStart;
   const PassageSimulation d = SimulatePassage(at_start, start, ReadPassageTables(start));
   EXPECT_EQ(d.result.samples.front().q, Eigen::Vector3d(0.05, 0.0, -0.01));
+}
+
+// Issue 14: a ring table made for other installation values is refused,
+// naming both values, unless passed on purpose.
+TEST_F(SimulateStageTest, ARingTableMadeForAnotherDesignIsRefusedUnlessAccepted) {
+  Installation other = installation_;
+  other.hold_down_ring.contact_angle_rad = -11.0 * M_PI / 180.0;
+  installation_.hold_down_ring.contact_angle_rad = -5.0 * M_PI / 180.0;
+  SpringTable hold_down = testing::SyntheticHoldDownTable(other.hold_down_ring.contact_angle_rad);
+  hold_down.metadata.entries.push_back({"out_of_range", "linear"});  // as combine writes it
+  AddProvenance(HoldDownTableProvenance(other), &hold_down.metadata);
+  WriteSpringTable(dir_ / "tables/hold_down_ring.csv", hold_down);
+  SpringTable guide_ring = testing::SyntheticGuideRingTable();
+  AddProvenance(GuideRingTableProvenance(installation_), &guide_ring.metadata);  // this one fits
+  WriteSpringTable(dir_ / "tables/guide_ring_effective.csv", guide_ring);
+  const fs::path out = dir_ / "out";
+  const std::string error = ErrorOf([&] { RunSimulateStage(installation_, Options(5, 2.6), out, log_); });
+  EXPECT_NE(error.find("hold_down_ring.csv"), std::string::npos) << error;
+  EXPECT_NE(error.find("made_for.hold_down_ring.contact_angle_deg: the table was made for -11, the installation has -5"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error.find("guide_ring"), std::string::npos) << error;
+  EXPECT_NE(error.find("--accept-table-mismatch"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(out));
+  SimulateOptions on_purpose = Options(5, 2.6);
+  on_purpose.accept_table_mismatch = true;
+  on_purpose.write_plots = false;
+  EXPECT_NO_THROW(RunSimulateStage(installation_, on_purpose, out, log_));
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  // A table that makes no claim is not checked.
+  WriteSpringTable(dir_ / "tables/hold_down_ring.csv",
+                   testing::SyntheticHoldDownTable(installation_.hold_down_ring.contact_angle_rad));
+  SimulateOptions unclaimed = Options(5, 2.6);
+  unclaimed.write_plots = false;
+  EXPECT_NO_THROW(RunSimulateStage(installation_, unclaimed, dir_ / "out2", log_));
 }
 
 TEST_F(SimulateStageTest, InputHashFollowsTableContents) {

@@ -85,6 +85,15 @@ TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
     std::ifstream in(root_ / "out" / "simulate" / name / "summary.json");
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_EQ(j.at("load_case").get<int>(), row.load_case_id);
+    // Where the motion left a table: the same excursions, table by table.
+    const auto& tables = SummaryTableNames();
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+      double beyond = 0.0, duration = 0.0;
+      for (const nlohmann::json& e : j.at("tables_beyond_range"))
+        if (e.at("table") == tables[t]) beyond = e.at("beyond_by").get<double>(), duration = e.at("duration_s").get<double>();
+      EXPECT_EQ(row.beyond[t].beyond_by, beyond) << name << " " << tables[t];
+      EXPECT_EQ(row.beyond[t].duration_s, duration) << name << " " << tables[t];
+    }
     const auto& names = SummaryPeakNames();
     for (std::size_t p = 0; p < names.size(); ++p) {
       const nlohmann::json* peak = nullptr;

@@ -1,0 +1,75 @@
+#include "dynamics/table_coverage.h"
+
+#include <cmath>
+#include <optional>
+
+namespace simchair {
+
+namespace {
+
+class ExcursionTracker {
+ public:
+  ExcursionTracker(const char* table, const char* argument, const SpringCharacteristic& curve)
+      : table_(table), argument_(argument), x_min_(curve.x_min()), x_max_(curve.x_max()) {}
+
+  void Add(double x, double t_s, bool on_grid) {
+    const double beyond = x < x_min_ ? x_min_ - x : x > x_max_ ? x - x_max_ : 0.0;
+    // Round-off slack: an event located on a table end is inside it.
+    if (!(beyond > 1e-9 * (x_max_ - x_min_))) return;
+    if (!excursion_) {
+      excursion_ = TableExcursion{table_, argument_, x_min_, x_max_, x, beyond, t_s, 0.0};
+    } else if (beyond > excursion_->beyond_by) {
+      excursion_->reached = x;
+      excursion_->beyond_by = beyond;
+    }
+    excursion_->t_first_s = std::min(excursion_->t_first_s, t_s);
+    if (on_grid) ++grid_samples_;
+  }
+  std::optional<TableExcursion> Result(double output_interval_s) const {
+    if (!excursion_) return std::nullopt;
+    TableExcursion e = *excursion_;
+    e.duration_s = static_cast<double>(grid_samples_) * output_interval_s;
+    return e;
+  }
+
+ private:
+  const char* table_;
+  const char* argument_;
+  double x_min_, x_max_;
+  std::optional<TableExcursion> excursion_;
+  long grid_samples_ = 0;
+};
+
+}  // namespace
+
+std::vector<TableExcursion> TableExcursions(const CarrierModel& model, const PassageResult& result,
+                                            double output_interval_s) {
+  const CarrierForceModel& f = model.forces;
+  std::optional<ExcursionTracker> liner, hold_down, guide_ring;
+  if (f.liner) liner.emplace("liner", "phi_rad", *f.liner);
+  if (f.hold_down) hold_down.emplace("hold_down_ring", "phi_rad", *f.hold_down);
+  if (f.guide_ring_h) guide_ring.emplace("guide_ring", "depth_m", *f.guide_ring_h);
+  auto add = [&](const PassageSample& s, bool on_grid) {
+    if (s.phase != PassagePhase::kBullWheel) return;
+    if (liner) liner->Add(s.q(0), s.t_s, on_grid);
+    if (hold_down && s.contact.hold_down) hold_down->Add(s.q(0), s.t_s, on_grid);
+    if (guide_ring && s.contact.guide_ring) guide_ring->Add(s.loads.guide_ring_depth_m, s.t_s, on_grid);
+  };
+  for (const PassageSample& s : result.samples) add(s, true);
+  for (const PassageSample& s : result.boundary_samples) add(s, false);
+  std::vector<TableExcursion> excursions;
+  for (const std::optional<ExcursionTracker>* t : {&liner, &hold_down, &guide_ring}) {
+    if (!t->has_value()) continue;
+    if (std::optional<TableExcursion> e = (*t)->Result(output_interval_s)) excursions.push_back(*e);
+  }
+  // The hold-down ring's phi in insert depth: H is at `lever` from A.
+  const double lever = (model.geometry.p_AC_1 + model.geometry.p_CH_2).norm();
+  for (TableExcursion& e : excursions) {
+    if (e.table != "hold_down_ring") continue;
+    e.depth_reached_m = lever * (f.hold_down_contact_angle_rad - e.reached);
+    e.depth_computed_m = lever * (f.hold_down_contact_angle_rad - e.x_min);
+  }
+  return excursions;
+}
+
+}  // namespace simchair

@@ -1,0 +1,42 @@
+// Where a passage left the computed range of a spring table (issue 14,
+// "curves that cover the motion"). The rings' and the liner's tables carry
+// an out_of_range policy; under "linear" the force law past the last row is
+// the end slope continued, a number nobody computed. This counts, per table,
+// how far and for how long the motion went there, so that summary.json,
+// summary.csv and the report can say so instead of printing the extension's
+// loads as if they were the model's.
+//
+// A table is "in use" where its force acts: the liner on the wheel, the
+// hold-down ring and the guide ring while in contact. Counted on the output
+// samples (times on the output grid) and the boundary samples (extremes at
+// events), so the furthest excursion is exact to the integrator's output and
+// the duration to one output interval.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dynamics/carrier_equations_of_motion.h"
+#include "dynamics/passage_integrator.h"
+
+namespace simchair {
+
+struct TableExcursion {
+  std::string table;           // "liner", "hold_down_ring", "guide_ring"
+  std::string argument;        // the table's argument column: "phi_rad", "depth_m"
+  double x_min = 0.0, x_max = 0.0;  // the computed range
+  double reached = 0.0;        // the argument furthest outside it
+  double beyond_by = 0.0;      // how far outside (argument units, > 0)
+  double t_first_s = 0.0;      // first sample outside
+  double duration_s = 0.0;     // output samples outside x output interval
+  // The hold-down ring's insert depth for its phi (lever (contact_angle - phi)):
+  // reached and the table's deepest row, in m (0 for the other tables).
+  double depth_reached_m = 0.0, depth_computed_m = 0.0;
+};
+
+// The tables the passage left, in the order liner, hold-down ring, guide ring
+// (none: every argument stayed inside its table).
+std::vector<TableExcursion> TableExcursions(const CarrierModel& model, const PassageResult& result,
+                                            double output_interval_s);
+
+}  // namespace simchair
