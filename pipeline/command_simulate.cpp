@@ -31,6 +31,7 @@ struct SimulateCommandOptions {
   std::optional<int> entry_swing_phases;
   bool no_plot = false;
   bool full_timeseries = false;
+  bool accept_table_mismatch = false;
 };
 
 std::filesystem::path TableFile(const std::string& given, const std::string& tables_dir,
@@ -81,6 +82,9 @@ Command RegisterSimulateCommand(CLI::App& parent) {
                   "worst case over the entry swing: N passages entering at N phases of the free swing about the "
                   "rest angle, 0 = off (default [simulation] entry_swing_phases)")
       ->check(CLI::Range(0, SimulationControls::kMaxEntrySwingPhases));
+  app->add_flag("--accept-table-mismatch", o->accept_table_mismatch,
+               "use ring tables whose made_for metadata names other installation values (contact angles, lever, "
+               "insert, ring) on purpose");
   app->add_flag("--no-plot", o->no_plot, "do not draw the SVG plots (Figs. 20-22)");
   app->add_flag("--full-timeseries", o->full_timeseries,
                 "write every sample to timeseries.csv (default: one row per 10 ms plus each column's peak)");
@@ -116,6 +120,7 @@ Command RegisterSimulateCommand(CLI::App& parent) {
             }
             options.output_interval_s = o->dt_out_s.value_or(0.0);
             options.entry_swing_phases = o->entry_swing_phases;
+            options.accept_table_mismatch = o->accept_table_mismatch;
             options.write_plots = !o->no_plot;
             options.full_timeseries = o->full_timeseries;
             RunSimulateStage(installation, options, out_dir, log);

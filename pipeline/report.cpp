@@ -133,6 +133,7 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
        << "body{font-family:sans-serif;margin:2em;max-width:1400px}figure{display:inline-block;margin:0.5em;"
           "vertical-align:top}img{width:640px;max-width:100%;border:1px solid #ccc}table{border-collapse:collapse;font-size:0.8em}"
           "td,th{border:1px solid #bbb;padding:2px 5px;text-align:right}tr.worst{background:#fdd;font-weight:bold}"
+          "tr.beyond{background:#ffc}"
           "pre{background:#f6f6f6;padding:1em;overflow:auto;font-size:0.8em}.note{color:#666}"
           // The peak table is wider than a 1400 px window: it scrolls inside
           // its box, with the key columns (load case, speed) kept in view.
@@ -140,7 +141,7 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
           "#peaks th:nth-child(-n+2),#peaks td:nth-child(-n+2){position:sticky;background:#fff;z-index:1;"
           "box-sizing:border-box;width:4em;min-width:4em;max-width:4em}"
           "#peaks th:nth-child(1),#peaks td:nth-child(1){left:0}#peaks th:nth-child(2),#peaks td:nth-child(2){left:4em}"
-          "#peaks tr.worst td{background:#fdd}td.none{color:#888}\n"
+          "#peaks tr.worst td{background:#fdd}#peaks tr.beyond td{background:#ffc}td.none{color:#888}\n"
        << "</style></head><body>\n";
   html << "<h1>simchair report: " << Escape(installation.name) << "</h1>\n";
   html << "<p>Dynamic loads on the rope grip of a fixed-grip chair passing around the bull wheel (after Luger, "
@@ -165,8 +166,10 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   for (const std::string& n : names) html << "<th>" << Escape(n) << "</th>";
   html << "</tr></thead><tbody>\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    html << "<tr" << (r == worst ? " class=\"worst\" title=\"worst case\"" : "") << "><td>" << rows[r].load_case_id
-         << "</td><td>" << Number(rows[r].speed_m_per_s) << "</td>";
+    const bool beyond = rows[r].AnyTableBeyond();
+    html << "<tr" << (r == worst ? " class=\"worst\" title=\"worst case\"" : beyond ? " class=\"beyond\"" : "")
+         << "><td>" << rows[r].load_case_id << (beyond ? " *" : "") << "</td><td>" << Number(rows[r].speed_m_per_s)
+         << "</td>";
     for (const PeakEntry& p : rows[r].peaks) {
       if (p.phase == kNoContactPhase)
         html << "<td data-value=\"0\" class=\"none\">no contact</td>";
@@ -178,7 +181,36 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
     }
     html << "</tr>\n";
   }
-  html << "</tbody></table></div>\n" << Figures(report_dir);
+  html << "</tbody></table></div>\n";
+  // Where a spring table's linear extension, not a computed curve, gave a force.
+  std::ostringstream beyond_list;
+  for (const SummaryRow& row : rows) {
+    if (!row.AnyTableBeyond()) continue;
+    beyond_list << "<li>LC " << row.load_case_id << ", " << Number(row.speed_m_per_s) << " m/s:";
+    const auto& tables = SummaryTableNames();
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+      const TableBeyond& b = row.beyond[t];
+      if (!(b.beyond_by > 0.0)) continue;
+      beyond_list << " " << tables[t] << " ";
+      if (tables[t] == "hold_down_ring") {
+        beyond_list << "insert pressed " << Number(1e3 * row.hold_down_insert_depth_reached_m) << " mm deep, computed to "
+                    << Number(1e3 * row.hold_down_insert_depth_computed_m) << " mm";
+      } else if (tables[t] == "guide_ring") {
+        beyond_list << Number(1e3 * b.beyond_by) << " mm past the computed depth";
+      } else {
+        beyond_list << Number(b.beyond_by * 180.0 / M_PI) << " deg past the measured phi";
+      }
+      beyond_list << " (for " << Number(b.duration_s) << " s);";
+    }
+    beyond_list << "</li>\n";
+  }
+  if (!beyond_list.str().empty()) {
+    html << "<p class=\"beyond\"><b>* Rows whose loads rest on a table's linear extension</b> (the motion went past "
+            "the range the table was computed for; its end slope continued): treat them as estimates and extend the "
+            "table (for the rubber curves <code>model.max_depth_fraction</code>).</p>\n<ul>\n"
+         << beyond_list.str() << "</ul>\n";
+  }
+  html << Figures(report_dir);
 
   html << "<h2>Characteristic curves</h2>\n";
   html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << Figures(run_dir / "fit-liner");
