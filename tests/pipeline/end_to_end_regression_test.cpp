@@ -92,8 +92,9 @@ TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
       double beyond = 0.0, duration = 0.0;
       for (const nlohmann::json& e : j.at("tables_beyond_range"))
         if (e.at("table") == tables[t]) beyond = e.at("beyond_by").get<double>(), duration = e.at("duration_s").get<double>();
-      EXPECT_EQ(row.beyond[t].beyond_by, beyond) << name << " " << tables[t];
-      EXPECT_EQ(row.beyond[t].duration_s, duration) << name << " " << tables[t];
+      // summary.csv's 7 significant digits (issue 15), the JSON's every bit.
+      EXPECT_NEAR(row.beyond[t].beyond_by, beyond, 5e-7 * beyond) << name << " " << tables[t];
+      EXPECT_NEAR(row.beyond[t].duration_s, duration, 5e-7 * duration) << name << " " << tables[t];
     }
     const auto& names = SummaryPeakNames();
     for (std::size_t p = 0; p < names.size(); ++p) {
