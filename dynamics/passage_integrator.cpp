@@ -419,7 +419,7 @@ PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& p
                      " s): only phase 1, where no ring acts, is integrated backwards");
   }
   PassageRun run(model, path, settings);
-  if (start.t_s > 0.0) run.Backward(start.t_s, x);
+  if (start.t_s > 0.0 && start.integrate_before) run.Backward(start.t_s, x);
   run.Forward(start.t_s, x);
   return run.Finish();
 }

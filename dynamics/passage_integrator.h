@@ -105,6 +105,10 @@ struct PassageStart {
   double t_s = 0.0;  // in [0, duration]; phase 1 before it is integrated backwards
   Eigen::Vector3d q = Eigen::Vector3d::Zero();
   Eigen::Vector3d q_dot = Eigen::Vector3d::Zero();
+  // false: the passage starts at t_s (nothing before it is computed); the
+  // entry-swing envelope's further phases, whose approach is the free swing
+  // that phase 0's phase 1 already shows.
+  bool integrate_before = true;
 };
 
 struct PassageResult {

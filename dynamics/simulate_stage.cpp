@@ -382,8 +382,10 @@ PassageSimulation SimulatePassage(const Installation& installation, const Simula
     envelope.q_dot_entry = swing.q_dot;
     AddToEnvelope(&envelope, summary, 0);
     for (int k = 1; k < phases; ++k) {
-      const PassageResult result =
-          IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k]}, settings);
+      // From the arrival on: the approach of phase k is the same free swing
+      // whose loads phase 0's phase 1 already holds (no ring, no liner).
+      const PassageResult result = IntegratePassage(
+          model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false}, settings);
       PassageSummary phase_summary = Summarize(result);
       phase_summary.table_excursions = TableExcursions(model, result, settings.output_interval_s);
       AddToEnvelope(&envelope, phase_summary, k);

@@ -310,7 +310,7 @@ TEST(EntrySwingEnvelope, HoldsEverySinglePassagesPeakAndStartsOnTheFreeSwing) {
   bool some_phase_other_than_0_wins = false;
   for (int k = 0; k < 4; ++k) {
     const PassageResult r =
-        IntegratePassage(model, path, PassageStart{sim.summary.t_initial_s, e.q_entry[k], e.q_dot_entry[k]}, settings);
+        IntegratePassage(model, path, PassageStart{sim.summary.t_initial_s, e.q_entry[k], e.q_dot_entry[k], k == 0}, settings);
     double peak = 0.0;
     for (const PassageSample& s : r.samples) peak = std::max(peak, s.joint.MC_1.norm());
     for (const PassageSample& s : r.boundary_samples) peak = std::max(peak, s.joint.MC_1.norm());
