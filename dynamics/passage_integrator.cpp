@@ -168,6 +168,10 @@ class PassageRun {
   void Open(Ring ring, double t);
   void Close(Ring ring, double t);
   void ApplySuddenSwitch(const PathSegment& previous, const PathSegment& segment, State* x);
+  // One controlled step, every failure a SolverError naming the time t = t0 +
+  // sign * (the stepper's time): sign -1, t0 = t_start on the reversed ODE.
+  template <typename Dense, typename Ode>
+  std::pair<double, double> Advance(Dense& dense, Ode& ode, double t_now, double sign, double t0);
 
   const CarrierModel& model_;
   const BullWheelPath& path_;
@@ -210,6 +214,26 @@ void PassageRun::Close(Ring ring, double t) {
   index = -1;
 }
 
+template <typename Dense, typename Ode>
+std::pair<double, double> PassageRun::Advance(Dense& dense, Ode& ode, double t_now, double sign, double t0) {
+  std::pair<double, double> step;
+  try {
+    step = dense.do_step(ode);
+  } catch (const odeint::odeint_error& e) {
+    std::ostringstream message;
+    message << "Dormand-Prince step size control failed at t = " << t_now << " s" << (sign < 0 ? ", backwards" : "")
+            << " (" << e.what() << ")";
+    throw SolverError(message.str());
+  }
+  if (++result_.statistics.accepted_steps > settings_.max_steps) {
+    throw SolverError("more than " + std::to_string(settings_.max_steps) + " steps; the motion is too stiff");
+  }
+  if (!AllFinite(dense.current_state())) {
+    throw SolverError("the state became non-finite at t = " + std::to_string(t0 + sign * step.second) + " s");
+  }
+  return step;
+}
+
 void PassageRun::ApplySuddenSwitch(const PathSegment& previous, const PathSegment& segment, State* x) {
   if (!segment.frame_rate_jumps_at_begin || settings_.sudden_switch != SuddenSwitch::kMomentum) return;
   const double t = segment.t_begin_s;
@@ -239,21 +263,7 @@ void PassageRun::Backward(double t_start, const State& x_start) {
     double tau = t_start - t_hi;
     dense.initialize(y, tau, std::min(settings_.initial_step_s, tau_end - tau));
     while (tau < tau_end) {
-      std::pair<double, double> step;
-      try {
-        step = dense.do_step(ode);
-      } catch (const odeint::odeint_error& e) {
-        std::ostringstream message;
-        message << "Dormand-Prince step size control failed at t = " << t_start - tau << " s, backwards ("
-                << e.what() << ")";
-        throw SolverError(message.str());
-      }
-      if (++result_.statistics.accepted_steps > settings_.max_steps) {
-        throw SolverError("more than " + std::to_string(settings_.max_steps) + " steps; the motion is too stiff");
-      }
-      if (!AllFinite(dense.current_state())) {
-        throw SolverError("the state became non-finite at t = " + std::to_string(t_start - step.second) + " s");
-      }
+      const std::pair<double, double> step = Advance(dense, ode, t_start - tau, -1.0, t_start);
       const double tau_stop = std::min(step.second, tau_end);
       while (k >= 0 && t_start - SampleTime(k) <= tau_stop + 1e-12 * dt_out) {
         Emit(segment, ContactState{}, SampleTime(k), StateAt(dense, std::min(t_start - SampleTime(k), tau_stop)),
@@ -300,20 +310,7 @@ void PassageRun::Forward(double t_start, State x) {
     dense.initialize(x, t_begin, std::min(dt_, t_end - t_begin));
     double t = t_begin;
     while (t < t_end) {
-      std::pair<double, double> step;
-      try {
-        step = dense.do_step(ode);
-      } catch (const odeint::odeint_error& e) {
-        std::ostringstream message;
-        message << "Dormand-Prince step size control failed at t = " << t << " s (" << e.what() << ")";
-        throw SolverError(message.str());
-      }
-      if (++result_.statistics.accepted_steps > settings_.max_steps) {
-        throw SolverError("more than " + std::to_string(settings_.max_steps) + " steps; the motion is too stiff");
-      }
-      if (!AllFinite(dense.current_state())) {
-        throw SolverError("the state became non-finite at t = " + std::to_string(step.second) + " s");
-      }
+      const std::pair<double, double> step = Advance(dense, ode, t, 1.0, 0.0);
       const double t_stop = std::min(step.second, t_end);
       State x_stop = step.second <= t_end ? dense.current_state() : StateAt(dense, t_stop);
 

@@ -213,50 +213,10 @@ TEST_F(EntryAndExit, PaperFindingsWithTheDefaults) {
 // above the integrator's reproducibility at the default tolerance and far
 // below any change of the model. SIMCHAIR_UPDATE_GOLDEN=1 rewrites the file.
 TEST_F(EntryAndExit, LoadCase6PeaksMatchTheGoldenFile) {
-  const PassageSimulation p = Run(*installation_, 6, 2.6);
-  const std::filesystem::path file =
-      std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "tests/dynamics/golden/lc6_2.6mps_peaks_entry.csv";
-  std::vector<PeakValue> ours = p.summary.peaks;
-  ours.push_back(p.summary.phi_min);
-  ours.push_back(p.summary.phi_max);
-  if (std::getenv("SIMCHAIR_UPDATE_GOLDEN")) {
-    std::ofstream out(file);
-    out << "# peaks of LC6 at 2.6 m/s, reference installation with its defaults (0.30 m transition, phi0 at entry), "
-           "tests/dynamics/reference_tables (passage_entry_regression_test)\n";
-    out << "name,value,t_s,phase\n";
-    out.precision(17);
-    for (const PeakValue& v : ours) out << v.name << ',' << v.value << ',' << v.t_s << ',' << static_cast<int>(v.phase) << '\n';
-    GTEST_SKIP() << "golden file rewritten";
-  }
-  std::ifstream in(file);
-  ASSERT_TRUE(in.good()) << file;
-  std::map<std::string, std::pair<double, double>> golden;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("name,", 0) == 0) continue;
-    std::stringstream s(line);
-    std::string name, value, t;
-    std::getline(s, name, ',');
-    std::getline(s, value, ',');
-    std::getline(s, t, ',');
-    golden[name] = {std::stod(value), std::stod(t)};
-  }
-  ASSERT_EQ(golden.size(), ours.size());
-  double scale_N = 0.0, scale_Nm = 0.0;
-  for (const auto& [name, v] : golden) {
-    if (name.size() > 2 && name.substr(name.size() - 2) == "_N") scale_N = std::max(scale_N, std::abs(v.first));
-    if (name.size() > 3 && name.substr(name.size() - 3) == "_Nm") scale_Nm = std::max(scale_Nm, std::abs(v.first));
-  }
-  for (const PeakValue& v : ours) {
-    ASSERT_TRUE(golden.count(v.name)) << v.name;
-    const double g = golden[v.name].first;
-    const bool newton = v.name.size() > 2 && v.name.substr(v.name.size() - 2) == "_N";
-    const double floor = newton ? 1e-6 * scale_N : v.name.find("_Nm") != std::string::npos ? 1e-6 * scale_Nm : 1e-9;
-    EXPECT_NEAR(v.value, g, 1e-6 * std::abs(g) + floor) << v.name;
-    if (std::abs(g) > 100.0 * floor) {
-      EXPECT_NEAR(v.t_s, golden[v.name].second, 2e-3) << v.name;
-    }
-  }
+  testing::ExpectPeaksMatchGoldenFile(Run(*installation_, 6, 2.6).summary, "lc6_2.6mps_peaks_entry.csv", 1e-6,
+                                      "peaks of LC6 at 2.6 m/s, reference installation with its defaults (0.30 m "
+                                      "transition, phi0 at entry), tests/dynamics/reference_tables "
+                                      "(passage_entry_regression_test)");
 }
 
 }  // namespace

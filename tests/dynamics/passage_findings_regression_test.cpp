@@ -231,57 +231,9 @@ TEST_F(PaperFindings, EmptyChairAtNominalSpeedTouchesNeitherRing) {
 // conventions. Tolerance 1e-9 relative (+ 1e-9 of the largest peak of the same
 // unit): the same operations as when the file was written, to round-off. SIMCHAIR_UPDATE_GOLDEN=1 rewrites the file.
 TEST_F(PaperFindings, LoadCase6PeaksMatchTheGoldenFile) {
-  const PassageSimulation p = Run(6, 2.6);
-  const std::filesystem::path file =
-      std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "tests/dynamics/golden/lc6_2.6mps_peaks.csv";
-  if (std::getenv("SIMCHAIR_UPDATE_GOLDEN")) {
-    std::ofstream out(file);
-    out << "# peaks of LC6 at 2.6 m/s, reference installation, tests/dynamics/reference_tables (passage_findings_regression_test)\n";
-    out << "name,value,t_s,phase\n";
-    out.precision(17);
-    for (const PeakValue& v : p.summary.peaks)
-      out << v.name << ',' << v.value << ',' << v.t_s << ',' << static_cast<int>(v.phase) << '\n';
-    out << "phi_min_rad," << p.summary.phi_min.value << ',' << p.summary.phi_min.t_s << ','
-        << static_cast<int>(p.summary.phi_min.phase) << '\n';
-    out << "phi_max_rad," << p.summary.phi_max.value << ',' << p.summary.phi_max.t_s << ','
-        << static_cast<int>(p.summary.phi_max.phase) << '\n';
-    GTEST_SKIP() << "golden file rewritten";
-  }
-  std::ifstream in(file);
-  ASSERT_TRUE(in.good()) << file;
-  std::map<std::string, std::pair<double, double>> golden;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("name,", 0) == 0) continue;
-    std::stringstream s(line);
-    std::string name, value, t;
-    std::getline(s, name, ',');
-    std::getline(s, value, ',');
-    std::getline(s, t, ',');
-    golden[name] = {std::stod(value), std::stod(t)};
-  }
-  ASSERT_GT(golden.size(), 30u);
-  double scale_N = 0.0, scale_Nm = 0.0;
-  for (const auto& [name, v] : golden) {
-    if (name.size() > 2 && name.substr(name.size() - 2) == "_N") scale_N = std::max(scale_N, std::abs(v.first));
-    if (name.size() > 3 && name.substr(name.size() - 3) == "_Nm") scale_Nm = std::max(scale_Nm, std::abs(v.first));
-  }
-  std::vector<PeakValue> ours = p.summary.peaks;
-  ours.push_back(p.summary.phi_min);
-  ours.push_back(p.summary.phi_max);
-  for (const PeakValue& v : ours) {
-    ASSERT_TRUE(golden.count(v.name)) << v.name;
-    const double g = golden[v.name].first;
-    const bool newton = v.name.size() > 2 && v.name.substr(v.name.size() - 2) == "_N";
-    // 1e-9: the paper's switch and start state reproduce the passage as it
-    // was before the momentum switch, the transition and the entry state
-    // existed (issue 13), to round-off.
-    const double floor = newton ? 1e-9 * scale_N : v.name.find("_Nm") != std::string::npos ? 1e-9 * scale_Nm : 1e-12;
-    EXPECT_NEAR(v.value, g, 1e-9 * std::abs(g) + floor) << v.name;
-    if (std::abs(g) > 100.0 * floor) {
-      EXPECT_NEAR(v.t_s, golden[v.name].second, 2e-3) << v.name;
-    }
-  }
+  testing::ExpectPeaksMatchGoldenFile(Run(6, 2.6).summary, "lc6_2.6mps_peaks.csv", 1e-9,
+                                      "peaks of LC6 at 2.6 m/s, reference installation, tests/dynamics/reference_tables "
+                                      "(passage_findings_regression_test)");
 }
 
 }  // namespace
