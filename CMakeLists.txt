@@ -37,6 +37,10 @@ add_subdirectory(pipeline)
 option(SIMCHAIR_BUILD_TESTS "Build the test suite" ON)
 if(SIMCHAIR_BUILD_TESTS)
   enable_testing()
+  # The peers (peers/): outside programs that check ours, for the tests only;
+  # no product library links them.
+  find_package(Simbody 3.7 REQUIRED CONFIG)  # libsimbody-dev
+  add_subdirectory(peers)
   add_subdirectory(tests)
 endif()
 option(SIMCHAIR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   calculix-ccx gnuplot-nox
+  libsimbody-dev
   python3-vtk9
   chromium
 )

@@ -1,13 +1,13 @@
 # One GoogleTest executable per file tests/<layer>/<name>_test.cpp, linked to
 # that layer's library. Labels: the layer's name; files named *_regression_test
-# or *_peer_test (CalculiX comparisons) are also labelled "slow" (peer tests
-# "peer" too), so `ctest -LE slow` is the quick subset.
+# or *_peer_test (CalculiX and Simbody comparisons) are also labelled "slow"
+# (peer tests "peer" too), so `ctest -LE slow` is the quick subset.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # Precompiled GoogleTest + Eigen headers, built once per layer and reused by
 # that layer's test programs (same flags within a layer): CI builds everything
 # twice on two cores, and these headers dominate each test's compile time.
-foreach(layer core meshes fe characteristics dynamics pipeline)
+foreach(layer core meshes fe characteristics dynamics pipeline peers)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   set(pch_target "")
   foreach(test_source ${tests})

@@ -1,0 +1,14 @@
+# The outside peers of simchair's own models, linked by tests only (the top
+# CMakeLists adds this folder only with SIMCHAIR_BUILD_TESTS): Simbody for the
+# passage dynamics.
+#
+# Simbody itself is one C++17 translation unit (simbody/): Simbody 3.7's
+# headers do not compile as C++20 (ambiguous reversed operator== on its index
+# types). Its imported targets put the headers on the -isystem path, so their
+# own warnings do not count against our build.
+add_library(simchair_peers_simbody STATIC simbody/simbody_carrier_engine.cpp)
+set_target_properties(simchair_peers_simbody PROPERTIES CXX_STANDARD 17)
+target_include_directories(simchair_peers_simbody PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(simchair_peers_simbody PUBLIC Eigen3::Eigen PRIVATE SimTKsimbody simchair_warnings)
+
+simchair_layer(NAME peers DEPENDS simchair_dynamics PRIVATE simchair_peers_simbody)

@@ -1,0 +1,156 @@
+// simchair's passage against the Simbody peer (peers/simbody_carrier_model.h,
+// issue 19): load cases 1, 5, 6 at 2.6 m/s, rings off and on, on the
+// reference installation and the tables the pipeline makes for it
+// (tests/dynamics/reference_tables/). Over the whole passage, on a common 5 ms
+// grid: phi, beta, chi within 1e-4 rad, and C, M_C, A (body-1 axes, Eqs. 5-6)
+// within 0.5 % of each one's peak magnitude (the norm of the difference
+// vector against the peak of the vector's norm). And a peer with a wrong
+// body-2 inertia must disagree clearly: the comparison can fail.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "dynamics/simulate_stage.h"
+#include "peers/simbody_carrier_model.h"
+
+namespace simchair::peers {
+namespace {
+
+constexpr double kSpeed_m_per_s = 2.6;
+constexpr double kOutputInterval_s = 5e-3;
+// The issue's acceptance bounds: what an engineer reading the loads needs.
+constexpr double kAngleTolerance_rad = 1e-4;
+constexpr double kLoadTolerance = 5e-3;  // of each quantity's peak
+// Both programs integrate the same model to ~1e-8 (simchair rtol 1e-8,
+// Simbody accuracy 1e-9): measured <= 4e-8 rad and <= 5e-7 of the peaks, and
+// the differences fall to ~1e-10 when both tolerances are tightened to 1e-11
+// (docs/dynamics.md). So anything above these tighter bounds is a modelling
+// difference, not integration error: they guard the agreement itself.
+constexpr double kModelAngleTolerance_rad = 1e-6;
+constexpr double kModelLoadTolerance = 1e-5;
+
+std::filesystem::path SourceDir() { return std::filesystem::path(SIMCHAIR_SOURCE_DIR); }
+
+PassageTables ReferenceTables() {
+  const std::filesystem::path dir = SourceDir() / "tests/dynamics/reference_tables";
+  SimulateOptions o;
+  o.liner_table = dir / "liner_moment.csv";
+  o.hold_down_table = dir / "hold_down_ring.csv";
+  o.guide_ring_table = dir / "guide_ring_effective.csv";
+  return ReadPassageTables(o);
+}
+
+struct Agreement {
+  double phi = 0, beta = 0, chi = 0;       // max abs difference, rad
+  double C = 0, MC = 0, A = 0;             // max |difference| / max |simchair's|
+  double peak_C = 0, peak_MC = 0, peak_A = 0;
+  size_t samples = 0;
+  double simchair_s = 0, simbody_s = 0;
+  long simbody_steps = 0;
+};
+
+class SimbodyPeer : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    installation_ = new Installation(LoadInstallation(SourceDir() / "data/reference/saloberkopf-like.toml"));
+    tables_ = new PassageTables(ReferenceTables());
+  }
+  static void TearDownTestSuite() {
+    delete installation_;
+    delete tables_;
+  }
+
+  // Both programs on one load case; `perturb` changes the peer's model only.
+  static Agreement Compare(int load_case, bool rings, void (*perturb)(CarrierModel*) = nullptr) {
+    SimulateOptions o;
+    o.load_case_id = load_case;
+    o.speed_m_per_s = kSpeed_m_per_s;
+    o.output_interval_s = kOutputInterval_s;
+    o.hold_down_ring_on = o.guide_ring_on = rings;
+    PassageTables tables = *tables_;
+    if (!rings) tables.hold_down.reset(), tables.guide_ring.reset();
+    const PassageSimulation ours = SimulatePassage(*installation_, o, tables);
+
+    CarrierModel model = BuildCarrierModel(*installation_, installation_->FindLoadCase(load_case), o, tables);
+    if (perturb) perturb(&model);
+    const RopePathParameters path{PathParametersFrom(*installation_, kSpeed_m_per_s), 0.0};
+    SimbodyPassageSettings settings;
+    settings.output_interval_s = kOutputInterval_s;
+    const SimbodyPassage peer =
+        SimulatePassageWithSimbody(model, path, ours.summary.q0, Eigen::Vector3d::Zero(), settings);
+
+    const std::vector<PassageSample>& a = ours.result.samples;
+    const std::vector<SimbodyPassageSample>& b = peer.samples;
+    // simchair also writes the final instant when the grid does not end on it.
+    EXPECT_TRUE(a.size() == b.size() || a.size() == b.size() + 1) << a.size() << " " << b.size();
+    Agreement g;
+    g.samples = std::min(a.size(), b.size());
+    double dC = 0, dMC = 0, dA = 0;
+    for (size_t i = 0; i < g.samples; ++i) {
+      EXPECT_NEAR(a[i].t_s, b[i].t_s, 1e-9);
+      const Eigen::Vector3d dq = (a[i].q - b[i].q).cwiseAbs();
+      g.phi = std::max(g.phi, dq(0));
+      g.beta = std::max(g.beta, dq(1));
+      g.chi = std::max(g.chi, dq(2));
+      dC = std::max(dC, (a[i].joint.C_1 - b[i].C_1).norm());
+      dMC = std::max(dMC, (a[i].joint.MC_1 - b[i].MC_1).norm());
+      dA = std::max(dA, (a[i].joint.A_1 - b[i].A_1).norm());
+      g.peak_C = std::max(g.peak_C, a[i].joint.C_1.norm());
+      g.peak_MC = std::max(g.peak_MC, a[i].joint.MC_1.norm());
+      g.peak_A = std::max(g.peak_A, a[i].joint.A_1.norm());
+    }
+    g.C = dC / g.peak_C;
+    g.MC = dMC / g.peak_MC;
+    g.A = dA / g.peak_A;
+    g.simchair_s = ours.summary.compute_time_s;
+    g.simbody_s = peer.compute_time_s;
+    g.simbody_steps = peer.steps;
+    std::printf(
+        "LC%d rings %-3s | max|d phi| %.2e  max|d beta| %.2e  max|d chi| %.2e rad | "
+        "max|d C| %.2e (peak %.0f N)  max|d M_C| %.2e (peak %.0f N m)  max|d A| %.2e (peak %.0f N) | "
+        "simchair %.2f s, Simbody %.2f s (%ld steps)\n",
+        load_case, rings ? "on" : "off", g.phi, g.beta, g.chi, g.C, g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A,
+        g.simchair_s, g.simbody_s, g.simbody_steps);
+    return g;
+  }
+
+  static void ExpectAgreement(const Agreement& g) {
+    EXPECT_GT(g.samples, 1000u);
+    EXPECT_LT(g.phi, kAngleTolerance_rad);
+    EXPECT_LT(g.beta, kAngleTolerance_rad);
+    EXPECT_LT(g.chi, kAngleTolerance_rad);
+    EXPECT_LT(g.C, kLoadTolerance);
+    EXPECT_LT(g.MC, kLoadTolerance);
+    EXPECT_LT(g.A, kLoadTolerance);
+    EXPECT_LT(std::max({g.phi, g.beta, g.chi}), kModelAngleTolerance_rad);
+    EXPECT_LT(std::max({g.C, g.MC, g.A}), kModelLoadTolerance);
+  }
+
+  static Installation* installation_;
+  static PassageTables* tables_;
+};
+Installation* SimbodyPeer::installation_ = nullptr;
+PassageTables* SimbodyPeer::tables_ = nullptr;
+
+TEST_F(SimbodyPeer, LoadCase1RingsOff) { ExpectAgreement(Compare(1, false)); }
+TEST_F(SimbodyPeer, LoadCase1RingsOn) { ExpectAgreement(Compare(1, true)); }
+TEST_F(SimbodyPeer, LoadCase5RingsOff) { ExpectAgreement(Compare(5, false)); }
+TEST_F(SimbodyPeer, LoadCase5RingsOn) { ExpectAgreement(Compare(5, true)); }
+TEST_F(SimbodyPeer, LoadCase6RingsOff) { ExpectAgreement(Compare(6, false)); }
+TEST_F(SimbodyPeer, LoadCase6RingsOn) { ExpectAgreement(Compare(6, true)); }
+
+// The comparison can fail: body 2's moment of inertia about the pin axis x1
+// 10 % too large in the peer only (a plausible input slip) must show up
+// outside the acceptance bounds (measured: chi 8.8e-3 rad, 88 times the
+// bound; M_C 1.15 % of its peak, 2.3 times).
+TEST_F(SimbodyPeer, AWrongInertiaInThePeerIsAClearDisagreement) {
+  const Agreement g = Compare(6, true, [](CarrierModel* m) { m->mass.I_G2_2(0, 0) *= 1.10; });
+  EXPECT_GT(g.chi, 10.0 * kAngleTolerance_rad);
+  EXPECT_GT(g.MC, kLoadTolerance);
+  EXPECT_GT(g.C, kLoadTolerance);
+}
+
+}  // namespace
+}  // namespace simchair::peers
