@@ -49,6 +49,7 @@ struct Agreement {
   size_t samples = 0;
   double simchair_s = 0, simbody_s = 0;
   long simbody_steps = 0;
+  size_t contacts = 0;  // ring contact intervals (simchair's located events)
 };
 
 class SimbodyPeer : public ::testing::Test {
@@ -107,12 +108,13 @@ class SimbodyPeer : public ::testing::Test {
     g.simchair_s = ours.summary.compute_time_s;
     g.simbody_s = peer.compute_time_s;
     g.simbody_steps = peer.steps;
+    g.contacts = ours.summary.contacts.size();
     std::printf(
-        "LC%d rings %-3s | max|d phi| %.2e  max|d beta| %.2e  max|d chi| %.2e rad | "
+        "LC%d rings %-3s%s | max|d phi| %.2e  max|d beta| %.2e  max|d chi| %.2e rad | "
         "max|d C| %.2e (peak %.0f N)  max|d M_C| %.2e (peak %.0f N m)  max|d A| %.2e (peak %.0f N) | "
-        "simchair %.2f s, Simbody %.2f s (%ld steps)\n",
-        load_case, rings ? "on" : "off", g.phi, g.beta, g.chi, g.C, g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A,
-        g.simchair_s, g.simbody_s, g.simbody_steps);
+        "%zu samples, %zu ring contacts | simchair %.2f s, Simbody %.2f s (%ld steps)\n",
+        load_case, rings ? "on" : "off", perturb ? " (peer's inertia perturbed)" : "", g.phi, g.beta, g.chi, g.C, g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A,
+        g.samples, g.contacts, g.simchair_s, g.simbody_s, g.simbody_steps);
     return g;
   }
 
