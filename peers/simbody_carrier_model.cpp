@@ -74,8 +74,11 @@ SimbodyPassage SimulatePassageWithSimbody(const CarrierModel& model, const RopeP
 
   engine::Result run;
   try {
+    const engine::SwitchContinuity at_switch = path.sudden_switch == SuddenSwitch::kMomentum
+                                                   ? engine::SwitchContinuity::kMomenta
+                                                   : engine::SwitchContinuity::kRates;
     run = engine::Integrate(tree, engine_segments, k0, loads, q0, q_dot0,
-                            {settings.accuracy, settings.output_interval_s, settings.max_step_s});
+                            {settings.accuracy, settings.output_interval_s, settings.max_step_s, at_switch});
   } catch (const std::runtime_error& e) {
     throw SolverError(std::string("Simbody peer failed: ") + e.what());
   }

@@ -68,9 +68,9 @@ struct SimbodyPassage {
 
 // Integrates the passage from (q0, q_dot0) at t = 0 with Simbody's
 // Runge-Kutta-Merson integrator, one run per motion segment (the free
-// mobilizers' q, q' carried across, so that at L = 0 the relative rates are
-// continuous where Omega jumps: the paper's convention). Throws SolverError
-// when Simbody fails.
+// mobilizers' q carried across, and their rates, or at a sudden switch their
+// generalized momenta: path.sudden_switch). Throws SolverError when Simbody
+// fails.
 SimbodyPassage SimulatePassageWithSimbody(const CarrierModel& model, const RopePathParameters& path,
                                           const Eigen::Vector3d& q0, const Eigen::Vector3d& q_dot0,
                                           const SimbodyPassageSettings& settings);

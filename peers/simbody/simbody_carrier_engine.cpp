@@ -4,6 +4,8 @@
 // deprecation and unused-parameter warnings under GCC 12 are not ours.
 #include <Simbody.h>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <exception>
 #include <string>
@@ -133,6 +135,32 @@ Sample SampleOf(const SimTK::MultibodySystem& system, const SimTK::SimbodyMatter
   return sample;
 }
 
+// After K0's prescribed u jumped by du_p at fixed q: the free u's change by
+// du_f with M_ff du_f = -M_fp du_p, so that the free generalized momenta
+// (M u)_f are what stays continuous. (Through the mobilizers' own accessors:
+// State's inline updU() would compile a copy of Simbody's cache bookkeeping
+// into this program, which then stands in for the library's own at run time
+// and does not match it.)
+void KeepFreeMomenta(const SimTK::MultibodySystem& system, const SimTK::SimbodyMatterSubsystem& matter,
+                     const Bodies& bodies, const Eigen::Vector3d& k0_u_before, State* state) {
+  system.realize(*state, Stage::Position);
+  SimTK::Matrix M;
+  matter.calcM(*state, M);
+  const int k0_first = static_cast<int>(bodies.k0.getFirstUIndex(*state));
+  const int grip_first = static_cast<int>(bodies.grip.getFirstUIndex(*state));
+  const int free_index[3] = {grip_first, grip_first + 1, static_cast<int>(bodies.body2.getFirstUIndex(*state))};
+  Eigen::Matrix3d M_ff;
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (int a = 0; a < 3; ++a) {
+    for (int k = 0; k < 3; ++k) rhs(a) -= M(free_index[a], k0_first + k) * (bodies.k0.getOneU(*state, k) - k0_u_before(k));
+    for (int b = 0; b < 3; ++b) M_ff(a, b) = M(free_index[a], free_index[b]);
+  }
+  const Eigen::Vector3d du_f = M_ff.ldlt().solve(rhs);
+  bodies.grip.setOneU(*state, 0, bodies.grip.getOneU(*state, 0) + du_f(0));
+  bodies.grip.setOneU(*state, 1, bodies.grip.getOneU(*state, 1) + du_f(1));
+  bodies.body2.setOneU(*state, 0, bodies.body2.getOneU(*state, 0) + du_f(2));
+}
+
 }  // namespace
 
 Result Integrate(const CarrierTree& tree, const std::vector<Segment>& segments,
@@ -177,9 +205,11 @@ Result Integrate(const CarrierTree& tree, const std::vector<Segment>& segments,
       active.index = static_cast<int>(i);
       // K0's q, q' from this segment's formulas (q' jumps where Omega does);
       // the free mobilizers' q, u stay as they are.
+      const Eigen::Vector3d k0_u_before(bodies.k0.getOneU(state, 0), bodies.k0.getOneU(state, 1), bodies.k0.getOneU(state, 2));
       state.invalidateAll(Stage::Time);
       system.realize(state, Stage::Time);
       system.prescribe(state);
+      if (settings.at_switch == SwitchContinuity::kMomenta && i > 0) KeepFreeMomenta(system, matter, bodies, k0_u_before, &state);
       SimTK::RungeKuttaMersonIntegrator integrator(system);
       integrator.setAccuracy(settings.accuracy);
       integrator.setMaximumStepSize(settings.max_step_s);

@@ -67,10 +67,18 @@ struct Segment {
   double t_begin_s = 0.0, t_end_s = 0.0;
 };
 
+// What stays continuous where K0's prescribed velocity jumps (a sudden
+// switch of Omega, transition length 0): the free mobilizers' rates (the
+// paper's convention) or their generalized momenta dT/du_f (kinetic energy in
+// the ground frame; issue 13's "momentum": M_ff du_f = -M_fp du_p at fixed q,
+// the limit of a finite transition).
+enum class SwitchContinuity { kRates, kMomenta };
+
 struct Settings {
   double accuracy = 1e-9;
   double output_interval_s = 5e-3;
   double max_step_s = 5e-3;
+  SwitchContinuity at_switch = SwitchContinuity::kRates;
 };
 
 struct Sample {
@@ -91,8 +99,9 @@ struct Result {
 
 // Runge-Kutta-Merson (Simbody's default explicit integrator, error
 // controlled), restarted at every segment boundary with the free mobilizers'
-// q and u (= q' for both the universal joint and the pin) carried over and
-// K0's q, q' prescribed from the new segment's formulas. Throws
+// q and u (= q' for both the universal joint and the pin) carried over (or
+// their momenta, settings.at_switch) and K0's q, q' prescribed from the new
+// segment's formulas. Throws
 // std::runtime_error with Simbody's message when it fails.
 Result Integrate(const CarrierTree& tree, const std::vector<Segment>& segments,
                  const std::function<K0Motion(int segment, double t)>& motion,

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -152,6 +153,52 @@ TEST_F(SimbodyPeer, AWrongInertiaInThePeerIsAClearDisagreement) {
   EXPECT_GT(g.chi, 10.0 * kAngleTolerance_rad);
   EXPECT_GT(g.MC, kLoadTolerance);
   EXPECT_GT(g.C, kLoadTolerance);
+}
+
+// Issue 13 in the peer alone (no simchair code involved): K0's heading
+// along the chord over a transition length L (peers/k0_prescribed_motion.h)
+// converges, as L -> 0, to the sudden switch that keeps the generalized
+// momenta continuous (M_ff du_f = -M_fp du_p in Simbody's mass matrix), not to
+// the paper's switch that keeps the relative rates. LC6, no rings, 2.6 m/s.
+// Measured: max |dq| to the momentum switch 4.2e-3 rad at L = 0.1 m, 9.4e-5 at
+// 0.01 m; the paper's switch is 0.17 rad away; peak |beta| 10.2 deg with the
+// momentum switch against 0.87 deg with the paper's.
+TEST_F(SimbodyPeer, FiniteTransitionConvergesToTheMomentumSwitch) {
+  SimulateOptions o;
+  o.load_case_id = 6;
+  o.speed_m_per_s = kSpeed_m_per_s;
+  o.hold_down_ring_on = o.guide_ring_on = false;
+  PassageTables tables = *tables_;
+  tables.hold_down.reset(), tables.guide_ring.reset();
+  const LoadCase& lc = installation_->FindLoadCase(6);
+  const CarrierModel model = BuildCarrierModel(*installation_, lc, o, tables);
+  const Eigen::Vector3d q0(lc.phi0_rad, 0.0, StaticChi_rad(model.geometry, lc.phi0_rad, 0.0));
+  auto run = [&](double L, SuddenSwitch sudden) {
+    const RopePathParameters path{PathParametersFrom(*installation_, kSpeed_m_per_s), L, sudden};
+    return SimulatePassageWithSimbody(model, path, q0, Eigen::Vector3d::Zero(), SimbodyPassageSettings{});
+  };
+  auto max_dq = [](const SimbodyPassage& a, const SimbodyPassage& b) {
+    double d = 0.0;
+    for (size_t i = 0; i < std::min(a.samples.size(), b.samples.size()); ++i)
+      d = std::max(d, (a.samples[i].q - b.samples[i].q).cwiseAbs().maxCoeff());
+    return d;
+  };
+  auto peak_beta_deg = [](const SimbodyPassage& p) {
+    double b = 0.0;
+    for (const SimbodyPassageSample& s : p.samples) b = std::max(b, std::abs(s.q(1)));
+    return b * 180.0 / M_PI;
+  };
+  const SimbodyPassage momentum = run(0.0, SuddenSwitch::kMomentum), paper = run(0.0, SuddenSwitch::kPaper);
+  const double d_100mm = max_dq(run(0.1, SuddenSwitch::kMomentum), momentum);
+  const double d_10mm = max_dq(run(0.01, SuddenSwitch::kMomentum), momentum);
+  const double d_paper = max_dq(paper, momentum);
+  std::printf("LC6 no rings: max|dq| to the momentum switch: L = 0.1 m %.2e, L = 0.01 m %.2e rad; paper's switch %.2e "
+              "rad; peak |beta| momentum %.2f deg, paper %.2f deg\n",
+              d_100mm, d_10mm, d_paper, peak_beta_deg(momentum), peak_beta_deg(paper));
+  EXPECT_LT(d_10mm, 0.1 * d_100mm);  // at least first order in L
+  EXPECT_LT(d_10mm, 1e-3);
+  EXPECT_GT(d_paper, 100.0 * d_10mm);
+  EXPECT_GT(peak_beta_deg(momentum), 5.0 * peak_beta_deg(paper));
 }
 
 }  // namespace
