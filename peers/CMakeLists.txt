@@ -7,7 +7,13 @@
 # types). Its imported targets put the headers on the -isystem path, so their
 # own warnings do not count against our build.
 add_library(simchair_peers_simbody STATIC simbody/simbody_carrier_engine.cpp)
-set_target_properties(simchair_peers_simbody PROPERTIES CXX_STANDARD 17)
+# Hidden visibility: the out-of-line copies of Simbody's inline functions that
+# this translation unit emits must not be exported from the test programs,
+# where they would stand in for the library's own (ELF interposition); one
+# such copy, of the State's cache bookkeeping, did not match the library and
+# crashed it.
+set_target_properties(simchair_peers_simbody PROPERTIES CXX_STANDARD 17
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(simchair_peers_simbody PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(simchair_peers_simbody PUBLIC Eigen3::Eigen PRIVATE SimTKsimbody simchair_warnings)
 
