@@ -80,8 +80,10 @@ class SimbodyPeer : public ::testing::Test {
     const RopePathParameters path{PathParametersFrom(*installation_, kSpeed_m_per_s), 0.0};
     SimbodyPassageSettings settings;
     settings.output_interval_s = kOutputInterval_s;
-    const SimbodyPassage peer =
-        SimulatePassageWithSimbody(model, path, ours.summary.q0, Eigen::Vector3d::Zero(), settings);
+    // The peer starts where simchair's passage starts (its first sample, t = 0).
+    const PassageSample& start = ours.result.samples.front();
+    EXPECT_EQ(start.t_s, 0.0);
+    const SimbodyPassage peer = SimulatePassageWithSimbody(model, path, start.q, start.q_dot, settings);
 
     const std::vector<PassageSample>& a = ours.result.samples;
     const std::vector<SimbodyPassageSample>& b = peer.samples;
