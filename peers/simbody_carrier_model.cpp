@@ -20,7 +20,8 @@ engine::Loads CarrierLoadsAt(const CarrierForceModel& f, bool on_wheel, const en
   engine::Loads loads;
   if (!on_wheel) {
     // Straights: the rope's torsion restraint about z1, phi free.
-    loads.M_1_0 = (-r.rope_torsion_stiffness_Nm_per_rad * beta - r.rope_torsion_damping_Nms_per_rad * beta_dot) * s.z1_0;
+    loads.M_1_0 =
+        (-r.rope_torsion_stiffness_Nm_per_rad * beta - r.rope_torsion_damping_Nms_per_rad * beta_dot) * s.z1_0;
     return loads;
   }
   // Liner: table moment about +y0 and swing damping; torsion spring and damper about z1.
@@ -85,8 +86,8 @@ SimbodyPassage SimulatePassageWithSimbody(const CarrierModel& model, const RopeP
   SimbodyPassage result;
   result.samples.reserve(run.samples.size());
   for (const engine::Sample& s : run.samples) {
-    result.samples.push_back({s.t_s, segments[static_cast<size_t>(s.segment)].on_wheel(), s.q, s.q_dot, s.C_1, s.MC_1,
-                              s.A_1, s.MA_1});
+    result.samples.push_back(
+        {s.t_s, segments[static_cast<size_t>(s.segment)].on_wheel(), s.q, s.q_dot, s.C_1, s.MC_1, s.A_1, s.MA_1});
   }
   result.steps = run.steps;
   result.realizations = run.realizations;

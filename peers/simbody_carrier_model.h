@@ -43,7 +43,7 @@
 namespace simchair::peers {
 
 struct SimbodyPassageSettings {
-  double accuracy = 1e-9;          // Simbody's (weighted RMS) local error bound
+  double accuracy = 1e-9;           // Simbody's (weighted RMS) local error bound
   double output_interval_s = 5e-3;  // samples at k * interval (exactly, no interpolation)
   double max_step_s = 5e-3;
 };
@@ -51,11 +51,11 @@ struct SimbodyPassageSettings {
 struct SimbodyPassageSample {
   double t_s = 0.0;
   bool on_wheel = false;
-  Eigen::Vector3d q = Eigen::Vector3d::Zero();      // phi, beta, chi
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();  // phi, beta, chi
   Eigen::Vector3d q_dot = Eigen::Vector3d::Zero();
-  Eigen::Vector3d C_1 = Eigen::Vector3d::Zero();    // body 1 on body 2 at C, body-1 axes
+  Eigen::Vector3d C_1 = Eigen::Vector3d::Zero();  // body 1 on body 2 at C, body-1 axes
   Eigen::Vector3d MC_1 = Eigen::Vector3d::Zero();
-  Eigen::Vector3d A_1 = Eigen::Vector3d::Zero();    // rope on grip at A, body-1 axes
+  Eigen::Vector3d A_1 = Eigen::Vector3d::Zero();  // rope on grip at A, body-1 axes
   Eigen::Vector3d MA_1 = Eigen::Vector3d::Zero();
 };
 

@@ -5,7 +5,6 @@
 #include <Simbody.h>
 
 #include <Eigen/Cholesky>
-
 #include <algorithm>
 #include <exception>
 #include <string>
@@ -27,8 +26,8 @@ Eigen::Vector3d ToEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]
 SimTK::Rotation CyclicPermutation() {
   // Row by row; columns are the images of x, y, z. (Built from its nine
   // entries: GCC 12 sees a false -Warray-bounds in Simbody's Mat33(0.0).)
-  const SimTK::Mat33 q(0.0, 0.0, 1.0,   //
-                       1.0, 0.0, 0.0,   //
+  const SimTK::Mat33 q(0.0, 0.0, 1.0,  //
+                       1.0, 0.0, 0.0,  //
                        0.0, 1.0, 0.0);
   return SimTK::Rotation(q, true);
 }
@@ -101,8 +100,10 @@ class CarrierLoads : public SimTK::Force::Custom::Implementation {
     // The reactions on K0 are left out: its motion is prescribed, they would
     // change only K0's own mobilizer reaction, which nothing reads.
     bodies_.grip.applyBodyTorque(s, R_W_0 * ToVec3(out.M_1_0), body_forces);
-    if (out.F_H_0.squaredNorm() > 0.0) bodies_.body2.applyForceToBodyPoint(s, p_CH_2, R_W_0 * ToVec3(out.F_H_0), body_forces);
-    if (out.F_P_0.squaredNorm() > 0.0) bodies_.body2.applyForceToBodyPoint(s, p_CP_2, R_W_0 * ToVec3(out.F_P_0), body_forces);
+    if (out.F_H_0.squaredNorm() > 0.0)
+      bodies_.body2.applyForceToBodyPoint(s, p_CH_2, R_W_0 * ToVec3(out.F_H_0), body_forces);
+    if (out.F_P_0.squaredNorm() > 0.0)
+      bodies_.body2.applyForceToBodyPoint(s, p_CP_2, R_W_0 * ToVec3(out.F_P_0), body_forces);
   }
   Real calcPotentialEnergy(const State&) const override { return 0.0; }
 
@@ -113,8 +114,8 @@ class CarrierLoads : public SimTK::Force::Custom::Implementation {
   const ActiveSegment& active_;
 };
 
-Sample SampleOf(const SimTK::MultibodySystem& system, const SimTK::SimbodyMatterSubsystem& matter,
-                const Bodies& bodies, int segment, const State& integrated) {
+Sample SampleOf(const SimTK::MultibodySystem& system, const SimTK::SimbodyMatterSubsystem& matter, const Bodies& bodies,
+                int segment, const State& integrated) {
   State state = integrated;
   system.realize(state, Stage::Acceleration);
   SimTK::Vector_<SimTK::SpatialVec> reactions;
@@ -125,7 +126,8 @@ Sample SampleOf(const SimTK::MultibodySystem& system, const SimTK::SimbodyMatter
   Sample sample;
   sample.t_s = state.getTime();
   sample.segment = segment;
-  sample.q = Eigen::Vector3d(bodies.grip.getOneQ(state, 0), bodies.grip.getOneQ(state, 1), bodies.body2.getOneQ(state, 0));
+  sample.q =
+      Eigen::Vector3d(bodies.grip.getOneQ(state, 0), bodies.grip.getOneQ(state, 1), bodies.body2.getOneQ(state, 0));
   sample.q_dot =
       Eigen::Vector3d(bodies.grip.getOneU(state, 0), bodies.grip.getOneU(state, 1), bodies.body2.getOneU(state, 0));
   sample.MC_1 = ToEigen(R_1_W * at_C[0]);
@@ -152,7 +154,8 @@ void KeepFreeMomenta(const SimTK::MultibodySystem& system, const SimTK::SimbodyM
   Eigen::Matrix3d M_ff;
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (int a = 0; a < 3; ++a) {
-    for (int k = 0; k < 3; ++k) rhs(a) -= M(free_index[a], k0_first + k) * (bodies.k0.getOneU(*state, k) - k0_u_before(k));
+    for (int k = 0; k < 3; ++k)
+      rhs(a) -= M(free_index[a], k0_first + k) * (bodies.k0.getOneU(*state, k) - k0_u_before(k));
     for (int b = 0; b < 3; ++b) M_ff(a, b) = M(free_index[a], free_index[b]);
   }
   const Eigen::Vector3d du_f = M_ff.ldlt().solve(rhs);
@@ -176,12 +179,13 @@ Result Integrate(const CarrierTree& tree, const std::vector<Segment>& segments,
 
   // K0 needs a mass to be a body; its motion is prescribed, so the value
   // reaches nothing that is compared.
-  const SimTK::Body::Rigid k0_body(SimTK::MassProperties(1.0, Vec3(0.0, 0.0, 0.0), SimTK::Inertia(1.0, 1.0, 1.0, 0.0, 0.0, 0.0)));
+  const SimTK::Body::Rigid k0_body(
+      SimTK::MassProperties(1.0, Vec3(0.0, 0.0, 0.0), SimTK::Inertia(1.0, 1.0, 1.0, 0.0, 0.0, 0.0)));
   const SimTK::Rotation Q = CyclicPermutation();
   Bodies bodies;
   bodies.k0 = SimTK::MobilizedBody::Planar(matter.Ground(), SimTK::Transform(), k0_body, SimTK::Transform());
-  bodies.grip = SimTK::MobilizedBody::Universal(bodies.k0, SimTK::Transform(Q), SimTK::Body::Rigid(MassPropertiesOf(tree.grip)),
-                                                SimTK::Transform(Q));
+  bodies.grip = SimTK::MobilizedBody::Universal(bodies.k0, SimTK::Transform(Q),
+                                                SimTK::Body::Rigid(MassPropertiesOf(tree.grip)), SimTK::Transform(Q));
   bodies.body2 = SimTK::MobilizedBody::Pin(bodies.grip, SimTK::Transform(Q, ToVec3(tree.p_AC_1)),
                                            SimTK::Body::Rigid(MassPropertiesOf(tree.body2)), SimTK::Transform(Q));
   SimTK::Motion::Custom k0_motion(bodies.k0, new PrescribedK0(motion, active));
@@ -205,11 +209,13 @@ Result Integrate(const CarrierTree& tree, const std::vector<Segment>& segments,
       active.index = static_cast<int>(i);
       // K0's q, q' from this segment's formulas (q' jumps where Omega does);
       // the free mobilizers' q, u stay as they are.
-      const Eigen::Vector3d k0_u_before(bodies.k0.getOneU(state, 0), bodies.k0.getOneU(state, 1), bodies.k0.getOneU(state, 2));
+      const Eigen::Vector3d k0_u_before(bodies.k0.getOneU(state, 0), bodies.k0.getOneU(state, 1),
+                                        bodies.k0.getOneU(state, 2));
       state.invalidateAll(Stage::Time);
       system.realize(state, Stage::Time);
       system.prescribe(state);
-      if (settings.at_switch == SwitchContinuity::kMomenta && i > 0) KeepFreeMomenta(system, matter, bodies, k0_u_before, &state);
+      if (settings.at_switch == SwitchContinuity::kMomenta && i > 0)
+        KeepFreeMomenta(system, matter, bodies, k0_u_before, &state);
       SimTK::RungeKuttaMersonIntegrator integrator(system);
       integrator.setAccuracy(settings.accuracy);
       integrator.setMaximumStepSize(settings.max_step_s);

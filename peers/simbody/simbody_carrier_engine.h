@@ -29,15 +29,15 @@ namespace simchair::peers::engine {
 
 struct RigidBody {
   double mass_kg = 0.0;
-  Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();   // centre of mass from the body origin, body axes
-  Eigen::Matrix3d I_G = Eigen::Matrix3d::Zero();    // about the centre of mass, body axes
+  Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();  // centre of mass from the body origin, body axes
+  Eigen::Matrix3d I_G = Eigen::Matrix3d::Zero();   // about the centre of mass, body axes
 };
 
 struct CarrierTree {
-  RigidBody grip, body2;                                // origins A and C
-  Eigen::Vector3d p_AC_1 = Eigen::Vector3d::Zero();     // hanger pin C on the grip
-  Eigen::Vector3d p_CH_2 = Eigen::Vector3d::Zero();     // hold-down contact point H on body 2
-  Eigen::Vector3d p_CP_2 = Eigen::Vector3d::Zero();     // guide-ring contact point P on body 2
+  RigidBody grip, body2;                             // origins A and C
+  Eigen::Vector3d p_AC_1 = Eigen::Vector3d::Zero();  // hanger pin C on the grip
+  Eigen::Vector3d p_CH_2 = Eigen::Vector3d::Zero();  // hold-down contact point H on body 2
+  Eigen::Vector3d p_CP_2 = Eigen::Vector3d::Zero();  // guide-ring contact point P on body 2
   double gravity_m_per_s2 = 9.81;
 };
 
@@ -49,7 +49,7 @@ struct K0Motion {
 // What the loads depend on, from Simbody's state (vectors in K0 axes).
 struct LoadState {
   double t_s = 0.0;
-  Eigen::Vector3d q = Eigen::Vector3d::Zero();       // phi, beta, chi
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();  // phi, beta, chi
   Eigen::Vector3d q_dot = Eigen::Vector3d::Zero();
   Eigen::Vector3d z1_0 = Eigen::Vector3d::Zero();    // the grip's z axis
   Eigen::Vector3d p_AH_0 = Eigen::Vector3d::Zero();  // A -> H

@@ -44,8 +44,8 @@ PassageTables ReferenceTables() {
 }
 
 struct Agreement {
-  double phi = 0, beta = 0, chi = 0;       // max abs difference, rad
-  double C = 0, MC = 0, A = 0;             // max |difference| / max |simchair's|
+  double phi = 0, beta = 0, chi = 0;  // max abs difference, rad
+  double C = 0, MC = 0, A = 0;        // max |difference| / max |simchair's|
   double peak_C = 0, peak_MC = 0, peak_A = 0;
   size_t samples = 0;
   double simchair_s = 0, simbody_s = 0;
@@ -116,8 +116,8 @@ class SimbodyPeer : public ::testing::Test {
         "LC%d rings %-3s%s | max|d phi| %.2e  max|d beta| %.2e  max|d chi| %.2e rad | "
         "max|d C| %.2e (peak %.0f N)  max|d M_C| %.2e (peak %.0f N m)  max|d A| %.2e (peak %.0f N) | "
         "%zu samples, %zu ring contacts | simchair %.2f s, Simbody %.2f s (%ld steps)\n",
-        load_case, rings ? "on" : "off", perturb ? " (peer's inertia perturbed)" : "", g.phi, g.beta, g.chi, g.C, g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A,
-        g.samples, g.contacts, g.simchair_s, g.simbody_s, g.simbody_steps);
+        load_case, rings ? "on" : "off", perturb ? " (peer's inertia perturbed)" : "", g.phi, g.beta, g.chi, g.C,
+        g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A, g.samples, g.contacts, g.simchair_s, g.simbody_s, g.simbody_steps);
     return g;
   }
 
@@ -194,9 +194,10 @@ TEST_F(SimbodyPeer, FiniteTransitionConvergesToTheMomentumSwitch) {
   const double d_100mm = max_dq(run(0.1, SuddenSwitch::kMomentum), momentum);
   const double d_10mm = max_dq(run(0.01, SuddenSwitch::kMomentum), momentum);
   const double d_paper = max_dq(paper, momentum);
-  std::printf("LC6 no rings: max|dq| to the momentum switch: L = 0.1 m %.2e, L = 0.01 m %.2e rad; paper's switch %.2e "
-              "rad; peak |beta| momentum %.2f deg, paper %.2f deg\n",
-              d_100mm, d_10mm, d_paper, peak_beta_deg(momentum), peak_beta_deg(paper));
+  std::printf(
+      "LC6 no rings: max|dq| to the momentum switch: L = 0.1 m %.2e, L = 0.01 m %.2e rad; paper's switch %.2e "
+      "rad; peak |beta| momentum %.2f deg, paper %.2f deg\n",
+      d_100mm, d_10mm, d_paper, peak_beta_deg(momentum), peak_beta_deg(paper));
   EXPECT_LT(d_10mm, 0.1 * d_100mm);  // at least first order in L
   EXPECT_LT(d_10mm, 1e-3);
   EXPECT_GT(d_paper, 100.0 * d_10mm);
