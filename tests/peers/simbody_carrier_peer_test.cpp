@@ -46,7 +46,8 @@ PassageTables ReferenceTables() {
 struct Agreement {
   double phi = 0, beta = 0, chi = 0;  // max abs difference, rad
   double C = 0, MC = 0, A = 0;        // max |difference| / max |simchair's|
-  double peak_C = 0, peak_MC = 0, peak_A = 0;
+  double MA = 0;                      // M_A too (Eq. 7), beyond the list
+  double peak_C = 0, peak_MC = 0, peak_A = 0, peak_MA = 0;
   size_t samples = 0;
   double simchair_s = 0, simbody_s = 0;
   long simbody_steps = 0;
@@ -91,7 +92,7 @@ class SimbodyPeer : public ::testing::Test {
     EXPECT_TRUE(a.size() == b.size() || a.size() == b.size() + 1) << a.size() << " " << b.size();
     Agreement g;
     g.samples = std::min(a.size(), b.size());
-    double dC = 0, dMC = 0, dA = 0;
+    double dC = 0, dMC = 0, dA = 0, dMA = 0;
     for (size_t i = 0; i < g.samples; ++i) {
       EXPECT_NEAR(a[i].t_s, b[i].t_s, 1e-9);
       const Eigen::Vector3d dq = (a[i].q - b[i].q).cwiseAbs();
@@ -101,23 +102,28 @@ class SimbodyPeer : public ::testing::Test {
       dC = std::max(dC, (a[i].joint.C_1 - b[i].C_1).norm());
       dMC = std::max(dMC, (a[i].joint.MC_1 - b[i].MC_1).norm());
       dA = std::max(dA, (a[i].joint.A_1 - b[i].A_1).norm());
+      dMA = std::max(dMA, (a[i].joint.MA_1 - b[i].MA_1).norm());
       g.peak_C = std::max(g.peak_C, a[i].joint.C_1.norm());
       g.peak_MC = std::max(g.peak_MC, a[i].joint.MC_1.norm());
       g.peak_A = std::max(g.peak_A, a[i].joint.A_1.norm());
+      g.peak_MA = std::max(g.peak_MA, a[i].joint.MA_1.norm());
     }
     g.C = dC / g.peak_C;
     g.MC = dMC / g.peak_MC;
     g.A = dA / g.peak_A;
+    g.MA = dMA / g.peak_MA;
     g.simchair_s = ours.summary.compute_time_s;
     g.simbody_s = peer.compute_time_s;
     g.simbody_steps = peer.steps;
     g.contacts = ours.summary.contacts.size();
     std::printf(
         "LC%d rings %-3s%s | max|d phi| %.2e  max|d beta| %.2e  max|d chi| %.2e rad | "
-        "max|d C| %.2e (peak %.0f N)  max|d M_C| %.2e (peak %.0f N m)  max|d A| %.2e (peak %.0f N) | "
+        "max|d C| %.2e (peak %.0f N)  max|d M_C| %.2e (peak %.0f N m)  max|d A| %.2e (peak %.0f N)  "
+        "max|d M_A| %.2e (peak %.0f N m) | "
         "%zu samples, %zu ring contacts | simchair %.2f s, Simbody %.2f s (%ld steps)\n",
         load_case, rings ? "on" : "off", perturb ? " (peer's inertia perturbed)" : "", g.phi, g.beta, g.chi, g.C,
-        g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A, g.samples, g.contacts, g.simchair_s, g.simbody_s, g.simbody_steps);
+        g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A, g.MA, g.peak_MA, g.samples, g.contacts, g.simchair_s, g.simbody_s,
+        g.simbody_steps);
     return g;
   }
 
@@ -130,7 +136,8 @@ class SimbodyPeer : public ::testing::Test {
     EXPECT_LT(g.MC, kLoadTolerance);
     EXPECT_LT(g.A, kLoadTolerance);
     EXPECT_LT(std::max({g.phi, g.beta, g.chi}), kModelAngleTolerance_rad);
-    EXPECT_LT(std::max({g.C, g.MC, g.A}), kModelLoadTolerance);
+    EXPECT_LT(g.MA, kLoadTolerance);
+    EXPECT_LT(std::max({g.C, g.MC, g.A, g.MA}), kModelLoadTolerance);
   }
 
   static Installation* installation_;
