@@ -1,7 +1,10 @@
 // simchair's passage against the Simbody peer (peers/simbody_carrier_model.h,
 // issue 19): load cases 1, 5, 6 at 2.6 m/s, rings off and on, on the
 // reference installation and the tables the pipeline makes for it
-// (tests/dynamics/reference_tables/). Over the whole passage, on a common 5 ms
+// (tests/dynamics/reference_tables/), in each of the three entry/exit models
+// of issue 13: the finite transition of the reference (K0 along the chord over
+// 0.30 m, the main case), and the sudden switch keeping the momenta or, as the
+// paper, the rates continuous. Over the whole passage, on a common 5 ms
 // grid: phi, beta, chi within 1e-4 rad, and C, M_C, A (body-1 axes, Eqs. 5-6)
 // within 0.5 % of each one's peak magnitude (the norm of the difference
 // vector against the peak of the vector's norm). And a peer with a wrong
@@ -12,6 +15,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "dynamics/simulate_stage.h"
 #include "peers/simbody_carrier_model.h"
@@ -43,6 +48,12 @@ PassageTables ReferenceTables() {
   return ReadPassageTables(o);
 }
 
+// issue 13's entry/exit models.
+enum class EntryModel { kTransition, kMomentum, kPaper };
+const char* EntryModelName(EntryModel m) {
+  return m == EntryModel::kTransition ? "transition" : m == EntryModel::kMomentum ? "momentum" : "paper";
+}
+
 struct Agreement {
   double phi = 0, beta = 0, chi = 0;  // max abs difference, rad
   double C = 0, MC = 0, A = 0;        // max |difference| / max |simchair's|
@@ -66,7 +77,16 @@ class SimbodyPeer : public ::testing::Test {
   }
 
   // Both programs on one load case; `perturb` changes the peer's model only.
-  static Agreement Compare(int load_case, bool rings, void (*perturb)(CarrierModel*) = nullptr) {
+  static Agreement Compare(int load_case, bool rings, EntryModel entry, void (*perturb)(CarrierModel*) = nullptr) {
+    Installation installation = *installation_;
+    BullWheelParameters& wheel = installation.bull_wheel;
+    SuddenSwitch sudden = SuddenSwitch::kMomentum;
+    if (entry != EntryModel::kTransition) {
+      wheel.entry_transition_length_m = 0.0;
+      wheel.entry_switch =
+          entry == EntryModel::kPaper ? BullWheelParameters::Switch::kPaper : BullWheelParameters::Switch::kMomentum;
+      sudden = entry == EntryModel::kPaper ? SuddenSwitch::kPaper : SuddenSwitch::kMomentum;
+    }
     SimulateOptions o;
     o.load_case_id = load_case;
     o.speed_m_per_s = kSpeed_m_per_s;
@@ -74,14 +94,17 @@ class SimbodyPeer : public ::testing::Test {
     o.hold_down_ring_on = o.guide_ring_on = rings;
     PassageTables tables = *tables_;
     if (!rings) tables.hold_down.reset(), tables.guide_ring.reset();
-    const PassageSimulation ours = SimulatePassage(*installation_, o, tables);
+    const PassageSimulation ours = SimulatePassage(installation, o, tables);
 
-    CarrierModel model = BuildCarrierModel(*installation_, installation_->FindLoadCase(load_case), o, tables);
+    CarrierModel model = BuildCarrierModel(installation, installation.FindLoadCase(load_case), o, tables);
     if (perturb) perturb(&model);
-    const RopePathParameters path{PathParametersFrom(*installation_, kSpeed_m_per_s), 0.0};
+    const RopePathParameters path{PathParametersFrom(installation, kSpeed_m_per_s), wheel.entry_transition_length_m,
+                                  sudden};
     SimbodyPassageSettings settings;
     settings.output_interval_s = kOutputInterval_s;
-    // The peer starts where simchair's passage starts (its first sample, t = 0).
+    // The peer starts where simchair's passage starts (its first sample, t = 0;
+    // with initial_state = "entry" simchair computed it backwards from the
+    // chair's arrival at the wheel).
     const PassageSample& start = ours.result.samples.front();
     EXPECT_EQ(start.t_s, 0.0);
     const SimbodyPassage peer = SimulatePassageWithSimbody(model, path, start.q, start.q_dot, settings);
@@ -117,13 +140,13 @@ class SimbodyPeer : public ::testing::Test {
     g.simbody_steps = peer.steps;
     g.contacts = ours.summary.contacts.size();
     std::printf(
-        "LC%d rings %-3s%s | max|d phi| %.2e  max|d beta| %.2e  max|d chi| %.2e rad | "
+        "%-10s LC%d rings %-3s%s | max|d phi| %.2e  max|d beta| %.2e  max|d chi| %.2e rad | "
         "max|d C| %.2e (peak %.0f N)  max|d M_C| %.2e (peak %.0f N m)  max|d A| %.2e (peak %.0f N)  "
         "max|d M_A| %.2e (peak %.0f N m) | "
         "%zu samples, %zu ring contacts | simchair %.2f s, Simbody %.2f s (%ld steps)\n",
-        load_case, rings ? "on" : "off", perturb ? " (peer's inertia perturbed)" : "", g.phi, g.beta, g.chi, g.C,
-        g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A, g.MA, g.peak_MA, g.samples, g.contacts, g.simchair_s, g.simbody_s,
-        g.simbody_steps);
+        EntryModelName(entry), load_case, rings ? "on" : "off", perturb ? " (peer's inertia perturbed)" : "", g.phi,
+        g.beta, g.chi, g.C, g.peak_C, g.MC, g.peak_MC, g.A, g.peak_A, g.MA, g.peak_MA, g.samples, g.contacts,
+        g.simchair_s, g.simbody_s, g.simbody_steps);
     return g;
   }
 
@@ -146,19 +169,45 @@ class SimbodyPeer : public ::testing::Test {
 Installation* SimbodyPeer::installation_ = nullptr;
 PassageTables* SimbodyPeer::tables_ = nullptr;
 
-TEST_F(SimbodyPeer, LoadCase1RingsOff) { ExpectAgreement(Compare(1, false)); }
-TEST_F(SimbodyPeer, LoadCase1RingsOn) { ExpectAgreement(Compare(1, true)); }
-TEST_F(SimbodyPeer, LoadCase5RingsOff) { ExpectAgreement(Compare(5, false)); }
-TEST_F(SimbodyPeer, LoadCase5RingsOn) { ExpectAgreement(Compare(5, true)); }
-TEST_F(SimbodyPeer, LoadCase6RingsOff) { ExpectAgreement(Compare(6, false)); }
-TEST_F(SimbodyPeer, LoadCase6RingsOn) { ExpectAgreement(Compare(6, true)); }
+struct PeerCase {
+  EntryModel entry;
+  int load_case;
+  bool rings;
+};
+
+class SimbodyPeerCase : public SimbodyPeer, public ::testing::WithParamInterface<PeerCase> {};
+
+TEST_P(SimbodyPeerCase, AgreesOverTheWholePassage) {
+  const PeerCase& c = GetParam();
+  ExpectAgreement(Compare(c.load_case, c.rings, c.entry));
+}
+
+std::vector<PeerCase> AllCases() {
+  std::vector<PeerCase> cases;
+  for (EntryModel entry : {EntryModel::kTransition, EntryModel::kMomentum, EntryModel::kPaper})
+    for (int load_case : {1, 5, 6})
+      for (bool rings : {false, true}) cases.push_back({entry, load_case, rings});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(LoadCases, SimbodyPeerCase, ::testing::ValuesIn(AllCases()),
+                         [](const ::testing::TestParamInfo<PeerCase>& info) {
+                           return std::string(EntryModelName(info.param.entry)) + "_LC" +
+                                  std::to_string(info.param.load_case) +
+                                  (info.param.rings ? "_rings_on" : "_rings_off");
+                         });
+
+TEST_F(SimbodyPeer, TheReferenceHasTheFiniteTransition) {
+  // The main case above is the reference's own entry model.
+  EXPECT_DOUBLE_EQ(installation_->bull_wheel.entry_transition_length_m, 0.30);
+}
 
 // The comparison can fail: body 2's moment of inertia about the pin axis x1
 // 10 % too large in the peer only (a plausible input slip) must show up
 // outside the acceptance bounds (measured: chi 8.8e-3 rad, 88 times the
 // bound; M_C 1.15 % of its peak, 2.3 times).
 TEST_F(SimbodyPeer, AWrongInertiaInThePeerIsAClearDisagreement) {
-  const Agreement g = Compare(6, true, [](CarrierModel* m) { m->mass.I_G2_2(0, 0) *= 1.10; });
+  const Agreement g = Compare(6, true, EntryModel::kTransition, [](CarrierModel* m) { m->mass.I_G2_2(0, 0) *= 1.10; });
   EXPECT_GT(g.chi, 10.0 * kAngleTolerance_rad);
   EXPECT_GT(g.MC, kLoadTolerance);
   EXPECT_GT(g.C, kLoadTolerance);
