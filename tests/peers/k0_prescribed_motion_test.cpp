@@ -1,7 +1,8 @@
-// The peer's prescribed motion of K0 (peers/k0_prescribed_motion.h): at a
-// zero transition length it is simchair's path (dynamics/bull_wheel_path.h),
-// derived separately; with a finite one its derivatives are consistent and
-// Omega rises continuously from 0 to v/R over the transition length.
+// The peer's prescribed motion of K0 (peers/k0_prescribed_motion.h), derived
+// separately from simchair's path (dynamics/bull_wheel_path.h): the two agree
+// at a zero and at a finite transition length; with a finite one its
+// derivatives are consistent and Omega rises continuously from 0 to v/R over
+// the transition length.
 #include "peers/k0_prescribed_motion.h"
 
 #include <gtest/gtest.h>
@@ -55,6 +56,29 @@ TEST(K0PrescribedMotion, WithoutTransitionIsSimchairsPath) {
       EXPECT_NEAR(m.q_ddot(0), f.alpha_0.z(), 1e-12) << t;
       EXPECT_LT((m.q.tail<2>() - f.p_WA_W.head<2>()).norm(), 1e-12) << t;
       // simchair's v_A, a_A are in K0 axes: turn them into W.
+      EXPECT_LT((m.q_dot.tail<2>() - Rz(f.theta_rad) * f.v_A_0.head<2>()).norm(), 1e-12) << t;
+      EXPECT_LT((m.q_ddot.tail<2>() - Rz(f.theta_rad) * f.a_A_0.head<2>()).norm(), 1e-11) << t;
+    }
+  }
+}
+
+// With a finite transition too: simchair's BullWheelPath (issue 13) and this
+// second derivation give the same heading, Omega, Omega-dot and motion of A.
+TEST(K0PrescribedMotion, WithTheTransitionIsSimchairsPath) {
+  BullWheelPathParameters w = ReferenceLikeWheel();
+  w.transition_length_m = 0.30;
+  const BullWheelPath simchair_path(w);
+  const K0PrescribedMotion motion({w, 0.30});
+  ASSERT_EQ(motion.segments().size(), simchair_path.segments().size());
+  for (const PathSegment& segment : simchair_path.segments()) {
+    for (int k = 0; k <= 20; ++k) {
+      const double t = segment.t_begin_s + (segment.t_end_s - segment.t_begin_s) * (0.001 + 0.998 * k / 20.0);
+      const AccompanyingFrameState f = simchair_path.StateAt(segment, t);
+      const PlanarMotion m = motion.At(SegmentAt(motion, t), t);
+      EXPECT_NEAR(m.q(0), f.theta_rad, 1e-12) << t;
+      EXPECT_NEAR(m.q_dot(0), f.w_0.z(), 1e-12) << t;
+      EXPECT_NEAR(m.q_ddot(0), f.alpha_0.z(), 1e-10) << t;
+      EXPECT_LT((m.q.tail<2>() - f.p_WA_W.head<2>()).norm(), 1e-12) << t;
       EXPECT_LT((m.q_dot.tail<2>() - Rz(f.theta_rad) * f.v_A_0.head<2>()).norm(), 1e-12) << t;
       EXPECT_LT((m.q_ddot.tail<2>() - Rz(f.theta_rad) * f.a_A_0.head<2>()).norm(), 1e-11) << t;
     }
