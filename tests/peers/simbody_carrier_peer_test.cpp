@@ -30,7 +30,7 @@ constexpr double kOutputInterval_s = 5e-3;
 constexpr double kAngleTolerance_rad = 1e-4;
 constexpr double kLoadTolerance = 5e-3;  // of each quantity's peak
 // Both programs integrate the same model to ~1e-8 (simchair rtol 1e-8,
-// Simbody accuracy 1e-9): measured <= 4e-8 rad and <= 5e-7 of the peaks, and
+// Simbody accuracy 1e-9): measured <= 4e-8 rad and <= 6e-7 of the peaks, and
 // the differences fall to ~1e-10 when both tolerances are tightened to 1e-11
 // (docs/dynamics.md). So anything above these tighter bounds is a modelling
 // difference, not integration error: they guard the agreement itself.
@@ -204,8 +204,8 @@ TEST_F(SimbodyPeer, TheReferenceHasTheFiniteTransition) {
 
 // The comparison can fail: body 2's moment of inertia about the pin axis x1
 // 10 % too large in the peer only (a plausible input slip) must show up
-// outside the acceptance bounds (measured: chi 8.8e-3 rad, 88 times the
-// bound; M_C 1.15 % of its peak, 2.3 times).
+// outside the acceptance bounds (measured: chi 8.4e-3 rad, 84 times the
+// bound; M_C 1.2 % of its peak, 2.4 times; C 1.4 %).
 TEST_F(SimbodyPeer, AWrongInertiaInThePeerIsAClearDisagreement) {
   const Agreement g = Compare(6, true, EntryModel::kTransition, [](CarrierModel* m) { m->mass.I_G2_2(0, 0) *= 1.10; });
   EXPECT_GT(g.chi, 10.0 * kAngleTolerance_rad);
