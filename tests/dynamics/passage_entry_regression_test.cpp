@@ -14,6 +14,7 @@
 
 #include "dynamics/simulate_stage.h"
 #include "dynamics_test_support.h"
+#include "golden_peaks.h"
 
 namespace simchair {
 namespace {

@@ -15,6 +15,7 @@
 
 #include "dynamics/simulate_stage.h"
 #include "dynamics_test_support.h"
+#include "golden_peaks.h"
 
 namespace simchair {
 namespace {
