@@ -256,6 +256,133 @@ void Serialize(const toml::node& node, const std::string& path, std::map<std::st
   out[path] = os.str();
 }
 
+// [grip.section_aa] in its table form: the centre and the stress-carrying
+// section (designation or explicit properties) with its notch factors.
+GripSectionParameters ReadGripSection(TableReader& t, Eigen::Vector3d* centre) {
+  GripSectionParameters s;
+  s.described = true;
+  s.where = t.file() + ": grip.section_aa";
+  *centre = t.Vector3("centre");
+  const char* explicit_keys[] = {"area", "I_x", "I_y", "W_x", "W_y", "W_t", "shear_area_x", "shear_area_y"};
+  const char* given = nullptr;
+  for (const char* key : explicit_keys)
+    if (t.Has(key) && given == nullptr) given = key;
+  const char* forms = "designation = \"ROUND D\", \"CHS DxT\" or \"RECT BxH\" (mm, B along x1, H along y1), "
+                      "or the explicit properties area, W_x, W_y, W_t, shear_area_x, shear_area_y (m^2, m^3)";
+  if (t.Has("designation") && given != nullptr)
+    t.Fail(given, std::string("expected either a designation or explicit properties, not both: ") + forms);
+  if (t.Has("designation")) {
+    s.designation = t.String("designation");
+  } else {
+    if (given == nullptr) t.Fail("designation", std::string("missing; expected ") + forms);
+    s.area_m2 = t.Number("area", Sign::kPositive);
+    s.W_x_m3 = t.Number("W_x", Sign::kPositive);
+    s.W_y_m3 = t.Number("W_y", Sign::kPositive);
+    s.W_t_m3 = t.Number("W_t", Sign::kPositive);
+    s.shear_area_x_m2 = t.Number("shear_area_x", Sign::kPositive);
+    s.shear_area_y_m2 = t.Number("shear_area_y", Sign::kPositive);
+    s.I_x_m4 = t.NumberOr("I_x", 0.0, Sign::kPositive);
+    s.I_y_m4 = t.NumberOr("I_y", 0.0, Sign::kPositive);
+  }
+  for (const auto& [key, value] : {std::pair{"K_t_normal", &s.K_t_normal}, std::pair{"K_t_shear", &s.K_t_shear}}) {
+    *value = t.NumberOr(key, 1.0);
+    if (!(*value >= 1.0))
+      t.Fail(key, "got " + Format(*value) + ", expected a stress concentration factor >= 1 (default 1)");
+  }
+  t.Finish();
+  return s;
+}
+
+// [fatigue]: S-N curve, partial factors and the load spectrum (after the
+// load cases, which the spectrum names).
+FatigueParameters ReadFatigue(TableReader r, const Installation& inst) {
+  FatigueParameters f;
+  f.present = true;
+  f.where = r.file() + ": fatigue";
+  if (!inst.grip.section_aa.described)
+    r.Fail("spectrum", "a fatigue assessment needs the section: write grip.section_aa as a table "
+                       "([grip.section_aa] with centre and a designation or explicit properties)");
+  if (r.Has("delta_sigma_c") == r.Has("sn_points"))
+    r.Fail("delta_sigma_c", "expected exactly one of delta_sigma_c (Pa at 2e6 cycles, EN 1993-1-9 detail "
+                            "category) and sn_points ([[cycles, range_Pa], ...])");
+  if (r.Has("delta_sigma_c")) {
+    f.delta_sigma_C_Pa = r.Number("delta_sigma_c", Sign::kPositive);
+    f.m1 = r.NumberOr("m1", 3.0, Sign::kPositive);
+    f.m2 = r.NumberOr("m2", 5.0, Sign::kPositive);
+    f.knee_cycles = r.NumberOr("knee_cycles", 5e6, Sign::kPositive);
+    f.cutoff_cycles = r.NumberOr("cutoff_cycles", 1e8, Sign::kPositive);
+    if (!(f.knee_cycles >= 2e6))
+      r.Fail("knee_cycles", "got " + Format(f.knee_cycles) + ", expected at least 2e6 (EN 1993-1-9: 5e6)");
+    if (!(f.cutoff_cycles > f.knee_cycles))
+      r.Fail("cutoff_cycles", "got " + Format(f.cutoff_cycles) + ", expected more than knee_cycles = " +
+                                  Format(f.knee_cycles) + " (EN 1993-1-9: 1e8)");
+  } else {
+    const toml::array& points = r.Array("sn_points");
+    if (points.size() < 2)
+      r.Fail("sn_points", "got " + std::to_string(points.size()) + " points, expected at least 2 [cycles, range_Pa]");
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const std::string key = "sn_points[" + std::to_string(i) + "]";
+      const toml::array* pair = points[i].as_array();
+      if (pair == nullptr || pair->size() != 2)
+        r.Fail(key, "got " + Describe(points[i]) + ", expected [cycles, range_Pa]");
+      const double n = r.CheckedNumber((*pair)[0], key + "[0]", Sign::kPositive);
+      const double range = r.CheckedNumber((*pair)[1], key + "[1]", Sign::kPositive);
+      if (i > 0 && !(n > f.sn_points.back().first && range < f.sn_points.back().second))
+        r.Fail(key, "got [" + Format(n) + ", " + Format(range) + "], expected more cycles and a smaller range "
+                    "than the point before (a falling S-N curve)");
+      f.sn_points.emplace_back(n, range);
+    }
+  }
+  f.partial_factor = r.NumberOr("partial_factor", 1.0, Sign::kPositive);
+  f.load_factor = r.NumberOr("load_factor", 1.0, Sign::kPositive);
+  f.passages_per_hour = r.Number("passages_per_hour", Sign::kPositive);
+  f.hours_per_year = r.Number("hours_per_year", Sign::kPositive);
+  if (f.hours_per_year > 8784.0)
+    r.Fail("hours_per_year", "got " + Format(f.hours_per_year) + ", expected at most 8784 (a leap year)");
+  const toml::array& spectrum = r.Array("spectrum");
+  if (spectrum.empty()) r.Fail("spectrum", "got an empty array, expected { load_case, speed, share } items");
+  double sum = 0.0;
+  for (std::size_t i = 0; i < spectrum.size(); ++i) {
+    const std::string path = "fatigue.spectrum[" + std::to_string(i) + "]";
+    if (!spectrum[i].is_table())
+      r.Fail("spectrum[" + std::to_string(i) + "]", "got " + Describe(spectrum[i]) +
+                                                    ", expected { load_case = id, speed = m/s, share = 0..1 }");
+    TableReader e(*spectrum[i].as_table(), path, r.file());
+    FatigueSpectrumEntry entry;
+    entry.load_case_id = e.Integer("load_case", 0, 1000000);
+    bool known = false;
+    std::string ids;
+    for (const LoadCase& lc : inst.load_cases) {
+      known = known || lc.id == entry.load_case_id;
+      ids += (ids.empty() ? "" : ", ") + std::to_string(lc.id);
+    }
+    if (!known) e.Fail("load_case", "got " + std::to_string(entry.load_case_id) + ", expected a load case id (" + ids + ")");
+    entry.speed_m_per_s = e.Number("speed", Sign::kPositive);
+    bool simulated = false;
+    std::string speeds;
+    for (const double v : inst.rope.speeds_m_per_s) {
+      simulated = simulated || std::abs(v - entry.speed_m_per_s) <= 1e-9 * v;
+      speeds += (speeds.empty() ? "" : ", ") + Format(v);
+    }
+    if (!simulated)
+      e.Fail("speed", "got " + Format(entry.speed_m_per_s) + " m/s, expected one of rope.speeds (" + speeds + ")");
+    entry.share = e.Number("share", Sign::kNonNegative);
+    if (entry.share > 1.0) e.Fail("share", "got " + Format(entry.share) + ", expected a share of passages 0..1");
+    for (const FatigueSpectrumEntry& other : f.spectrum)
+      if (other.load_case_id == entry.load_case_id && other.speed_m_per_s == entry.speed_m_per_s)
+        e.Fail("load_case", "load case " + std::to_string(entry.load_case_id) + " at " + Format(entry.speed_m_per_s) +
+                                " m/s is in the spectrum twice; expected each load case and speed once");
+    e.Finish();
+    sum += entry.share;
+    f.spectrum.push_back(entry);
+  }
+  if (std::abs(sum - 1.0) > 1e-6)
+    r.Fail("spectrum", "the shares sum to " + Format(sum) + ", expected 1 (within 1e-6): every passage has one "
+                       "load case and speed");
+  r.Finish();
+  return f;
+}
+
 Installation Read(const toml::table& root, const std::filesystem::path& file) {
   const std::string file_name = file.string();
   const std::filesystem::path base = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
@@ -316,7 +443,14 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
     inst.grip.p_AG1_1 = r.Vector3("centre_of_mass");
     inst.grip.I_G1_1 = r.PrincipalInertia("inertia");
     inst.grip.p_AC_1 = r.Vector3("joint_c");
-    inst.grip.p_AS_1 = r.Vector3("section_aa");
+    // section_aa: the centre [x, y, z] alone (the original form), or a table
+    // with the centre and the section's shape for the stresses.
+    if (const toml::node& aa = r.Node("section_aa"); aa.is_table()) {
+      TableReader t(*aa.as_table(), "grip.section_aa", file_name);
+      inst.grip.section_aa = ReadGripSection(t, &inst.grip.p_AS_1);
+    } else {
+      inst.grip.p_AS_1 = r.Vector3("section_aa");
+    }
     r.Finish();
   }
   {
@@ -484,6 +618,7 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
       inst.load_cases.push_back(std::move(lc));
     }
   }
+  if (auto r = top.OptionalSub("fatigue")) inst.fatigue = ReadFatigue(*r, inst);
   top.Finish();
   Serialize(root, "", inst.canonical_sections);
   return inst;

@@ -16,6 +16,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace simchair {
@@ -46,12 +47,49 @@ struct LinerParameters {
   double swing_damping_Nms_per_rad = 0.0;          // about y0, in the liner
 };
 
+// The cross-section A-A as a stress-carrying section ([grip.section_aa] in
+// its table form, docs/installation-schema.md): a designation or explicit
+// properties in the section's axes x1, y1 (normal z1), and notch factors.
+// Turned into section properties by characteristics/section_stresses.h.
+struct GripSectionParameters {
+  bool described = false;                   // false: the array form (position only, no stresses)
+  std::string designation;                  // "ROUND D", "CHS DxT", "RECT BxH" (mm); empty: explicit
+  double area_m2 = 0.0;                     // explicit form (0 where not given)
+  double I_x_m4 = 0.0, I_y_m4 = 0.0;        // optional, for the record
+  double W_x_m3 = 0.0, W_y_m3 = 0.0;        // elastic section moduli about x1, y1
+  double W_t_m3 = 0.0;                      // torsion: tau_max = T / W_t
+  double shear_area_x_m2 = 0.0, shear_area_y_m2 = 0.0;  // tau_max = Q / A_s
+  double K_t_normal = 1.0, K_t_shear = 1.0; // stress concentration factors
+  std::string where;                        // "FILE: grip.section_aa", for later errors
+};
+
+// The fatigue assessment of section A-A ([fatigue], docs/installation-schema.md).
+struct FatigueSpectrumEntry {
+  int load_case_id = 0;
+  double speed_m_per_s = 0.0;
+  double share = 0.0;                       // of all passages
+};
+
+struct FatigueParameters {
+  bool present = false;
+  double delta_sigma_C_Pa = 0.0;            // EN 1993-1-9 detail category (0 with explicit points)
+  double m1 = 3.0, m2 = 5.0, knee_cycles = 5e6, cutoff_cycles = 1e8;
+  std::vector<std::pair<double, double>> sn_points;  // [cycles, range_Pa]; non-empty replaces the above
+  double partial_factor = 1.0;              // gamma_Mf
+  double load_factor = 1.0;                 // gamma_Ff
+  double passages_per_hour = 0.0;
+  double hours_per_year = 0.0;
+  std::vector<FatigueSpectrumEntry> spectrum;
+  std::string where;                        // "FILE: fatigue"
+};
+
 struct GripParameters {  // body 1
   double mass_kg = 0.0;
   Eigen::Vector3d p_AG1_1 = Eigen::Vector3d::Zero();   // centre of mass from A
   Eigen::Matrix3d I_G1_1 = Eigen::Matrix3d::Zero();    // about G1, body-1 axes
   Eigen::Vector3d p_AC_1 = Eigen::Vector3d::Zero();    // hanger pin C from A; pin axis x1
   Eigen::Vector3d p_AS_1 = Eigen::Vector3d::Zero();    // centre of cross-section A-A
+  GripSectionParameters section_aa;                    // its shape, when described
 };
 
 struct HangerChairParameters {  // body 2 without payload
@@ -167,6 +205,7 @@ struct Installation {
   std::map<std::string, RubberMaterial> rubbers;
   std::vector<LoadCase> load_cases;
   SimulationControls simulation;
+  FatigueParameters fatigue;                // present only with a [fatigue] table
 
   // Canonical text of a table or array of the file by its dotted path
   // ("guide_ring.steel", "rubbers.hold_down_rubber", "load_cases"), as written

@@ -111,9 +111,10 @@ std::optional<SectionDesignation> SplitDesignation(std::string_view rest) {
 
 }  // namespace
 
-SectionDesignation ParseSectionDesignation(const std::string& designation, const std::string& where) {
+SectionDesignation ParseSectionDesignation(const std::string& designation, const std::string& where,
+                                           std::size_t minimum_dimensions) {
   const std::optional<SectionDesignation> parsed = SplitDesignation(designation);
-  if (!parsed || parsed->dimensions_mm.size() < 2) ThrowUnknown(where, designation, "is not a known designation");
+  if (!parsed || parsed->dimensions_mm.size() < minimum_dimensions) ThrowUnknown(where, designation, "is not a known designation");
   for (double v : parsed->dimensions_mm) {
     if (!(v > 0.0) || !std::isfinite(v)) ThrowUnknown(where, designation, "has a non-positive dimension");
   }

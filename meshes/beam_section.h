@@ -18,6 +18,7 @@
 //    (EN 1993-1-1, 6.2.6(3)(c)), applied in both directions.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,9 @@ struct SectionDesignation {
   std::string kind;
   std::vector<double> dimensions_mm;
 };
-SectionDesignation ParseSectionDesignation(const std::string& designation, const std::string& where);
+// `minimum_dimensions` 1 admits a one-dimension form (the grip's "ROUND D").
+SectionDesignation ParseSectionDesignation(const std::string& designation, const std::string& where,
+                                           std::size_t minimum_dimensions = 2);
 
 // Outer radius and wall of a circular tube "CHS DxT" (mm in, m out): for the
 // models that need a round tube (the rubber cushion around the guide ring,
