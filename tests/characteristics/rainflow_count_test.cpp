@@ -113,7 +113,9 @@ TEST(RainflowCount, RandomHistoryReconstructsItsTotalRangeAndResidue) {
     EXPECT_EQ(i, cycles.size()) << "residue not diverging-converging";
     for (std::size_t k = begin; k < cycles.size(); ++k) {
       EXPECT_EQ(cycles[k].count, 0.5);
-      if (k > begin) EXPECT_EQ(cycles[k].first, cycles[k - 1].last);  // one chain
+      if (k > begin) {
+        EXPECT_EQ(cycles[k].first, cycles[k - 1].last);  // one chain
+      }
     }
     EXPECT_EQ(cycles.back().last, TurningPoints(history).back());
   }
