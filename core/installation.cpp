@@ -339,6 +339,7 @@ FatigueParameters ReadFatigue(TableReader r, const Installation& inst) {
   f.hours_per_year = r.Number("hours_per_year", Sign::kPositive);
   if (f.hours_per_year > 8784.0)
     r.Fail("hours_per_year", "got " + Format(f.hours_per_year) + ", expected at most 8784 (a leap year)");
+  f.design_life_years = r.NumberOr("design_life_years", 40.0, Sign::kPositive);
   const toml::array& spectrum = r.Array("spectrum");
   if (spectrum.empty()) r.Fail("spectrum", "got an empty array, expected { load_case, speed, share } items");
   double sum = 0.0;

@@ -79,6 +79,7 @@ struct FatigueParameters {
   double load_factor = 1.0;                 // gamma_Ff
   double passages_per_hour = 0.0;
   double hours_per_year = 0.0;
+  double design_life_years = 40.0;          // for the equivalent range Delta_sigma_E,2
   std::vector<FatigueSpectrumEntry> spectrum;
   std::string where;                        // "FILE: fatigue"
 };

@@ -15,6 +15,7 @@
 #include "core/gnuplot.h"
 #include "core/mass_properties.h"
 #include "core/plot_decimation.h"
+#include "dynamics/section_stress_history.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -268,7 +269,7 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
                    l.rope_torsion_damping_Nms_per_rad, l.swing_damping_Nms_per_rad})
     hash.Add(v);
   const GripParameters& g = installation.grip;
-  hash.Add(g.mass_kg);
+  hash.Add(g.mass_kg).Add(SectionAaHashText(g.section_aa));
   for (int i = 0; i < 3; ++i) hash.Add(g.p_AG1_1(i)).Add(g.p_AC_1(i)).Add(g.p_AS_1(i));
   for (int i = 0; i < 9; ++i) hash.Add(g.I_G1_1(i));
   const HangerChairParameters& h = installation.hanger_chair;
@@ -427,6 +428,7 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   CheckSpeed(options.speed_m_per_s);
   installation.FindLoadCase(options.load_case_id);
   const PassageTables tables = ReadPassageTables(options);
+  SectionAaCriticalPoints(installation);  // a bad section is an InputError before the passage
   // A gnuplot of our own starts now, so that its start-up overlaps the passage.
   std::optional<GnuplotSession> own_plotter;
   if (options.write_plots && options.plotter == nullptr) own_plotter.emplace(log);
@@ -444,8 +446,14 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   metadata.entries.push_back({"axes", "C, MC: body 1 on body 2 at C, body-1 axes; C2, MC2: body-2 axes; "
                                       "A, MA: rope on grip at A, body-1 axes; AA: section A-A, normal z1"});
   metadata.entries.push_back({"significant_digits", std::to_string(kTimeseriesSignificantDigits)});
-  WriteSpringTable(out_dir / "timeseries.csv", TimeseriesTable(simulation.result, metadata),
-                   kTimeseriesSignificantDigits);
+  SpringTable timeseries = TimeseriesTable(simulation.result, metadata);
+  std::optional<SectionStressHistory> stresses;  // with a described section: stresses and their cycles
+  if (installation.grip.section_aa.described) {
+    stresses = SectionStressesOver(installation, simulation.result);
+    AppendSectionStressColumns(*stresses, &timeseries);
+  }
+  WriteSpringTable(out_dir / "timeseries.csv", timeseries, kTimeseriesSignificantDigits);
+  if (stresses) WriteSpringTable(out_dir / kSectionCyclesFile, SectionCycleTable(*stresses, NewTableMetadata("simchair simulate", input_hash)));
   WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
   if (options.write_plots)
     WritePlots(simulation.result, summary, out_dir, options.plotter ? *options.plotter : *own_plotter);

@@ -16,9 +16,11 @@
 #include "characteristics/fit_liner_stage.h"
 #include "core/content_hash.h"
 #include "core/error.h"
+#include "dynamics/section_stress_history.h"
 #include "dynamics/simulate_stage.h"
 #include "fe/ring_stage.h"
 #include "fe/rubber_stage.h"
+#include "pipeline/fatigue_stage.h"
 #include "pipeline/peak_summary.h"
 #include "pipeline/report.h"
 #include "pipeline/stage_stamp.h"
@@ -185,14 +187,44 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
     if (failure) std::rethrow_exception(failure);
   outcome.stages.insert(outcome.stages.end(), simulate_outcomes.begin(), simulate_outcomes.end());
 
+  // Fatigue of section A-A (issue 18): with [fatigue], from every passage's
+  // section cycles; skipped (with a warning) when this run left out a load
+  // case or speed of the spectrum.
+  std::vector<PassageCyclesFile> cycle_files;
+  for (const Job& job : jobs)
+    cycle_files.push_back({job.options.load_case_id, job.options.speed_m_per_s, job.dir / kSectionCyclesFile});
+  bool fatigue_ran = installation.fatigue.present;
+  for (const FatigueSpectrumEntry& e : installation.fatigue.spectrum) {
+    const bool simulated = std::any_of(jobs.begin(), jobs.end(), [&](const Job& job) {
+      return job.options.load_case_id == e.load_case_id && std::abs(job.options.speed_m_per_s - e.speed_m_per_s) <=
+                                                                1e-9 * e.speed_m_per_s;
+    });
+    if (!simulated && fatigue_ran) {
+      log.Warning("fatigue: skipped: the spectrum's load case " + std::to_string(e.load_case_id) +
+                  " at that speed was not simulated in this run");
+      fatigue_ran = false;
+    }
+  }
+  if (fatigue_ran) {
+    outcome.stages.push_back(RunStage("fatigue", out / "fatigue", FatigueStageInputHash(installation, cycle_files),
+                                      context, [&](const fs::path& dir) {
+                                        RunFatigueStage(installation, cycle_files, dir, plotter, log);
+                                      }));
+  } else {
+    fs::remove_all(out / "fatigue");  // no stale damage table in the report or summary
+  }
+
   std::vector<SummaryRow> rows;
   ContentHash summary_hash;
   for (const Job& job : jobs) {
     rows.push_back(ReadSummaryRow(job.dir / "summary.json"));
     summary_hash.AddFile(job.dir / "summary.json");
   }
+  if (fatigue_ran) summary_hash.AddFile(out / "fatigue" / "passage_damage.csv");
   outcome.summary_csv = out / "summary.csv";
-  WriteSpringTable(outcome.summary_csv, SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex())));
+  SpringTable summary = SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex()));
+  if (fatigue_ran) AppendDamageColumn(out / "fatigue", &summary);
+  WriteSpringTable(outcome.summary_csv, summary);
   if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, plotter);
 
   const std::size_t reused = static_cast<std::size_t>(

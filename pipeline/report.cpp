@@ -154,6 +154,8 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
     html << "</tr>\n";
   }
   html << "</tbody></table>\n" << Figures(report_dir);
+  if (fs::exists(run_dir / "fatigue" / "section.html"))  // the fatigue stage's damage table and histograms
+    html << ReadText(run_dir / "fatigue" / "section.html") << Figures(run_dir / "fatigue");
 
   html << "<h2>Characteristic curves</h2>\n";
   html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << Figures(run_dir / "fit-liner");

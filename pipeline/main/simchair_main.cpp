@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   std::vector<Command> commands = {
       RegisterCheckCommand(app),   RegisterRingCommand(app),     RegisterRubberCommand(app),
       RegisterFitLinerCommand(app), RegisterCombineCommand(app), RegisterSimulateCommand(app),
-      RegisterRunCommand(app),     RegisterCompareCommand(app)};
+      RegisterRunCommand(app),     RegisterCompareCommand(app), RegisterRainflowCommand(app)};
   RegisterSweepCommands(app, commands);
 
   try {

@@ -1,0 +1,99 @@
+#include "dynamics/section_stress_history.h"
+
+#include <sstream>
+
+namespace simchair {
+namespace {
+
+constexpr double kMPa = 1e6;
+
+SectionLoads LoadsOf(const SectionForces& f) {
+  return {f.N_N, f.Q_x_N, f.Q_y_N, f.T_Nm, f.Mb_x_Nm, f.Mb_y_Nm};
+}
+
+}  // namespace
+
+std::optional<std::vector<CriticalPoint>> SectionAaCriticalPoints(const Installation& installation) {
+  const GripSectionParameters& section = installation.grip.section_aa;
+  if (!section.described) return std::nullopt;
+  return CriticalPoints(SectionPropertiesOf(section), section.K_t_normal, section.K_t_shear);
+}
+
+SectionStressHistory SectionStressesOver(const Installation& installation, const PassageResult& result) {
+  const GripSectionParameters& spec = installation.grip.section_aa;
+  SectionStressHistory history;
+  history.section = SectionPropertiesOf(spec);
+  history.points = CriticalPoints(history.section, spec.K_t_normal, spec.K_t_shear);
+  const Eigen::Index n = static_cast<Eigen::Index>(result.samples.size());
+  const Eigen::Index m = static_cast<Eigen::Index>(history.points.size());
+  history.sigma_MPa.resize(n, m);
+  history.tau_MPa.resize(n, m);
+  history.von_mises_MPa.resize(n, m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const SectionLoads loads = LoadsOf(result.samples[static_cast<std::size_t>(i)].section);
+    for (Eigen::Index p = 0; p < m; ++p) {
+      const PointStress s = StressAt(history.points[static_cast<std::size_t>(p)], loads);
+      history.sigma_MPa(i, p) = s.sigma_Pa / kMPa;
+      history.tau_MPa(i, p) = s.tau_Pa / kMPa;
+      history.von_mises_MPa(i, p) = s.von_mises_Pa / kMPa;
+    }
+  }
+  for (Eigen::Index p = 0; p < m; ++p) {
+    const Eigen::VectorXd sigma = history.sigma_MPa.col(p);
+    history.sigma_cycles.push_back(
+        RainflowCount(std::span<const double>(sigma.data(), static_cast<std::size_t>(sigma.size())),
+                      "sigma_AA_" + history.points[static_cast<std::size_t>(p)].name + "_MPa"));
+  }
+  return history;
+}
+
+void AppendSectionStressColumns(const SectionStressHistory& history, SpringTable* timeseries) {
+  const Eigen::Index rows = timeseries->values.rows(), first = timeseries->values.cols();
+  const Eigen::Index m = static_cast<Eigen::Index>(history.points.size());
+  timeseries->values.conservativeResize(rows, first + 3 * m);
+  for (Eigen::Index p = 0; p < m; ++p) {
+    const std::string& name = history.points[static_cast<std::size_t>(p)].name;
+    timeseries->columns.push_back("sigma_AA_" + name + "_MPa");
+    timeseries->columns.push_back("tau_AA_" + name + "_MPa");
+    timeseries->columns.push_back("vm_AA_" + name + "_MPa");
+    timeseries->values.col(first + 3 * p) = history.sigma_MPa.col(p);
+    timeseries->values.col(first + 3 * p + 1) = history.tau_MPa.col(p);
+    timeseries->values.col(first + 3 * p + 2) = history.von_mises_MPa.col(p);
+  }
+}
+
+SpringTable SectionCycleTable(const SectionStressHistory& history, const TableMetadata& metadata) {
+  SpringTable table;
+  table.metadata = metadata;
+  std::string names;
+  for (std::size_t p = 0; p < history.points.size(); ++p)
+    names += (p ? " " : "") + std::to_string(p) + "=" + history.points[p].name;
+  table.metadata.entries.push_back({"points", names});
+  table.metadata.entries.push_back({"section", history.section.description});
+  table.metadata.entries.push_back({"counting", "ASTM E1049-85 5.4.4 rainflow of sigma_AA_<point>_MPa, residue as "
+                                                "half cycles; equal cycles merged"});
+  table.columns = {"point_index", "range_MPa", "mean_MPa", "count_cycles"};
+  std::vector<std::vector<RainflowCycle>> merged;
+  Eigen::Index rows = 0;
+  for (const std::vector<RainflowCycle>& cycles : history.sigma_cycles) {
+    merged.push_back(MergeEqualCycles(cycles));
+    rows += static_cast<Eigen::Index>(merged.back().size());
+  }
+  table.values.resize(rows, 4);
+  Eigen::Index r = 0;
+  for (std::size_t p = 0; p < merged.size(); ++p)
+    for (const RainflowCycle& c : merged[p]) table.values.row(r++) << static_cast<double>(p), c.range, c.mean, c.count;
+  return table;
+}
+
+std::string SectionAaHashText(const GripSectionParameters& s) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "section_aa " << s.described << ' ' << s.designation;
+  for (const double v : {s.area_m2, s.I_x_m4, s.I_y_m4, s.W_x_m3, s.W_y_m3, s.W_t_m3, s.shear_area_x_m2,
+                         s.shear_area_y_m2, s.K_t_normal, s.K_t_shear})
+    out << ' ' << v;
+  return out.str();
+}
+
+}  // namespace simchair

@@ -1,0 +1,309 @@
+#include "pipeline/fatigue_stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "characteristics/fatigue_damage.h"
+#include "core/atomic_file.h"
+#include "core/content_hash.h"
+#include "core/error.h"
+#include "simchair/version.h"
+
+namespace simchair {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kMPa = 1e6;
+
+struct PassageCycles {
+  PassageCyclesFile source;
+  std::vector<std::string> points;                    // names, by index
+  std::vector<std::vector<RainflowCycle>> cycles;     // per point, MPa
+  std::vector<double> damage;                         // per point, per passage
+};
+
+std::string G(double v, int digits = 4) {
+  char text[40];
+  std::snprintf(text, sizeof(text), "%.*g", digits, v);
+  return text;
+}
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+PassageCycles ReadCycles(const PassageCyclesFile& source) {
+  TableReadOptions read;
+  read.layout = TableLayout::kFree;
+  read.minimum_rows = 0;
+  read.required_columns = {"point_index", "range_MPa", "mean_MPa", "count_cycles"};
+  const SpringTable table = ReadSpringTable(source.file, read);
+  PassageCycles passage;
+  passage.source = source;
+  const std::string* names = table.metadata.Find("points");
+  if (names == nullptr) throw InputError(source.file.string() + ": no '# points:' metadata line (rerun simulate)");
+  std::istringstream in(*names);
+  for (std::string item; in >> item;) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || item.substr(0, eq) != std::to_string(passage.points.size()))
+      throw InputError(source.file.string() + ": points metadata '" + *names + "', expected '0=name 1=name ...'");
+    passage.points.push_back(item.substr(eq + 1));
+  }
+  passage.cycles.resize(passage.points.size());
+  for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
+    const double p = table.values(r, table.ColumnIndex("point_index"));
+    const double range = table.values(r, table.ColumnIndex("range_MPa"));
+    const double count = table.values(r, table.ColumnIndex("count_cycles"));
+    if (p < 0 || p >= static_cast<double>(passage.points.size()) || p != std::floor(p) || range < 0 || count < 0)
+      throw InputError(source.file.string() + ": row " + std::to_string(r + 1) +
+                       ": expected a point_index of the points metadata, range_MPa >= 0 and count_cycles >= 0");
+    passage.cycles[static_cast<std::size_t>(p)].push_back(
+        {range, table.values(r, table.ColumnIndex("mean_MPa")), count, 0, 0});
+  }
+  return passage;
+}
+
+SnCurve CurveOf(const FatigueParameters& f) {
+  if (!f.sn_points.empty()) {
+    std::vector<SnPoint> points;
+    for (const auto& [n, range] : f.sn_points) points.push_back({n, range});
+    return SnCurve::FromPoints(points, f.where + ".sn_points");
+  }
+  return SnCurve::Eurocode(f.delta_sigma_C_Pa, f.m1, f.m2, f.knee_cycles, f.cutoff_cycles, f.where);
+}
+
+std::string CurveText(const FatigueParameters& f) {
+  if (!f.sn_points.empty()) {
+    std::string text = "explicit S-N points (cycles, MPa):";
+    for (const auto& [n, range] : f.sn_points) text += " (" + G(n) + ", " + G(range / kMPa) + ")";
+    return text;
+  }
+  return "EN 1993-1-9: Delta_sigma_C = " + G(f.delta_sigma_C_Pa / kMPa) + " MPa at 2e6, m1 = " + G(f.m1) +
+         ", m2 = " + G(f.m2) + ", knee " + G(f.knee_cycles) + ", cut-off " + G(f.cutoff_cycles) + " cycles";
+}
+
+bool SameSpeed(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+}  // namespace
+
+std::string FatigueStageInputHash(const Installation& installation, const std::vector<PassageCyclesFile>& passages) {
+  ContentHash hash;
+  hash.Add("simchair fatigue").Add(kVersion).Add(installation.CanonicalSection("fatigue"));
+  for (const PassageCyclesFile& p : passages) {
+    hash.Add(static_cast<double>(p.load_case_id)).Add(p.speed_m_per_s);
+    if (fs::exists(p.file)) hash.AddFile(p.file);
+    else hash.Add("missing");
+  }
+  return hash.Hex();
+}
+
+void RunFatigueStage(const Installation& installation, const std::vector<PassageCyclesFile>& sources,
+                     const fs::path& out_dir, GnuplotSession& plotter, const Log& log) {
+  const FatigueParameters& f = installation.fatigue;
+  const SnCurve curve = CurveOf(f);
+  const PartialFactors factors{f.load_factor, f.partial_factor};
+  std::vector<PassageCycles> passages;
+  for (const PassageCyclesFile& source : sources) {
+    passages.push_back(ReadCycles(source));
+    PassageCycles& p = passages.back();
+    for (const std::vector<RainflowCycle>& cycles : p.cycles) p.damage.push_back(MinerDamage(cycles, curve, factors, kMPa));
+    if (p.points != passages.front().points)
+      throw InputError(source.file.string() + ": critical points differ from " + passages.front().source.file.string() +
+                       " (rerun simulate)");
+  }
+  if (passages.empty()) throw InputError(f.where + ": no passage with section cycles to assess");
+  const std::vector<std::string>& points = passages.front().points;
+  const double passages_per_year = f.passages_per_hour * f.hours_per_year;
+
+  // The spectrum's passages; damage per year per point.
+  std::vector<const PassageCycles*> entry_passage;
+  for (const FatigueSpectrumEntry& e : f.spectrum) {
+    const PassageCycles* found = nullptr;
+    for (const PassageCycles& p : passages)
+      if (p.source.load_case_id == e.load_case_id && SameSpeed(p.source.speed_m_per_s, e.speed_m_per_s)) found = &p;
+    if (found == nullptr)
+      throw InputError(f.where + ".spectrum: load case " + std::to_string(e.load_case_id) + " at " + G(e.speed_m_per_s) +
+                       " m/s was not simulated in this run; run every load case and speed of the spectrum");
+    entry_passage.push_back(found);
+  }
+  std::vector<double> damage_per_year(points.size(), 0.0);
+  for (std::size_t k = 0; k < f.spectrum.size(); ++k)
+    for (std::size_t p = 0; p < points.size(); ++p)
+      damage_per_year[p] += passages_per_year * f.spectrum[k].share * entry_passage[k]->damage[p];
+  const std::size_t g = static_cast<std::size_t>(std::max_element(damage_per_year.begin(), damage_per_year.end()) -
+                                                 damage_per_year.begin());
+  const double total_per_year = damage_per_year[g];
+  const double years = total_per_year > 0.0 ? 1.0 / total_per_year : std::numeric_limits<double>::infinity();
+  const double life_damage = total_per_year * f.design_life_years;
+  const double equivalent_Pa = EquivalentRangeAt2e6(life_damage, curve, factors);
+
+  // damage.csv: per spectrum entry, at the governing point.
+  SpringTable damage;
+  damage.metadata = NewTableMetadata("simchair run (fatigue)", FatigueStageInputHash(installation, sources));
+  damage.metadata.entries.push_back({"curve", CurveText(f)});
+  damage.metadata.entries.push_back({"partial_factors", "gamma_Ff = " + G(f.load_factor) + ", gamma_Mf = " + G(f.partial_factor)});
+  damage.metadata.entries.push_back({"governing_point", points[g] + " (sigma_AA_" + points[g] + "_MPa)"});
+  damage.metadata.entries.push_back({"total_damage_per_year", G(total_per_year, 6)});
+  damage.metadata.entries.push_back({"years_to_damage_1", std::isfinite(years) ? G(years, 6) : "never (no damaging cycle)"});
+  damage.columns = {"load_case_id", "speed_m_per_s", "share", "passages_per_year", "damage_per_passage",
+                    "damage_per_year", "damage_fraction", "max_range_MPa"};
+  damage.values.resize(static_cast<Eigen::Index>(f.spectrum.size()), 8);
+  std::ostringstream rows_html;
+  for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
+    const FatigueSpectrumEntry& e = f.spectrum[k];
+    const PassageCycles& p = *entry_passage[k];
+    const double per_passage = p.damage[g];
+    const double per_year = passages_per_year * e.share * per_passage;
+    double max_range = 0.0;
+    for (const RainflowCycle& c : p.cycles[g]) max_range = std::max(max_range, c.range);
+    const double fraction = total_per_year > 0.0 ? per_year / total_per_year : 0.0;
+    damage.values.row(static_cast<Eigen::Index>(k)) << e.load_case_id, e.speed_m_per_s, e.share,
+        passages_per_year * e.share, per_passage, per_year, fraction, max_range;
+    rows_html << "<tr><td>" << e.load_case_id << "</td><td style=\"text-align:left\">"
+              << Escape(installation.FindLoadCase(e.load_case_id).description) << "</td><td>" << G(e.speed_m_per_s)
+              << "</td><td>" << G(e.share) << "</td><td>" << G(passages_per_year * e.share) << "</td><td>"
+              << G(per_passage) << "</td><td>" << G(per_year) << "</td><td>" << G(100.0 * fraction, 3)
+              << "</td><td>" << (per_year > 0.0 ? G(1.0 / per_year) : "never") << "</td><td>" << G(max_range)
+              << "</td></tr>\n";
+  }
+  WriteSpringTable(out_dir / "damage.csv", damage);
+
+  // passage_damage.csv: every simulated passage, every point.
+  SpringTable per_passage;
+  per_passage.metadata = damage.metadata;
+  per_passage.columns = {"load_case_id", "speed_m_per_s", "damage_per_passage"};
+  for (const std::string& name : points) per_passage.columns.push_back("damage_" + name);
+  per_passage.values.resize(static_cast<Eigen::Index>(passages.size()), static_cast<Eigen::Index>(3 + points.size()));
+  for (std::size_t i = 0; i < passages.size(); ++i) {
+    const Eigen::Index r = static_cast<Eigen::Index>(i);
+    per_passage.values(r, 0) = passages[i].source.load_case_id;
+    per_passage.values(r, 1) = passages[i].source.speed_m_per_s;
+    per_passage.values(r, 2) = passages[i].damage[g];
+    for (std::size_t p = 0; p < points.size(); ++p) per_passage.values(r, static_cast<Eigen::Index>(3 + p)) = passages[i].damage[p];
+  }
+  WriteSpringTable(out_dir / "passage_damage.csv", per_passage);
+
+  nlohmann::json j;
+  j["producer"] = "simchair run (fatigue)";
+  j["version"] = kVersion;
+  j["curve"] = CurveText(f);
+  j["load_factor_gamma_Ff"] = f.load_factor;
+  j["partial_factor_gamma_Mf"] = f.partial_factor;
+  j["passages_per_year"] = passages_per_year;
+  j["governing_point"] = points[g];
+  nlohmann::json per_point = nlohmann::json::object();
+  for (std::size_t p = 0; p < points.size(); ++p) per_point[points[p]] = damage_per_year[p];
+  j["damage_per_year_by_point"] = per_point;
+  j["damage_per_year"] = total_per_year;
+  j["years_to_damage_1"] = std::isfinite(years) ? nlohmann::json(years) : nlohmann::json(nullptr);
+  j["design_life_years"] = f.design_life_years;
+  j["damage_over_design_life"] = life_damage;
+  j["equivalent_range_2e6_MPa"] = equivalent_Pa / kMPa;
+  WriteFileAtomically(out_dir / "fatigue.json", j.dump(2) + "\n");
+
+  // Histograms: per load case of the spectrum, the governing point's cycles per speed.
+  constexpr std::size_t kBins = 30;
+  const double cutoff_MPa = curve.cutoff_range_Pa() / (factors.load * factors.strength) / kMPa;
+  std::vector<int> ids;
+  for (const FatigueSpectrumEntry& e : f.spectrum)
+    if (std::find(ids.begin(), ids.end(), e.load_case_id) == ids.end()) ids.push_back(e.load_case_id);
+  std::vector<SvgPlot> plots;
+  for (const int id : ids) {
+    double max_range = 0.0;
+    for (std::size_t k = 0; k < f.spectrum.size(); ++k)
+      if (f.spectrum[k].load_case_id == id)
+        for (const RainflowCycle& c : entry_passage[k]->cycles[g]) max_range = std::max(max_range, c.range);
+    std::string script = "set title 'Rainflow histogram, LC " + std::to_string(id) + ", sigma at point " + points[g] +
+                         " of A-A (one passage)'\nset xlabel 'stress range (MPa)'\nset ylabel 'cycles per passage'\n"
+                         "set logscale y\nset grid\nset key outside right\n";
+    script += "set arrow from " + G(cutoff_MPa, 8) + ", graph 0 to " + G(cutoff_MPa, 8) +
+              ", graph 1 nohead dt 2 lc rgb 'red'\nset label 'cut-off / gamma' at " + G(cutoff_MPa, 8) +
+              ", graph 0.95 right offset -0.5,0\n";
+    std::string plot = "plot ";
+    int series = 0;
+    for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
+      if (f.spectrum[k].load_case_id != id) continue;
+      const std::vector<double> counts = RangeHistogram(entry_passage[k]->cycles[g], kBins, max_range);
+      const std::string block = "$v" + std::to_string(series);
+      script += block + " << EOD\n";
+      const double width = max_range > 0.0 ? max_range / kBins : 1.0;
+      for (std::size_t b = 0; b < kBins; ++b)
+        if (counts[b] > 0.0) script += G((b + 0.5) * width, 8) + " " + G(counts[b], 8) + "\n";
+      script += "EOD\n";
+      plot += std::string(series ? ", " : "") + block + " with linespoints pt 7 title 'v = " +
+              G(f.spectrum[k].speed_m_per_s) + " m/s'";
+      ++series;
+    }
+    if (max_range <= 0.0) continue;  // nothing counted: no plot
+    plots.push_back({out_dir / ("rainflow_lc" + std::to_string(id) + ".svg"), script + plot + "\n"});
+  }
+  if (!plots.empty()) plotter.Render(plots);
+
+  std::ostringstream html;
+  html << "<h2>Fatigue of section A-A</h2>\n<p>Normal stress at the critical points of A-A (section "
+       << Escape(passages.front().points.empty() ? "" : installation.grip.section_aa.designation.empty()
+                                                             ? std::string("explicit properties")
+                                                             : installation.grip.section_aa.designation)
+       << ", K_t = " << G(installation.grip.section_aa.K_t_normal) << "), rainflow-counted per passage (ASTM "
+       << "E1049-85), damage by Miner's rule on " << Escape(CurveText(f)) << "; gamma_Ff = " << G(f.load_factor)
+       << ", gamma_Mf = " << G(f.partial_factor) << "; " << G(f.passages_per_hour) << " passages/h x "
+       << G(f.hours_per_year) << " h/a = " << G(passages_per_year) << " passages a year. Governing point: <b>"
+       << Escape(points[g]) << "</b>.</p>\n";
+  html << "<table id=\"damage\"><thead><tr><th>load case</th><th>description</th><th>speed (m/s)</th><th>share</th>"
+          "<th>passages/a</th><th>damage per passage</th><th>damage per year</th><th>% of damage</th>"
+          "<th>years to D = 1 (alone)</th><th>max range (MPa)</th></tr></thead><tbody>\n"
+       << rows_html.str() << "<tr class=\"worst\"><td>total</td><td></td><td></td><td>1</td><td>"
+       << G(passages_per_year) << "</td><td></td><td>" << G(total_per_year) << "</td><td>100</td><td>"
+       << (std::isfinite(years) ? G(years) : "never") << "</td><td></td></tr>\n</tbody></table>\n";
+  html << "<p>Over a design life of " << G(f.design_life_years) << " years: D = " << G(life_damage)
+       << "; equivalent constant-amplitude range at 2e6 cycles Delta_sigma_E,2 = " << G(equivalent_Pa / kMPa)
+       << " MPa (D &lt;= 1 when gamma_Ff Delta_sigma_E,2 &lt;= Delta_sigma_C / gamma_Mf). Damage per year by point:";
+  for (std::size_t p = 0; p < points.size(); ++p) html << " " << Escape(points[p]) << " " << G(damage_per_year[p]);
+  html << ". Tables: <code>fatigue/damage.csv</code>, <code>fatigue/passage_damage.csv</code>, "
+          "<code>fatigue/fatigue.json</code>.</p>\n";
+  WriteFileAtomically(out_dir / "section.html", html.str());
+  log.Info("fatigue: damage per year " + G(total_per_year) + " at point " + points[g] + ", " +
+           (std::isfinite(years) ? G(years) + " years to D = 1" : std::string("no damaging cycle")));
+}
+
+std::map<std::pair<int, double>, double> ReadPassageDamage(const fs::path& fatigue_dir) {
+  TableReadOptions read;
+  read.layout = TableLayout::kFree;
+  read.minimum_rows = 0;
+  read.required_columns = {"load_case_id", "speed_m_per_s", "damage_per_passage"};
+  const SpringTable table = ReadSpringTable(fatigue_dir / "passage_damage.csv", read);
+  std::map<std::pair<int, double>, double> damage;
+  for (Eigen::Index r = 0; r < table.values.rows(); ++r)
+    damage[{static_cast<int>(table.values(r, 0)), table.values(r, 1)}] = table.values(r, 2);
+  return damage;
+}
+
+void AppendDamageColumn(const fs::path& fatigue_dir, SpringTable* summary) {
+  const std::map<std::pair<int, double>, double> damage = ReadPassageDamage(fatigue_dir);
+  const Eigen::Index rows = summary->values.rows(), cols = summary->values.cols();
+  summary->values.conservativeResize(rows, cols + 1);
+  summary->columns.push_back("damage_per_passage");
+  summary->metadata.entries.push_back({"damage_per_passage", "Miner's sum of one passage at the governing point of "
+                                                             "A-A (fatigue/damage.csv)"});
+  const Eigen::Index lc = summary->ColumnIndex("load_case_id"), v = summary->ColumnIndex("speed_m_per_s");
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    double value = 0.0;
+    for (const auto& [key, d] : damage)
+      if (key.first == static_cast<int>(summary->values(r, lc)) && SameSpeed(key.second, summary->values(r, v))) value = d;
+    summary->values(r, cols) = value;
+  }
+}
+
+}  // namespace simchair
