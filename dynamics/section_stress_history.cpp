@@ -50,24 +50,29 @@ SectionStressHistory SectionStressesOver(const Installation& installation, const
 void AppendSectionStressColumns(const SectionStressHistory& history, SpringTable* timeseries) {
   const Eigen::Index rows = timeseries->values.rows(), first = timeseries->values.cols();
   const Eigen::Index m = static_cast<Eigen::Index>(history.points.size());
-  timeseries->values.conservativeResize(rows, first + 3 * m);
+  timeseries->values.conservativeResize(rows, first + 2 * m + 1);
   for (Eigen::Index p = 0; p < m; ++p) {
     const std::string& name = history.points[static_cast<std::size_t>(p)].name;
     timeseries->columns.push_back("sigma_AA_" + name + "_MPa");
     timeseries->columns.push_back("tau_AA_" + name + "_MPa");
-    timeseries->columns.push_back("vm_AA_" + name + "_MPa");
-    timeseries->values.col(first + 3 * p) = history.sigma_MPa.col(p);
-    timeseries->values.col(first + 3 * p + 1) = history.tau_MPa.col(p);
-    timeseries->values.col(first + 3 * p + 2) = history.von_mises_MPa.col(p);
+    timeseries->values.col(first + 2 * p) = history.sigma_MPa.col(p);
+    timeseries->values.col(first + 2 * p + 1) = history.tau_MPa.col(p);
   }
+  timeseries->columns.push_back("vm_AA_max_MPa");
+  timeseries->values.col(first + 2 * m) = history.von_mises_MPa.rowwise().maxCoeff();
 }
 
 SpringTable SectionCycleTable(const SectionStressHistory& history, const TableMetadata& metadata) {
   SpringTable table;
   table.metadata = metadata;
   std::string names;
-  for (std::size_t p = 0; p < history.points.size(); ++p)
-    names += (p ? " " : "") + std::to_string(p) + "=" + history.points[p].name;
+  for (std::size_t p = 0; p < history.points.size(); ++p) {
+    // Appended piece by piece: `"x" + std::string` trips GCC 12's false -Wrestrict (bug 105329).
+    if (p > 0) names += ' ';
+    names += std::to_string(p);
+    names += '=';
+    names += history.points[p].name;
+  }
   table.metadata.entries.push_back({"points", names});
   table.metadata.entries.push_back({"section", history.section.description});
   table.metadata.entries.push_back({"counting", "ASTM E1049-85 5.4.4 rainflow of sigma_AA_<point>_MPa, residue as "

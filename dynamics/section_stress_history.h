@@ -36,8 +36,10 @@ std::optional<std::vector<CriticalPoint>> SectionAaCriticalPoints(const Installa
 
 SectionStressHistory SectionStressesOver(const Installation& installation, const PassageResult& result);
 
-// Columns sigma_AA_<point>_MPa, tau_AA_<point>_MPa, vm_AA_<point>_MPa, in
-// point order, appended to the timeseries table (same rows).
+// Columns sigma_AA_<point>_MPa, tau_AA_<point>_MPa in point order, then
+// vm_AA_max_MPa (the largest von Mises stress of the points), appended to the
+// timeseries table (same rows). One von Mises column, not one per point: the
+// time series' text is most of a passage's cost (docs/performance.md).
 void AppendSectionStressColumns(const SectionStressHistory& history, SpringTable* timeseries);
 
 // section_cycles.csv: point_index (into the metadata's `points`), range_MPa,

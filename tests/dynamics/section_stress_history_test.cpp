@@ -73,7 +73,7 @@ TEST_F(SectionStressStage, ColumnsAreNavierOnTheSectionForces) {
   const Eigen::VectorXd N = ts.Column("N_AA_N"), My = ts.Column("Mb_AA_y_Nm"), Mx = ts.Column("Mb_AA_x_Nm");
   const Eigen::VectorXd T = ts.Column("T_AA_Nm"), Qy = ts.Column("Q_AA_y_N");
   const Eigen::VectorXd sx = ts.Column("sigma_AA_xp_MPa"), tx = ts.Column("tau_AA_xp_MPa");
-  const Eigen::VectorXd sy = ts.Column("sigma_AA_ym_MPa"), vx = ts.Column("vm_AA_xp_MPa");
+  const Eigen::VectorXd sy = ts.Column("sigma_AA_ym_MPa"), vm = ts.Column("vm_AA_max_MPa");
   double peak = 0.0;
   for (Eigen::Index i = 0; i < ts.values.rows(); ++i) {
     const double sigma = 1.6 * (N(i) / A - My(i) / W) / 1e6;
@@ -81,11 +81,18 @@ TEST_F(SectionStressStage, ColumnsAreNavierOnTheSectionForces) {
     EXPECT_NEAR(sy(i), 1.6 * (N(i) / A - Mx(i) / W) / 1e6, 1e-6);
     const double tau = 1.3 * (T(i) / (2 * W) + 4.0 / 3.0 * Qy(i) / A) / 1e6;
     EXPECT_NEAR(tx(i), tau, 1e-6);
-    EXPECT_NEAR(vx(i), std::sqrt(sigma * sigma + 3 * tau * tau), 1e-6);
+    EXPECT_GE(vm(i), std::sqrt(sigma * sigma + 3 * tau * tau) - 1e-6);  // the largest of the points
+    double largest = 0.0;
+    for (const char* p : {"xp", "xpyp", "yp", "xmyp", "xm", "xmym", "ym", "xpym"}) {
+      const double s = ts.values(i, ts.ColumnIndex(std::string("sigma_AA_") + p + "_MPa"));
+      const double t = ts.values(i, ts.ColumnIndex(std::string("tau_AA_") + p + "_MPa"));
+      largest = std::max(largest, std::sqrt(s * s + 3 * t * t));
+    }
+    EXPECT_NEAR(vm(i), largest, 1e-6 * (1 + largest));
     peak = std::max(peak, std::abs(sigma));
   }
   EXPECT_GT(peak, 50.0);  // LC6 loads the shank: tens of MPa, not round-off
-  EXPECT_EQ(StressColumns(ts), 24);
+  EXPECT_EQ(StressColumns(ts), 17);
 }
 
 TEST_F(SectionStressStage, CyclesAreTheRainflowOfEachPointsStress) {
