@@ -62,7 +62,8 @@ TEST_F(EndToEnd, EveryStageWritesItsFiles) {
   const fs::path out = root_ / "out";
   for (const char* f : {"ring/guide_ring_k1.csv", "rubber/hold_down_insert.csv", "rubber/guide_ring_cushion.csv",
                         "fit-liner/liner_moment.csv", "fit-liner/liner_fit.json", "combine/guide_ring_effective.csv",
-                        "combine/hold_down_ring.csv", "summary.csv", "report/index.html"})
+                        "combine/hold_down_ring.csv", "fatigue/damage.csv", "fatigue/fatigue.json",
+                        "fatigue/rainflow_lc6.svg", "summary.csv", "report/index.html"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   for (const char* stage : {"ring", "rubber", "fit-liner", "combine"})
     EXPECT_TRUE(fs::is_regular_file(out / stage / kStageStampFile)) << stage;
@@ -71,8 +72,11 @@ TEST_F(EndToEnd, EveryStageWritesItsFiles) {
       const fs::path run = out / "simulate" / ("lc" + std::to_string(lc) + "_v" + v);
       EXPECT_TRUE(fs::is_regular_file(run / "timeseries.csv")) << run;
       EXPECT_TRUE(fs::is_regular_file(run / "summary.json")) << run;
+      EXPECT_TRUE(fs::is_regular_file(run / "section_cycles.csv")) << run;
     }
   EXPECT_THAT(first_.output, HasSubstr("report: "));
+  EXPECT_THAT(ReadText(out / "report" / "index.html"), HasSubstr("<table id=\"damage\">"));
+  EXPECT_THAT(ReadText(out / "summary.csv"), HasSubstr(",damage_per_passage\n"));
 }
 
 TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
@@ -135,10 +139,14 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
     std::set<std::string> expected;
   };
   const std::vector<Case> cases = {
-      {"c10 = 0.55e6", "c10 = 0.60e6", {"rubber", "combine", "simulate"}},       // hold-down rubber
-      {"feet = 12", "feet = 16", {"ring", "combine", "simulate"}},               // guide-ring steel
-      {"torsion_stiffness = 2.4e4", "torsion_stiffness = 2.6e4", {"simulate"}},  // liner torsion only
-      {"tension = 180.0e3", "tension = 150.0e3", {"fit-liner", "simulate"}},     // rope tension -> liner curve
+      // A passage that reruns reaches the fatigue stage through its section cycles.
+      {"c10 = 0.55e6", "c10 = 0.60e6", {"rubber", "combine", "simulate", "fatigue"}},   // hold-down rubber
+      {"feet = 12", "feet = 16", {"ring", "combine", "simulate", "fatigue"}},           // guide-ring steel
+      {"torsion_stiffness = 2.4e4", "torsion_stiffness = 2.6e4", {"simulate", "fatigue"}},  // liner torsion only
+      {"tension = 180.0e3", "tension = 150.0e3", {"fit-liner", "simulate", "fatigue"}},  // rope tension -> liner curve
+      {"K_t_normal = 1.6", "K_t_normal = 1.8", {"simulate", "fatigue"}},               // the section A-A
+      {"partial_factor = 1.35", "partial_factor = 1.25", {"fatigue"}},                  // [fatigue] alone
+      {"hours_per_year = 1500.0", "hours_per_year = 1600.0", {"fatigue"}},
   };
   for (const Case& c : cases) {
     const fs::path dir = root_ / ("changed_" + std::to_string(&c - cases.data()));
