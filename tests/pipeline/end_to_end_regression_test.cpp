@@ -147,6 +147,14 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
       {"K_t_normal = 1.6", "K_t_normal = 1.8", {"simulate", "fatigue"}},               // the section A-A
       {"partial_factor = 1.35", "partial_factor = 1.25", {"fatigue"}},                  // [fatigue] alone
       {"hours_per_year = 1500.0", "hours_per_year = 1600.0", {"fatigue"}},
+      // The passage model's entry and exit, initial state and envelope (issue 13).
+      {"transition_length = 0.30", "transition_length = 0.20", {"simulate", "fatigue"}},
+      {"transition_length = 0.30      # m, the grip jaw length (assumed, as ramp_length)\nswitch = \"momentum\"",
+       "transition_length = 0.0\nswitch = \"paper\"", {"simulate", "fatigue"}},
+      {"transition_length = 0.30      # m, the grip jaw length (assumed, as ramp_length)",
+       "transition_length = 0.0", {"simulate", "fatigue"}},
+      {"initial_state = \"entry\"", "initial_state = \"start\"", {"simulate", "fatigue"}},
+      {"entry_swing_phases = 0", "entry_swing_phases = 2", {"simulate", "fatigue"}},
   };
   for (const Case& c : cases) {
     const fs::path dir = root_ / ("changed_" + std::to_string(&c - cases.data()));
@@ -163,17 +171,27 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
 
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
   ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  // Both designs over 4 entry-swing phases: from Table 1's phi0 at entry no
+  // load case reaches the guide ring at these speeds, the worst entry phase does.
+  const std::pair<std::string, std::string> envelope = {"entry_swing_phases = 0", "entry_swing_phases = 4"};
+  const fs::path base = root_ / "feet12";
+  fs::create_directories(base);
+  fs::copy(root_ / "out", base / "out", fs::copy_options::recursive);
+  ASSERT_EQ(RunSimchair("run " + WriteCoarseInstallation(base, {envelope}).string() + " --out " +
+                        (base / "out").string())
+                .exit_code,
+            0);
   const fs::path dir = root_ / "feet16";
   fs::create_directories(dir);
   fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
-  const fs::path file = WriteCoarseInstallation(dir, {{"feet = 12", "feet = 16"}});
+  const fs::path file = WriteCoarseInstallation(dir, {{"feet = 12", "feet = 16"}, envelope});
   ASSERT_EQ(RunSimchair("run " + file.string() + " --out " + (dir / "out").string()).exit_code, 0);
-  const auto compare = RunSimchair("compare " + (root_ / "out").string() + " " + (dir / "out").string());
+  const auto compare = RunSimchair("compare " + (base / "out").string() + " " + (dir / "out").string());
   EXPECT_EQ(compare.exit_code, 0) << compare.output;
   EXPECT_THAT(compare.output, HasSubstr("guide_ring_F_N"));
   EXPECT_THAT(compare.output, HasSubstr("%"));
   // A stiffer ring changes the guide-ring force wherever the arm touched it.
-  const auto a = ReadSummaryTable(root_ / "out" / "summary.csv");
+  const auto a = ReadSummaryTable(base / "out" / "summary.csv");
   const auto b = ReadSummaryTable(dir / "out" / "summary.csv");
   const auto& names = SummaryPeakNames();
   const std::size_t ring = std::find(names.begin(), names.end(), "guide_ring_F_N") - names.begin();
