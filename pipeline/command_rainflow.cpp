@@ -3,6 +3,7 @@
 // (timeseries.csv, a sweep's or a user's table in the same format). Writes a
 // table range_<NAME>, mean_<NAME>, count_cycles (the column's unit carried in
 // its name), equal cycles merged, ranges descending; to stdout without --out.
+#include <cstdlib>
 #include <iostream>
 
 #include "characteristics/rainflow_count.h"
@@ -47,10 +48,19 @@ Command RegisterRainflowCommand(CLI::App& parent) {
               out.values.row(static_cast<Eigen::Index>(i)) << cycles[i].range, cycles[i].mean, cycles[i].count;
               total += cycles[i].count;
             }
+            // A table written at d significant digits (timeseries.csv: 9) gives
+            // ranges and means good to about d digits: write them so, not as
+            // the round-trip text of their last bits.
+            int digits = kRoundTripDigits;
+            if (const std::string* d = table.metadata.Find("significant_digits")) {
+              digits = std::atoi(d->c_str());
+              if (digits < 1 || digits > 17) digits = kRoundTripDigits;
+              else out.metadata.entries.push_back({"significant_digits", *d});
+            }
             if (args->out.empty()) {
-              std::cout << FormatSpringTable(out);
+              std::cout << FormatSpringTable(out, digits);
             } else {
-              WriteSpringTable(args->out, out);
+              WriteSpringTable(args->out, out, digits);
               log.Info("rainflow: " + std::to_string(cycles.size()) + " distinct cycles (" + std::to_string(total) +
                        " counted) of " + args->column + " in " + args->out);
             }

@@ -209,7 +209,8 @@ TEST_F(EndToEnd, ForceRerunsAllAndJobsDoNotChangeResults) {
   const fs::path serial = root_ / "serial";
   const auto result = RunSimchair("run " + file_.string() + " --out " + serial.string() + " --jobs 1 --force");
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_EQ(StagesRun(result.output), (std::set<std::string>{"ring", "rubber", "fit-liner", "combine", "simulate", "fatigue"}));
+  EXPECT_EQ(StagesRun(result.output),
+            (std::set<std::string>{"ring", "rubber", "fit-liner", "combine", "simulate", "fatigue"}));
   const auto a = ReadSummaryTable(root_ / "out" / "summary.csv");
   const auto b = ReadSummaryTable(serial / "summary.csv");
   ASSERT_EQ(a.size(), b.size());
