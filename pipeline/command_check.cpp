@@ -7,6 +7,7 @@
 
 #include "core/installation.h"
 #include "core/mass_properties.h"
+#include "dynamics/section_stress_history.h"
 #include "pipeline/command.h"
 
 namespace simchair {
@@ -18,6 +19,7 @@ Command RegisterCheckCommand(CLI::App& parent) {
   app->add_option("FILE", *file, kInstallationFileHelp)->required();
   return {app, [file](const Log& log) {
             const Installation inst = LoadInstallation(*file);
+            const auto section_points = SectionAaCriticalPoints(inst);  // a bad designation fails here too
             const double deg = 180.0 / std::numbers::pi;
             if (log.level() == Log::Level::kQuiet) return 0;
             std::printf("%s: valid installation \"%s\", %zu load cases\n", file->c_str(), inst.name.c_str(),
@@ -34,6 +36,14 @@ Command RegisterCheckCommand(CLI::App& parent) {
             }
             std::printf("phi0_deg is Table 1's measured initial side swing; phi_static_deg is the pose with the "
                         "carrier's centre of mass under A.\n");
+            if (section_points) {
+              const SectionProperties s = SectionPropertiesOf(inst.grip.section_aa);
+              std::printf("section A-A: %s: A = %.6g m^2, W_x = %.6g m^3, W_y = %.6g m^3, W_t = %.6g m^3, "
+                          "K_t = %.3g (normal) / %.3g (shear), %zu critical points%s\n",
+                          s.description.c_str(), s.area_m2, s.W_x_m3, s.W_y_m3, s.W_t_m3,
+                          inst.grip.section_aa.K_t_normal, inst.grip.section_aa.K_t_shear, section_points->size(),
+                          inst.fatigue.present ? "; [fatigue] given" : "");
+            }
             return 0;
           }};
 }
