@@ -360,15 +360,10 @@ FatigueParameters ReadFatigue(TableReader r, const Installation& inst) {
       ids += (ids.empty() ? "" : ", ") + std::to_string(lc.id);
     }
     if (!known) e.Fail("load_case", "got " + std::to_string(entry.load_case_id) + ", expected a load case id (" + ids + ")");
+    // Not checked against rope.speeds here: a sweep or `run --speeds` may
+    // simulate other speeds; `simchair run` skips the fatigue stage with a
+    // warning naming the entry when its passage was not simulated.
     entry.speed_m_per_s = e.Number("speed", Sign::kPositive);
-    bool simulated = false;
-    std::string speeds;
-    for (const double v : inst.rope.speeds_m_per_s) {
-      simulated = simulated || std::abs(v - entry.speed_m_per_s) <= 1e-9 * v;
-      speeds += (speeds.empty() ? "" : ", ") + Format(v);
-    }
-    if (!simulated)
-      e.Fail("speed", "got " + Format(entry.speed_m_per_s) + " m/s, expected one of rope.speeds (" + speeds + ")");
     entry.share = e.Number("share", Sign::kNonNegative);
     if (entry.share > 1.0) e.Fail("share", "got " + Format(entry.share) + ", expected a share of passages 0..1");
     for (const FatigueSpectrumEntry& other : f.spectrum)

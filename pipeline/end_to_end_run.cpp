@@ -10,6 +10,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "characteristics/combine_stage.h"
@@ -200,8 +201,12 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
                                                                 1e-9 * e.speed_m_per_s;
     });
     if (!simulated && fatigue_ran) {
-      log.Warning("fatigue: skipped: the spectrum's load case " + std::to_string(e.load_case_id) +
-                  " at that speed was not simulated in this run");
+      std::ostringstream message;
+      message << installation.fatigue.where << ": stage skipped: the spectrum's load case " << e.load_case_id
+              << " at " << e.speed_m_per_s << " m/s was not simulated in this run (speeds";
+      for (const double v : speeds) message << ' ' << v;
+      message << " m/s)";
+      log.Warning(message.str());
       fatigue_ran = false;
     }
   }

@@ -134,8 +134,11 @@ TEST(InstallationFatigue, SpectrumSharesThatDoNotSumToOneAreAnError) {
               HasSubstr("saloberkopf-like.toml: fatigue.spectrum: the shares sum to 0.9, expected 1 (within 1e-6)"));
   EXPECT_THAT(ErrorOf(Edited("{ load_case = 6, speed = 2.6, share = 0.30 }", "{ load_case = 6, speed = 2.6, share = -0.1 }")),
               HasSubstr("fatigue.spectrum[4].share: got -0.1, expected a number >= 0"));
-  EXPECT_THAT(ErrorOf(Edited("{ load_case = 6, speed = 2.6, share = 0.30 }", "{ load_case = 6, speed = 2.5, share = 0.30 }")),
-              HasSubstr("fatigue.spectrum[4].speed: got 2.5 m/s, expected one of rope.speeds (1.4, 1.8, 2.2, 2.6, 2.8)"));
+  EXPECT_THAT(ErrorOf(Edited("{ load_case = 6, speed = 2.6, share = 0.30 }", "{ load_case = 6, speed = 0, share = 0.30 }")),
+              HasSubstr("fatigue.spectrum[4].speed: got 0, expected a positive number"));
+  // A speed the file does not simulate reads (a sweep may change rope.speeds); the run skips the stage.
+  EXPECT_NO_THROW(ParseInstallation(Edited("{ load_case = 6, speed = 2.6, share = 0.30 }",
+                                           "{ load_case = 6, speed = 2.5, share = 0.30 }"), kReference));
   EXPECT_THAT(ErrorOf(Edited("{ load_case = 6, speed = 2.6, share = 0.30 }", "{ load_case = 7, speed = 2.6, share = 0.30 }")),
               HasSubstr("fatigue.spectrum[4].load_case: got 7, expected a load case id (1, 2, 3, 4, 5, 6)"));
   EXPECT_THAT(ErrorOf(Edited("{ load_case = 6, speed = 2.6, share = 0.30 }", "{ load_case = 1, speed = 2.6, share = 0.30 }")),

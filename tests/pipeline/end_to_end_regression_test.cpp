@@ -169,6 +169,20 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
   }
 }
 
+TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
+  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  const fs::path dir = root_ / "speeds22";
+  fs::create_directories(dir);
+  fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
+  const auto result = RunSimchair("run " + file_.string() + " --out " + (dir / "out").string() + " --speeds 2.2");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("fatigue: stage skipped: the spectrum's load case 1 at 2.6 m/s was not "
+                                       "simulated in this run (speeds 2.2 m/s)"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "fatigue"));
+  EXPECT_THAT(ReadText(dir / "out" / "summary.csv"), Not(HasSubstr("damage_per_passage")));
+  EXPECT_THAT(ReadText(dir / "out" / "report" / "index.html"), Not(HasSubstr("<table id=\"damage\">")));
+}
+
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
   ASSERT_EQ(first_.exit_code, 0) << first_.output;
   // Both designs over 4 entry-swing phases: from Table 1's phi0 at entry no
