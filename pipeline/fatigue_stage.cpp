@@ -101,6 +101,9 @@ bool SameSpeed(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(s
 std::string FatigueStageInputHash(const Installation& installation, const std::vector<PassageCyclesFile>& passages) {
   ContentHash hash;
   hash.Add("simchair fatigue").Add(kVersion).Add(installation.CanonicalSection("fatigue"));
+  // What section.html prints besides the numbers: the section and the load cases' descriptions.
+  hash.Add(installation.grip.section_aa.designation).Add(installation.grip.section_aa.K_t_normal);
+  for (const LoadCase& lc : installation.load_cases) hash.Add(lc.description);
   for (const PassageCyclesFile& p : passages) {
     hash.Add(static_cast<double>(p.load_case_id)).Add(p.speed_m_per_s);
     if (fs::exists(p.file)) hash.AddFile(p.file);
