@@ -17,6 +17,7 @@
 #include "core/plot_decimation.h"
 #include "dynamics/passage_table_checks.h"
 #include "core/table_provenance.h"
+#include "dynamics/section_stress_history.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -397,8 +398,10 @@ PassageSimulation SimulatePassage(const Installation& installation, const Simula
     envelope.q_dot_entry = swing.q_dot;
     AddToEnvelope(&envelope, summary, 0);
     for (int k = 1; k < phases; ++k) {
-      const PassageResult result =
-          IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k]}, settings);
+      // From the arrival on: the approach of phase k is the same free swing
+      // whose loads phase 0's phase 1 already holds (no ring, no liner).
+      const PassageResult result = IntegratePassage(
+          model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false}, settings);
       PassageSummary phase_summary = Summarize(result);
       phase_summary.table_excursions = TableExcursions(model, result, settings.output_interval_s);
       AddToEnvelope(&envelope, phase_summary, k);
@@ -425,7 +428,7 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
                    l.rope_torsion_damping_Nms_per_rad, l.swing_damping_Nms_per_rad})
     hash.Add(v);
   const GripParameters& g = installation.grip;
-  hash.Add(g.mass_kg);
+  hash.Add(g.mass_kg).Add(SectionAaHashText(g.section_aa));
   for (int i = 0; i < 3; ++i) hash.Add(g.p_AG1_1(i)).Add(g.p_AC_1(i)).Add(g.p_AS_1(i));
   for (int i = 0; i < 9; ++i) hash.Add(g.I_G1_1(i));
   const HangerChairParameters& h = installation.hanger_chair;
@@ -467,33 +470,40 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
 
 SpringTable TimeseriesTable(const PassageResult& result, const TableMetadata& metadata, std::size_t stride) {
   const std::vector<Column>& columns = TimeseriesColumns();
-  const std::size_t n = result.samples.size();
-  // Every stride-th sample, the last, and each column's largest magnitude
-  // (so that the written series still holds every peak of the samples).
-  std::vector<char> keep(n, 0);
-  for (std::size_t i = 0; i < n; i += std::max<std::size_t>(stride, 1)) keep[i] = 1;
-  if (n > 0) keep[n - 1] = 1;
-  if (stride > 1) {
-    for (const Column& c : columns) {
-      std::size_t best = 0;
-      double largest = -1.0;
-      for (std::size_t i = 0; i < n; ++i)
-        if (const double v = std::abs(c.get(result.samples[i])); v > largest) largest = v, best = i;
-      if (n > 0) keep[best] = 1;
-    }
-  }
   SpringTable table;
   for (const Column& c : columns) table.columns.push_back(c.name);
-  table.values.resize(static_cast<Eigen::Index>(std::count(keep.begin(), keep.end(), 1)),
-                      static_cast<Eigen::Index>(columns.size()));
-  Eigen::Index row = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (!keep[i]) continue;
-    for (size_t j = 0; j < columns.size(); ++j) table.values(row, static_cast<Eigen::Index>(j)) = columns[j].get(result.samples[i]);
-    ++row;
-  }
+  table.values.resize(static_cast<Eigen::Index>(result.samples.size()), static_cast<Eigen::Index>(columns.size()));
+  for (size_t i = 0; i < result.samples.size(); ++i)
+    for (size_t j = 0; j < columns.size(); ++j)
+      table.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = columns[j].get(result.samples[i]);
   table.metadata = metadata;
-  return table;
+  return EveryNthRowAndEachColumnsPeak(table, stride);
+}
+
+SpringTable EveryNthRowAndEachColumnsPeak(const SpringTable& table, std::size_t stride) {
+  stride = std::max<std::size_t>(stride, 1);
+  if (stride == 1) return table;
+  const Eigen::Index n = table.values.rows();
+  // Every stride-th row, the last, and each column's largest magnitude (so
+  // that the written series still holds every peak of the samples).
+  std::vector<char> keep(static_cast<std::size_t>(n), 0);
+  for (Eigen::Index i = 0; i < n; i += static_cast<Eigen::Index>(stride)) keep[static_cast<std::size_t>(i)] = 1;
+  if (n > 0) {
+    keep[static_cast<std::size_t>(n - 1)] = 1;
+    for (Eigen::Index c = 0; c < table.values.cols(); ++c) {
+      Eigen::Index best = 0;
+      table.values.col(c).cwiseAbs().maxCoeff(&best);
+      keep[static_cast<std::size_t>(best)] = 1;
+    }
+  }
+  SpringTable kept;
+  kept.columns = table.columns;
+  kept.metadata = table.metadata;
+  kept.values.resize(static_cast<Eigen::Index>(std::count(keep.begin(), keep.end(), 1)), table.values.cols());
+  Eigen::Index row = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (keep[static_cast<std::size_t>(i)]) kept.values.row(row++) = table.values.row(i);
+  return kept;
 }
 
 std::string SummaryJson(const PassageSummary& summary) {
@@ -671,6 +681,7 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   installation.FindLoadCase(options.load_case_id);
   const PassageTables tables = ReadPassageTables(options);
   CheckTablesFitInstallation(installation, options, tables);
+  SectionAaCriticalPoints(installation);  // a bad section is an InputError before the passage
   // A gnuplot of our own starts now, so that its start-up overlaps the passage.
   std::optional<GnuplotSession> own_plotter;
   if (options.write_plots && options.plotter == nullptr) own_plotter.emplace(log);
@@ -700,8 +711,17 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
             << " (sampled every " << sample_interval_s << " s), each column's largest magnitude and the last instant"
             << (stride == 1 ? "" : "; --full-timeseries writes every sample");
   metadata.entries.push_back({"rows_written", rows_note.str()});
-  WriteSpringTable(out_dir / "timeseries.csv", TimeseriesTable(simulation.result, metadata, stride),
+  // Every sample first: the section stresses are per sample, and the rows
+  // kept must hold each stress column's peak as well.
+  SpringTable timeseries = TimeseriesTable(simulation.result, metadata);
+  std::optional<SectionStressHistory> stresses;  // with a described section: stresses and their cycles
+  if (installation.grip.section_aa.described) {
+    stresses = SectionStressesOver(installation, simulation.result);
+    AppendSectionStressColumns(*stresses, &timeseries);
+  }
+  WriteSpringTable(out_dir / "timeseries.csv", EveryNthRowAndEachColumnsPeak(timeseries, stride),
                    kTimeseriesSignificantDigits);
+  if (stresses) WriteSpringTable(out_dir / kSectionCyclesFile, SectionCycleTable(*stresses, NewTableMetadata("simchair simulate", input_hash)));
   WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
   if (options.write_plots)
     WritePlots(simulation.result, summary, out_dir, options.plotter ? *options.plotter : *own_plotter);

@@ -146,6 +146,9 @@ inline constexpr double kWrittenTimeseriesInterval_s = 0.01;
 // `stride`-th sample, the last, and for stride > 1 each column's sample of
 // largest magnitude.
 SpringTable TimeseriesTable(const PassageResult& result, const TableMetadata& metadata, std::size_t stride = 1);
+// The rows written by default: every stride-th, the last, and each column's
+// largest magnitude (stride 1: all).
+SpringTable EveryNthRowAndEachColumnsPeak(const SpringTable& table, std::size_t stride);
 std::string SummaryJson(const PassageSummary& summary);
 
 }  // namespace simchair

@@ -129,4 +129,5 @@ inline CarrierModel AsymmetricModel() {
   return m;
 }
 
+
 }  // namespace simchair::testing

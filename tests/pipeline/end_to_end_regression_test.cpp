@@ -63,7 +63,8 @@ TEST_F(EndToEnd, EveryStageWritesItsFiles) {
   const fs::path out = root_ / "out";
   for (const char* f : {"ring/guide_ring_k1.csv", "rubber/hold_down_insert.csv", "rubber/guide_ring_cushion.csv",
                         "fit-liner/liner_moment.csv", "fit-liner/liner_fit.json", "combine/guide_ring_effective.csv",
-                        "combine/hold_down_ring.csv", "summary.csv", "report/index.html"})
+                        "combine/hold_down_ring.csv", "fatigue/damage.csv", "fatigue/fatigue.json",
+                        "fatigue/rainflow_lc6.svg", "summary.csv", "report/index.html"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   for (const char* stage : {"ring", "rubber", "fit-liner", "combine"})
     EXPECT_TRUE(fs::is_regular_file(out / stage / kStageStampFile)) << stage;
@@ -72,8 +73,11 @@ TEST_F(EndToEnd, EveryStageWritesItsFiles) {
       const fs::path run = out / "simulate" / ("lc" + std::to_string(lc) + "_v" + v);
       EXPECT_TRUE(fs::is_regular_file(run / "timeseries.csv")) << run;
       EXPECT_TRUE(fs::is_regular_file(run / "summary.json")) << run;
+      EXPECT_TRUE(fs::is_regular_file(run / "section_cycles.csv")) << run;
     }
   EXPECT_THAT(first_.output, HasSubstr("report: "));
+  EXPECT_THAT(ReadText(out / "report" / "index.html"), HasSubstr("<table id=\"damage\">"));
+  EXPECT_THAT(ReadText(out / "summary.csv"), HasSubstr(",damage_per_passage\n"));
 }
 
 TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
@@ -175,18 +179,22 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
     std::set<std::string> expected;
   };
   const std::vector<Case> cases = {
-      {"c10 = 0.55e6", "c10 = 0.60e6", {"rubber", "combine", "simulate"}},       // hold-down rubber
-      {"feet = 12", "feet = 16", {"ring", "combine", "simulate"}},               // guide-ring steel
-      {"torsion_stiffness = 2.4e4", "torsion_stiffness = 2.6e4", {"simulate"}},  // liner torsion only
-      {"tension = 180.0e3", "tension = 150.0e3", {"fit-liner", "simulate"}},     // rope tension -> liner curve
+      // A passage that reruns reaches the fatigue stage through its section cycles.
+      {"c10 = 0.55e6", "c10 = 0.60e6", {"rubber", "combine", "simulate", "fatigue"}},   // hold-down rubber
+      {"feet = 12", "feet = 16", {"ring", "combine", "simulate", "fatigue"}},           // guide-ring steel
+      {"torsion_stiffness = 2.4e4", "torsion_stiffness = 2.6e4", {"simulate", "fatigue"}},  // liner torsion only
+      {"tension = 180.0e3", "tension = 150.0e3", {"fit-liner", "simulate", "fatigue"}},  // rope tension -> liner curve
+      {"K_t_normal = 1.6", "K_t_normal = 1.8", {"simulate", "fatigue"}},               // the section A-A
+      {"partial_factor = 1.35", "partial_factor = 1.25", {"fatigue"}},                  // [fatigue] alone
+      {"hours_per_year = 1500.0", "hours_per_year = 1600.0", {"fatigue"}},
       // The passage model's entry and exit, initial state and envelope (issue 13).
-      {"transition_length = 0.30", "transition_length = 0.20", {"simulate"}},
+      {"transition_length = 0.30", "transition_length = 0.20", {"simulate", "fatigue"}},
       {"transition_length = 0.30      # m, the grip jaw length (assumed, as ramp_length)\nswitch = \"momentum\"",
-       "transition_length = 0.0\nswitch = \"paper\"", {"simulate"}},
+       "transition_length = 0.0\nswitch = \"paper\"", {"simulate", "fatigue"}},
       {"transition_length = 0.30      # m, the grip jaw length (assumed, as ramp_length)",
-       "transition_length = 0.0", {"simulate"}},
-      {"initial_state = \"entry\"", "initial_state = \"start\"", {"simulate"}},
-      {"entry_swing_phases = 0", "entry_swing_phases = 2", {"simulate"}},
+       "transition_length = 0.0", {"simulate", "fatigue"}},
+      {"initial_state = \"entry\"", "initial_state = \"start\"", {"simulate", "fatigue"}},
+      {"entry_swing_phases = 0", "entry_swing_phases = 2", {"simulate", "fatigue"}},
   };
   for (const Case& c : cases) {
     const fs::path dir = root_ / ("changed_" + std::to_string(&c - cases.data()));
@@ -199,6 +207,20 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
     ASSERT_EQ(result.exit_code, 0) << result.output;
     EXPECT_EQ(StagesRun(result.output), c.expected) << c.from << " -> " << c.to << "\n" << result.output;
   }
+}
+
+TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
+  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  const fs::path dir = root_ / "speeds22";
+  fs::create_directories(dir);
+  fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
+  const auto result = RunSimchair("run " + file_.string() + " --out " + (dir / "out").string() + " --speeds 2.2");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("fatigue: stage skipped: the spectrum's load case 1 at 2.6 m/s was not "
+                                       "simulated in this run (speeds 2.2 m/s)"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "fatigue"));
+  EXPECT_THAT(ReadText(dir / "out" / "summary.csv"), Not(HasSubstr("damage_per_passage")));
+  EXPECT_THAT(ReadText(dir / "out" / "report" / "index.html"), Not(HasSubstr("<table id=\"damage\">")));
 }
 
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
@@ -241,7 +263,8 @@ TEST_F(EndToEnd, ForceRerunsAllAndJobsDoNotChangeResults) {
   const fs::path serial = root_ / "serial";
   const auto result = RunSimchair("run " + file_.string() + " --out " + serial.string() + " --jobs 1 --force");
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_EQ(StagesRun(result.output), (std::set<std::string>{"ring", "rubber", "fit-liner", "combine", "simulate"}));
+  EXPECT_EQ(StagesRun(result.output),
+            (std::set<std::string>{"ring", "rubber", "fit-liner", "combine", "simulate", "fatigue"}));
   const auto a = ReadSummaryTable(root_ / "out" / "summary.csv");
   const auto b = ReadSummaryTable(serial / "summary.csv");
   ASSERT_EQ(a.size(), b.size());
