@@ -397,13 +397,19 @@ PassageSimulation SimulatePassage(const Installation& installation, const Simula
     envelope.q_entry = swing.q;
     envelope.q_dot_entry = swing.q_dot;
     AddToEnvelope(&envelope, summary, 0);
+    // The further phases' peaks on a grid of at least kEnvelopeSampleInterval_s
+    // (docs/dynamics.md "Entry-swing envelope": within 1e-3 of the 1 ms peaks,
+    // far inside the envelope's own resolution of 360/N degrees of phase).
+    IntegratorSettings envelope_settings = settings;
+    envelope_settings.output_interval_s = std::max(settings.output_interval_s, kEnvelopeSampleInterval_s);
     for (int k = 1; k < phases; ++k) {
       // From the arrival on: the approach of phase k is the same free swing
       // whose loads phase 0's phase 1 already holds (no ring, no liner).
-      const PassageResult result = IntegratePassage(
-          model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false}, settings);
+      const PassageResult result =
+          IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false},
+                           envelope_settings);
       PassageSummary phase_summary = Summarize(result);
-      phase_summary.table_excursions = TableExcursions(model, result, settings.output_interval_s);
+      phase_summary.table_excursions = TableExcursions(model, result, envelope_settings.output_interval_s);
       AddToEnvelope(&envelope, phase_summary, k);
       summary.statistics.accepted_steps += result.statistics.accepted_steps;
       summary.statistics.rhs_evaluations += result.statistics.rhs_evaluations;

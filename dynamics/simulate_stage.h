@@ -68,6 +68,10 @@ struct PeakValue {
 // the free swing on the straight from phi0 at rest (amplitude |phi0 - phi at
 // rest| about the rest angle) at the phases k / N of its period, k = 0 the
 // load case's own passage. Each peak is the largest magnitude over the N.
+// The sample grid of the envelope's phases k >= 1 (at least; a coarser
+// [simulation] output_interval is kept): their samples only feed the peaks.
+inline constexpr double kEnvelopeSampleInterval_s = 2e-3;
+
 struct EntrySwingEnvelope {
   int phases = 0;
   double period_s = 0.0;                  // of the free swing on the straight (0: no swing)
