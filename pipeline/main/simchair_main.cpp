@@ -98,7 +98,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message; a bad command line is bad input (exit 2, as
+    // every other input error), --help and --version succeed (0).
+    return app.exit(e) == 0 ? 0 : 2;
   }
   const Log log(quiet ? Log::Level::kQuiet : verbose ? Log::Level::kVerbose : Log::Level::kNormal);
   for (const Command& command : commands) {

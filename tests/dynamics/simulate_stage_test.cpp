@@ -276,9 +276,9 @@ TEST_F(SimulateStageTest, CommandLine) {
   EXPECT_EQ(e["entry_swing_envelope"]["entry_states"].size(), 3u);
   EXPECT_GE(std::abs(e["entry_swing_envelope"]["peaks"]["MC_abs_Nm"]["value"].get<double>()),
             std::abs(e["peaks"]["MC_abs_Nm"]["value"].get<double>()));
-  EXPECT_NE(RunCommand(base + " --load-case 5 --speed 1.4 --entry-swing-phases 400 --out " + (dir_ / "bad").string(),
+  EXPECT_EQ(RunCommand(base + " --load-case 5 --speed 1.4 --entry-swing-phases 400 --out " + (dir_ / "bad").string(),
                        &output),
-            0);
+            2);
   EXPECT_NE(output.find("--entry-swing-phases"), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
   EXPECT_EQ(RunCommand(base + " --load-case 1 --speed 0 --tables " + (dir_ / "tables").string() + " --out " +
