@@ -4,6 +4,10 @@
 # (peer tests "peer" too), so `ctest -LE slow` is the quick subset.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# OFF builds only the quick subset's programs: the sanitizer build of CI runs
+# `-LE slow` alone, and the regression and peer programs are a third of its
+# compile time.
+option(SIMCHAIR_BUILD_SLOW_TESTS "Build the regression and peer test programs (labelled slow)" ON)
 # Precompiled GoogleTest + Eigen headers, built once per layer and reused by
 # that layer's test programs (same flags within a layer): CI builds everything
 # twice on two cores, and these headers dominate each test's compile time.
@@ -12,6 +16,9 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
   set(pch_target "")
   foreach(test_source ${tests})
     get_filename_component(name ${test_source} NAME_WE)
+    if(NOT SIMCHAIR_BUILD_SLOW_TESTS AND name MATCHES "_(regression|peer)_test$")
+      continue()
+    endif()
     set(target ${layer}_${name})
     add_executable(${target} ${test_source})
     target_link_libraries(${target} PRIVATE simchair_${layer} GTest::gtest_main GTest::gmock simchair_warnings)
