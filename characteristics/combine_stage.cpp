@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "characteristics/combine_stage.h"
 
 #include <algorithm>
@@ -23,7 +24,6 @@ namespace simchair {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr int kMinimumDepthRows = 41;
 
 std::string RerunCommand(const char* command, const Installation& installation, const fs::path& table) {

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "characteristics/fit_liner_stage.h"
 
 #include <algorithm>
@@ -21,7 +22,6 @@
 namespace simchair {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr int kTableRows = 201;
 
 struct TableRange {

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "characteristics/pulltest_data.h"
 
 #include <toml++/toml.h>
@@ -16,7 +17,6 @@
 namespace simchair {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 std::string ReadWholeFile(const std::filesystem::path& file, const char* what) {
   std::ifstream in(file, std::ios::binary);

@@ -1,6 +1,13 @@
 # Warnings and sanitizers for every simchair target.
 option(SIMCHAIR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SIMCHAIR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# Unity (jumbo) compilation of each layer library: its .cpp files compiled in
+# batches of 8, so the Eigen, CGAL, Ceres and CLI11 headers are parsed and
+# their templates instantiated once per batch instead of once per file. A
+# clean build of the libraries takes 40 % less CPU (docs/performance.md);
+# turn it off for quicker one-file rebuilds while editing. It requires that
+# no two files of a layer define the same name in an anonymous namespace.
+option(SIMCHAIR_UNITY_BUILD "Compile each layer library as a unity build" ON)
 
 add_library(simchair_warnings INTERFACE)
 target_compile_options(simchair_warnings INTERFACE -Wall -Wextra)
@@ -36,6 +43,9 @@ function(simchair_layer)
     return()
   endif()
   add_library(simchair_${L_NAME} STATIC ${sources})
+  if(SIMCHAIR_UNITY_BUILD)
+    set_target_properties(simchair_${L_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
   target_include_directories(simchair_${L_NAME} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
   target_link_libraries(simchair_${L_NAME} PUBLIC ${L_DEPENDS} PRIVATE simchair_warnings ${L_PRIVATE})
 endfunction()

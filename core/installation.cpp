@@ -2,6 +2,7 @@
 // TableReader that knows its dotted key path, so that an error can name the
 // file, the key, the value and what was expected; keys left unconsumed at the
 // end of a table are unknown keys and an error too.
+#include "core/units.h"
 #include "core/installation.h"
 
 #include <Eigen/Eigenvalues>
@@ -20,7 +21,6 @@
 namespace simchair {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 // Default [bull_wheel.entry] transition_length: the reference's grip jaw length.
 constexpr double kDefaultTransitionLength_m = 0.30;
 

@@ -9,7 +9,7 @@
 namespace simchair {
 namespace {
 
-std::string Format(double v) {
+std::string FormatArgument(double v) {
   std::ostringstream os;
   os.precision(8);
   os << v;
@@ -64,7 +64,7 @@ void CheckAbscissa(const Eigen::VectorXd& x, const std::string& name) {
     if (!std::isfinite(x(i))) throw InputError(name + ": non-finite argument at point " + std::to_string(i + 1));
     if (i > 0 && !(x(i) > x(i - 1)))
       throw InputError(name + ": arguments not strictly increasing at point " + std::to_string(i + 1) + " (" +
-                       Format(x(i - 1)) + " then " + Format(x(i)) + ")");
+                       FormatArgument(x(i - 1)) + " then " + FormatArgument(x(i)) + ")");
   }
 }
 
@@ -93,8 +93,8 @@ TabulatedCurve::TabulatedCurve(Eigen::VectorXd x, Eigen::VectorXd y, Eigen::Vect
 void TabulatedCurve::CheckRange(double x) const {
   if (!std::isfinite(x)) throw InputError(name_ + ": evaluated at a non-finite argument");
   if (out_of_range_ == OutOfRange::kError && (x < x_min() || x > x_max()))
-    throw InputError(name_ + ": argument " + Format(x) + " outside the table's range [" + Format(x_min()) + ", " +
-                     Format(x_max()) + "] and the table's out-of-range policy is 'error'");
+    throw InputError(name_ + ": argument " + FormatArgument(x) + " outside the table's range [" + FormatArgument(x_min()) + ", " +
+                     FormatArgument(x_max()) + "] and the table's out-of-range policy is 'error'");
 }
 
 Eigen::Index TabulatedCurve::Segment(double x) const {
@@ -153,8 +153,8 @@ double TabulatedSurface::Value(double x, double y) const {
     const double lo = grid(0), hi = grid(grid.size() - 1);
     if (v < lo || v > hi) {
       if (out_of_range_ == OutOfRange::kError)
-        throw InputError(name_ + ": " + which + " argument " + Format(v) + " outside the table's range [" +
-                         Format(lo) + ", " + Format(hi) + "] and the table's out-of-range policy is 'error'");
+        throw InputError(name_ + ": " + which + " argument " + FormatArgument(v) + " outside the table's range [" +
+                         FormatArgument(lo) + ", " + FormatArgument(hi) + "] and the table's out-of-range policy is 'error'");
       if (out_of_range_ == OutOfRange::kClamp) v = std::clamp(v, lo, hi);
     }
     const auto it = std::upper_bound(grid.data(), grid.data() + grid.size(), v);

@@ -1,3 +1,4 @@
+#include "core/units.h"
 #include "fe/ring_stage.h"
 
 #include <optional>
@@ -16,7 +17,6 @@
 namespace simchair {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 const char* kRzt = "rzt";
 
