@@ -1,3 +1,6 @@
+// Support for the three CalculiX rubber peer programs (tests/fe/rubber_*_calculix_peer_test.cpp),
+// split so that ctest runs their ccx models in parallel.
+//
 // Independent peer for the rubber contact curves (paper Figs. 7-9 and 13-14):
 // the reference installation's hold-down insert and guide-ring cushion written
 // as CalculiX 2.20 models on the same mesh (fe/calculix_rubber_model.h: CPE6,
@@ -13,6 +16,8 @@
 // is slightly stiffer in near-incompressible bending of the elements; its
 // penalty is pure (no augmentation), i.e. a penetration of ~p/K; and its
 // master surface is the quadratic-element arc, not the analytic circle.
+#pragma once
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,19 +32,18 @@
 #include "fe/calculix_rubber_model.h"
 #include "fe/rubber_stage.h"
 
-namespace simchair {
-namespace {
+namespace simchair::rubber_peer {
 
-bool CcxOnPath() { return std::system("command -v ccx >/dev/null 2>&1") == 0; }
+inline bool CcxOnPath() { return std::system("command -v ccx >/dev/null 2>&1") == 0; }
 
-std::filesystem::path TemporaryDirectory(const std::string& name) {
+inline std::filesystem::path TemporaryDirectory(const std::string& name) {
   std::string pattern =
       (std::filesystem::temp_directory_path() / ("simchair_rubber_peer_" + name + "_XXXXXX")).string();
   if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
   return pattern;
 }
 
-Installation Reference() {
+inline Installation Reference() {
   return LoadInstallation(SIMCHAIR_SOURCE_DIR "/data/reference/saloberkopf-like.toml");
 }
 
@@ -51,7 +55,7 @@ Installation Reference() {
 // the same mesh, so the comparison is of the formulations, not of the meshes.
 constexpr int kIncrements = 10;
 constexpr double kMaxDepthFraction = 0.30;
-void PeerControls(RubberModelControls* c, double thickness_m, double contact_divisor, double element_divisor) {
+inline void PeerControls(RubberModelControls* c, double thickness_m, double contact_divisor, double element_divisor) {
   c->max_depth_fraction = kMaxDepthFraction;
   c->depth_increments = kIncrements;
   c->contact_element_size_m = thickness_m / contact_divisor;
@@ -65,7 +69,7 @@ struct Comparison {
 };
 
 // Both curves; prints the table for docs/rubber-model.md.
-Comparison Compare(const IndentationSetup& setup, bool friction, const std::string& label) {
+inline Comparison Compare(const IndentationSetup& setup, bool friction, const std::string& label) {
   IndentationSetup s = setup;
   if (!friction) s.problem.indenter->contact.friction = 0.0;
   const int n = kIncrements;
@@ -104,55 +108,4 @@ Comparison Compare(const IndentationSetup& setup, bool friction, const std::stri
   return result;
 }
 
-TEST(RubberCalculixPeer, GuideRingCushionCentreFrictionless) {
-  if (!CcxOnPath()) GTEST_SKIP() << "ccx is not on PATH (Debian package calculix-ccx)";
-  Installation inst = Reference();
-  PeerControls(&inst.guide_ring.model, inst.guide_ring.cushion_thickness_m, 6.0, 2.0);
-  const Comparison c = Compare(GuideRingCushionSetup(inst.guide_ring, 0.0), false, "cushion offset 0 mu=0");
-  EXPECT_LT(c.worst_relative, 0.05);
-  EXPECT_LT(c.worst_angle_deg, 1.0);  // both horizontal by symmetry up to the mesh
-}
-
-// Coulomb friction mu = 0.5 (the reference): ccx's *FRICTION with a stick
-// slope of a tenth of the normal penalty against simchair's regularised return
-// mapping; the tolerance is the same 5 %.
-TEST(RubberCalculixPeer, HoldDownInsertWithFriction) {
-  if (!CcxOnPath()) GTEST_SKIP() << "ccx is not on PATH (Debian package calculix-ccx)";
-  Installation inst = Reference();
-  PeerControls(&inst.hold_down_ring.model, inst.hold_down_ring.insert_thickness_m, 6.0, 3.0);
-  ASSERT_GT(inst.hold_down_ring.friction, 0.0);
-  const Comparison c = Compare(HoldDownInsertSetup(inst.hold_down_ring), true, "insert mu=0.5");
-  EXPECT_LT(c.worst_relative, 0.05);
-}
-
-// Frictionless insert: within 5 % at the reference K; and the cause of the
-// remaining difference (docs/rubber-model.md): ccx's fully
-// integrated CPE6 locks mildly at K/mu = 725, simchair's mean-dilatation
-// element does not. With a compressible rubber (K = 10 mu, nu = 0.41) there
-// is nothing to lock and the two must agree more closely than at the
-// reference K: measured -2.2 % at 30 % depth at the reference K, -0.9 % here;
-// beyond the first depth (3 %, a few contact edges: contact discretisation)
-// within 1.5 % and at 30 % depth at most half the reference difference.
-TEST(RubberCalculixPeer, HoldDownInsertFrictionless) {
-  if (!CcxOnPath()) GTEST_SKIP() << "ccx is not on PATH (Debian package calculix-ccx)";
-  Installation inst = Reference();
-  PeerControls(&inst.hold_down_ring.model, inst.hold_down_ring.insert_thickness_m, 6.0, 3.0);
-  const IndentationSetup reference = HoldDownInsertSetup(inst.hold_down_ring);
-  const Comparison r = Compare(reference, false, "insert mu=0");
-  EXPECT_LT(r.worst_relative, 0.05);
-  IndentationSetup setup = reference;
-  setup.problem.material.bulk_modulus_Pa = 10.0 * setup.problem.material.ShearModulus_Pa();
-  const Comparison c = Compare(setup, false, "insert mu=0 K=10G");
-  EXPECT_LT(c.worst_relative, 0.05);
-  ASSERT_EQ(c.relative.size(), r.relative.size());
-  ASSERT_GE(c.relative.size(), 2u);
-  for (size_t i = 1; i < c.relative.size(); ++i) EXPECT_LT(std::abs(c.relative[i]), 0.015) << "depth point " << i;
-  EXPECT_LT(std::abs(c.relative.back()), 0.5 * std::abs(r.relative.back()));
-}
-
-// The cushion with friction is not compared: ccx 2.20 does not get past
-// ~16 % depth on it (too many cutbacks; what was tried is in
-// docs/rubber-model.md, "CalculiX peer").
-
-}  // namespace
-}  // namespace simchair
+}  // namespace simchair::rubber_peer
