@@ -21,6 +21,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Boost 1.74 REQUIRED)           # header-only: Boost.Odeint
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)                 # zlib1g-dev: compressed .vtu arrays
 
 configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/simchair/version.h @ONLY)
 

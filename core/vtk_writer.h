@@ -1,5 +1,8 @@
 // VTK XML unstructured-grid (.vtu) and ParaView collection (.pvd) output, so
-// deformed FE models open in ParaView (ASCII, written atomically).
+// deformed FE models open in ParaView (written atomically). By default the
+// arrays are zlib-compressed binary in the file's appended section (VTK's
+// vtkZLibDataCompressor layout): a third of the ASCII size or less, points
+// bit-exact; ASCII stays available for reading a file by eye.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,9 +15,17 @@ namespace simchair {
 // VTK cell type ids used here.
 enum class VtkCellType : int { kLine = 3, kTriangle = 5, kQuadraticTriangle = 22 };
 
+// How a field's values are stored in the binary encoding (ASCII is always
+// the shortest round-trip text of the double).
+enum class VtkPrecision {
+  kFloat64,
+  kFloat32,  // relative rounding 6e-8: enough for a picture, half the bytes
+};
+
 struct VtkField {
   std::string name;              // with unit, e.g. "von_Mises_Pa", "displacement_m"
   Eigen::MatrixXd values;        // one row per point (or cell); 1 or 3 columns
+  VtkPrecision precision = VtkPrecision::kFloat64;
 };
 
 struct VtkUnstructuredGrid {
@@ -25,7 +36,13 @@ struct VtkUnstructuredGrid {
   std::vector<VtkField> cell_data;
 };
 
-void WriteVtu(const std::filesystem::path& file, const VtkUnstructuredGrid& grid);
+enum class VtkEncoding {
+  kZlibBinary,  // appended raw section, each array zlib-compressed in 32 KiB blocks, UInt64 headers
+  kAscii,       // every number as the shortest text that reads back as the same double
+};
+
+void WriteVtu(const std::filesystem::path& file, const VtkUnstructuredGrid& grid,
+              VtkEncoding encoding = VtkEncoding::kZlibBinary);
 
 struct PvdEntry {
   double time;                                   // load parameter or time

@@ -512,6 +512,27 @@ SpringTable EveryNthRowAndEachColumnsPeak(const SpringTable& table, std::size_t 
   return kept;
 }
 
+void ZeroRoundOffComponents(SpringTable* table) {
+  for (std::size_t x = 0; x < table->columns.size(); ++x) {
+    const std::string& name = table->columns[x];
+    const std::size_t at = name.find("_x_");
+    if (at == std::string::npos) continue;
+    const auto sibling = [&](char axis) {
+      std::string n = name;
+      n[at + 1] = axis;
+      const auto it = std::find(table->columns.begin(), table->columns.end(), n);
+      return it == table->columns.end() ? Eigen::Index{-1} : static_cast<Eigen::Index>(it - table->columns.begin());
+    };
+    const Eigen::Index c[3] = {static_cast<Eigen::Index>(x), sibling('y'), sibling('z')};
+    if (c[1] < 0 || c[2] < 0) continue;
+    for (Eigen::Index r = 0; r < table->values.rows(); ++r) {
+      const Eigen::Vector3d v(table->values(r, c[0]), table->values(r, c[1]), table->values(r, c[2]));
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(v(k)) < 1e-9 * v.norm()) table->values(r, c[k]) = 0.0;
+    }
+  }
+}
+
 std::string SummaryJson(const PassageSummary& summary) {
   using nlohmann::json;
   auto peak_json = [](const PeakValue& p) {
@@ -725,8 +746,9 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
     stresses = SectionStressesOver(installation, simulation.result);
     AppendSectionStressColumns(*stresses, &timeseries);
   }
-  WriteSpringTable(out_dir / "timeseries.csv", EveryNthRowAndEachColumnsPeak(timeseries, stride),
-                   kTimeseriesSignificantDigits);
+  SpringTable written = EveryNthRowAndEachColumnsPeak(timeseries, stride);
+  ZeroRoundOffComponents(&written);
+  WriteSpringTable(out_dir / "timeseries.csv", written, kTimeseriesSignificantDigits);
   if (stresses) WriteSpringTable(out_dir / kSectionCyclesFile, SectionCycleTable(*stresses, NewTableMetadata("simchair simulate", input_hash)));
   WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
   if (options.write_plots)

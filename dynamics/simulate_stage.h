@@ -131,10 +131,15 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
 PassageSummary RunSimulateStage(const Installation& installation, const SimulateOptions& options,
                                 const std::filesystem::path& out_dir, const Log& log);
 
-// timeseries.csv is written at 9 significant digits (relative rounding
-// <= 5e-9, far below the integrator's tolerance; the peaks in summary.json are
-// written exactly): half the size and formatting time of the round trip.
-inline constexpr int kTimeseriesSignificantDigits = 9;
+// timeseries.csv is written at 6 significant digits (relative rounding
+// <= 5e-6: 0.005 N in 1 kN, 0.3 microradian in 1 rad). The file is for plots
+// and for reading by eye: the peaks in summary.json and summary.csv come
+// from the integrator's dense output, not from these rows, and the fatigue
+// stage counts cycles on every sample before rounding. The tables the
+// passage rests on are known to a few per mille (rubber FE, liner fit), so
+// more digits would only carry noise: 6 keep a full reference run under
+// 30 MB (issue 15).
+inline constexpr int kTimeseriesSignificantDigits = 6;
 
 // A passage keeps at most this many samples (about 140 MB of timeseries.csv):
 // more is refused as bad input, naming the output interval that would do.
@@ -153,6 +158,12 @@ SpringTable TimeseriesTable(const PassageResult& result, const TableMetadata& me
 // The rows written by default: every stride-th, the last, and each column's
 // largest magnitude (stride 1: all).
 SpringTable EveryNthRowAndEachColumnsPeak(const SpringTable& table, std::size_t stride);
+// Sets to 0 each component of a vector (columns P_x_U, P_y_U, P_z_U) smaller
+// than 1e-9 of that vector's magnitude in the same row: the round-off of a
+// component that vanishes by the model (M_C about the swing pin, M_A about
+// the rope axis: ~1e-12 N m), which 6 printed digits would otherwise carry
+// as 12 characters of noise per row.
+void ZeroRoundOffComponents(SpringTable* table);
 std::string SummaryJson(const PassageSummary& summary);
 
 }  // namespace simchair

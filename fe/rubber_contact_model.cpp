@@ -509,6 +509,10 @@ VtkUnstructuredGrid RubberContactModel::DeformedGrid() const {
     vm.values(e, 0) = sr.von_mises_Pa;
     pr.values(e, 0) = sr.pressure_Pa;
   }
+  // The deformed points stay Float64; the fields are for colouring and
+  // warping a picture (the curves' numbers are in the CSV tables), so single
+  // precision: a full reference run stays under 30 MB (issue 15).
+  for (VtkField* f : {&disp, &vm, &pr}) f->precision = VtkPrecision::kFloat32;
   g.point_data.push_back(std::move(disp));
   g.cell_data.push_back(std::move(vm));
   g.cell_data.push_back(std::move(pr));

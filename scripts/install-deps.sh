@@ -8,7 +8,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libcgal-dev libgmp-dev libmpfr-dev
   libceres-dev libgoogle-glog-dev libgflags-dev
-  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libboost-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libboost-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   calculix-ccx gnuplot-nox

@@ -32,6 +32,9 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
                                 <string> <vector>)
       set(pch_target ${target})
     endif()
+    if(layer STREQUAL "core")
+      target_link_libraries(${target} PRIVATE ZLIB::ZLIB)  # vtk_writer_test decodes the compressed arrays
+    endif()
     if(layer STREQUAL "pipeline")
       add_dependencies(${target} simchair)  # elsewhere the full build provides it
     endif()
@@ -47,7 +50,16 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
       # expensive run (SetUpTestSuite) instead of repeating it per case.
       # (Also: gtest_discover_tests' PROPERTIES would split the label list.)
       add_test(NAME ${target} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties(${target} PROPERTIES LABELS "${labels}" TIMEOUT 1200)
+      # COST: on a fresh machine (no ctest cost data yet) the long programs
+      # start first, so that `ctest -j2` fills the other core with the quick
+      # tests instead of ending on one long CalculiX run.
+      set(cost 100)
+      if(name MATCHES "rubber_cushion_calculix")
+        set(cost 2000)  # the longest of all: about 4 min of one core
+      elseif(name MATCHES "calculix")
+        set(cost 1000)
+      endif()
+      set_tests_properties(${target} PROPERTIES LABELS "${labels}" TIMEOUT 1200 COST ${cost})
     else()
       gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}

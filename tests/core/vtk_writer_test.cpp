@@ -1,10 +1,17 @@
 // WriteVtu (core/vtk_writer.h): the .vtu holds every point, cell, offset,
-// type and field value as written (numbers read back to the same double),
-// parses as XML with the element structure ParaView's reader expects, and a
-// field of the wrong length is an error that leaves no file.
+// type and field value as written (numbers read back to the same double), in
+// ASCII and in the default zlib-compressed appended binary (decoded here with
+// zlib's inflate along VTK's block layout; VTK's own reader reads the real
+// outputs in tests/fe/vtk_reader_peer_test.cpp), parses as XML with the
+// element structure ParaView's reader expects, and a field of the wrong
+// length is an error that leaves no file.
 #include "core/vtk_writer.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cstdint>
+#include <cstring>
 
 #include <filesystem>
 #include <fstream>
@@ -36,6 +43,39 @@ std::vector<double> ArrayAfter(const std::string& text, const std::string& marke
   return values;
 }
 
+// The appended, zlib-compressed array that `marker` names (or the first one
+// after it), decoded into values of type T: UInt64 header (blocks, block
+// size, last partial size, compressed sizes), then the blocks.
+template <typename T>
+std::vector<T> AppendedArrayAfter(const std::string& text, const std::string& marker) {
+  auto at = text.find(marker);
+  if (marker.rfind("Name=", 0) != 0) at = text.find("<DataArray", at);
+  const auto offset_at = text.find("offset=\"", at) + 8;
+  const std::size_t offset = std::stoul(text.substr(offset_at, text.find('"', offset_at) - offset_at));
+  const std::size_t data = text.find('_', text.find("<AppendedData encoding=\"raw\">")) + 1 + offset;
+  auto word = [&](std::size_t i) {
+    std::uint64_t v;
+    std::memcpy(&v, text.data() + data + 8 * i, 8);
+    return v;
+  };
+  const std::uint64_t blocks = word(0), block_size = word(1), last = word(2);
+  std::string bytes;
+  std::size_t at_block = data + 8 * (3 + blocks);
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    uLongf size = (b + 1 == blocks && last != 0) ? last : block_size;
+    std::string out(size, '\0');
+    EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(out.data()), &size,
+                         reinterpret_cast<const Bytef*>(text.data() + at_block), word(3 + b)),
+              Z_OK);
+    bytes += out.substr(0, size);
+    at_block += word(3 + b);
+  }
+  EXPECT_EQ(bytes.size() % sizeof(T), 0u);
+  std::vector<T> values(bytes.size() / sizeof(T));
+  std::memcpy(values.data(), bytes.data(), bytes.size());
+  return values;
+}
+
 VtkUnstructuredGrid TwoTriangles() {
   VtkUnstructuredGrid grid;
   grid.points.resize(4, 3);
@@ -56,7 +96,7 @@ TEST(VtkWriter, EveryValueReadsBackExactly) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const VtkUnstructuredGrid grid = TwoTriangles();
-  WriteVtu(dir / "g.vtu", grid);
+  WriteVtu(dir / "g.vtu", grid, VtkEncoding::kAscii);
   const std::string text = ReadAll(dir / "g.vtu");
   EXPECT_NE(text.find("<Piece NumberOfPoints=\"4\" NumberOfCells=\"2\">"), std::string::npos);
 
@@ -80,6 +120,44 @@ TEST(VtkWriter, EveryValueReadsBackExactly) {
   EXPECT_LT(text.find("<CellData>"), text.find("<Points>"));
   EXPECT_LT(text.find("<Points>"), text.find("<Cells>"));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);  // no temporary left
+}
+
+TEST(VtkWriter, TheCompressedBinaryHoldsEveryValueBitForBit) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "vtk_writer_zlib";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  VtkUnstructuredGrid grid = TwoTriangles();
+  // More than one 32 KiB block for the points (5000 x 3 doubles = 120 kB).
+  const Eigen::Index n = 5000;
+  grid.points.conservativeResize(n, 3);
+  for (Eigen::Index i = 4; i < n; ++i) grid.points.row(i) << std::sin(0.1 * i), 1.0 / (i + 1.0), 0.0;
+  grid.point_data[0].values.conservativeResize(n, 3);
+  for (Eigen::Index i = 4; i < n; ++i) grid.point_data[0].values.row(i) << 1e-3 * i, -2e-3 * i, 0.0;
+  WriteVtu(dir / "g.vtu", grid);
+  const std::string text = ReadAll(dir / "g.vtu");
+  EXPECT_NE(text.find("header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  const std::vector<double> points = AppendedArrayAfter<double>(text, "<Points>");
+  ASSERT_EQ(points.size(), static_cast<size_t>(3 * n));
+  for (Eigen::Index i = 0; i < 3 * n; ++i) ASSERT_EQ(points[static_cast<size_t>(i)], grid.points(i / 3, i % 3)) << i;
+  const std::vector<double> u = AppendedArrayAfter<double>(text, "Name=\"displacement_m\"");
+  ASSERT_EQ(u.size(), static_cast<size_t>(3 * n));
+  for (Eigen::Index i = 0; i < 3 * n; ++i)
+    ASSERT_EQ(u[static_cast<size_t>(i)], grid.point_data[0].values(i / 3, i % 3)) << i;
+  EXPECT_EQ(AppendedArrayAfter<double>(text, "Name=\"von_Mises_Pa\""), (std::vector<double>{1.234567890123e6, 0.0}));
+  EXPECT_EQ(AppendedArrayAfter<std::int32_t>(text, "Name=\"connectivity\""), (std::vector<std::int32_t>{0, 1, 2, 0, 2, 3}));
+  EXPECT_EQ(AppendedArrayAfter<std::int32_t>(text, "Name=\"offsets\""), (std::vector<std::int32_t>{3, 6}));
+  EXPECT_EQ(AppendedArrayAfter<std::uint8_t>(text, "Name=\"types\""), (std::vector<std::uint8_t>{5, 5}));
+  // A field asked for in single precision: Float32, each value the float
+  // nearest to the double.
+  grid.cell_data[0].precision = VtkPrecision::kFloat32;
+  WriteVtu(dir / "f.vtu", grid);
+  const std::string single = ReadAll(dir / "f.vtu");
+  EXPECT_NE(single.find("type=\"Float32\" Name=\"von_Mises_Pa\""), std::string::npos);
+  EXPECT_EQ(AppendedArrayAfter<float>(single, "Name=\"von_Mises_Pa\""), (std::vector<float>{1.234567890123e6f, 0.0f}));
+  grid.cell_data[0].precision = VtkPrecision::kFloat64;
+  // A third of the ASCII file or less.
+  WriteVtu(dir / "a.vtu", grid, VtkEncoding::kAscii);
+  EXPECT_LT(3 * fs::file_size(dir / "g.vtu"), fs::file_size(dir / "a.vtu"));
 }
 
 TEST(VtkWriter, AFieldOfTheWrongLengthIsAnErrorAndWritesNothing) {

@@ -74,21 +74,27 @@ TEST_F(SectionStressStage, ColumnsAreNavierOnTheSectionForces) {
   const Eigen::VectorXd T = ts.Column("T_AA_Nm"), Qy = ts.Column("Q_AA_y_N");
   const Eigen::VectorXd sx = ts.Column("sigma_AA_xp_MPa"), tx = ts.Column("tau_AA_xp_MPa");
   const Eigen::VectorXd sy = ts.Column("sigma_AA_ym_MPa"), vm = ts.Column("vm_AA_max_MPa");
+  // Every number in the file is rounded to kTimeseriesSignificantDigits: the
+  // stresses recomputed from the rounded forces differ from the written ones
+  // by at most that rounding of each term and of the result (plus 1e-9 MPa).
+  const double r = 0.5 * std::pow(10.0, 1 - kTimeseriesSignificantDigits);
+  auto rounding = [r](double terms, double result) { return r * (terms + std::abs(result)) + 1e-9; };
   double peak = 0.0;
   for (Eigen::Index i = 0; i < ts.values.rows(); ++i) {
     const double sigma = 1.6 * (N(i) / A - My(i) / W) / 1e6;
-    EXPECT_NEAR(sx(i), sigma, 1e-7 * (1 + std::abs(sigma)));  // 9 significant digits in the file
-    EXPECT_NEAR(sy(i), 1.6 * (N(i) / A - Mx(i) / W) / 1e6, 1e-6);
+    EXPECT_NEAR(sx(i), sigma, rounding(1.6 * (std::abs(N(i) / A) + std::abs(My(i) / W)) / 1e6, sigma));
+    const double sigma_y = 1.6 * (N(i) / A - Mx(i) / W) / 1e6;
+    EXPECT_NEAR(sy(i), sigma_y, rounding(1.6 * (std::abs(N(i) / A) + std::abs(Mx(i) / W)) / 1e6, sigma_y));
     const double tau = 1.3 * (T(i) / (2 * W) + 4.0 / 3.0 * Qy(i) / A) / 1e6;
-    EXPECT_NEAR(tx(i), tau, 1e-6);
-    EXPECT_GE(vm(i), std::sqrt(sigma * sigma + 3 * tau * tau) - 1e-6);  // the largest of the points
+    EXPECT_NEAR(tx(i), tau, rounding(1.3 * (std::abs(T(i) / (2 * W)) + std::abs(4.0 / 3.0 * Qy(i) / A)) / 1e6, tau));
+    EXPECT_GE(vm(i), std::sqrt(sigma * sigma + 3 * tau * tau) * (1 - 4 * r) - 1e-6);  // the largest of the points
     double largest = 0.0;
     for (const char* p : {"xp", "xpyp", "yp", "xmyp", "xm", "xmym", "ym", "xpym"}) {
       const double s = ts.values(i, ts.ColumnIndex(std::string("sigma_AA_") + p + "_MPa"));
       const double t = ts.values(i, ts.ColumnIndex(std::string("tau_AA_") + p + "_MPa"));
       largest = std::max(largest, std::sqrt(s * s + 3 * t * t));
     }
-    EXPECT_NEAR(vm(i), largest, 1e-6 * (1 + largest));
+    EXPECT_NEAR(vm(i), largest, 4 * r * largest + 1e-9);
     peak = std::max(peak, std::abs(sigma));
   }
   EXPECT_GT(peak, 50.0);  // LC6 loads the shank: tens of MPa, not round-off

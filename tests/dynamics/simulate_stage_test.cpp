@@ -100,11 +100,11 @@ TEST_F(SimulateStageTest, WritesTimeseriesSummaryAndPlotsConsistently) {
     EXPECT_NO_THROW(ts.ColumnIndex(name)) << name;
   const double duration = summary.duration_s;
   EXPECT_EQ(ts.values.rows(), static_cast<Eigen::Index>(std::floor(duration / 0.01 + 1e-9)) + 2);
-  // Written at kTimeseriesSignificantDigits (9): rounding <= 0.5e-8 relative.
+  // Written at kTimeseriesSignificantDigits (6): rounding <= 0.5e-5 relative.
   const double rounding = 0.5 * std::pow(10.0, 1 - kTimeseriesSignificantDigits);
   EXPECT_NEAR(ts.values(ts.values.rows() - 1, 0), duration, rounding * duration);
   ASSERT_NE(ts.metadata.Find("significant_digits"), nullptr);
-  EXPECT_EQ(*ts.metadata.Find("significant_digits"), "9");
+  EXPECT_EQ(*ts.metadata.Find("significant_digits"), std::to_string(kTimeseriesSignificantDigits));
   EXPECT_EQ(ts.metadata.input_hash, SimulateStageInputHash(installation_, Options(6, 2.6)));
   // The summary's peak is the largest magnitude of the column (samples; the
   // boundary samples can only add to it).
@@ -398,6 +398,24 @@ TEST_F(SimulateStageTest, TimeseriesIsWrittenEvery10MsWithEveryPeakUnlessFullIsA
   SimulateOptions thin_options = o;
   thin_options.full_timeseries = false;
   EXPECT_NE(SimulateStageInputHash(installation_, o), SimulateStageInputHash(installation_, thin_options));
+}
+
+// The round-off of a component that vanishes by the model is written as 0;
+// a small but real component, a column without its two siblings and a zero
+// vector stay as they are.
+TEST(ZeroRoundOffComponents, ZeroesOnlyRoundOffAgainstTheVectorsMagnitude) {
+  SpringTable t;
+  t.columns = {"t_s", "MC_x_Nm", "MC_y_Nm", "MC_z_Nm", "Q_AA_x_N"};
+  t.values.resize(3, 5);
+  t.values << 0.0, 1.9e-12, 1500.0, -300.0, 1e-13,  //
+      0.001, 2e-6, 1500.0, -300.0, 1e-13,           //
+      0.002, 0.0, 0.0, 0.0, 0.0;
+  const Eigen::MatrixXd before = t.values;
+  ZeroRoundOffComponents(&t);
+  EXPECT_EQ(t.values(0, 1), 0.0);  // 1.2e-15 of |M_C|
+  EXPECT_EQ(t.values(1, 1), 2e-6);  // 1.3e-9 of |M_C|: kept
+  t.values(0, 1) = before(0, 1);
+  EXPECT_EQ(t.values, before);
 }
 
 }  // namespace

@@ -70,7 +70,9 @@ TEST(RingStage, WritesTheK1TableAndPictures) {
     const std::string text = ReadText(dir / vtu);
     EXPECT_NE(text.find("<VTKFile"), std::string::npos) << vtu;
     EXPECT_NE(text.find("displacement_m"), std::string::npos) << vtu;
-    EXPECT_EQ(text.find("nan"), std::string::npos) << vtu;
+    // The XML part (the arrays are compressed binary after <AppendedData>).
+    EXPECT_EQ(text.substr(0, text.find("<AppendedData")).find("nan"), std::string::npos) << vtu;
+    EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos) << vtu;
   }
   fs::remove_all(dir);
 }

@@ -206,12 +206,15 @@ TEST(VtkReaderPeer, ReadsEveryIncrementOfARubberCollection) {
     const VtkArray& u = d.point_data.at("displacement_m");
     ASSERT_EQ(u.values.size(), 3u * nodes);
     ASSERT_EQ(d.coordinates.size(), 3u * nodes);
-    // Points are the deformed positions: x + u, so x = point - u to rounding.
+    // Points are the deformed positions x + u (Float64), u is written in
+    // single precision (Float32): x = point - u to u's rounding, 2^-24 |u|,
+    // plus 1e-15 m for the double sum.
     for (int i = 0; i < nodes; ++i) {
       const Eigen::Vector3d point(d.coordinates[3 * i], d.coordinates[3 * i + 1], d.coordinates[3 * i + 2]);
       const Eigen::Vector3d x = point - u.Tuple3(i);
-      EXPECT_NEAR(x.x(), mesh.nodes_m[static_cast<size_t>(i)].x(), 1e-15) << "node " << i;
-      EXPECT_NEAR(x.y(), mesh.nodes_m[static_cast<size_t>(i)].y(), 1e-15) << "node " << i;
+      const double rounding = 1e-15 + 0x1p-24 * u.Tuple3(i).cwiseAbs().maxCoeff();
+      EXPECT_NEAR(x.x(), mesh.nodes_m[static_cast<size_t>(i)].x(), rounding) << "node " << i;
+      EXPECT_NEAR(x.y(), mesh.nodes_m[static_cast<size_t>(i)].y(), rounding) << "node " << i;
       EXPECT_EQ(x.z(), 0.0);
       max_displacement = std::max(max_displacement, u.Tuple3(i).norm());
     }
