@@ -21,6 +21,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Boost 1.74 REQUIRED)           # header-only: Boost.Odeint
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)                 # zlib1g-dev: timeseries.csv.gz
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # libmatio-dev (MAT v7.3 via HDF5): timeseries.mat
 
 configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/simchair/version.h @ONLY)
 

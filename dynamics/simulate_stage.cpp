@@ -474,6 +474,11 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
   return hash.Hex();
 }
 
+std::string SimulateStageKey(const std::string& input_hash, TimeseriesFormat format) {
+  if (format == TimeseriesFormat::kCsv) return input_hash;
+  return ContentHash().Add(input_hash).Add("timeseries file: " + TimeseriesFileName(format)).Hex();
+}
+
 SpringTable TimeseriesTable(const PassageResult& result, const TableMetadata& metadata, std::size_t stride) {
   const std::vector<Column>& columns = TimeseriesColumns();
   SpringTable table;
@@ -725,8 +730,8 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
     stresses = SectionStressesOver(installation, simulation.result);
     AppendSectionStressColumns(*stresses, &timeseries);
   }
-  WriteSpringTable(out_dir / "timeseries.csv", EveryNthRowAndEachColumnsPeak(timeseries, stride),
-                   kTimeseriesSignificantDigits);
+  WriteTimeseriesFile(out_dir, EveryNthRowAndEachColumnsPeak(timeseries, stride), options.timeseries_format,
+                      kTimeseriesSignificantDigits);
   if (stresses) WriteSpringTable(out_dir / kSectionCyclesFile, SectionCycleTable(*stresses, NewTableMetadata("simchair simulate", input_hash)));
   WriteFileAtomically(out_dir / "summary.json", SummaryJson(summary));
   if (options.write_plots)

@@ -20,6 +20,7 @@
 #include "core/spring_table.h"
 #include "dynamics/passage_integrator.h"
 #include "dynamics/table_coverage.h"
+#include "dynamics/timeseries_file.h"
 
 namespace simchair {
 
@@ -33,6 +34,7 @@ struct SimulateOptions {
   double output_interval_s = 0.0;                       // 0: [simulation] output_interval, else 1 ms
   std::optional<double> relative_tolerance, absolute_tolerance;  // default: [simulation], else the study's
   bool full_timeseries = false;                         // timeseries.csv: every sample, not every 10 ms
+  TimeseriesFormat timeseries_format = TimeseriesFormat::kCsv;  // timeseries.csv, .csv.gz or .mat
   bool write_plots = true;                              // the SVGs (gnuplot) of RunSimulateStage
   bool accept_table_mismatch = false;  // use ring tables made for other installation values (made_for metadata)
   GnuplotSession* plotter = nullptr;                    // draws them; nullptr: a gnuplot of the run's own
@@ -123,11 +125,17 @@ CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase&
 PassageSimulation SimulatePassage(const Installation& installation, const SimulateOptions& options,
                                   const PassageTables& tables);
 
-// The installation values the stage reads, the table files' contents, the options and the version.
+// The installation values the stage reads, the table files' contents, the
+// options and the version: the input_hash of its tables and summary.json. The
+// time-series file format is not in it (the numbers are the same in each).
 std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options);
+// The key `simchair run` keeps the stage under (stage.json): the input hash,
+// with the time-series format when it is not csv (the stage's files differ).
+std::string SimulateStageKey(const std::string& input_hash, TimeseriesFormat format);
 
 // Reads the tables, simulates, writes out_dir/{timeseries.csv, summary.json,
-// displacements.svg, joint_moment_y.svg, joint_moments.svg}.
+// displacements.svg, joint_moment_y.svg, joint_moments.svg} (timeseries.csv.gz
+// or timeseries.mat instead of timeseries.csv with options.timeseries_format).
 PassageSummary RunSimulateStage(const Installation& installation, const SimulateOptions& options,
                                 const std::filesystem::path& out_dir, const Log& log);
 

@@ -30,6 +30,9 @@ Command RegisterRunCommand(CLI::App& parent) {
   app->add_option("--load-cases", args->options.load_case_ids, "load case ids to simulate (default: all)");
   app->add_flag("--full-timeseries", args->options.full_timeseries,
                 "write every sample to each timeseries.csv (default: one row per 10 ms plus each column's peak)");
+  app->add_option("--timeseries-format", args->options.timeseries_format,
+                  "file format of each passage's time series: csv (timeseries.csv, default), csv.gz "
+                  "(timeseries.csv.gz) or mat (timeseries.mat, MAT v7.3: one variable per column, units struct)");
   return {app, [args](const Log& log) {
             const Installation inst = LoadInstallation(args->file);
             args->options.out_dir = args->out;

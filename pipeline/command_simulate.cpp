@@ -31,6 +31,7 @@ struct SimulateCommandOptions {
   std::optional<int> entry_swing_phases;
   bool no_plot = false;
   bool full_timeseries = false;
+  std::string timeseries_format = "csv";
   bool accept_table_mismatch = false;
 };
 
@@ -88,7 +89,11 @@ Command RegisterSimulateCommand(CLI::App& parent) {
   app->add_flag("--no-plot", o->no_plot, "do not draw the SVG plots (Figs. 20-22)");
   app->add_flag("--full-timeseries", o->full_timeseries,
                 "write every sample to timeseries.csv (default: one row per 10 ms plus each column's peak)");
+  app->add_option("--timeseries-format", o->timeseries_format,
+                  "file format of the time series: csv (timeseries.csv, default), csv.gz (timeseries.csv.gz) or mat "
+                  "(timeseries.mat, MAT v7.3: one variable per column, units struct)");
   return {app, [o](const Log& log) {
+            const TimeseriesFormat timeseries_format = ParseTimeseriesFormat(o->timeseries_format);
             const Installation installation = LoadInstallation(o->installation_file);
             for (const std::string& warning : installation.warnings) log.Warning(warning);
             if (const std::string warning = CheckRopeSpeed(o->speed_m_per_s, "--speed"); !warning.empty())
@@ -123,6 +128,7 @@ Command RegisterSimulateCommand(CLI::App& parent) {
             options.accept_table_mismatch = o->accept_table_mismatch;
             options.write_plots = !o->no_plot;
             options.full_timeseries = o->full_timeseries;
+            options.timeseries_format = timeseries_format;
             RunSimulateStage(installation, options, out_dir, log);
             return 0;
           }};

@@ -144,21 +144,15 @@ std::string SweepPointInstallation(const fs::path& base_file, const SweepGrid& g
   return os.str();
 }
 
-fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardSpec& shard, const fs::path& out_dir,
-                  int jobs, const Log& log) {
+namespace {
+
+// The installation text of each of the shard's points, every one made and
+// validated in memory before anything is written or run: an error is the grid
+// file's (a key the installation does not have, a value outside its range),
+// not a generated file's.
+std::map<std::size_t, std::string> ShardPointTexts(const fs::path& base_file, const SweepGrid& grid,
+                                                   const ShardSpec& shard) {
   const std::size_t points = grid.PointCount();
-  std::vector<std::vector<double>> rows;
-  SpringTable table;
-  table.columns = {"point_index"};
-  for (const std::string& key : grid.keys) table.columns.push_back(key);
-  table.columns.push_back("load_case_id");
-  table.columns.push_back("speed_m_per_s");
-  for (const std::string& name : SummaryPeakNames()) table.columns.push_back(name);
-  ContentHash hash;
-  hash.AddFile(base_file);
-  // Every point of the shard is made and validated in memory before anything
-  // is written or run: an error is the grid file's (a key the installation
-  // does not have, a value outside its range), not a generated file's.
   const std::string grid_name = grid.file.empty() ? std::string("the sweep grid") : grid.file.string();
   std::map<std::size_t, std::string> point_texts;
   for (std::size_t i = 0; i < points; ++i) {
@@ -180,6 +174,26 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
     }
     point_texts.emplace(i, std::move(text));
   }
+  return point_texts;
+}
+
+}  // namespace
+
+void CheckSweepGrid(const fs::path& base_file, const SweepGrid& grid) { ShardPointTexts(base_file, grid, ShardSpec{}); }
+
+fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardSpec& shard, const fs::path& out_dir,
+                  int jobs, const Log& log) {
+  const std::size_t points = grid.PointCount();
+  std::vector<std::vector<double>> rows;
+  SpringTable table;
+  table.columns = {"point_index"};
+  for (const std::string& key : grid.keys) table.columns.push_back(key);
+  table.columns.push_back("load_case_id");
+  table.columns.push_back("speed_m_per_s");
+  for (const std::string& name : SummaryPeakNames()) table.columns.push_back(name);
+  ContentHash hash;
+  hash.AddFile(base_file);
+  const std::map<std::size_t, std::string> point_texts = ShardPointTexts(base_file, grid, shard);
   for (const auto& [i, text] : point_texts) {
     const fs::path point_dir = out_dir / "points" / ("point-" + std::to_string(i));
     const fs::path point_file = point_dir / "installation.toml";

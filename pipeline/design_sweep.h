@@ -44,6 +44,10 @@ ShardSpec ParseShard(const std::string& text);  // "K/N"
 std::string SweepPointInstallation(const std::filesystem::path& base_file, const SweepGrid& grid,
                                    std::size_t point_index);
 
+// InputError unless every point of the grid makes a valid installation (what
+// RunSweep checks of its shard's points before it runs any).
+void CheckSweepGrid(const std::filesystem::path& base_file, const SweepGrid& grid);
+
 // Runs this shard's points; writes DIR/shard-K-of-N.csv (or DIR/sweep.csv when
 // N = 1). Stage results are shared between points through DIR/cache.
 std::filesystem::path RunSweep(const std::filesystem::path& base_file, const SweepGrid& grid, const ShardSpec& shard,

@@ -179,7 +179,7 @@ std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
 
 namespace {
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
-                     const std::vector<int>& ids, const std::vector<double>& speeds);
+                     const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format);
 }  // namespace
 
 RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& options, const Log& log) {
@@ -196,6 +196,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
     if (own_speeds)
       if (const std::string warning = CheckRopeSpeed(v, "--speeds"); !warning.empty()) log.Warning(warning);
   CheckStageInputs(installation);
+  const TimeseriesFormat timeseries_format = ParseTimeseriesFormat(options.timeseries_format);
 
   const fs::path& out = options.out_dir;
   fs::create_directories(out);
@@ -211,7 +212,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   fs::remove(out / "summary.csv");
   fs::remove_all(out / "report");
   try {
-    RunOutcome outcome = RunStages(installation, options, log, ids, speeds);
+    RunOutcome outcome = RunStages(installation, options, log, ids, speeds, timeseries_format);
     fs::remove(marker);
     return outcome;
   } catch (const std::exception& e) {
@@ -222,7 +223,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
 
 namespace {
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
-                     const std::vector<int>& ids, const std::vector<double>& speeds) {
+                     const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path& out = options.out_dir;
   RunOutcome outcome;
@@ -272,6 +273,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
       job.options.speed_m_per_s = v;
       job.options.write_plots = v == plotted_speed;
       job.options.full_timeseries = options.full_timeseries;
+      job.options.timeseries_format = format;
       job.options.plotter = &plotter;
       job.options.liner_table = out / "fit-liner" / "liner_moment.csv";
       job.options.hold_down_table = out / "combine" / "hold_down_ring.csv";
@@ -294,7 +296,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
       try {
         const Job& job = jobs[i];
         input_hashes[i] = SimulateStageInputHash(installation, job.options);
-        simulate_outcomes[i] = RunStage("simulate/" + job.name, job.dir, input_hashes[i], context,
+        simulate_outcomes[i] = RunStage("simulate/" + job.name, job.dir, SimulateStageKey(input_hashes[i], job.options.timeseries_format), context,
                                         [&](const fs::path& dir) { RunSimulateStage(installation, job.options, dir, log); });
       } catch (...) {
         failures[i] = std::current_exception();

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every system package simchair needs, from Debian 12's archive.
 # Run as root (or with sudo). Idempotent: apt-get skips what is present.
+# Non-interactive; Debian's slurm and munge packages start no daemon here
+# (scripts/slurm-local.sh starts a one-node cluster for CI and by hand).
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -14,6 +16,8 @@ PACKAGES=(
   calculix-ccx gnuplot-nox
   libsimbody-dev
   python3-vtk9
+  libmatio-dev zlib1g-dev python3-h5py
+  munge slurmctld slurmd slurm-client
   chromium
 )
 export DEBIAN_FRONTEND=noninteractive

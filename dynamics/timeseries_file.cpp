@@ -1,0 +1,41 @@
+#include "dynamics/timeseries_file.h"
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/gzip.h"
+#include "dynamics/mat_table_writer.h"
+
+namespace simchair {
+
+TimeseriesFormat ParseTimeseriesFormat(const std::string& text, const std::string& option) {
+  if (text == "csv") return TimeseriesFormat::kCsv;
+  if (text == "csv.gz") return TimeseriesFormat::kCsvGz;
+  if (text == "mat") return TimeseriesFormat::kMat;
+  throw InputError(option + ": got '" + text + "', expected csv, csv.gz or mat");
+}
+
+std::string TimeseriesFormatName(TimeseriesFormat format) {
+  switch (format) {
+    case TimeseriesFormat::kCsv: return "csv";
+    case TimeseriesFormat::kCsvGz: return "csv.gz";
+    case TimeseriesFormat::kMat: return "mat";
+  }
+  return "?";
+}
+
+std::string TimeseriesFileName(TimeseriesFormat format) { return "timeseries." + TimeseriesFormatName(format); }
+
+std::filesystem::path WriteTimeseriesFile(const std::filesystem::path& dir, const SpringTable& table,
+                                          TimeseriesFormat format, int significant_digits) {
+  const std::filesystem::path file = dir / TimeseriesFileName(format);
+  switch (format) {
+    case TimeseriesFormat::kCsv: WriteSpringTable(file, table, significant_digits); break;
+    case TimeseriesFormat::kCsvGz:
+      WriteFileAtomically(file, GzipCompress(FormatSpringTable(table, significant_digits)));
+      break;
+    case TimeseriesFormat::kMat: WriteMatTable(file, table); break;
+  }
+  return file;
+}
+
+}  // namespace simchair
