@@ -1,7 +1,9 @@
 # One GoogleTest executable per file tests/<layer>/<name>_test.cpp, linked to
 # that layer's library. Labels: the layer's name; files named *_regression_test
 # or *_peer_test (CalculiX and Simbody comparisons) are also labelled "slow"
-# (peer tests "peer" too), so `ctest -LE slow` is the quick subset.
+# (peer tests "peer" too), so `ctest -LE slow` is the quick subset; files named
+# *_slurm_test submit jobs to a Slurm cluster (labels "slurm" and "slow"; they
+# skip, saying why, where sbatch is absent or no cluster answers).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # OFF builds only the quick subset's programs: the sanitizer build of CI runs
@@ -16,7 +18,7 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
   set(pch_target "")
   foreach(test_source ${tests})
     get_filename_component(name ${test_source} NAME_WE)
-    if(NOT SIMCHAIR_BUILD_SLOW_TESTS AND name MATCHES "_(regression|peer)_test$")
+    if(NOT SIMCHAIR_BUILD_SLOW_TESTS AND name MATCHES "_(regression|peer|slurm)_test$")
       continue()
     endif()
     set(target ${layer}_${name})
@@ -42,12 +44,19 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
     if(name MATCHES "_peer_test$")
       list(APPEND labels slow peer)
     endif()
-    if(name MATCHES "_(regression|peer)_test$")
+    if(name MATCHES "_slurm_test$")
+      list(APPEND labels slurm slow)
+    endif()
+    if(name MATCHES "_(regression|peer|slurm)_test$")
       # One ctest entry for the whole program: its fixtures share one
       # expensive run (SetUpTestSuite) instead of repeating it per case.
       # (Also: gtest_discover_tests' PROPERTIES would split the label list.)
       add_test(NAME ${target} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(${target} PROPERTIES LABELS "${labels}" TIMEOUT 1200)
+      if(name MATCHES "_slurm_test$")
+        # No cluster here: the program says so on one line and ctest shows it skipped.
+        set_tests_properties(${target} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[slurm\\] skipped: ")
+      endif()
     else()
       gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
