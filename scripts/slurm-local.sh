@@ -31,20 +31,31 @@ log() { echo "slurm-local: $*"; }
 
 pid_alive() { [ -f "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
 
-stop_pid() {  # stop_pid NAME: TERM, up to 10 s, then KILL
-  local file="$dir/$1.pid" pid
-  [ -f "$file" ] || return 0
-  pid=$(cat "$file")
-  if kill -0 "$pid" 2>/dev/null; then
+stop_pids() {  # stop_pids NAME...: TERM to each at once, up to 10 s for all, then KILL
+  local name pid file pids=()
+  for name in "$@"; do
+    file="$dir/$name.pid"
+    [ -f "$file" ] || continue
+    pid=$(cat "$file")
+    rm -f "$file"
+    kill -0 "$pid" 2>/dev/null || continue
     kill -TERM "$pid" 2>/dev/null || true
-    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    if kill -0 "$pid" 2>/dev/null; then
-      log "$1 (pid $pid) did not stop on TERM in 10 s; KILL"
-      kill -KILL "$pid" 2>/dev/null || true
+    pids+=("$name:$pid")
+  done
+  local started=$SECONDS entry alive
+  for _ in $(seq 1 100); do
+    alive=0
+    for entry in "${pids[@]}"; do kill -0 "${entry#*:}" 2>/dev/null && alive=1; done
+    [ "$alive" -eq 0 ] && break
+    sleep 0.1
+  done
+  for entry in "${pids[@]}"; do
+    if kill -0 "${entry#*:}" 2>/dev/null; then
+      log "${entry%%:*} (pid ${entry#*:}) did not stop on TERM in 10 s; KILL"
+      kill -KILL "${entry#*:}" 2>/dev/null || true
     fi
-    log "stopped $1 (pid $pid)"
-  fi
-  rm -f "$file"
+    log "stopped ${entry%%:*} (pid ${entry#*:}) in $((SECONDS - started)) s"
+  done
 }
 
 show_logs() {
@@ -67,9 +78,8 @@ stop_all() {
       for _ in $(seq 1 100); do [ -z "$(squeue -h -o %A 2>/dev/null)" ] && break; sleep 0.1; done
     fi
   fi
-  stop_pid slurmd
-  stop_pid slurmctld
-  stop_pid munged
+  stop_pids slurmd slurmctld
+  stop_pids munged  # last: the other two authenticate through it until they end
   rm -rf "$dir/state" "$dir/spool"
 }
 
