@@ -5,6 +5,7 @@
 
 #include <cctype>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 #include <system_error>
@@ -74,6 +75,11 @@ void WriteMatTable(const fs::path& file, const SpringTable& table) {
       {"producer", table.metadata.producer}, {"version", table.metadata.version},
       {"input_hash", table.metadata.input_hash}, {"rows", std::to_string(table.values.rows())}};
   for (const auto& [key, value] : table.metadata.entries) metadata.emplace_back(MatVariableName(key), value);
+  // `simchair run` writes its passages on threads: matio makes no promise of
+  // thread safety (Debian's HDF5 under it is built thread-safe), so one file
+  // at a time; a file takes milliseconds.
+  static std::mutex matio;
+  const std::lock_guard<std::mutex> lock(matio);
   try {
     const std::unique_ptr<mat_t, MatFileCloser> mat(
         Mat_CreateVer(temporary.c_str(), "MATLAB 7.3 MAT-file, written by simchair", MAT_FT_MAT73));
