@@ -16,7 +16,7 @@ PACKAGES=(
   calculix-ccx gnuplot-nox
   libsimbody-dev
   python3-vtk9
-  libmatio-dev zlib1g-dev python3-h5py
+  libmatio-dev python3-h5py
   munge slurmctld slurmd slurm-client
   chromium
 )

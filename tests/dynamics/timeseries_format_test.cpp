@@ -2,8 +2,9 @@
 // read back by a reader that is not ours and compared with timeseries.csv.
 //   csv.gz: zcat (GNU gzip, not zlib) gives timeseries.csv byte for byte.
 //   mat:    h5py (tests/tools/read_mat_with_h5py.py) reads the full doubles;
-//           each equals the csv's value at its 9 significant digits to within
-//           half a unit of the 9th digit: |mat - csv| <= 5e-9 |csv|.
+//           each equals the csv's value at its kTimeseriesSignificantDigits
+//           (6) digits to within half a unit of the last digit:
+//           |mat - csv| <= 0.5 10^(1-digits) |csv|.
 #include "dynamics/timeseries_file.h"
 
 #include <gtest/gtest.h>
@@ -148,7 +149,9 @@ TEST_F(TimeseriesFormatTest, MatReadByH5pyEqualsTheCsv) {
       {"phi_dot_rad_s", "rad/s"}, {"phi_ddot_rad_s2", "rad/s^2"}, {"C_x_N", "N"}, {"MC_y_Nm", "N*m"},
       {"energy_J", "J"},     {"hold_down_contact", "1"}, {"guide_ring_depth_m", "m"}};
   for (const auto& [name, u] : expected) EXPECT_EQ(unit.at(name), u) << name;
-  // The numbers: full doubles against the csv's 9 significant digits.
+  // The numbers: full doubles against the csv's rounded ones (half a unit of
+  // the last digit, relative; 1e-12 of it for the decimal-to-binary step).
+  const double half_unit = 0.5 * std::pow(10.0, 1 - kTimeseriesSignificantDigits) * (1.0 + 1e-12);
   const std::size_t rows = std::stoul(csv.metadata.at("rows"));
   std::size_t compared = 0, differing = 0;
   for (const std::string& name : csv.names) {
@@ -159,7 +162,7 @@ TEST_F(TimeseriesFormatTest, MatReadByH5pyEqualsTheCsv) {
     for (std::size_t r = 0; r < rows; ++r) {
       ++compared;
       if (x[r] != y[r]) ++differing;
-      EXPECT_LE(std::abs(x[r] - y[r]), 5e-9 * std::abs(y[r])) << name << " row " << r << ": mat " << x[r] << ", csv " << y[r];
+      EXPECT_LE(std::abs(x[r] - y[r]), half_unit * std::abs(y[r])) << name << " row " << r << ": mat " << x[r] << ", csv " << y[r];
     }
   }
   EXPECT_GT(compared, 1000u);
