@@ -4,8 +4,14 @@
 
 #include <sys/wait.h>
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -39,6 +45,24 @@ inline CommandResult RunShell(const std::string& command) {
 
 inline CommandResult RunSimchair(const std::string& arguments) {
   return RunShell(Concat("'", SIMCHAIR_BINARY, "' ", arguments));
+}
+
+// The whole file as text ("" when it cannot be read: the caller's
+// expectation on the content says what is missing).
+inline std::string ReadTextFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// An empty directory for the running test alone: TMPDIR/PREFIX_PID_TESTNAME,
+// so that tests run in parallel by ctest never share one.
+inline std::filesystem::path FreshTestDirectory(const std::string& prefix) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      Concat(prefix, "_", ::getpid(), "_", ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 inline std::string SourcePath(const std::string& relative) { return Concat(SIMCHAIR_SOURCE_DIR, "/", relative); }

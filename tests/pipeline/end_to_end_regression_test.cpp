@@ -26,13 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
+using testing::ReadTextFile;
 using testing::RunSimchair;
 using testing::WriteCoarseInstallation;
-
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // Stages that ran (not reused) according to the run's log lines "stage X: ran".
 std::set<std::string> StagesRun(const std::string& output) {
@@ -76,8 +72,8 @@ TEST_F(EndToEnd, EveryStageWritesItsFiles) {
       EXPECT_TRUE(fs::is_regular_file(run / "section_cycles.csv")) << run;
     }
   EXPECT_THAT(first_.output, HasSubstr("report: "));
-  EXPECT_THAT(ReadText(out / "report" / "index.html"), HasSubstr("<table id=\"damage\">"));
-  EXPECT_THAT(ReadText(out / "summary.csv"), HasSubstr(",damage_per_passage\n"));
+  EXPECT_THAT(ReadTextFile(out / "report" / "index.html"), HasSubstr("<table id=\"damage\">"));
+  EXPECT_THAT(ReadTextFile(out / "summary.csv"), HasSubstr(",damage_per_passage\n"));
 }
 
 TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
@@ -121,7 +117,7 @@ TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
   }
   // No number in summary.csv carries more than 7 significant digits.
   std::string text;  // the data rows (the metadata holds a hex hash)
-  std::istringstream lines(ReadText(root_ / "out" / "summary.csv"));
+  std::istringstream lines(ReadTextFile(root_ / "out" / "summary.csv"));
   for (std::string line; std::getline(lines, line);)
     if (!line.empty() && line[0] != '#') text += line + "\n";
   static const std::regex long_number(R"([0-9]\.?[0-9]{7,})");
@@ -135,7 +131,7 @@ TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
 TEST_F(EndToEnd, ReportTableEqualsSummaryCsv) {
   ASSERT_EQ(first_.exit_code, 0) << first_.output;
   const std::vector<SummaryRow> rows = ReadSummaryTable(root_ / "out" / "summary.csv");
-  const std::string html = ReadText(root_ / "out" / "report" / "index.html");
+  const std::string html = ReadTextFile(root_ / "out" / "report" / "index.html");
   EXPECT_THAT(html, Not(HasSubstr("http://")));  // self-contained
   EXPECT_THAT(html, Not(HasSubstr("https://")));
   EXPECT_THAT(html, HasSubstr("class=\"worst\""));
@@ -219,8 +215,8 @@ TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
   EXPECT_THAT(result.output, HasSubstr("fatigue: stage skipped: the spectrum's load case 1 at 2.6 m/s was not "
                                        "simulated in this run (speeds 2.2 m/s)"));
   EXPECT_FALSE(fs::exists(dir / "out" / "fatigue"));
-  EXPECT_THAT(ReadText(dir / "out" / "summary.csv"), Not(HasSubstr("damage_per_passage")));
-  EXPECT_THAT(ReadText(dir / "out" / "report" / "index.html"), Not(HasSubstr("<table id=\"damage\">")));
+  EXPECT_THAT(ReadTextFile(dir / "out" / "summary.csv"), Not(HasSubstr("damage_per_passage")));
+  EXPECT_THAT(ReadTextFile(dir / "out" / "report" / "index.html"), Not(HasSubstr("<table id=\"damage\">")));
 }
 
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
@@ -272,7 +268,7 @@ TEST_F(EndToEnd, ForceRerunsAllAndJobsDoNotChangeResults) {
     for (std::size_t p = 0; p < a[r].peaks.size(); ++p) EXPECT_EQ(a[r].peaks[p].value, b[r].peaks[p].value);
   // Issue 15: summary.csv's input_hash followed each summary.json's
   // compute_time_s, so two correct runs never matched byte for byte.
-  EXPECT_EQ(ReadText(root_ / "out" / "summary.csv"), ReadText(serial / "summary.csv"));
+  EXPECT_EQ(ReadTextFile(root_ / "out" / "summary.csv"), ReadTextFile(serial / "summary.csv"));
   EXPECT_FALSE(fs::exists(serial / "run-incomplete.txt"));
 }
 

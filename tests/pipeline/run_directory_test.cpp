@@ -40,10 +40,7 @@ const std::pair<std::string, std::string> kBowTie = {
 class RunDirectory : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / Concat("simchair_run_dir_", ::getpid(), "_",
-                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = testing::FreshTestDirectory("simchair_run_dir");
   }
   void TearDown() override { fs::remove_all(root_); }
 

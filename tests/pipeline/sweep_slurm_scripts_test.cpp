@@ -20,21 +20,15 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Concat;
 using testing::RunShell;
+using testing::ReadTextFile;
 using testing::RunSimchair;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 class SweepSlurmScripts : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / Concat("simchair_sweep_slurm_scripts_", ::getpid(), "_",
-                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
+    root_ = testing::FreshTestDirectory("simchair_sweep_slurm_scripts");
     file_ = testing::WriteCoarseInstallation(root_ / "design");
     grid_ = root_ / "grid.toml";
     std::ofstream(grid_) << "[grid]\n\"guide_ring.steel.feet\" = [12, 16]\n\"rope.speeds\" = [2.2, 2.6]\n"
@@ -54,7 +48,7 @@ TEST_F(SweepSlurmScripts, WritesTheArrayAndMergeScriptsWithTheOptions) {
   const fs::path array = root_ / "sweep/slurm/sweep-array.sh", merge = root_ / "sweep/slurm/sweep-merge.sh";
   EXPECT_THAT(r.output, HasSubstr("array script: " + array.string() + " (4 tasks)"));
   EXPECT_THAT(r.output, HasSubstr("sbatch --dependency=afterok:$A " + merge.string()));
-  const std::string a = Slurp(array), m = Slurp(merge);
+  const std::string a = ReadTextFile(array), m = ReadTextFile(merge);
   EXPECT_EQ(a.rfind("#!/bin/bash\n", 0), 0u);
   for (const std::string& line :
        {std::string("#SBATCH --array=1-4\n"), std::string("#SBATCH --partition=short\n"),
@@ -77,9 +71,9 @@ TEST_F(SweepSlurmScripts, WritesTheArrayAndMergeScriptsWithTheOptions) {
   // Fewer tasks than points: the partition and time default.
   const auto fewer = RunSimchair(Sweep("--slurm --shards 3"));
   ASSERT_EQ(fewer.exit_code, 0) << fewer.output;
-  EXPECT_THAT(Slurp(array), HasSubstr("#SBATCH --array=1-3\n"));
-  EXPECT_THAT(Slurp(array), HasSubstr("#SBATCH --time=01:00:00\n"));
-  EXPECT_THAT(Slurp(array), Not(HasSubstr("--partition")));
+  EXPECT_THAT(ReadTextFile(array), HasSubstr("#SBATCH --array=1-3\n"));
+  EXPECT_THAT(ReadTextFile(array), HasSubstr("#SBATCH --time=01:00:00\n"));
+  EXPECT_THAT(ReadTextFile(array), Not(HasSubstr("--partition")));
 }
 
 TEST_F(SweepSlurmScripts, RefusesBadOptionsNamingOptionAndValue) {
@@ -118,7 +112,7 @@ TEST_F(SweepSlurmScripts, SubmitRunsSbatchForTheArrayThenTheMergeAfterIt) {
   const auto r = RunShell(Concat(path, "'", SIMCHAIR_BINARY, "' ", Sweep("--slurm --submit")));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("submitted: array job 41 (4 tasks), merge job 42 (afterok:41)"));
-  const std::string log = Slurp(root_ / "sbatch.log");
+  const std::string log = ReadTextFile(root_ / "sbatch.log");
   EXPECT_EQ(log, Concat("--parsable ", (root_ / "sweep/slurm/sweep-array.sh").string(), "\n",  // "$*": unquoted
                         "--parsable --dependency=afterok:41 ", (root_ / "sweep/slurm/sweep-merge.sh").string(), "\n"));
   // An sbatch that refuses: its message, exit 2.

@@ -37,17 +37,13 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Concat;
 using testing::RunShell;
+using testing::ReadTextFile;
 using testing::RunSimchair;
 using ::testing::HasSubstr;
 
 std::string Trim(std::string s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
   return s;
-}
-
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // "task 1: JobId=5 JobState=COMPLETED Reason=None ExitCode=0:0" per job of
@@ -168,11 +164,11 @@ TEST_F(SweepOnSlurm, MergedJobArrayEqualsTheUnshardedSweepRowForRow) {
   Say("$ " + merge_command.substr(12) + "  -> merge job " + merge_id + ", exit " + std::to_string(merge.exit_code));
   for (const std::string& state : JobStates(array)) Say("array job " + array + " " + state);
   for (const std::string& state : JobStates(merge_id)) Say("merge " + state);
-  ASSERT_EQ(merge.exit_code, 0) << merge.output << Slurp(dir / "slurm/merge.log");
+  ASSERT_EQ(merge.exit_code, 0) << merge.output << ReadTextFile(dir / "slurm/merge.log");
   for (const std::string& state : JobStates(array)) EXPECT_THAT(state, HasSubstr("JobState=COMPLETED"));
   EXPECT_TRUE(fs::exists(dir / "shard-1-of-2.csv") && fs::exists(dir / "shard-2-of-2.csv"));
   for (const char* log : {"slurm/shard-1-of-2.log", "slurm/shard-2-of-2.log"})
-    EXPECT_THAT(Slurp(dir / log), ::testing::Not(HasSubstr("error"))) << log;  // --quiet: warnings at most
+    EXPECT_THAT(ReadTextFile(dir / log), ::testing::Not(HasSubstr("error"))) << log;  // --quiet: warnings at most
 
   TableReadOptions options;
   options.layout = TableLayout::kFree;
@@ -230,9 +226,9 @@ TEST_F(SweepOnSlurm, AFailedArrayTaskMakesTheMergeRefuseNamingTheMissingShard) {
   EXPECT_THAT(states[1], ::testing::StartsWith("task 2: "));
   EXPECT_THAT(states[1], HasSubstr("JobState=FAILED"));
   EXPECT_THAT(states[1], HasSubstr("ExitCode=2:0"));  // simchair's exit status for bad input
-  EXPECT_THAT(Slurp(dir / "slurm/shard-2-of-2.log"), HasSubstr("point-1: cannot create directory"));
+  EXPECT_THAT(ReadTextFile(dir / "slurm/shard-2-of-2.log"), HasSubstr("point-1: cannot create directory"));
   // ... and the merge run anyway refuses, naming the missing shard.
-  const std::string log = Slurp(dir / "slurm/merge.log");
+  const std::string log = ReadTextFile(dir / "slurm/merge.log");
   const std::vector<std::string> merge_states = JobStates(anyway_id);
   for (const std::string& state : merge_states) Say("merge (afterany) " + state);
   Say("merge.log: " + Trim(log));

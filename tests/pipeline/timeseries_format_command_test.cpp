@@ -23,10 +23,7 @@ using ::testing::HasSubstr;
 class TimeseriesFormatCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / Concat("simchair_timeseries_format_command_", ::getpid(), "_",
-                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = testing::FreshTestDirectory("simchair_timeseries_format_command");
   }
   void TearDown() override { fs::remove_all(root_); }
   std::string Simulate(const fs::path& out, const std::string& format) const {
