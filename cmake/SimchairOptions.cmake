@@ -16,11 +16,27 @@ if(SIMCHAIR_FUZZ)
   # Coverage instrumentation for the libraries the fuzzers drive.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen allocates through its own offset ("handmade") aligned malloc when it
+  # sees __SANITIZE_ADDRESS__, plain malloc otherwise. Debian's libceres.a is
+  # compiled without the sanitizer, and the linker keeps one copy of each
+  # inline Eigen template: a matrix allocated by our copy and freed by Ceres's
+  # (Covariance::GetCovarianceMatrix in LinerMomentFit) is a bad free. glibc's
+  # and ASan's malloc are 16-byte aligned, Eigen's default alignment without
+  # AVX, so both sides can use plain malloc.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 if(SIMCHAIR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen allocates through its own offset ("handmade") aligned malloc when it
+  # sees __SANITIZE_ADDRESS__, plain malloc otherwise. Debian's libceres.a is
+  # compiled without the sanitizer, and the linker keeps one copy of each
+  # inline Eigen template: a matrix allocated by our copy and freed by Ceres's
+  # (Covariance::GetCovarianceMatrix in LinerMomentFit) is a bad free. glibc's
+  # and ASan's malloc are 16-byte aligned, Eigen's default alignment without
+  # AVX, so both sides can use plain malloc.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12-14 with -fsanitize=address at -O1 warn "may be used uninitialized"
     # inside libstdc++'s <regex> for any std::regex (GCC bug 105616; GoogleMock
