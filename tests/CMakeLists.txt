@@ -1,5 +1,5 @@
-# One GoogleTest executable per file tests/<layer>/<name>_test.cpp, linked to
-# that layer's library. Labels: the layer's name; files named *_regression_test
+# GoogleTest programs in tests/<layer>/, linked to that layer's library (the
+# layout below). Labels: the layer's name; files named *_regression_test
 # or *_peer_test (CalculiX and Simbody comparisons) are also labelled "slow"
 # (peer tests "peer" too), so `ctest -LE slow` is the quick subset; files named
 # *_slurm_test submit jobs to a Slurm cluster (labels "slurm" and "slow"; they
@@ -10,23 +10,47 @@ include(GoogleTest)
 # `-LE slow` alone, and the regression and peer programs are a third of its
 # compile time.
 option(SIMCHAIR_BUILD_SLOW_TESTS "Build the regression and peer test programs (labelled slow)" ON)
-# Precompiled GoogleTest + Eigen headers, built once per layer and reused by
-# that layer's test programs (same flags within a layer): CI builds everything
-# twice on two cores, and these headers dominate each test's compile time.
+# Each layer's quick tests (every *_test.cpp not named *_regression_test,
+# *_peer_test or *_slurm_test) are one program, <layer>_tests, compiled as a
+# unity build (batches of 8 files, as the libraries; SIMCHAIR_UNITY_BUILD)
+# with GoogleTest and Eigen precompiled: CI builds everything twice on two
+# cores, and one program per file spent most of that compiling the same
+# headers and linking the same libraries 50 times. ctest still lists and runs
+# every test case on its own (gtest_discover_tests), so a crash or a sanitizer
+# abort stops one case, not the layer. The files of a layer therefore may not
+# define the same name in their anonymous namespaces.
+# Each slow program stays one file, one program and one ctest entry: its
+# fixtures share one expensive run (SetUpTestSuite) instead of repeating it
+# per case (and gtest_discover_tests' PROPERTIES would split the label list).
+function(simchair_test_program target layer)
+  target_link_libraries(${target} PRIVATE simchair_${layer} GTest::gtest_main GTest::gmock simchair_warnings)
+  target_compile_definitions(${target} PRIVATE
+    SIMCHAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SIMCHAIR_BINARY="$<TARGET_FILE:simchair>")
+  if(layer STREQUAL "core")
+    target_link_libraries(${target} PRIVATE ZLIB::ZLIB)  # vtk_writer_test decodes the compressed arrays
+  endif()
+  if(layer STREQUAL "pipeline")
+    add_dependencies(${target} simchair)  # the pipeline tests run the executable
+  endif()
+endfunction()
+
 foreach(layer core meshes fe characteristics dynamics pipeline peers)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  set(quick_sources "")
   set(pch_target "")
   foreach(test_source ${tests})
     get_filename_component(name ${test_source} NAME_WE)
-    if(NOT SIMCHAIR_BUILD_SLOW_TESTS AND name MATCHES "_(regression|peer|slurm)_test$")
+    if(NOT name MATCHES "_(regression|peer|slurm)_test$")
+      list(APPEND quick_sources ${test_source})
+      continue()
+    endif()
+    if(NOT SIMCHAIR_BUILD_SLOW_TESTS)
       continue()
     endif()
     set(target ${layer}_${name})
     add_executable(${target} ${test_source})
-    target_link_libraries(${target} PRIVATE simchair_${layer} GTest::gtest_main GTest::gmock simchair_warnings)
-    target_compile_definitions(${target} PRIVATE
-      SIMCHAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      SIMCHAIR_BINARY="$<TARGET_FILE:simchair>")
+    simchair_test_program(${target} ${layer})
     if(pch_target)
       target_precompile_headers(${target} REUSE_FROM ${pch_target})
     else()
@@ -34,45 +58,38 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
                                 <string> <vector>)
       set(pch_target ${target})
     endif()
-    if(layer STREQUAL "core")
-      target_link_libraries(${target} PRIVATE ZLIB::ZLIB)  # vtk_writer_test decodes the compressed arrays
-    endif()
-    if(layer STREQUAL "pipeline")
-      add_dependencies(${target} simchair)  # elsewhere the full build provides it
-    endif()
-    set(labels ${layer})
-    if(name MATCHES "_regression_test$")
-      list(APPEND labels slow)
-    endif()
+    set(labels ${layer} slow)
     if(name MATCHES "_peer_test$")
-      list(APPEND labels slow peer)
+      list(APPEND labels peer)
     endif()
     if(name MATCHES "_slurm_test$")
-      list(APPEND labels slurm slow)
+      list(APPEND labels slurm)
     endif()
-    if(name MATCHES "_(regression|peer|slurm)_test$")
-      # One ctest entry for the whole program: its fixtures share one
-      # expensive run (SetUpTestSuite) instead of repeating it per case.
-      # (Also: gtest_discover_tests' PROPERTIES would split the label list.)
-      add_test(NAME ${target} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      # COST: on a fresh machine (no ctest cost data yet) the long programs
-      # start first, so that `ctest -j2` fills the other core with the quick
-      # tests instead of ending on one long CalculiX run.
-      set(cost 100)
-      if(name MATCHES "rubber_cushion_calculix")
-        set(cost 2000)  # the longest of all: about 4 min of one core
-      elseif(name MATCHES "calculix")
-        set(cost 1000)
-      endif()
-      set_tests_properties(${target} PROPERTIES LABELS "${labels}" TIMEOUT 1200 COST ${cost})
-      if(name MATCHES "_slurm_test$")
-        # No cluster here: the program says so on one line and ctest shows it skipped.
-        set_tests_properties(${target} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[slurm\\] skipped: ")
-      endif()
-    else()
-      gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-        PROPERTIES LABELS "${labels}" TIMEOUT 900)
+    add_test(NAME ${target} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # COST: on a fresh machine (no ctest cost data yet) the long programs
+    # start first, so that `ctest -j2` fills the other core with the quick
+    # tests instead of ending on one long CalculiX run.
+    set(cost 100)
+    if(name MATCHES "rubber_cushion_calculix")
+      set(cost 2000)  # the longest of all: about 4 min of one core
+    elseif(name MATCHES "calculix")
+      set(cost 1000)
+    endif()
+    set_tests_properties(${target} PROPERTIES LABELS "${labels}" TIMEOUT 1200 COST ${cost})
+    if(name MATCHES "_slurm_test$")
+      # No cluster here: the program says so on one line and ctest shows it skipped.
+      set_tests_properties(${target} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[slurm\\] skipped: ")
     endif()
   endforeach()
+  if(quick_sources)
+    set(target ${layer}_tests)
+    add_executable(${target} ${quick_sources})
+    simchair_test_program(${target} ${layer})
+    target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense> <filesystem>
+                              <string> <vector>)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ${SIMCHAIR_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      PROPERTIES LABELS "${layer}" TIMEOUT 900)
+  endif()
 endforeach()

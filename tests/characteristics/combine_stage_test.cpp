@@ -15,7 +15,7 @@
 #include "fe/ring_stage.h"
 #include "fe/rubber_stage.h"
 
-namespace simchair {
+namespace simchair::combine_stage_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -259,4 +259,4 @@ TEST(CombineStage, InputHashFollowsWhatCombineReads) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::combine_stage_test

@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::fatigue_damage_test {
 namespace {
 
 constexpr double kMPa = 1e6;
@@ -93,4 +93,4 @@ TEST(FatigueDamage, NonPositiveOrRisingCurvesAreRejected) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::fatigue_damage_test

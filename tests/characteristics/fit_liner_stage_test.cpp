@@ -13,7 +13,7 @@
 #include "core/error.h"
 #include "core/spring_table.h"
 
-namespace simchair {
+namespace simchair::fit_liner_stage_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -133,4 +133,4 @@ TEST(FitLinerStage, BadDataWritesNothing) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::fit_liner_stage_test

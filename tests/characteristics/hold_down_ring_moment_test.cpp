@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::hold_down_ring_moment_test {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -69,4 +69,4 @@ TEST(HoldDownRingMoment, BadTables) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::hold_down_ring_moment_test

@@ -5,15 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
-namespace simchair {
+namespace simchair::liner_moment_equation_test {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 PullTestGeometry Bundled() {
-  return ReadPullTestGeometry(std::string(SIMCHAIR_SOURCE_DIR) + "/data/reference/pulltest/pulltest-geometry.toml");
+  static const std::filesystem::path file{SIMCHAIR_SOURCE_DIR "/data/reference/pulltest/pulltest-geometry.toml"};
+  return ReadPullTestGeometry(file);
 }
 
 TEST(LinerMomentEquation, MatchesAnIndependentEvaluation) {
@@ -65,4 +67,4 @@ TEST(LinerMomentEquation, IsAffineInThePull) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::liner_moment_equation_test

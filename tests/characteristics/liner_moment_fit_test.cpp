@@ -14,7 +14,7 @@
 #include "characteristics/pulltest_data.h"
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::liner_moment_fit_test {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -241,4 +241,4 @@ TEST(LinerMomentFit, NonConvergenceIsASolverErrorThatSaysSo) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::liner_moment_fit_test

@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::pulltest_data_test {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -167,4 +167,4 @@ TEST(PullTestData, GeometryErrors) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::pulltest_data_test

@@ -12,7 +12,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::rainflow_count_test {
 namespace {
 
 std::map<double, double> CountByRange(const std::vector<RainflowCycle>& cycles) {
@@ -174,4 +174,4 @@ TEST(RainflowCount, HistogramBinsRangesUpToTheLargest) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::rainflow_count_test

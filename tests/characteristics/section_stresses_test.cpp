@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::section_stresses_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -147,4 +147,4 @@ TEST(SectionStresses, UnknownOrInconsistentDesignationsAreRejected) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::section_stresses_test

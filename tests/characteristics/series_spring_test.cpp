@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::series_spring_test {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -170,4 +170,4 @@ TEST(SeriesSpring, Errors) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::series_spring_test

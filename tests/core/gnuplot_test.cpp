@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-namespace simchair {
+namespace simchair::gnuplot_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -153,4 +153,4 @@ TEST(Gnuplot, WithoutGnuplotThePlotIsSkippedWithAWarning) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::gnuplot_test

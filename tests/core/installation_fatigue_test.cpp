@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/installation.h"
 
-namespace simchair {
+namespace simchair::installation_fatigue_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -157,4 +157,4 @@ TEST(InstallationFatigue, FatigueWithoutASectionIsAnError) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::installation_fatigue_test

@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::installation_test {
 namespace {
 
 using ::testing::AllOf;
@@ -270,4 +270,4 @@ TEST(InstallationErrors, LoadCaseLookupNamesTheIds) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::installation_test

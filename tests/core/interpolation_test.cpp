@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::interpolation_test {
 namespace {
 
 Eigen::VectorXd Grid(double a, double b, int n) { return Eigen::VectorXd::LinSpaced(n, a, b); }
@@ -109,4 +109,4 @@ TEST(TabulatedSurface, BilinearExactOnBilinearData) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::interpolation_test

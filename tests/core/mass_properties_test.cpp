@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-namespace simchair {
+namespace simchair::mass_properties_test {
 namespace {
 
 constexpr double kTight = 1e-12;
@@ -108,4 +108,4 @@ TEST(MassProperties, StaticPoseOfSymmetricAndOffsetLoads) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::mass_properties_test

@@ -11,7 +11,7 @@
 #include <random>
 #include <set>
 
-namespace simchair {
+namespace simchair::plot_decimation_test {
 namespace {
 
 TEST(PlotDecimation, KeepsEveryRunsExtremesAndBothEnds) {
@@ -60,4 +60,4 @@ TEST(PlotDecimation, ShortSeriesAreKeptWhole) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::plot_decimation_test

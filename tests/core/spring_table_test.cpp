@@ -14,7 +14,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::spring_table_test {
 namespace {
 
 using ::testing::AllOf;
@@ -87,9 +87,9 @@ TEST(SpringTable, WriterRefusesNonFiniteValues) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::spring_table_test
 
-namespace simchair {
+namespace simchair::spring_table_test {
 namespace {
 // Found by the spring-table fuzzer: a one-column grid table read past its row.
 TEST(SpringTable, GridWithTooFewColumnsIsAnErrorNotAnOverflow) {
@@ -98,9 +98,9 @@ TEST(SpringTable, GridWithTooFewColumnsIsAnErrorNotAnOverflow) {
   EXPECT_THAT(ErrorOf("a_m\n0\n0\n", grid), HasSubstr("two argument columns"));
 }
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::spring_table_test
 
-namespace simchair {
+namespace simchair::spring_table_test {
 namespace {
 // FormatSpringTable(table, significant_digits): fewer digits for time series;
 // the default stays the bit-exact shortest round trip.
@@ -191,4 +191,4 @@ TEST(SpringTable, SignificantDigitsBoundTheRelativeError) {
   EXPECT_THROW(FormatSpringTable(table, -1), std::logic_error);
 }
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::spring_table_test

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace simchair {
+namespace simchair::vtk_writer_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -180,4 +180,4 @@ TEST(VtkWriter, AFieldOfTheWrongLengthIsAnErrorAndWritesNothing) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::vtk_writer_test

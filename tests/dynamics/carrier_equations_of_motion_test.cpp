@@ -13,7 +13,7 @@
 #include "dynamics/passage_integrator.h"
 #include "dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::carrier_equations_of_motion_test {
 namespace {
 
 using testing::AsymmetricModel;
@@ -275,4 +275,4 @@ TEST(EquationsOfMotion, VelocityTermsMatchLagrangeByFiniteDifferences) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::carrier_equations_of_motion_test

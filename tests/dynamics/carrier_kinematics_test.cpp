@@ -10,7 +10,7 @@
 #include "dynamics/bull_wheel_path.h"
 #include "dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::carrier_kinematics_test {
 namespace {
 
 using testing::AsymmetricModel;
@@ -280,4 +280,4 @@ TEST(CarrierKinematics, InertialAccelerationsMatchFiniteDifferencesOnEverySegmen
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::carrier_kinematics_test

@@ -13,7 +13,7 @@
 #include "dynamics/simulate_stage.h"
 #include "dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::entry_exit_test {
 namespace {
 
 using testing::Deg;
@@ -342,4 +342,4 @@ TEST(EntrySwingEnvelope, TooManyPhasesIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::entry_exit_test

@@ -11,7 +11,7 @@
 #include "dynamics/passage_integrator.h"
 #include "dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::lagrange_reference_test {
 namespace {
 
 struct ReferenceRow {
@@ -112,4 +112,4 @@ TEST(LagrangeReference, NewtonEulerFollowsTheSymbolicLagrangePassage) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::lagrange_reference_test

@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::passage_integrator_test {
 namespace {
 
 using testing::Deg;
@@ -185,4 +185,4 @@ TEST(SpringCharacteristic, PolicyFromMetadata) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::passage_integrator_test

@@ -16,7 +16,7 @@
 #include "dynamics/simulate_stage.h"
 #include "tests/dynamics/dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::section_stress_history_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -165,4 +165,4 @@ TEST_F(SectionStressStage, BadDesignationWritesNothing) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::section_stress_history_test

@@ -12,7 +12,7 @@
 #include "core/table_provenance.h"
 #include "dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::simulate_stage_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -419,4 +419,4 @@ TEST(ZeroRoundOffComponents, ZeroesOnlyRoundOffAgainstTheVectorsMagnitude) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::simulate_stage_test

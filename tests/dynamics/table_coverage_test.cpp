@@ -7,7 +7,7 @@
 
 #include "dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::table_coverage_test {
 namespace {
 
 using testing::Deg;
@@ -72,4 +72,4 @@ TEST(TableCoverage, ATableThatCoversTheMotionIsNotReported) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::table_coverage_test

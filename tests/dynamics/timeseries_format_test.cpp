@@ -22,7 +22,7 @@
 #include "dynamics/simulate_stage.h"
 #include "dynamics_test_support.h"
 
-namespace simchair {
+namespace simchair::timeseries_format_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -196,4 +196,4 @@ TEST(TimeseriesFormat, StageKeyIsTheInputHashForCsvOnly) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::timeseries_format_test

@@ -8,7 +8,7 @@
 
 #include "fe/rubber_contact_model.h"
 
-namespace simchair {
+namespace simchair::contact_coulomb_test {
 namespace {
 
 TEST(ContactCoulomb, SlidingBlockTransmitsMuTimesTheNormalForce) {
@@ -54,4 +54,4 @@ TEST(ContactCoulomb, SlidingBlockTransmitsMuTimesTheNormalForce) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::contact_coulomb_test

@@ -9,7 +9,7 @@
 #include "fe/frictional_contact.h"
 #include "fe/rubber_contact_model.h"
 
-namespace simchair {
+namespace simchair::contact_tangent_test {
 namespace {
 
 struct Case {
@@ -152,4 +152,4 @@ TEST(ContactTangent, ModelTangentMatchesFiniteDifferences) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::contact_tangent_test

@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "fe/linear_static_solver.h"
 
-namespace simchair {
+namespace simchair::frame_element_test {
 namespace {
 
 const FrameElementMaterial kSteel{210e9, 81e9};
@@ -146,4 +146,4 @@ TEST(FrameElement, DegenerateGeometryIsRejected) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::frame_element_test

@@ -16,7 +16,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::guide_ring_stage_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -154,4 +154,4 @@ TEST(RingCommand, RunsOnTheReferenceAndExplainsUnits) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::guide_ring_stage_test

@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::guide_ring_stiffness_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -231,4 +231,4 @@ TEST(GuideRingStiffness, BadMaterialAndSectionAreInputErrors) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::guide_ring_stiffness_test

@@ -11,7 +11,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::hyperelastic_material_test {
 namespace {
 
 const HyperelasticMaterial kMooneyRivlin{0.55e6, 0.14e6, 1.0e9};
@@ -139,4 +139,4 @@ TEST(HyperelasticMaterial, RejectsBadModuli) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::hyperelastic_material_test

@@ -10,7 +10,7 @@
 #include <numbers>
 #include <random>
 
-namespace simchair {
+namespace simchair::large_strain_element_test {
 namespace {
 
 const HyperelasticMaterial kMooneyRivlin{0.55e6, 0.14e6, 1.0e9};
@@ -178,4 +178,4 @@ TEST(LargeStrainElement, InvertedElementIsRejected) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::large_strain_element_test

@@ -10,7 +10,7 @@
 
 #include "fe/rubber_contact_model.h"
 
-namespace simchair {
+namespace simchair::large_strain_patch_test {
 namespace {
 
 const HyperelasticMaterial kMooneyRivlin{0.55e6, 0.14e6, 1.0e9};
@@ -122,4 +122,4 @@ TEST(LargeStrainPatch, UnconfinedCompressionVolumeChangeMooneyRivlin) { RunCompr
 TEST(LargeStrainPatch, UnconfinedCompressionVolumeChangeNeoHookean) { RunCompression(kNeoHookean); }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::large_strain_patch_test

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "fe/rubber_contact_model.h"
 
-namespace simchair {
+namespace simchair::rubber_newton_test {
 namespace {
 
 RubberContactProblem ShearedBlock(double shear) {
@@ -115,4 +115,4 @@ TEST(RubberNewton, IndenterStartingInsideIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::rubber_newton_test

@@ -22,7 +22,7 @@
 #include "core/installation.h"
 #include "tests/fe/reference_hold_down_insert.h"
 
-namespace simchair {
+namespace simchair::rubber_stage_test {
 namespace {
 
 HoldDownRingParameters Insert() { return testing::CoarseReferenceInsert(); }
@@ -264,4 +264,4 @@ TEST(RubberStage, ThreadsDoNotChangeTheTables) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::rubber_stage_test

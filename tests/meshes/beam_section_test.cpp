@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::beam_section_test {
 namespace {
 
 constexpr double kSteelNu = 0.3;
@@ -132,4 +132,4 @@ TEST(BeamSection, CircularTubeDimensionsOnlyForAChs) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::beam_section_test

@@ -12,7 +12,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::guide_ring_mesh_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -130,4 +130,4 @@ TEST(GuideRingMesh, BadParametersNameTheKey) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::guide_ring_mesh_test

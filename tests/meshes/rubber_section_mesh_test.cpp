@@ -11,7 +11,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::rubber_section_mesh_test {
 namespace {
 
 MeshSizing InsertSizing() {
@@ -128,4 +128,4 @@ TEST(RubberProfiles, ZeroThicknessIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::rubber_section_mesh_test

@@ -8,7 +8,7 @@
 
 #include "tests/pipeline/command_runner.h"
 
-namespace simchair {
+namespace simchair::check_command_test {
 namespace {
 
 using ::testing::AllOf;
@@ -54,4 +54,4 @@ TEST(CheckCommand, HelpListsEveryCommand) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::check_command_test

@@ -10,7 +10,7 @@
 #include "tests/pipeline/coarse_installation.h"
 #include "tests/pipeline/command_runner.h"
 
-namespace simchair {
+namespace simchair::check_section_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -31,4 +31,4 @@ TEST(CheckSection, PrintsTheSectionAndRejectsAnUnknownDesignation) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::check_section_test

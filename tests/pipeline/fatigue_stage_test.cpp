@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 
-namespace simchair {
+namespace simchair::fatigue_stage_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -137,4 +137,4 @@ TEST_F(FatigueStage, MissingSpectrumPassageOrBadTableIsAnError) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::fatigue_stage_test

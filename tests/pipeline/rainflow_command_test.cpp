@@ -12,7 +12,7 @@
 #include "core/spring_table.h"
 #include "tests/pipeline/command_runner.h"
 
-namespace simchair {
+namespace simchair::rainflow_command_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -72,4 +72,4 @@ TEST_F(RainflowCommand, MissingOrNonNumericColumnIsAClearError) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::rainflow_command_test

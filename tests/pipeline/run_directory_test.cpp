@@ -20,7 +20,7 @@
 #include "tests/pipeline/coarse_installation.h"
 #include "tests/pipeline/command_runner.h"
 
-namespace simchair {
+namespace simchair::run_directory_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -256,4 +256,4 @@ TEST_F(RunDirectory, SweepNamesAnUnknownGridKeyAgainstTheGridFile) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::run_directory_test

@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "simchair/version.h"
 
-namespace simchair {
+namespace simchair::stage_stamp_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -52,4 +52,4 @@ TEST(SweepGrid, PointsAndShards) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::stage_stamp_test

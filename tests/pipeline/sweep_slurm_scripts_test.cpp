@@ -14,7 +14,7 @@
 #include "tests/pipeline/coarse_installation.h"
 #include "tests/pipeline/command_runner.h"
 
-namespace simchair {
+namespace simchair::sweep_slurm_scripts_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -127,4 +127,4 @@ TEST_F(SweepSlurmScripts, SubmitRunsSbatchForTheArrayThenTheMergeAfterIt) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::sweep_slurm_scripts_test

@@ -11,7 +11,7 @@
 #include "tests/pipeline/coarse_installation.h"
 #include "tests/pipeline/command_runner.h"
 
-namespace simchair {
+namespace simchair::timeseries_format_command_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -58,4 +58,4 @@ TEST_F(TimeseriesFormatCommand, AnyOtherValueExits2BeforeAnythingIsWritten) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::timeseries_format_command_test
