@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <utility>
+#include <vector>
 #include <numbers>
 #include <sstream>
 
@@ -137,6 +140,27 @@ CushionCurve CushionAtOffsetZero(const SpringTable& table, const std::string& na
   return c;
 }
 
+// Every approach offset's block of the cushion table, as it is (direction from
+// the table's alpha).
+std::vector<std::pair<double, CushionCurve>> CushionBlocks(const SpringTable& table) {
+  const Eigen::VectorXd offset = table.Column("offset_m"), depth = table.Column("depth_m");
+  const Eigen::VectorXd F_h = table.Column("F_h_N"), F_v = table.Column("F_v_N");
+  const Eigen::VectorXd F_res = table.Column("F_res_N"), alpha = table.Column("alpha_deg");
+  Eigen::Index rows_per_block = 1;
+  while (rows_per_block < offset.size() && offset(rows_per_block) == offset(0)) ++rows_per_block;
+  std::vector<std::pair<double, CushionCurve>> blocks;
+  for (Eigen::Index r0 = 0; r0 + rows_per_block <= offset.size(); r0 += rows_per_block) {
+    CushionCurve c;
+    c.depth_m = depth.segment(r0, rows_per_block);
+    c.F_h_N = F_h.segment(r0, rows_per_block);
+    c.F_v_N = F_v.segment(r0, rows_per_block);
+    c.F_res_N = F_res.segment(r0, rows_per_block);
+    c.alpha_rad = alpha.segment(r0, rows_per_block) * kDegree;
+    blocks.emplace_back(offset(r0), c);
+  }
+  return blocks;
+}
+
 struct EffectiveCurve {
   std::vector<SeriesSpring::Solution> points;
 };
@@ -238,6 +262,47 @@ std::string HoldDownScript(const HoldDownRingMoment& m, double lever_m, double c
   return s.str();
 }
 
+// The effective characteristic at the load position for every approach offset
+// of the cushion table: offset_m, then the columns of guide_ring_effective.csv,
+// the same arm depths in every block (up to the shallowest block's limit).
+SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& cushion_table, const std::string& name,
+                                 Eigen::Index rows, double position_deg, const std::string& hash,
+                                 const Installation& installation) {
+  std::vector<double> offsets;
+  std::vector<SeriesSpring> springs;
+  double depth_max = std::numeric_limits<double>::infinity();
+  for (const auto& [offset, curve] : CushionBlocks(cushion_table)) {
+    offsets.push_back(offset);
+    springs.emplace_back(k1, CushionCharacteristic(curve.depth_m, curve.F_res_N, curve.alpha_rad,
+                                                   name + " at offset " + std::to_string(offset) + " m"));
+    depth_max = std::min(depth_max, springs.back().max_arm_depth_m());
+  }
+  const Eigen::VectorXd arm_depth = Eigen::VectorXd::LinSpaced(rows, 0.0, depth_max);
+  SpringTable table;
+  table.columns = kEffectiveColumns;
+  table.columns.insert(table.columns.begin(), "offset_m");
+  const Eigen::Index blocks = static_cast<Eigen::Index>(offsets.size());
+  table.values.resize(rows * blocks, static_cast<Eigen::Index>(table.columns.size()));
+  for (Eigen::Index b = 0; b < blocks; ++b) {
+    const EffectiveCurve curve = Combine(springs[static_cast<std::size_t>(b)], arm_depth);
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      table.values(b * rows + i, 0) = offsets[static_cast<std::size_t>(b)];
+      table.values.block(b * rows + i, 1, 1, 8) = EffectiveRow(curve.points[static_cast<std::size_t>(i)]);
+    }
+  }
+  table.metadata = NewTableMetadata("simchair combine", hash);
+  AddGuideRingMetadata(table.metadata);
+  table.metadata.entries.emplace_back("offset", "approach height of the arm's contact point over the tube centre "
+                                                "(the cushion FE's approach_offsets); depth at each offset from the "
+                                                "unloaded cushion surface at that height");
+  table.metadata.entries.emplace_back("position_deg", std::to_string(position_deg));
+  table.metadata.entries.emplace_back("out_of_range", "linear_extension");
+  table.metadata.entries.emplace_back("out_of_range_note", "depth < 0 is no contact (zero force); beyond the last "
+                                                           "depth or the end offsets the end slopes continue");
+  AddProvenance(GuideRingTableProvenance(installation), &table.metadata);
+  return table;
+}
+
 }  // namespace
 
 CombineInputs CombineInputs::InDirectory(const fs::path& dir) {
@@ -330,6 +395,11 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   grid.metadata.entries.emplace_back("position", "load position from a foot, 0 .. 180/feet deg (mid-segment)");
   AddProvenance(GuideRingTableProvenance(installation), &grid.metadata);
 
+  // The same at the load position over every approach offset of the cushion
+  // FE: the table simulate uses (docs/dynamics.md "Rings").
+  const SpringTable offsets = EffectiveOverOffsets(k1_here, cushion_table, inputs.guide_ring_cushion.string(), rows,
+                                                   position_deg, hash, installation);
+
   // Hold-down ring.
   const HoldDownRingParameters& hd = installation.hold_down_ring;
   Eigen::VectorXd insert_force = insert_table.Column("force_N");
@@ -359,7 +429,7 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
                                       "penetration the curve continues with its end slope");
   AddProvenance(HoldDownTableProvenance(installation), &hold_down.metadata);
 
-  for (const SpringTable* t : {&effective, &grid, &hold_down}) {
+  for (const SpringTable* t : std::initializer_list<const SpringTable*>{&effective, &grid, &offsets, &hold_down}) {
     if (!t->values.allFinite()) throw SolverError("combine: a result is not finite");
   }
   const std::string guide_script = GuideRingScript(spring, cushion_curve, effective, position_deg, k1_here);
@@ -367,6 +437,7 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
 
   WriteSpringTable(out_dir / "guide_ring_effective.csv", effective);
   WriteSpringTable(out_dir / "guide_ring_effective_grid.csv", grid);
+  WriteSpringTable(out_dir / "guide_ring_effective_offsets.csv", offsets);
   WriteSpringTable(out_dir / "hold_down_ring.csv", hold_down);
   RenderSvgPlots({{out_dir / "guide_ring_effective.svg", guide_script},
                   {out_dir / "hold_down_ring.svg", hold_down_script, "1000,450"}},

@@ -10,9 +10,13 @@
 //                                  positive outward, F_v positive up.
 //   guide_ring_effective_grid.csv  position_deg, depth_m, ... the same over the k1 table's
 //                                  load positions 0 .. 180/feet deg (a tensor grid)
-//   hold_down_ring.csv             phi_rad, M_Nm (+ depth_m, force_N): the insert's curve as
-//                                  a moment about +y0 on the carrier (hold_down_ring_moment.h);
-//                                  the steel of the hold-down ring is taken as rigid
+//   guide_ring_effective_offsets.csv  offset_m, depth_m, ... the same at guide_ring.position
+//                                  for every approach offset of the cushion FE (a tensor grid):
+//                                  the table simulate uses (dynamics/cushion_force_table.h)
+//   hold_down_ring.csv             phi_rad, M_Nm, depth_m, force_N: the insert's force-depth
+//                                  curve (what simulate uses, along the insert's normal) and as
+//                                  the moment about +y0 in the nominal state at the derived
+//                                  contact angle (hold_down_ring_moment.h); steel taken as rigid
 //   guide_ring_effective.svg, hold_down_ring.svg  each characteristic beside its parts
 //                                  (paper Figs. 13 and 9)
 //

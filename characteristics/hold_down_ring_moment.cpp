@@ -13,7 +13,7 @@ HoldDownRingMoment HoldDownRingMomentFromInsert(const Eigen::VectorXd& depth_m, 
   if (!(lever_m > 0.0) || !std::isfinite(lever_m)) {
     throw InputError("hold_down_ring.lever = " + std::to_string(lever_m) + " m; expected a positive length");
   }
-  if (!std::isfinite(contact_angle_rad)) throw InputError("hold_down_ring.contact_angle_deg is not finite");
+  if (!std::isfinite(contact_angle_rad)) throw InputError("hold_down_ring: the derived contact angle is not finite");
   double force_scale = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(depth_m(i)) || !std::isfinite(force_N(i))) {

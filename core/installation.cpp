@@ -17,6 +17,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.h"
+#include "core/ring_placement.h"
 
 namespace simchair {
 namespace {
@@ -288,6 +289,15 @@ RubberModelControls ReadModelControls(std::optional<TableReader> reader, double 
   }
   reader->Finish();
   return controls;
+}
+
+// The rings are placed by their position on the wheel (core/ring_placement.h);
+// the contact angles are derived from it, so a file must not give them too.
+void RefuseContactAngle(TableReader& reader, const std::string& placed_by) {
+  if (!reader.Has("contact_angle_deg")) return;
+  reader.Fail("contact_angle_deg", "no longer an input (value " + Describe(reader.Node("contact_angle_deg")) +
+                                       "): the ring is placed on the wheel by " + placed_by +
+                                       ", and its contact angle is derived from that (`simchair check` prints it)");
 }
 
 void CheckAngle(TableReader& reader, const std::string& key, double value_deg, double lo, double hi) {
@@ -562,9 +572,19 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
     TableReader r = top.Sub("hold_down_ring");
     HoldDownRingParameters& h = inst.hold_down_ring;
     h.lever_m = r.Number("lever", Sign::kPositive);
-    const double angle_deg = r.Number("contact_angle_deg", Sign::kNegative);
-    CheckAngle(r, "contact_angle_deg", angle_deg, -60.0, 0.0);
-    h.contact_angle_rad = angle_deg * kDegree;
+    RefuseContactAngle(r, "insert_radius, insert_height and insert_normal_deg (m from the wheel axis, m from the "
+                          "rope's plane, deg below the horizontal)");
+    h.insert_radius_m = r.Number("insert_radius", Sign::kPositive);
+    h.insert_height_m = r.Number("insert_height");
+    const double normal_deg = r.Number("insert_normal_deg");
+    CheckAngle(r, "insert_normal_deg", normal_deg, -90.0, 90.0);
+    h.insert_normal_rad = normal_deg * kDegree;
+    const double lead_in_deg = r.NumberOr("lead_in_angle_deg", 0.0, Sign::kNonNegative);
+    const double wrap_deg = inst.bull_wheel.wrap_angle_rad / kDegree;
+    if (lead_in_deg > 0.5 * wrap_deg)
+      r.Fail("lead_in_angle_deg", "got " + Format(lead_in_deg) + " deg, expected 0 .. half the wrap angle (" +
+                                      Format(0.5 * wrap_deg) + " deg) of wheel angle after the entry");
+    h.lead_in_angle_rad = lead_in_deg * kDegree;
     h.head_radius_m = r.Number("head_radius", Sign::kPositive);
     h.insert_thickness_m = r.Number("insert_thickness", Sign::kPositive);
     h.insert_width_m = r.Number("insert_width", Sign::kPositive);
@@ -573,14 +593,18 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
     h.rubber = rubber_named(r, "rubber");
     h.model = ReadModelControls(r.OptionalSub("model"), h.insert_thickness_m);
     r.Finish();
+    try {
+      h.contact_angle_rad = NominalHoldDownContactAngle_rad(inst);
+    } catch (const InputError& e) {
+      throw InputError(file_name + ": " + e.what());
+    }
   }
   {
     TableReader r = top.Sub("guide_ring");
     GuideRingParameters& g = inst.guide_ring;
     g.contact_height_m = r.Number("contact_height", Sign::kNegative);
-    const double angle_deg = r.Number("contact_angle_deg", Sign::kPositive);
-    CheckAngle(r, "contact_angle_deg", angle_deg, 0.0, 60.0);
-    g.contact_angle_rad = angle_deg * kDegree;
+    RefuseContactAngle(r, "guide_ring.steel.radius and guide_ring.steel.height (m from the wheel axis, m from the "
+                          "rope's plane)");
     g.arm_radius_m = r.Number("arm_radius", Sign::kPositive);
     g.friction = r.Number("friction", Sign::kNonNegative);
     g.rubber = rubber_named(r, "rubber");
@@ -588,6 +612,7 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
     TableReader s = r.Sub("steel");
     GuideRingSteelParameters& steel = g.steel;
     steel.radius_m = s.Number("radius", Sign::kPositive);
+    steel.height_m = s.Number("height");
     steel.feet = s.Integer("feet", 3, 360);
     steel.foot_length_m = s.Number("foot_length", Sign::kPositive);
     steel.ring_section = s.String("ring_section");

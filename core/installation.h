@@ -138,7 +138,20 @@ struct RubberModelControls {
 
 struct HoldDownRingParameters {
   double lever_m = 0.0;                     // A to the head's contact point
-  double contact_angle_rad = 0.0;           // phi at first contact (negative: outside swing)
+  // The insert's contact surface, fixed to the wheel (core/ring_placement.h):
+  // where the head meets it, in the wheel's radial-vertical half-plane (r from
+  // the wheel axis, z from the rope's plane, up), and its normal, the direction
+  // it pushes the head: insert_normal_rad below the horizontal, towards the axis.
+  double insert_radius_m = 0.0;
+  double insert_height_m = 0.0;
+  double insert_normal_rad = 0.0;
+  // Wheel angle after entry over which the insert rises from clear (retracted
+  // along its normal by insert_thickness) to its full position; 0 = there from
+  // the entry instant (the paper's model).
+  double lead_in_angle_rad = 0.0;
+  // Derived, not read: phi at first contact in the nominal state (A on the arc
+  // at its nominal lift, beta = chi = 0; negative: outside swing).
+  double contact_angle_rad = 0.0;
   double head_radius_m = 0.0;
   double insert_thickness_m = 0.0;
   double insert_width_m = 0.0;
@@ -150,7 +163,8 @@ struct HoldDownRingParameters {
 
 struct GuideRingSteelParameters {
   enum class FootSupport { kClamped, kPinned };
-  double radius_m = 0.0;                    // ring centre line
+  double radius_m = 0.0;                    // ring centre line, from the wheel axis
+  double height_m = 0.0;                    // ring centre line, z from the rope's plane (up)
   int feet = 0;
   double foot_length_m = 0.0;
   std::string ring_section;                 // e.g. "CHS 114.3x5", "RHS 120x80x6" (mm)
@@ -164,8 +178,7 @@ struct GuideRingSteelParameters {
 };
 
 struct GuideRingParameters {
-  double contact_height_m = 0.0;            // z below A where the hanger arm meets the cushion
-  double contact_angle_rad = 0.0;           // phi at first contact (positive: inside swing)
+  double contact_height_m = 0.0;            // z below A of the hanger arm's contact point (body 2, chair at rest)
   double arm_radius_m = 0.0;
   double friction = 0.0;
   double position_rad = 0.0;                // load position from a foot (default: mid-segment)

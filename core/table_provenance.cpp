@@ -11,16 +11,6 @@ namespace {
 
 constexpr const char* kPrefix = "made_for.";
 
-// Shortest text that reads back as the same double.
-std::string Exact(double value) {
-  char buffer[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
-
 std::string SectionHash(const Installation& installation, const std::vector<std::string>& sections) {
   ContentHash hash;
   for (const std::string& s : sections) hash.Add(s).Add(installation.CanonicalSection(s));
@@ -29,30 +19,27 @@ std::string SectionHash(const Installation& installation, const std::vector<std:
 
 }  // namespace
 
-namespace {
-
-// An angle back in the file's degrees, to 12 digits (so that -11 deg reads
-// "-11", not the radian round trip's -10.999999999999998).
-std::string Degrees(double radians) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.12g", radians * 180.0 / M_PI);
-  return buffer;
-}
-
-}  // namespace
-
 TableProvenance HoldDownTableProvenance(const Installation& installation) {
+  // What simulate uses of hold_down_ring.csv is the insert's force-depth curve
+  // (depth_m, force_N): the insert's own geometry, friction, rubber and FE
+  // controls. Its placement on the wheel (insert_radius, ...) and the lead-in
+  // act in simulate, not in the table; the nominal-state phi_rad, M_Nm columns
+  // beside it are for the plots (their lever and angle are in "conversion").
   const HoldDownRingParameters& hd = installation.hold_down_ring;
-  return {{"hold_down_ring.contact_angle_deg", Degrees(hd.contact_angle_rad)},
-          {"hold_down_ring.lever_m", Exact(hd.lever_m)},
-          {"hold_down_ring.insert", SectionHash(installation, {"hold_down_ring", "rubbers." + hd.rubber.name})}};
+  ContentHash hash;
+  hash.Add(hd.head_radius_m).Add(hd.insert_thickness_m).Add(hd.insert_width_m).Add(hd.contact_length_m);
+  hash.Add(hd.friction).Add(installation.CanonicalSection("hold_down_ring.model"));
+  hash.Add(installation.CanonicalSection("rubbers." + hd.rubber.name));
+  return {{"hold_down_ring.insert", hash.Hex()}};
 }
 
 TableProvenance GuideRingTableProvenance(const Installation& installation) {
+  // The effective force over (offset, depth) is measured from the unloaded
+  // cushion surface: it depends on the ring (steel, cushion, rubber), not on
+  // where the arm meets it (the placement acts in simulate).
   const GuideRingParameters& g = installation.guide_ring;
-  return {{"guide_ring.contact_angle_deg", Degrees(g.contact_angle_rad)},
-          {"guide_ring.contact_height_m", Exact(g.contact_height_m)},
-          {"guide_ring.ring", SectionHash(installation, {"guide_ring", "rubbers." + g.rubber.name})}};
+  return {{"guide_ring.ring", SectionHash(installation, {"guide_ring", "guide_ring.steel", "guide_ring.cushion",
+                                                         "rubbers." + g.rubber.name})}};
 }
 
 void AddProvenance(const TableProvenance& provenance, TableMetadata* metadata) {

@@ -21,18 +21,19 @@ namespace simchair {
 
 using TableProvenance = std::vector<std::pair<std::string, std::string>>;  // key (without "made_for."), value
 
-// What hold_down_ring.csv depends on: the contact angle and lever its phi
-// axis is built from, and the insert (geometry, rubber, model).
+// What simulate uses of hold_down_ring.csv depends on: the insert (its
+// geometry, friction, rubber and FE controls), not its place on the wheel.
 TableProvenance HoldDownTableProvenance(const Installation& installation);
-// What guide_ring_effective.csv depends on: the contact angle and height
-// that place its depth axis, and the ring (steel, cushion, rubber).
+// What guide_ring_effective(_offsets).csv depends on: the ring (steel,
+// cushion, rubber); its depth axis starts at the unloaded cushion surface.
 TableProvenance GuideRingTableProvenance(const Installation& installation);
 
 void AddProvenance(const TableProvenance& provenance, TableMetadata* metadata);
 
 // One line per entry of `table` whose value differs from `expected`
-// ("made_for.hold_down_ring.contact_angle_deg: the table says -11, the
-// installation -5"); empty when the table fits or makes no claim.
+// ("made_for.hold_down_ring.insert: the table was made for a design with
+// content hash ..., the installation has ..."); empty when the table fits or
+// makes no claim.
 std::vector<std::string> ProvenanceMismatches(const TableMetadata& table, const TableProvenance& expected);
 
 }  // namespace simchair

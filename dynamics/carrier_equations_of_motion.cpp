@@ -31,8 +31,8 @@ CarrierEvaluation EvaluateCarrier(const CarrierModel& model, const AccompanyingF
   const bool on_wheel = frame.phase == PassagePhase::kBullWheel;
   e.kinematics = EvaluateCarrierKinematics(model.geometry, q, q_dot, frame,
                                            on_wheel && contact.hold_down && model.forces.hold_down.has_value(),
-                                           on_wheel && contact.guide_ring && model.forces.guide_ring_h.has_value());
-  e.loads = EvaluateAppliedLoads(model.forces, frame.phase, contact, q, q_dot, e.kinematics);
+                                           on_wheel && contact.guide_ring && model.forces.guide_ring.has_value());
+  e.loads = EvaluateAppliedLoads(model.forces, frame, contact, q, q_dot, e.kinematics);
   e.equations = AssembleEquationsOfMotion(model.mass, e.kinematics, GeneralizedAppliedForces(e.loads, e.kinematics));
   // M is symmetric positive definite for a positive-definite body inertia.
   const Eigen::LLT<Eigen::Matrix3d> llt(e.equations.M);

@@ -51,30 +51,35 @@ struct EventValues {
   double guide_ring = -1.0;
 };
 
-EventValues EvaluateEvents(const CarrierModel& model, const PathSegment& segment, const State& x) {
+EventValues EvaluateEvents(const CarrierModel& model, const BullWheelPath& path, const PathSegment& segment,
+                           const State& x, double t) {
   EventValues g;
   if (segment.phase != PassagePhase::kBullWheel) return g;
-  const Eigen::Vector3d q = Positions(x);
-  if (model.forces.hold_down) g.hold_down = HoldDownPenetration_rad(model.forces, q);
-  if (model.forces.guide_ring_h) {
-    g.guide_ring = GuideRingDepth_m(model.forces, CarrierConfigurationAt(model.geometry, q).p_AP_0);
-  }
+  if (!model.forces.hold_down && !model.forces.guide_ring) return g;
+  const AccompanyingFrameState frame = path.StateAt(segment, t);
+  const CarrierConfiguration<double> c = CarrierConfigurationAt(model.geometry, Positions(x));
+  if (model.forces.hold_down) g.hold_down = HoldDownDepth_m(model.forces, frame, c.p_AH_0);
+  if (model.forces.guide_ring) g.guide_ring = GuideRingDepth_m(model.forces, frame, c.p_AP_0);
   return g;
 }
 
 ContactState ContactFromEvents(const EventValues& g) { return {g.hold_down > 0.0, g.guide_ring > 0.0}; }
 
 // The motion must stay inside the tables it uses (unless their policy extends them).
-void CheckTablesCover(const CarrierModel& model, const PathSegment& segment, const ContactState& contact,
-                      const State& x, double t) {
+void CheckTablesCover(const CarrierModel& model, const BullWheelPath& path, const PathSegment& segment,
+                      const ContactState& contact, const State& x, double t) {
   if (segment.phase != PassagePhase::kBullWheel) return;
   const CarrierForceModel& f = model.forces;
   if (f.liner) f.liner->CheckCovers(x[0], "phi_rad", t);
-  if (contact.hold_down && f.hold_down) f.hold_down->CheckCovers(x[0], "phi_rad", t);
-  if (contact.guide_ring && f.guide_ring_h) {
-    const double depth = GuideRingDepth_m(f, CarrierConfigurationAt(model.geometry, Positions(x)).p_AP_0);
-    f.guide_ring_h->CheckCovers(depth, "depth_m", t);
-    if (f.guide_ring_v) f.guide_ring_v->CheckCovers(depth, "depth_m", t);
+  if (!(contact.hold_down && f.hold_down) && !(contact.guide_ring && f.guide_ring)) return;
+  const AccompanyingFrameState frame = path.StateAt(segment, t);
+  const CarrierConfiguration<double> c = CarrierConfigurationAt(model.geometry, Positions(x));
+  if (contact.hold_down && f.hold_down) {
+    f.hold_down->CheckCovers(HoldDownDepth_m(f, frame, c.p_AH_0), "depth_m", t);
+  }
+  if (contact.guide_ring && f.guide_ring) {
+    const GuideRingContact g = GuideRingCushionContact(f.guide_ring_cushion, c.p_AP_0, frame);
+    f.guide_ring->CheckCovers(g.offset_m, g.depth_m, t);
   }
 }
 
@@ -95,7 +100,7 @@ double LocateEvent(const Dense& dense, const G& g_of_state, double t_lo, double 
     if (t_hi - t_lo <= 1e-12 + 1e-15 * std::abs(t_hi)) break;
     double t = (t_lo * g_hi - t_hi * g_lo) / (g_hi - g_lo);
     if (!(t > t_lo && t < t_hi)) t = 0.5 * (t_lo + t_hi);
-    const double g = g_of_state(StateAt(dense, t));
+    const double g = g_of_state(StateAt(dense, t), t);
     if ((g > 0.0) == (g_hi > 0.0)) {
       t_hi = t;
       g_hi = g;
@@ -297,11 +302,11 @@ void PassageRun::Forward(double t_start, State x) {
     previous = &segment;
     const double t_begin = std::max(segment.t_begin_s, t_start);
     const double t_end = segment.t_end_s;
-    EventValues g_old = EvaluateEvents(model_, segment, x);
+    EventValues g_old = EvaluateEvents(model_, path_, segment, x, t_begin);
     ContactState contact = ContactFromEvents(g_old);
     if (contact.hold_down) Open(Ring::kHoldDown, t_begin);
     if (contact.guide_ring) Open(Ring::kGuideRing, t_begin);
-    CheckTablesCover(model_, segment, contact, x, t_begin);
+    CheckTablesCover(model_, path_, segment, contact, x, t_begin);
     Emit(segment, contact, t_begin, x, &result_.boundary_samples);
 
     auto dense = odeint::make_dense_output(settings_.absolute_tolerance, settings_.relative_tolerance,
@@ -315,7 +320,7 @@ void PassageRun::Forward(double t_start, State x) {
       State x_stop = step.second <= t_end ? dense.current_state() : StateAt(dense, t_stop);
 
       // Events in (t, t_stop]: the earliest sign change against the frozen contact.
-      const EventValues g_new = EvaluateEvents(model_, segment, x_stop);
+      const EventValues g_new = EvaluateEvents(model_, path_, segment, x_stop, t_stop);
       double t_event = t_stop;
       int which = -1;  // 0 hold-down, 1 guide ring
       auto consider = [&](int index, double g0, double g1, bool in_contact, auto g_of_state) {
@@ -330,12 +335,11 @@ void PassageRun::Forward(double t_start, State x) {
       if (segment.phase == PassagePhase::kBullWheel) {
         if (model_.forces.hold_down) {
           consider(0, g_old.hold_down, g_new.hold_down, contact.hold_down,
-                   [&](const State& s) { return HoldDownPenetration_rad(model_.forces, Positions(s)); });
+                   [&](const State& s, double ts) { return EvaluateEvents(model_, path_, segment, s, ts).hold_down; });
         }
-        if (model_.forces.guide_ring_h) {
-          consider(1, g_old.guide_ring, g_new.guide_ring, contact.guide_ring, [&](const State& s) {
-            return GuideRingDepth_m(model_.forces, CarrierConfigurationAt(model_.geometry, Positions(s)).p_AP_0);
-          });
+        if (model_.forces.guide_ring) {
+          consider(1, g_old.guide_ring, g_new.guide_ring, contact.guide_ring,
+                   [&](const State& s, double ts) { return EvaluateEvents(model_, path_, segment, s, ts).guide_ring; });
         }
       }
       if (which >= 0) x_stop = StateAt(dense, t_event);
@@ -345,11 +349,11 @@ void PassageRun::Forward(double t_start, State x) {
       while (SampleTime(next_sample_) <= t_reached + 1e-12 * dt_out && SampleTime(next_sample_) <= t_final) {
         const double ts = std::min(SampleTime(next_sample_), t_reached);
         const State xs = StateAt(dense, ts);
-        CheckTablesCover(model_, segment, contact, xs, ts);
+        CheckTablesCover(model_, path_, segment, contact, xs, ts);
         Emit(segment, contact, ts, xs, &result_.samples);
         ++next_sample_;
       }
-      CheckTablesCover(model_, segment, contact, x_stop, t_reached);
+      CheckTablesCover(model_, path_, segment, contact, x_stop, t_reached);
       t = t_reached;
       dt_ = dense.current_time_step();
       if (which >= 0) {
@@ -362,7 +366,7 @@ void PassageRun::Forward(double t_start, State x) {
         if (state_of_ring) Open(ring, t); else Close(ring, t);
         Emit(segment, contact, t, x_stop, &result_.boundary_samples);
         ode.contact = contact;
-        g_old = EvaluateEvents(model_, segment, x_stop);
+        g_old = EvaluateEvents(model_, path_, segment, x_stop, t);
         // Keep the new side's sign exactly (the root is located on the new side).
         if (which == 0) g_old.hold_down = contact.hold_down ? std::max(g_old.hold_down, 0.0) : std::min(g_old.hold_down, 0.0);
         if (which == 1) g_old.guide_ring = contact.guide_ring ? std::max(g_old.guide_ring, 0.0) : std::min(g_old.guide_ring, 0.0);
@@ -475,7 +479,7 @@ FreeSwing FreeSwingOnTheStraight(const CarrierModel& model, const BullWheelPath&
     } else {
       const bool changed = (phi_dot > 0.0) != (phi_dot_old > 0.0);
       if (changed && ++sign_changes == 2) {
-        period = LocateEvent(dense, [](const State& s) { return s[3]; }, step.first, phi_dot_old, step.second,
+        period = LocateEvent(dense, [](const State& s, double) { return s[3]; }, step.first, phi_dot_old, step.second,
                              phi_dot);
       }
     }

@@ -13,7 +13,7 @@
 // step that overshoots a segment's end is cut back by interpolation to the
 // end and the stepper restarted there. Ring contacts are frozen over a step
 // (the force law in contact is the table's analytic continuation); after each
-// step the event functions (hold-down: phi_c - phi; guide ring: depth) are
+// step the event functions (the hold-down insert's and the cushion's depth) are
 // checked, a sign change is located on the dense output to 1e-12 s by the
 // Illinois method, and integration restarts at the event with the contact
 // switched. q is continuous at every restart, and q' too (the paper: the end

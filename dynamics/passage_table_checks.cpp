@@ -1,5 +1,7 @@
 #include "dynamics/passage_table_checks.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <sstream>
 
@@ -16,11 +18,15 @@ std::string Pair(const std::string& x_name, double x, const std::string& y_name,
 }
 
 // y(x) must not fall (rising) or rise (!rising) by more than `slack` between rows.
+// A grid's rows are compared within each block of its first column only.
 void CheckMonotone(const SpringTable& table, const std::string& name, const std::string& x_name,
-                   const std::string& y_name, bool rising, const std::string& expected) {
+                   const std::string& y_name, bool rising, const std::string& expected,
+                   const std::string& block_column = "") {
   const Eigen::VectorXd x = table.Column(x_name), y = table.Column(y_name);
+  const Eigen::VectorXd block = block_column.empty() ? Eigen::VectorXd::Zero(y.size()) : table.Column(block_column);
   const double slack = 1e-6 * y.cwiseAbs().maxCoeff();
   for (Eigen::Index i = 1; i < y.size(); ++i) {
+    if (block(i) != block(i - 1)) continue;
     const double step = rising ? y(i - 1) - y(i) : y(i) - y(i - 1);
     if (step > slack)
       throw InputError(name + ": " + y_name + " " + (rising ? "falls" : "rises") + " from " +
@@ -60,8 +66,10 @@ void CheckGuideRingTable(const SpringTable& table, const std::string& name) {
     if (F(i) < -slack)
       throw InputError(name + ": " + Pair("depth_m", depth(i), "F_h_N", F(i)) + " (data row " +
                        std::to_string(i + 1) + "): expected F_h_N >= 0, the ring pushing the arm back out");
+  const bool gridded = std::find(table.columns.begin(), table.columns.end(), "offset_m") != table.columns.end();
   CheckMonotone(table, name, "depth_m", "F_h_N", true,
-                "F_h_N non-decreasing in depth_m: the deeper the arm presses in, the larger the force");
+                "F_h_N non-decreasing in depth_m: the deeper the arm presses in, the larger the force",
+                gridded ? "offset_m" : "");
 }
 
 }  // namespace simchair

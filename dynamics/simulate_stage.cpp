@@ -16,6 +16,7 @@
 #include "core/mass_properties.h"
 #include "core/plot_decimation.h"
 #include "dynamics/passage_table_checks.h"
+#include "fe/rubber_stage.h"
 #include "core/table_provenance.h"
 #include "dynamics/section_stress_history.h"
 #include "simchair/version.h"
@@ -171,7 +172,7 @@ void CheckTimeseriesRows(double duration_s, double output_interval_s, int load_c
 }
 
 SpringTable ReadTable(const std::filesystem::path& file, const std::vector<std::string>& columns,
-                      const char* option) {
+                      const char* option, TableLayout layout = TableLayout::kCurve) {
   if (file.empty()) throw InputError(std::string("no table given for ") + option);
   if (!std::filesystem::exists(file)) {
     throw InputError(file.string() + ": not found (" + option +
@@ -179,7 +180,7 @@ SpringTable ReadTable(const std::filesystem::path& file, const std::vector<std::
   }
   TableReadOptions read;
   read.required_columns = columns;
-  read.layout = TableLayout::kCurve;
+  read.layout = layout;
   return ReadSpringTable(file, read);
 }
 
@@ -202,9 +203,13 @@ PassageTables ReadPassageTables(const SimulateOptions& options) {
     CheckHoldDownTable(*tables.hold_down, tables.hold_down_name);
   }
   if (options.guide_ring_on) {
-    tables.guide_ring = ReadTable(options.guide_ring_table, {"depth_m", "F_h_N", "F_v_N"}, "--guide-ring-table");
+    // The effective table over (offset, depth) (combine's guide_ring_effective_offsets.csv, a grid) or
+    // over depth alone (guide_ring_effective.csv: the same at every offset).
+    tables.guide_ring = ReadTable(options.guide_ring_table, {"depth_m", "F_h_N", "F_v_N"}, "--guide-ring-table",
+                                  TableLayout::kFree);
     tables.guide_ring_name = options.guide_ring_table.string();
     CheckGuideRingTable(*tables.guide_ring, tables.guide_ring_name);
+    CushionForceTable(*tables.guide_ring, tables.guide_ring_name);  // InputError unless a curve or a full grid
   }
   return tables;
 }
@@ -248,16 +253,13 @@ CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase&
   f.restraints.rope_torsion_damping_Nms_per_rad = liner.rope_torsion_damping_Nms_per_rad;
   f.restraints.swing_damping_Nms_per_rad = liner.swing_damping_Nms_per_rad;
   if (tables.liner) f.liner.emplace(*tables.liner, "phi_rad", "M_Nm", tables.liner_name);
-  f.hold_down_contact_angle_rad = installation.hold_down_ring.contact_angle_rad;
+  f.hold_down_insert = HoldDownInsertFrom(installation);
   if (options.hold_down_ring_on && tables.hold_down) {
-    f.hold_down.emplace(*tables.hold_down, "phi_rad", "M_Nm", tables.hold_down_name);
+    f.hold_down = HoldDownInsertCurve(*tables.hold_down, tables.hold_down_name, installation.hold_down_ring.lever_m);
   }
-  f.guide_ring_contact_angle_rad = installation.guide_ring.contact_angle_rad;
-  f.guide_ring_surface_x_m = GuideRingSurfaceX_m(installation, model.geometry);
-  if (options.guide_ring_on && tables.guide_ring) {
-    f.guide_ring_h.emplace(*tables.guide_ring, "depth_m", "F_h_N", tables.guide_ring_name);
-    f.guide_ring_v.emplace(*tables.guide_ring, "depth_m", "F_v_N", tables.guide_ring_name);
-  }
+  f.guide_ring_cushion =
+      GuideRingCushionFrom(installation, TubeOuterRadius_m(installation.guide_ring.steel.ring_section));
+  if (options.guide_ring_on && tables.guide_ring) f.guide_ring.emplace(*tables.guide_ring, tables.guide_ring_name);
   return model;
 }
 
@@ -445,8 +447,12 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
   for (double v : s.lateral_m) hash.Add(v);
   hash.Add(s.height_m).Add(s.forward_m);
   for (int i = 0; i < 9; ++i) hash.Add(s.passenger_inertia_kgm2(i));
-  hash.Add(installation.hold_down_ring.lever_m).Add(installation.hold_down_ring.contact_angle_rad);
-  hash.Add(installation.guide_ring.contact_height_m).Add(installation.guide_ring.contact_angle_rad);
+  const HoldDownRingParameters& hd = installation.hold_down_ring;
+  hash.Add(hd.lever_m).Add(hd.insert_radius_m).Add(hd.insert_height_m).Add(hd.insert_normal_rad);
+  hash.Add(hd.lead_in_angle_rad).Add(hd.insert_thickness_m);
+  const GuideRingParameters& gr = installation.guide_ring;
+  hash.Add(gr.contact_height_m).Add(gr.steel.radius_m).Add(gr.steel.height_m).Add(gr.arm_radius_m);
+  hash.Add(gr.cushion_thickness_m).Add(gr.steel.ring_section);
   const LoadCase& lc = installation.FindLoadCase(options.load_case_id);
   hash.Add(static_cast<double>(lc.id)).Add(lc.total_mass_kg).Add(lc.phi0_rad);
   for (const PayloadItem& p : lc.payload) {

@@ -9,8 +9,8 @@ namespace {
 
 class ExcursionTracker {
  public:
-  ExcursionTracker(const char* table, const char* argument, const SpringCharacteristic& curve)
-      : table_(table), argument_(argument), x_min_(curve.x_min()), x_max_(curve.x_max()) {}
+  ExcursionTracker(const char* table, const char* argument, double x_min, double x_max)
+      : table_(table), argument_(argument), x_min_(x_min), x_max_(x_max) {}
 
   void Add(double x, double t_s, bool on_grid) {
     const double beyond = x < x_min_ ? x_min_ - x : x > x_max_ ? x - x_max_ : 0.0;
@@ -45,29 +45,33 @@ class ExcursionTracker {
 std::vector<TableExcursion> TableExcursions(const CarrierModel& model, const PassageResult& result,
                                             double output_interval_s) {
   const CarrierForceModel& f = model.forces;
-  std::optional<ExcursionTracker> liner, hold_down, guide_ring;
-  if (f.liner) liner.emplace("liner", "phi_rad", *f.liner);
-  if (f.hold_down) hold_down.emplace("hold_down_ring", "phi_rad", *f.hold_down);
-  if (f.guide_ring_h) guide_ring.emplace("guide_ring", "depth_m", *f.guide_ring_h);
+  std::optional<ExcursionTracker> liner, hold_down, guide_ring, guide_ring_offset;
+  if (f.liner) liner.emplace("liner", "phi_rad", f.liner->x_min(), f.liner->x_max());
+  if (f.hold_down) hold_down.emplace("hold_down_ring", "depth_m", f.hold_down->x_min(), f.hold_down->x_max());
+  if (f.guide_ring) {
+    guide_ring.emplace("guide_ring", "depth_m", f.guide_ring->depth_min(), f.guide_ring->depth_max());
+    if (f.guide_ring->has_offsets())
+      guide_ring_offset.emplace("guide_ring_offset", "offset_m", f.guide_ring->offset_min(), f.guide_ring->offset_max());
+  }
   auto add = [&](const PassageSample& s, bool on_grid) {
     if (s.phase != PassagePhase::kBullWheel) return;
     if (liner) liner->Add(s.q(0), s.t_s, on_grid);
-    if (hold_down && s.contact.hold_down) hold_down->Add(s.q(0), s.t_s, on_grid);
+    if (hold_down && s.contact.hold_down) hold_down->Add(s.loads.hold_down_depth_m, s.t_s, on_grid);
     if (guide_ring && s.contact.guide_ring) guide_ring->Add(s.loads.guide_ring_depth_m, s.t_s, on_grid);
+    if (guide_ring_offset && s.contact.guide_ring) guide_ring_offset->Add(s.loads.guide_ring_offset_m, s.t_s, on_grid);
   };
   for (const PassageSample& s : result.samples) add(s, true);
   for (const PassageSample& s : result.boundary_samples) add(s, false);
   std::vector<TableExcursion> excursions;
-  for (const std::optional<ExcursionTracker>* t : {&liner, &hold_down, &guide_ring}) {
+  for (const std::optional<ExcursionTracker>* t : {&liner, &hold_down, &guide_ring, &guide_ring_offset}) {
     if (!t->has_value()) continue;
     if (std::optional<TableExcursion> e = (*t)->Result(output_interval_s)) excursions.push_back(*e);
   }
-  // The hold-down ring's phi in insert depth: H is at `lever` from A.
-  const double lever = (model.geometry.p_AC_1 + model.geometry.p_CH_2).norm();
+  // The hold-down ring's argument is the insert depth itself.
   for (TableExcursion& e : excursions) {
     if (e.table != "hold_down_ring") continue;
-    e.depth_reached_m = lever * (f.hold_down_contact_angle_rad - e.reached);
-    e.depth_computed_m = lever * (f.hold_down_contact_angle_rad - e.x_min);
+    e.depth_reached_m = e.reached;
+    e.depth_computed_m = e.x_max;
   }
   return excursions;
 }

@@ -22,20 +22,22 @@
 namespace simchair {
 
 struct TableExcursion {
-  std::string table;           // "liner", "hold_down_ring", "guide_ring"
-  std::string argument;        // the table's argument column: "phi_rad", "depth_m"
+  std::string table;           // "liner", "hold_down_ring", "guide_ring", "guide_ring_offset"
+  std::string argument;        // the table's argument column: "phi_rad", "depth_m", "offset_m"
   double x_min = 0.0, x_max = 0.0;  // the computed range
   double reached = 0.0;        // the argument furthest outside it
   double beyond_by = 0.0;      // how far outside (argument units, > 0)
   double t_first_s = 0.0;      // first sample outside
   double duration_s = 0.0;     // output samples outside x output interval
-  // The hold-down ring's insert depth for its phi (lever (contact_angle - phi)):
-  // reached and the table's deepest row, in m (0 for the other tables).
+  // The hold-down ring's insert depth reached and the table's deepest row, in
+  // m (0 for the other tables; the same as reached and x_max since the
+  // insert's own force-depth curve is the table).
   double depth_reached_m = 0.0, depth_computed_m = 0.0;
 };
 
 // The tables the passage left, in the order liner, hold-down ring, guide ring
-// (none: every argument stayed inside its table).
+// (its depth, then its approach offset; none: every argument stayed inside
+// its table).
 std::vector<TableExcursion> TableExcursions(const CarrierModel& model, const PassageResult& result,
                                             double output_interval_s);
 

@@ -1,6 +1,9 @@
 #include "peers/simbody_carrier_model.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <utility>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -10,11 +13,30 @@ namespace simchair::peers {
 
 namespace {
 
+// Where K0 is (the peer's own prescribed motion): heading psi, A in W, travel s.
+struct FramePlace {
+  double psi_rad = 0.0;
+  Eigen::Vector2d A_W = Eigen::Vector2d::Zero();
+  double s_m = 0.0;
+};
+
+// (r, z) of a point p_AX_0 (K0 axes, from A) about the wheel axis (W's Z
+// axis), and the outward horizontal unit vector there in K0 axes: written in W
+// here, independently of dynamics/wheel_radial_position.
+std::pair<Eigen::Vector2d, Eigen::Vector3d> RadialPlace(const FramePlace& k0, const Eigen::Vector3d& p_AX_0) {
+  const double c = std::cos(k0.psi_rad), sn = std::sin(k0.psi_rad);
+  const Eigen::Vector2d X_W = k0.A_W + Eigen::Vector2d(c * p_AX_0.x() - sn * p_AX_0.y(), sn * p_AX_0.x() + c * p_AX_0.y());
+  const double r = X_W.norm();
+  const Eigen::Vector2d e_W = X_W / r;
+  return {Eigen::Vector2d(r, p_AX_0.z()), Eigen::Vector3d(c * e_W.x() + sn * e_W.y(), -sn * e_W.x() + c * e_W.y(), 0.0)};
+}
+
 // The applied loads of docs/dynamics.md "Forces" from the same tables and
 // parameters as simchair's CarrierForceModel, written again here on the
 // positions Simbody computes (K0 axes, A the origin).
-engine::Loads CarrierLoadsAt(const CarrierForceModel& f, bool on_wheel, const engine::LoadState& s) {
-  const Eigen::Vector3d x0 = Eigen::Vector3d::UnitX(), y0 = Eigen::Vector3d::UnitY(), z0 = Eigen::Vector3d::UnitZ();
+engine::Loads CarrierLoadsAt(const CarrierForceModel& f, bool on_wheel, const FramePlace& k0,
+                             const engine::LoadState& s) {
+  const Eigen::Vector3d y0 = Eigen::Vector3d::UnitY(), z0 = Eigen::Vector3d::UnitZ();
   const CarrierRestraints& r = f.restraints;
   const double phi = s.q(0), beta = s.q(1), phi_dot = s.q_dot(0), beta_dot = s.q_dot(1);
   engine::Loads loads;
@@ -28,17 +50,31 @@ engine::Loads CarrierLoadsAt(const CarrierForceModel& f, bool on_wheel, const en
   const double liner = f.liner ? f.liner->Value(phi) : 0.0;
   loads.M_1_0 = (liner - r.swing_damping_Nms_per_rad * phi_dot) * y0 +
                 (-r.torsion_stiffness_Nm_per_rad * beta - r.torsion_damping_Nms_per_rad * beta_dot) * s.z1_0;
-  // Hold-down ring below its contact angle: the table's moment M about y0 as
-  // the force M (y0 x r) / |r|^2 at H, r = A->H normal to y0.
-  if (f.hold_down && phi < f.hold_down_contact_angle_rad) {
-    const Eigen::Vector3d r_perp = s.p_AH_0 - s.p_AH_0.dot(y0) * y0;
-    loads.F_H_0 = f.hold_down->Value(phi) * y0.cross(r_perp) / r_perp.squaredNorm();
+  // Hold-down insert (a cone about the wheel axis): depth n . (S - (r, z)) minus
+  // the lead-in's retraction; the insert's force along n at H.
+  if (f.hold_down) {
+    const HoldDownInsert& ins = f.hold_down_insert;
+    const auto [rz, e_r] = RadialPlace(k0, s.p_AH_0);
+    const Eigen::Vector2d n(-std::cos(ins.normal_rad), -std::sin(ins.normal_rad));
+    double retraction = 0.0;
+    if (ins.lead_in_rad > 0.0) {
+      const double u = std::clamp((k0.s_m - ins.entry_s_m) / ins.rope_radius_m / ins.lead_in_rad, 0.0, 1.0);
+      retraction = ins.clearance_m * (1.0 - u * u * u * (10.0 - 15.0 * u + 6.0 * u * u));
+    }
+    const double depth = n.dot(ins.point_rz - rz) - retraction;
+    if (depth > 0.0) loads.F_H_0 = f.hold_down->Value(depth) * (n.x() * e_r + n.y() * z0);
   }
-  // Guide ring: P's depth behind the unloaded cushion plane x0 = surface_x.
-  const double depth = f.guide_ring_surface_x_m - s.p_AP_0.x();
-  if (f.guide_ring_h && depth > 0.0) {
-    const double f_v = f.guide_ring_v ? f.guide_ring_v->Value(depth) : 0.0;
-    loads.F_P_0 = f.guide_ring_h->Value(depth) * x0 + f_v * z0;
+  // Guide-ring cushion (a torus): offset o = z - z_tube, depth sqrt(reach^2 - o^2) - (r - r_tube).
+  if (f.guide_ring) {
+    const GuideRingCushion& g = f.guide_ring_cushion;
+    const auto [rz, e_r] = RadialPlace(k0, s.p_AP_0);
+    const double o = rz.y() - g.tube_rz.y();
+    const double depth = (std::abs(o) < g.reach_m ? std::sqrt(g.reach_m * g.reach_m - o * o) : 0.0) -
+                         (rz.x() - g.tube_rz.x());
+    if (depth > 0.0) {
+      const CushionForceTable::Force F = f.guide_ring->At(o, depth);
+      loads.F_P_0 = F.F_h_N * e_r + F.F_v_N * z0;
+    }
   }
   return loads;
 }
@@ -70,7 +106,9 @@ SimbodyPassage SimulatePassageWithSimbody(const CarrierModel& model, const RopeP
     return engine::K0Motion{m.q, m.q_dot, m.q_ddot};
   };
   const auto loads = [&](int i, const engine::LoadState& s) {
-    return CarrierLoadsAt(model.forces, segments[static_cast<size_t>(i)].on_wheel(), s);
+    const PlanarMotion m = motion.At(segments[static_cast<size_t>(i)], s.t_s);
+    const FramePlace k0{m.q(0), Eigen::Vector2d(m.q(1), m.q(2)), path.wheel.speed_m_per_s * s.t_s};
+    return CarrierLoadsAt(model.forces, segments[static_cast<size_t>(i)].on_wheel(), k0, s);
   };
 
   engine::Result run;

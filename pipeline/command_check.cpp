@@ -7,6 +7,8 @@
 
 #include "core/installation.h"
 #include "core/mass_properties.h"
+#include "core/ring_placement.h"
+#include "fe/rubber_stage.h"
 #include "dynamics/section_stress_history.h"
 #include "pipeline/command.h"
 #include "pipeline/input_checks.h"
@@ -39,6 +41,20 @@ Command RegisterCheckCommand(CLI::App& parent) {
             }
             std::printf("phi0_deg is Table 1's measured initial side swing; phi_static_deg is the pose with the "
                         "carrier's centre of mass under A.\n");
+            // The rings fixed to the wheel, and the contact angles their positions give in the
+            // nominal state (A on the arc at the nominal lift, beta = chi = 0): derived, not read.
+            const HoldDownRingParameters& hd = inst.hold_down_ring;
+            const GuideRingParameters& gr = inst.guide_ring;
+            const double tube_outer_radius = TubeOuterRadius_m(gr.steel.ring_section);
+            const double guide_angle = NominalGuideRingContactAngle_rad(inst, tube_outer_radius);
+            std::printf("hold-down ring: insert at r = %.6f m, z = %.6f m (from the wheel axis and the rope's plane), "
+                        "normal %.3f deg below the horizontal; lead-in %.3g deg; contact angle %.4f deg (derived, "
+                        "nominal state)\n",
+                        hd.insert_radius_m, hd.insert_height_m, hd.insert_normal_rad * deg, hd.lead_in_angle_rad * deg,
+                        hd.contact_angle_rad * deg);
+            std::printf("guide ring: tube centre line at r = %.6f m, z = %.6f m, cushion reach %.6f m (tube + cushion "
+                        "+ arm radius); contact angle %.4f deg (derived, nominal state)\n",
+                        gr.steel.radius_m, gr.steel.height_m, CushionReach_m(gr, tube_outer_radius), guide_angle * deg);
             if (section_points) {
               const SectionProperties s = SectionPropertiesOf(inst.grip.section_aa);
               std::printf("section A-A: %s: A = %.6g m^2, W_x = %.6g m^3, W_y = %.6g m^3, W_t = %.6g m^3, "

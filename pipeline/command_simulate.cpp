@@ -2,7 +2,7 @@
 // carrier around the bull wheel (paper Eqs. 3-7, Figs. 20-22). Without table
 // options the spring tables are taken from the layout `simchair run` writes:
 // DIR/../fit-liner/liner_moment.csv, DIR/../combine/hold_down_ring.csv and
-// DIR/../combine/guide_ring_effective.csv, or from --tables DIR when given.
+// DIR/../combine/guide_ring_effective_offsets.csv, or from --tables DIR when given.
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -60,7 +60,7 @@ Command RegisterSimulateCommand(CLI::App& parent) {
       "simulate",
       "simulate one passage around the bull wheel (3 DOF, paper Eqs. 3-7): timeseries.csv, summary.json, plots.\n"
       "Tables default to DIR/../fit-liner/liner_moment.csv, DIR/../combine/hold_down_ring.csv,\n"
-      "DIR/../combine/guide_ring_effective.csv (the layout of `simchair run`), or to --tables DIR.");
+      "DIR/../combine/guide_ring_effective_offsets.csv (the layout of `simchair run`), or to --tables DIR.");
   auto o = std::make_shared<SimulateCommandOptions>();
   app->add_option("file", o->installation_file, kInstallationFileHelp)->required();
   app->add_option("--load-case", o->load_case, "load case id (the file's [[load_cases]] id)")->required();
@@ -70,7 +70,7 @@ Command RegisterSimulateCommand(CLI::App& parent) {
   app->add_option("--liner-table", o->liner_table, "liner moment table (phi_rad, M_Nm)");
   app->add_option("--hold-down-table", o->hold_down_table, "hold-down ring moment table (phi_rad, M_Nm)");
   app->add_option("--guide-ring-table", o->guide_ring_table,
-                  "guide ring effective table (depth_m, F_res_N, alpha_deg, F_h_N, F_v_N)");
+                  "guide ring effective table (offset_m, depth_m, F_h_N, F_v_N, ...; or depth_m alone: the same at every offset)");
   app->add_option("--hold-down-ring", o->hold_down_ring, "hold-down ring on|off")->check(CLI::IsMember({"on", "off"}));
   app->add_option("--guide-ring", o->guide_ring, "guide ring on|off")->check(CLI::IsMember({"on", "off"}));
   app->add_option("--lift", o->lift_m, "intended outward movement of A on the wheel in m (default bull_wheel.entry.lift)");
@@ -101,7 +101,7 @@ Command RegisterSimulateCommand(CLI::App& parent) {
             options.hold_down_table =
                 TableFile(o->hold_down_table, o->tables_dir, out_dir, "combine", "hold_down_ring.csv");
             options.guide_ring_table =
-                TableFile(o->guide_ring_table, o->tables_dir, out_dir, "combine", "guide_ring_effective.csv");
+                TableFile(o->guide_ring_table, o->tables_dir, out_dir, "combine", "guide_ring_effective_offsets.csv");
             options.hold_down_ring_on = o->hold_down_ring == "on";
             options.guide_ring_on = o->guide_ring == "on";
             options.lift_m = o->lift_m;

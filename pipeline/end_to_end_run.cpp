@@ -275,7 +275,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
       job.options.plotter = &plotter;
       job.options.liner_table = out / "fit-liner" / "liner_moment.csv";
       job.options.hold_down_table = out / "combine" / "hold_down_ring.csv";
-      job.options.guide_ring_table = out / "combine" / "guide_ring_effective.csv";
+      job.options.guide_ring_table = out / "combine" / "guide_ring_effective_offsets.csv";
       job.name = SimulateRunName(id, v);
       job.dir = out / "simulate" / job.name;
       jobs.push_back(std::move(job));

@@ -16,14 +16,14 @@ const std::vector<std::string>& SummaryPeakNames() {
 }
 
 const std::vector<std::string>& SummaryTableNames() {
-  static const std::vector<std::string> names = {"liner", "hold_down_ring", "guide_ring"};
+  static const std::vector<std::string> names = {"liner", "hold_down_ring", "guide_ring", "guide_ring_offset"};
   return names;
 }
 
 namespace {
 
 std::string BeyondColumn(const std::string& table) {
-  return table + (table == "guide_ring" ? "_beyond_m" : "_beyond_rad");
+  return table + (table == "liner" ? "_beyond_rad" : "_beyond_m");
 }
 
 }  // namespace
@@ -123,7 +123,7 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
     table.columns.push_back(name + "_entry_phase_deg");
   }
   table.metadata.entries.push_back(
-      {"beyond", "T_beyond_*: how far past table T's computed range the motion went (rad of phi, m of depth), "
+      {"beyond", "T_beyond_*: how far past table T's computed range the motion went (rad of phi, m of depth or offset), "
                  "T_beyond_time_s: how long its linear extension acted; 0 = never"});
   const Eigen::Index first_beyond = static_cast<Eigen::Index>(table.columns.size());
   for (const std::string& t : SummaryTableNames()) {
@@ -147,8 +147,9 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
       table.values(r, first_beyond + 2 * static_cast<Eigen::Index>(t)) = rows[r].beyond[t].beyond_by;
       table.values(r, first_beyond + 2 * static_cast<Eigen::Index>(t) + 1) = rows[r].beyond[t].duration_s;
     }
-    table.values(r, first_beyond + 6) = rows[r].hold_down_insert_depth_reached_m;
-    table.values(r, first_beyond + 7) = rows[r].hold_down_insert_depth_computed_m;
+    const Eigen::Index after_beyond = first_beyond + 2 * static_cast<Eigen::Index>(rows[r].beyond.size());
+    table.values(r, after_beyond) = rows[r].hold_down_insert_depth_reached_m;
+    table.values(r, after_beyond + 1) = rows[r].hold_down_insert_depth_computed_m;
   }
   return table;
 }
@@ -177,8 +178,13 @@ std::vector<SummaryRow> ReadSummaryTable(const std::filesystem::path& summary_cs
     // Tables written before the coverage columns have none.
     const auto& names = SummaryTableNames();
     for (std::size_t t = 0; t < names.size(); ++t) {
-      if (std::find(table.columns.begin(), table.columns.end(), BeyondColumn(names[t])) == table.columns.end()) break;
-      row.beyond[t] = {table.values(r, table.ColumnIndex(BeyondColumn(names[t]))),
+      std::string column = BeyondColumn(names[t]);
+      // Before issue 14's rings fixed to the wheel the hold-down ring's argument was phi (rad).
+      if (!table.columns.empty() && std::find(table.columns.begin(), table.columns.end(), column) == table.columns.end() &&
+          names[t] == "hold_down_ring")
+        column = names[t] + "_beyond_rad";
+      if (std::find(table.columns.begin(), table.columns.end(), column) == table.columns.end()) break;
+      row.beyond[t] = {table.values(r, table.ColumnIndex(column)),
                        table.values(r, table.ColumnIndex(names[t] + "_beyond_time_s"))};
     }
     if (std::find(table.columns.begin(), table.columns.end(), "hold_down_insert_depth_reached_m") !=

@@ -56,7 +56,7 @@ struct SummaryRow {
   double speed_m_per_s = 0.0;
   int entry_swing_phases = 0;    // 0: single passage; N: envelope over N entry-swing phases
   std::vector<PeakEntry> peaks;  // in SummaryPeakNames() order
-  std::vector<TableBeyond> beyond = std::vector<TableBeyond>(3);  // in SummaryTableNames() order
+  std::vector<TableBeyond> beyond = std::vector<TableBeyond>(4);  // in SummaryTableNames() order
   double hold_down_insert_depth_reached_m = 0.0, hold_down_insert_depth_computed_m = 0.0;  // when beyond
   bool AnyTableBeyond() const;
 };

@@ -197,6 +197,8 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
                     << Number(1e3 * row.hold_down_insert_depth_computed_m) << " mm";
       } else if (tables[t] == "guide_ring") {
         beyond_list << Number(1e3 * b.beyond_by) << " mm past the computed depth";
+      } else if (tables[t] == "guide_ring_offset") {
+        beyond_list << Number(1e3 * b.beyond_by) << " mm past the computed approach offsets";
       } else {
         beyond_list << Number(b.beyond_by * 180.0 / M_PI) << " deg past the measured phi";
       }

@@ -50,7 +50,12 @@ TEST(Installation, ReferenceParsesIntoSiValues) {
   EXPECT_EQ(inst.load_cases.size(), 6u);
   EXPECT_DOUBLE_EQ(inst.rope.tension_N, 180.0e3);
   EXPECT_DOUBLE_EQ(inst.bull_wheel.wrap_angle_rad, std::numbers::pi);
-  EXPECT_DOUBLE_EQ(inst.hold_down_ring.contact_angle_rad, -11.0 * std::numbers::pi / 180.0);
+  // Derived from the insert's placement (placed for -11 deg, rounded to 1 um; data/reference/SOURCE.md).
+  EXPECT_NEAR(inst.hold_down_ring.contact_angle_rad, -11.0 * std::numbers::pi / 180.0, 1e-5);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_radius_m, 2.510383);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_normal_rad, 35.444 * std::numbers::pi / 180.0);
+  EXPECT_EQ(inst.hold_down_ring.lead_in_angle_rad, 0.0);
+  EXPECT_DOUBLE_EQ(inst.guide_ring.steel.height_m, -0.904563);
   EXPECT_DOUBLE_EQ(inst.guide_ring.steel.youngs_modulus_Pa, 210.0e9);
   EXPECT_EQ(inst.guide_ring.steel.feet, 12);
   EXPECT_DOUBLE_EQ(inst.guide_ring.position_rad, 15.0 * std::numbers::pi / 180.0);  // default: mid-segment
@@ -164,6 +169,33 @@ TEST(InstallationErrors, EntryExitAndInitialStateKeys) {
               AllOf(HasSubstr("simulation.entry_swing_phases"), HasSubstr("expected an integer")));
 }
 
+// Issue 14: the rings are placed on the wheel; the contact angles are derived.
+TEST(InstallationErrors, RingPlacementKeys) {
+  EXPECT_THAT(ErrorOf(Edited("lever = 0.18 ", "contact_angle_deg = -11.0\nlever = 0.18 ")),
+              AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("hold_down_ring.contact_angle_deg"),
+                    HasSubstr("no longer an input (value -11)"), HasSubstr("insert_radius, insert_height"),
+                    HasSubstr("simchair check")));
+  EXPECT_THAT(ErrorOf(Edited("contact_height = -0.90", "contact_angle_deg = 9\ncontact_height = -0.90")),
+              AllOf(HasSubstr("guide_ring.contact_angle_deg"), HasSubstr("guide_ring.steel.radius")));
+  EXPECT_THAT(ErrorOf(Edited("insert_normal_deg = 35.444", "insert_normal_deg = 135")),
+              AllOf(HasSubstr("hold_down_ring.insert_normal_deg"), HasSubstr("got 135"), HasSubstr("[-90, 90]")));
+  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 0.0", "lead_in_angle_deg = -5")),
+              AllOf(HasSubstr("hold_down_ring.lead_in_angle_deg"), HasSubstr("got -5"), HasSubstr(">= 0")));
+  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 0.0", "lead_in_angle_deg = 100")),
+              AllOf(HasSubstr("hold_down_ring.lead_in_angle_deg"), HasSubstr("got 100 deg"), HasSubstr("90 deg")));
+  EXPECT_THAT(ErrorOf(Edited("height = -0.904563", "")),
+              AllOf(HasSubstr("guide_ring.steel.height"), HasSubstr("missing key")));
+  // An insert the head presses with the chair hanging straight, or never reaches: named, with the depth.
+  EXPECT_THAT(ErrorOf(Edited("insert_radius = 2.510383", "insert_radius = 2.45")),
+              AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("hold_down_ring.insert_radius"),
+                    HasSubstr("pressed already at phi = 0")));
+  EXPECT_THAT(ErrorOf(Edited("insert_radius = 2.510383", "insert_radius = 3.5")),
+              AllOf(HasSubstr("hold_down_ring.insert_radius"), HasSubstr("does not reach the ring")));
+  // The lead-in is optional (default 0).
+  const Installation no_key = ParseInstallation(Edited("lead_in_angle_deg = 0.0", ""), kReference);
+  EXPECT_EQ(no_key.hold_down_ring.lead_in_angle_rad, 0.0);
+}
+
 TEST(InstallationErrors, MissingKey) {
   EXPECT_THAT(ErrorOf(Edited("rope_radius = 2.40", "")),
               AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("bull_wheel.rope_radius"), HasSubstr("missing key")));
@@ -180,7 +212,7 @@ TEST(InstallationErrors, NegativeMass) {
 }
 
 TEST(InstallationErrors, NonPositiveRadius) {
-  EXPECT_THAT(ErrorOf(Edited("radius = 2.20", "radius = 0.0")),
+  EXPECT_THAT(ErrorOf(Edited("radius = 2.242328", "radius = 0.0")),
               AllOf(HasSubstr("guide_ring.steel.radius"), HasSubstr("got 0"), HasSubstr("positive")));
 }
 

@@ -194,14 +194,11 @@ TEST(JointForces, PinMomentAndFreeRopeMomentsVanishToRoundOff) {
   CarrierModel model = AsymmetricModel();
   model.forces.restraints = {2.4e4, 300.0, 6e3, 100.0, 150.0};
   model.forces.liner = SpringCharacteristic(testing::SyntheticLinerTable(), "phi_rad", "M_Nm", "liner");
-  model.forces.hold_down = SpringCharacteristic(testing::SyntheticHoldDownTable(0.3), "phi_rad", "M_Nm", "hd");
-  model.forces.hold_down_contact_angle_rad = 0.3;
-  const SpringTable gr = testing::SyntheticGuideRingTable();
-  model.forces.guide_ring_h = SpringCharacteristic(gr, "depth_m", "F_h_N", "gr");
-  model.forces.guide_ring_v = SpringCharacteristic(gr, "depth_m", "F_v_N", "gr");
-  model.forces.guide_ring_surface_x_m = 0.2;
+  // Both rings pressed at both states: the insert at phi = 0.3, the cushion at -0.3.
+  testing::PlaceRingsWithSyntheticTables(&model, 0.3, -0.3);
   AccompanyingFrameState frame;
   frame.phase = PassagePhase::kBullWheel;
+  frame.p_WA_W = Eigen::Vector3d(2.406, 0.0, 0.0);
   frame.w_0 = Eigen::Vector3d(0, 0, 2.6 / 2.4);
   frame.v_A_0 = Eigen::Vector3d(0.02, 2.6, 0);
   frame.a_A_0 = Eigen::Vector3d(1.5 - 2.6 * 2.6 / 2.4, 0.3, 0);

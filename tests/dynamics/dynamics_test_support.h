@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/installation.h"
+#include "core/ring_placement.h"
 #include "core/spring_table.h"
 #include "dynamics/simulate_stage.h"
 
@@ -72,7 +73,7 @@ inline std::filesystem::path ReferenceInstallationFile() {
 
 // The tables `simchair run` produces for the reference installation
 // (fit-liner/liner_moment.csv, combine/hold_down_ring.csv,
-// combine/guide_ring_effective.csv), checked in under
+// combine/guide_ring_effective_offsets.csv), checked in under
 // tests/dynamics/reference_tables/ (SOURCE.md there: command and commit).
 inline std::filesystem::path ReferenceTablesDirectory() {
   return std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "tests/dynamics/reference_tables";
@@ -82,7 +83,7 @@ inline SimulateOptions WithReferenceTables(SimulateOptions options) {
   const std::filesystem::path dir = ReferenceTablesDirectory();
   options.liner_table = dir / "liner_moment.csv";
   options.hold_down_table = dir / "hold_down_ring.csv";
-  options.guide_ring_table = dir / "guide_ring_effective.csv";
+  options.guide_ring_table = dir / "guide_ring_effective_offsets.csv";
   return options;
 }
 
@@ -95,6 +96,32 @@ inline PassageTables SyntheticTables(const Installation& installation) {
   tables.hold_down = SyntheticHoldDownTable(installation.hold_down_ring.contact_angle_rad);
   tables.guide_ring = SyntheticGuideRingTable();
   return tables;
+}
+
+// The reference's cushion reach: tube 57.15 mm + cushion 20 mm + arm 44.5 mm.
+inline constexpr double kReferenceCushionReach_m = 0.12165;
+
+// Rings on a hand-built carrier, fixed to a wheel of rope radius R, placed (as
+// the reference) so that in the nominal state (A at R + lift, beta = chi = 0)
+// the head touches the insert at phi_hold_down and the arm the cushion at
+// phi_guide_ring; the synthetic tables as the insert's force-depth curve
+// (lever 0.18 m) and the cushion's force (the same at every offset).
+inline void PlaceRingsWithSyntheticTables(CarrierModel* model, double phi_hold_down, double phi_guide_ring,
+                                          double rope_radius_m = 2.4, double lift_m = 0.006,
+                                          double straight_before_m = 0.0) {
+  CarrierForceModel& f = model->forces;
+  const Eigen::Vector3d p_AH_1 = model->geometry.p_AC_1 + model->geometry.p_CH_2;
+  const Eigen::Vector3d p_AP_1 = model->geometry.p_AC_1 + model->geometry.p_CP_2;
+  const InsertPlacement insert = InsertPlacementAt(p_AH_1, rope_radius_m + lift_m, phi_hold_down);
+  f.hold_down_insert.point_rz = insert.point_rz;
+  f.hold_down_insert.normal_rad = insert.normal_rad;
+  f.hold_down_insert.clearance_m = 0.025;
+  f.hold_down_insert.rope_radius_m = rope_radius_m;
+  f.hold_down_insert.entry_s_m = straight_before_m;
+  f.hold_down = HoldDownInsertCurve(SyntheticHoldDownTable(phi_hold_down), "hold_down_ring.csv", p_AH_1.norm());
+  f.guide_ring_cushion.tube_rz = TubeCentreAt(p_AP_1, rope_radius_m + lift_m, kReferenceCushionReach_m, phi_guide_ring);
+  f.guide_ring_cushion.reach_m = kReferenceCushionReach_m;
+  f.guide_ring.emplace(SyntheticGuideRingTable(), "guide_ring_effective.csv");
 }
 
 // The reference carrier's body data (LC1, empty chair), built by hand.

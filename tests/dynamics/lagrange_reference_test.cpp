@@ -1,8 +1,9 @@
 // The independent second derivation: Lagrange's equations derived symbolically
 // (tests/dynamics/reference/lagrange_reference.py, sympy) and integrated with
 // fixed-step RK4, on a full passage with every force acting (liner, torsion,
-// rope restraint, damping, lift ramps, both rings with contact onsets and
-// releases). The Newton-Euler/AD model here must follow the same trajectory.
+// rope restraint, damping, lift ramps, both rings fixed to the wheel with
+// contact onsets and releases, the cushion's F_v over the offset). The
+// Newton-Euler/AD model here must follow the same trajectory.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -51,18 +52,30 @@ CarrierModel ReferenceModel() {
   x << -1.0, 1.0;
   y << 5000.0, -5000.0;
   f.liner = SpringCharacteristic(x, y, OutOfRange::kError, "liner M = -5000 phi");
-  f.hold_down_contact_angle_rad = testing::Deg(-11.0);
-  x << f.hold_down_contact_angle_rad - 1.0, f.hold_down_contact_angle_rad;
-  y << 3.0e4, 0.0;
-  f.hold_down = SpringCharacteristic(x, y, OutOfRange::kLinearExtension, "hold-down M = 3e4 (phi_c - phi)");
+  // The rings fixed to the wheel, placed as lagrange_reference.py's ring_places().
+  const Eigen::Vector3d p_AH_1 = model.geometry.p_AC_1 + model.geometry.p_CH_2;
+  const Eigen::Vector3d p_AP_1 = model.geometry.p_AC_1 + model.geometry.p_CP_2;
+  const InsertPlacement insert = InsertPlacementAt(p_AH_1, 2.4 + 0.006, testing::Deg(-11.0));
+  f.hold_down_insert.point_rz = insert.point_rz;
+  f.hold_down_insert.normal_rad = insert.normal_rad;
+  f.hold_down_insert.rope_radius_m = 2.4;
+  f.hold_down_insert.entry_s_m = 1.0;
   x << 0.0, 1.0;
-  y << 0.0, 2.0e5;
-  f.guide_ring_h = SpringCharacteristic(x, y, OutOfRange::kLinearExtension, "guide ring F_h = 2e5 d");
-  y << 0.0, -0.3 * 2.0e5;
-  f.guide_ring_v = SpringCharacteristic(x, y, OutOfRange::kLinearExtension, "guide ring F_v = -0.3 F_h");
-  f.guide_ring_contact_angle_rad = testing::Deg(2.0);
-  f.guide_ring_surface_x_m =
-      CarrierConfigurationAt(model.geometry, Eigen::Vector3d(f.guide_ring_contact_angle_rad, 0, 0)).p_AP_0.x();
+  y << 0.0, 3.0e4 / (0.18 * 0.18);
+  f.hold_down = SpringCharacteristic(x, y, OutOfRange::kLinearExtension, "insert F = 3e4 / lever^2 d");
+  f.guide_ring_cushion.tube_rz = TubeCentreAt(p_AP_1, 2.4 + 0.006, 0.12, testing::Deg(2.0));
+  f.guide_ring_cushion.reach_m = 0.12;
+  // F_h = 2e5 d, F_v = (-0.3 + 10 o) F_h: linear in d and in o, so that two
+  // offsets' linear curves give it exactly.
+  std::vector<SpringCharacteristic> F_h, F_v;
+  const std::vector<double> offsets = {-0.05, 0.05};
+  for (double o : offsets) {
+    y << 0.0, 2.0e5;
+    F_h.emplace_back(x, y, OutOfRange::kLinearExtension, "guide ring F_h = 2e5 d");
+    y << 0.0, (-0.3 + 10.0 * o) * 2.0e5;
+    F_v.emplace_back(x, y, OutOfRange::kLinearExtension, "guide ring F_v = (-0.3 + 10 o) F_h");
+  }
+  f.guide_ring.emplace(offsets, F_h, F_v, OutOfRange::kLinearExtension, "guide ring");
   return model;
 }
 

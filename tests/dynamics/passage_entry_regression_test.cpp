@@ -118,9 +118,14 @@ TEST_F(EntryAndExit, WhatEachChoiceDoesToThePeakLoads) {
     }
   }
   // The momentum switch twists every chair at least twice as far as the
-  // paper's (the peak |M_C| of a ring contact can be set by other loads).
+  // paper's (the peak |M_C| of a ring contact can be set by other loads) --
+  // but LC4, whose three ring contacts twist it themselves: with the rings
+  // fixed to the wheel their force at H and P, off the plane y0 = 0, is along
+  // the wheel's radius there, with a moment about z1 (paper switch 4.64 deg
+  // against 4.23 deg when the rings moved with A; momentum switch 8.49 against
+  // 10.51 deg).
   for (int lc = 1; lc <= 6; ++lc) {
-    EXPECT_GT(beta[Model::kMomentumStart][lc], 2.0 * beta[Model::kPaperStart][lc]) << lc;
+    EXPECT_GT(beta[Model::kMomentumStart][lc], (lc == 4 ? 1.6 : 2.0) * beta[Model::kPaperStart][lc]) << lc;
     EXPECT_NEAR(beta[Model::kTransitionStart][lc], beta[Model::kMomentumStart][lc],
                 0.25 * beta[Model::kMomentumStart][lc]) << lc;  // 0.30 m over 0.12 s: the torsion builds up a little less
   }

@@ -135,11 +135,11 @@ void ExpectGreatestLoadsAtEntry(const PassageSimulation& p) {
 // the model: LC5 enters the wheel (t = 1.923 s) at phi = -8.18 deg (phi0
 // -7.02 deg plus the swing of phase 1: the assumed masses put LC5's hanging
 // equilibrium near -7.75 deg, not at the paper's phi0), 2.82 deg short of the
-// ASSUMED hold-down contact angle of -11 deg. The first contact begins 0.53 s
-// after entry (2.454 .. 3.087 s); the carrier swings deeper in the second
-// contact (3.546 .. 4.243 s, phi -13.6 deg against -12.9 deg) and every load
-// peaks there, at 3.894 s: |M_C| 4121 N m, |C| 12159 N, Mb_AA_y 2261 N m
-// (at entry: |M_C| 1330 N m). The paper's entry peak needs the ring pressed
+// ASSUMED hold-down contact angle of -11 deg (the insert's placement derived
+// back to it; before the lift ramp is complete the head is further still). The
+// first contact begins more than 0.3 s after entry and every load peaks later
+// on the wheel: |M_C| 4076 N m, |C| 11842 N (with the rings fixed to the
+// wheel; 4121 N m, 12159 N at 3.894 s when they moved with A). The paper's entry peak needs the ring pressed
 // at the instant of entry; LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry
 // shows that our model gives it then, and
 // NoHoldDownAngleGivesLoadCase5ItsEntryPeakAndLeavesLoadCase1Free that no
@@ -147,19 +147,18 @@ void ExpectGreatestLoadsAtEntry(const PassageSimulation& p) {
 TEST_F(PaperFindings, DISABLED_LoadCase5GreatestLoadAtEntry) { ExpectGreatestLoadsAtEntry(Run(5, 2.6)); }
 
 // The paper's mechanism, on the reference with one assumed value changed: the
-// hold-down contact angle -11 -> -5 deg (the table shifted with it, as the
-// combine stage builds it: phi = contact_angle - depth / lever), so that LC5
-// enters 3.18 deg inside the ring. The ring's moment jumps from 0 to ~3 kN m
-// at entry and every load peaks at entry. (Scanning the angle: -6 deg and
-// above peak at entry; -6.5 .. -8 deg are in contact from entry but peak
-// later on the wheel; -9 and -11 deg touch the ring only after entry.)
+// hold-down insert placed on the wheel for a contact angle of -4.5 deg (in the
+// nominal state: A at its full 6 mm lift; core/ring_placement.h) instead of
+// -11 deg, so that LC5 is pressed into the insert from the instant of entry.
+// The insert's force jumps from 0 at entry and every load peaks at entry.
+// (With the rings fixed to the wheel the head at entry, before the lift ramp,
+// is 6 mm further from the insert than in the nominal state -- about 1.6 deg
+// of phi -- so -5 deg, which gave the entry peak with the rings moving with A,
+// now peaks 0.103 s after entry; the scan below has the angles.)
 TEST_F(PaperFindings, LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry) {
   Installation installation = *installation_;
-  const double shift = testing::Deg(-5.0) - installation.hold_down_ring.contact_angle_rad;
-  installation.hold_down_ring.contact_angle_rad += shift;
-  PassageTables tables = *tables_;
-  const Eigen::Index phi = tables.hold_down->ColumnIndex("phi_rad");
-  tables.hold_down->values.col(phi).array() += shift;
+  PlaceHoldDownInsertAt(&installation, testing::Deg(-4.5));
+  const PassageTables& tables = *tables_;
   SimulateOptions o;
   o.load_case_id = 5;
   o.speed_m_per_s = 2.6;
@@ -167,7 +166,7 @@ TEST_F(PaperFindings, LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry
   const PassageSimulation p = SimulatePassage(installation, o, tables);
   ASSERT_FALSE(p.summary.contacts.empty());
   EXPECT_EQ(p.summary.contacts.front().t_on_s, p.summary.t_entry_s);  // pressed from the instant of entry
-  std::printf("LC5 2.6 m/s, hold-down contact at -5 deg: peak |M_C| %.0f N m at %.3f s (entry %.3f s)\n",
+  std::printf("LC5 2.6 m/s, hold-down contact at -4.5 deg: peak |M_C| %.0f N m at %.3f s (entry %.3f s)\n",
               p.summary.Peak("MC_abs_Nm").value, p.summary.Peak("MC_abs_Nm").t_s, p.summary.t_entry_s);
   ExpectGreatestLoadsAtEntry(p);
   // ... and on the reference itself the first contact comes well after entry.
@@ -177,12 +176,11 @@ TEST_F(PaperFindings, LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry
 }
 
 // Why no value of the assumed hold-down contact angle reproduces the LC5
-// finding without breaking another: scanning the angle from -11 to -4 deg
-// (the table shifted with it), LC5's loads peak at entry only from -6 deg up,
-// and from -8 deg up the empty chair (LC1, which swings to -8.18 deg on the
-// wheel) touches the hold-down ring -- against the paper's finding that it
-// touches neither ring. (Through the whole pipeline, -6 and -5 deg also make
-// LC4, not LC6, the largest |M_C|: 10 235 / 10 746 N m against 9 122 / 9 145.)
+// finding without breaking another: scanning the insert's placement from -11
+// to -4 deg of contact angle (core/ring_placement.h PlaceHoldDownInsertAt),
+// LC5's loads peak at entry only from -4.5 deg up, and from -8 deg up the
+// empty chair (LC1) touches the hold-down ring -- against the paper's finding
+// that it touches neither ring.
 // If this test fails, the data have changed so that an angle exists:
 // re-examine DISABLED_LoadCase5GreatestLoadAtEntry.
 bool GreatestLoadsAtEntry(const PassageSimulation& p) {
@@ -198,10 +196,8 @@ TEST_F(PaperFindings, NoHoldDownAngleGivesLoadCase5ItsEntryPeakAndLeavesLoadCase
   int entry_peaks = 0, lc1_free = 0;
   for (double angle_deg = -11.0; angle_deg <= -4.0 + 1e-9; angle_deg += 0.5) {
     Installation installation = *installation_;
-    const double shift = testing::Deg(angle_deg) - installation.hold_down_ring.contact_angle_rad;
-    installation.hold_down_ring.contact_angle_rad += shift;
-    PassageTables tables = *tables_;
-    tables.hold_down->values.col(tables.hold_down->ColumnIndex("phi_rad")).array() += shift;
+    PlaceHoldDownInsertAt(&installation, testing::Deg(angle_deg));
+    const PassageTables& tables = *tables_;
     SimulateOptions o;
     o.speed_m_per_s = 2.6;
     o.output_interval_s = 1e-3;

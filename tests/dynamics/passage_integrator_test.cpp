@@ -18,13 +18,7 @@ CarrierModel ChairWithSyntheticTables(double liner_phi_max = 0.6) {
   CarrierForceModel& f = model.forces;
   f.restraints = {2.4e4, 300.0, 6.0e3, 100.0, 150.0};
   f.liner = SpringCharacteristic(testing::SyntheticLinerTable(liner_phi_max), "phi_rad", "M_Nm", "liner_moment.csv");
-  f.hold_down_contact_angle_rad = Deg(-11.0);
-  f.hold_down = SpringCharacteristic(testing::SyntheticHoldDownTable(Deg(-11.0)), "phi_rad", "M_Nm", "hold_down_ring.csv");
-  const SpringTable gr = testing::SyntheticGuideRingTable();
-  f.guide_ring_h = SpringCharacteristic(gr, "depth_m", "F_h_N", "guide_ring_effective.csv");
-  f.guide_ring_v = SpringCharacteristic(gr, "depth_m", "F_v_N", "guide_ring_effective.csv");
-  f.guide_ring_contact_angle_rad = Deg(4.0);
-  f.guide_ring_surface_x_m = CarrierConfigurationAt(model.geometry, Eigen::Vector3d(Deg(4.0), 0, 0)).p_AP_0.x();
+  testing::PlaceRingsWithSyntheticTables(&model, Deg(-11.0), Deg(4.0), 2.4, 0.006, 0.5);
   return model;
 }
 
@@ -60,7 +54,7 @@ TEST(PassageIntegrator, ContactOnsetsAndReleasesAreLocatedOnTheEventSurface) {
         if (s.t_s != t) continue;
         found = true;
         if (c.ring == Ring::kHoldDown) {
-          EXPECT_NEAR(s.q(0), Deg(-11.0), 1e-10);
+          EXPECT_NEAR(s.loads.hold_down_depth_m, 0.0, 1e-11);
         } else {
           EXPECT_NEAR(s.loads.guide_ring_depth_m, 0.0, 1e-11);
         }

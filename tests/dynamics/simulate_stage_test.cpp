@@ -55,7 +55,7 @@ class SimulateStageTest : public ::testing::Test {
     const PassageTables t = testing::SyntheticTables(installation_);
     WriteSpringTable(dir_ / "tables/liner_moment.csv", *t.liner);
     WriteSpringTable(dir_ / "tables/hold_down_ring.csv", *t.hold_down);
-    WriteSpringTable(dir_ / "tables/guide_ring_effective.csv", *t.guide_ring);
+    WriteSpringTable(dir_ / "tables/guide_ring_effective_offsets.csv", *t.guide_ring);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -65,7 +65,7 @@ class SimulateStageTest : public ::testing::Test {
     o.speed_m_per_s = speed;
     o.liner_table = dir_ / "tables/liner_moment.csv";
     o.hold_down_table = dir_ / "tables/hold_down_ring.csv";
-    o.guide_ring_table = dir_ / "tables/guide_ring_effective.csv";
+    o.guide_ring_table = dir_ / "tables/guide_ring_effective_offsets.csv";
     o.output_interval_s = 0.01;
     return o;
   }
@@ -184,20 +184,21 @@ TEST_F(SimulateStageTest, RingsAndLiftCanBeSwitchedOffOneAtATime) {
 // Issue 14: a ring table made for other installation values is refused,
 // naming both values, unless passed on purpose.
 TEST_F(SimulateStageTest, ARingTableMadeForAnotherDesignIsRefusedUnlessAccepted) {
+  // The insert curve of a 25 mm insert under a file that says 30 mm.
   Installation other = installation_;
-  other.hold_down_ring.contact_angle_rad = -11.0 * M_PI / 180.0;
-  installation_.hold_down_ring.contact_angle_rad = -5.0 * M_PI / 180.0;
+  other.hold_down_ring.insert_thickness_m = 0.025;
+  installation_.hold_down_ring.insert_thickness_m = 0.030;
   SpringTable hold_down = testing::SyntheticHoldDownTable(other.hold_down_ring.contact_angle_rad);
   hold_down.metadata.entries.push_back({"out_of_range", "linear"});  // as combine writes it
   AddProvenance(HoldDownTableProvenance(other), &hold_down.metadata);
   WriteSpringTable(dir_ / "tables/hold_down_ring.csv", hold_down);
   SpringTable guide_ring = testing::SyntheticGuideRingTable();
   AddProvenance(GuideRingTableProvenance(installation_), &guide_ring.metadata);  // this one fits
-  WriteSpringTable(dir_ / "tables/guide_ring_effective.csv", guide_ring);
+  WriteSpringTable(dir_ / "tables/guide_ring_effective_offsets.csv", guide_ring);
   const fs::path out = dir_ / "out";
   const std::string error = ErrorOf([&] { RunSimulateStage(installation_, Options(5, 2.6), out, log_); });
   EXPECT_NE(error.find("hold_down_ring.csv"), std::string::npos) << error;
-  EXPECT_NE(error.find("made_for.hold_down_ring.contact_angle_deg: the table was made for -11, the installation has -5"),
+  EXPECT_NE(error.find("made_for.hold_down_ring.insert: the table was made for a design with content hash "),
             std::string::npos)
       << error;
   EXPECT_EQ(error.find("guide_ring"), std::string::npos) << error;
@@ -249,7 +250,7 @@ TEST_F(SimulateStageTest, CommandLine) {
   fs::create_directories(dir_ / "run/combine");
   fs::copy_file(dir_ / "tables/liner_moment.csv", dir_ / "run/fit-liner/liner_moment.csv");
   fs::copy_file(dir_ / "tables/hold_down_ring.csv", dir_ / "run/combine/hold_down_ring.csv");
-  fs::copy_file(dir_ / "tables/guide_ring_effective.csv", dir_ / "run/combine/guide_ring_effective.csv");
+  fs::copy_file(dir_ / "tables/guide_ring_effective_offsets.csv", dir_ / "run/combine/guide_ring_effective_offsets.csv");
   EXPECT_EQ(RunCommand(base + " --load-case 5 --speed 1.4 --dt-out 0.01 --phi0-deg -3 --out " +
                            (dir_ / "run/simulate").string(),
                        &output),
@@ -363,14 +364,14 @@ TEST_F(SimulateStageTest, UnphysicalOrTruncatedTablesAreRefused) {
   WriteSpringTable(dir_ / "tables/hold_down_ring.csv", *good.hold_down);
 
   // Cut short at a line boundary: the "# rows:" line written with it says so.
-  std::ifstream in(dir_ / "tables/guide_ring_effective.csv");
+  std::ifstream in(dir_ / "tables/guide_ring_effective_offsets.csv");
   std::stringstream text;
   text << in.rdbuf();
   std::string full = text.str();
   full.erase(full.rfind('\n', full.size() - 2) + 1);
-  std::ofstream(dir_ / "tables/guide_ring_effective.csv") << full;
+  std::ofstream(dir_ / "tables/guide_ring_effective_offsets.csv") << full;
   expect_refused("truncated", "but its '# rows:' line says");
-  WriteSpringTable(dir_ / "tables/guide_ring_effective.csv", *good.guide_ring);
+  WriteSpringTable(dir_ / "tables/guide_ring_effective_offsets.csv", *good.guide_ring);
   EXPECT_NO_THROW(RunSimulateStage(installation_, Options(6, 2.6), dir_ / "out", log_));
 }
 

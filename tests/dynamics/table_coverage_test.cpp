@@ -1,6 +1,6 @@
 // Where a passage leaves a spring table's computed range (issue 14): the
-// excursion is found, measured in the table's argument and, for the
-// hold-down ring, in insert depth, and timed on the output grid.
+// excursion is found, measured in the table's argument (for the hold-down
+// ring the insert depth), and timed on the output grid.
 #include "dynamics/table_coverage.h"
 
 #include <gtest/gtest.h>
@@ -21,11 +21,12 @@ struct OutswingPassage {
     CarrierForceModel& f = model.forces;
     f.restraints = {2.4e4, 300.0, 6.0e3, 100.0, 150.0};
     f.liner = SpringCharacteristic(testing::SyntheticLinerTable(), "phi_rad", "M_Nm", "liner_moment.csv");
-    f.hold_down_contact_angle_rad = Deg(-11.0);
+    testing::PlaceRingsWithSyntheticTables(&model, Deg(-11.0), Deg(20.0), 2.4, 0.0);  // no lift on this path
+    f.guide_ring.reset();
     // Declared as the combine stage declares its tables: the end slope continues.
     SpringTable insert = testing::SyntheticHoldDownTable(Deg(-11.0), span_rad);
     insert.metadata.entries.push_back({"out_of_range", "linear"});
-    f.hold_down = SpringCharacteristic(insert, "phi_rad", "M_Nm", "hold_down_ring.csv");
+    f.hold_down = HoldDownInsertCurve(insert, "hold_down_ring.csv", 0.18);
     BullWheelPathParameters p;
     p.speed_m_per_s = 2.6;
     p.rope_radius_m = 2.4;
@@ -44,26 +45,26 @@ TEST(TableCoverage, AnExcursionPastTheInsertTableIsFoundMeasuredAndTimed) {
   const std::vector<TableExcursion> e = TableExcursions(run.model, run.result, 0.001);
   ASSERT_EQ(e.size(), 1u);
   EXPECT_EQ(e[0].table, "hold_down_ring");
-  EXPECT_EQ(e[0].argument, "phi_rad");
-  EXPECT_NEAR(e[0].x_min, Deg(-11.5), 1e-12);
-  // The furthest phi in contact, from every sample.
-  double phi_min = 0.0, beyond_samples = 0.0;
+  EXPECT_EQ(e[0].argument, "depth_m");
+  // The insert table's depth: lever x the synthetic table's span.
+  EXPECT_NEAR(e[0].x_max, 0.18 * Deg(0.5), 1e-12);
+  // The deepest insert depth in contact, from every sample.
+  double depth_max = 0.0, beyond_samples = 0.0;
   for (const PassageSample& s : run.result.samples) {
     if (s.phase != PassagePhase::kBullWheel || !s.contact.hold_down) continue;
-    phi_min = std::min(phi_min, s.q(0));
-    if (s.q(0) < Deg(-11.5) - 1e-12) ++beyond_samples;
+    depth_max = std::max(depth_max, s.loads.hold_down_depth_m);
+    if (s.loads.hold_down_depth_m > 0.18 * Deg(0.5) + 1e-12) ++beyond_samples;
   }
   for (const PassageSample& s : run.result.boundary_samples)
-    if (s.phase == PassagePhase::kBullWheel && s.contact.hold_down) phi_min = std::min(phi_min, s.q(0));
-  EXPECT_EQ(e[0].reached, phi_min);
-  EXPECT_NEAR(e[0].beyond_by, Deg(-11.5) - phi_min, 1e-15);
+    if (s.phase == PassagePhase::kBullWheel && s.contact.hold_down)
+      depth_max = std::max(depth_max, s.loads.hold_down_depth_m);
+  EXPECT_EQ(e[0].reached, depth_max);
+  EXPECT_NEAR(e[0].beyond_by, depth_max - 0.18 * Deg(0.5), 1e-15);
   EXPECT_NEAR(e[0].duration_s, 0.001 * beyond_samples, 1e-12);
   EXPECT_GT(e[0].duration_s, 0.0);
-  // In insert depth: lever (contact angle - phi), the lever from A to H.
-  const double lever = (run.model.geometry.p_AC_1 + run.model.geometry.p_CH_2).norm();
-  EXPECT_NEAR(lever, 0.18, 1e-12);
-  EXPECT_NEAR(e[0].depth_computed_m, 0.18 * Deg(0.5), 1e-12);
-  EXPECT_NEAR(e[0].depth_reached_m, 0.18 * (Deg(-11.0) - phi_min), 1e-12);
+  // The insert depth fields are the argument itself now.
+  EXPECT_EQ(e[0].depth_computed_m, e[0].x_max);
+  EXPECT_EQ(e[0].depth_reached_m, depth_max);
 }
 
 TEST(TableCoverage, ATableThatCoversTheMotionIsNotReported) {

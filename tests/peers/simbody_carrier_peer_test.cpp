@@ -44,7 +44,7 @@ PassageTables ReferenceTables() {
   SimulateOptions o;
   o.liner_table = dir / "liner_moment.csv";
   o.hold_down_table = dir / "hold_down_ring.csv";
-  o.guide_ring_table = dir / "guide_ring_effective.csv";
+  o.guide_ring_table = dir / "guide_ring_effective_offsets.csv";
   return ReadPassageTables(o);
 }
 

@@ -25,6 +25,19 @@ TEST(CheckCommand, ReferenceIsValidAndPrintsTheTable) {
   EXPECT_THAT(result.output, HasSubstr("483.13"));
 }
 
+// Issue 14: the rings are placed on the wheel; check prints the positions
+// and the contact angles derived from them (the reference: placed for -11 and
+// 9 deg, data/reference/SOURCE.md).
+TEST(CheckCommand, PrintsTheRingPlacesAndTheDerivedContactAngles) {
+  const auto result = RunSimchair("check " + SourcePath("data/reference/saloberkopf-like.toml"));
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, AllOf(HasSubstr("hold-down ring: insert at r = 2.510383 m, z = -0.146643 m"),
+                                   HasSubstr("normal 35.444 deg"), HasSubstr("lead-in 0 deg"),
+                                   HasSubstr("contact angle -11.0000 deg (derived, nominal state)")));
+  EXPECT_THAT(result.output, AllOf(HasSubstr("guide ring: tube centre line at r = 2.242328 m, z = -0.904563 m"),
+                                   HasSubstr("contact angle 9.0000 deg (derived, nominal state)")));
+}
+
 TEST(CheckCommand, BadFileExitsNonZeroWithTheMessage) {
   const auto dir = std::filesystem::temp_directory_path() / "simchair_check_test";
   std::filesystem::create_directories(dir);

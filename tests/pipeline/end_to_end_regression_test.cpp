@@ -63,6 +63,7 @@ TEST_F(EndToEnd, EveryStageWritesItsFiles) {
   const fs::path out = root_ / "out";
   for (const char* f : {"ring/guide_ring_k1.csv", "rubber/hold_down_insert.csv", "rubber/guide_ring_cushion.csv",
                         "fit-liner/liner_moment.csv", "fit-liner/liner_fit.json", "combine/guide_ring_effective.csv",
+                        "combine/guide_ring_effective_offsets.csv",
                         "combine/hold_down_ring.csv", "fatigue/damage.csv", "fatigue/fatigue.json",
                         "fatigue/rainflow_lc6.svg", "summary.csv", "report/index.html"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;

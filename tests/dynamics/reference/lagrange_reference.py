@@ -10,8 +10,10 @@ d/dt dL/dq' - dL/dq = Q is formed symbolically, and the passage is integrated
 with classical RK4 at a fixed step of 1e-4 s (events located by bisection on
 the step length). Only the model's *definition* is shared with the C++ code
 (docs/conventions.md): R_W1 = Rz(theta) Ry(phi) Rz(beta), R_W2 = R_W1 Rx(chi),
-the path (phases, Omega = v/R switched on/off, quintic lift ramp), and the
-force laws (linear here, so that two-point tables reproduce them exactly).
+the path (phases, Omega = v/R switched on/off, quintic lift ramp), the rings'
+shapes on the wheel (an insert cone, a cushion torus about the wheel axis,
+written here in W from the positions alone) and the force laws (linear here,
+so that two-point tables reproduce them exactly).
 
 Run offline (python3 with sympy; ~1-2 min):
     python3 tests/dynamics/reference/lagrange_reference.py > tests/dynamics/reference/lagrange_passage.csv
@@ -34,8 +36,13 @@ P = dict(
     v=2.6, R=2.4, wrap=math.pi, L1=1.0, L3=2.0, lift=0.006, ramp=0.3,
     k_t=2.4e4, c_t=300.0, k_r=6.0e3, c_r=100.0, c_s=150.0,
     k_liner=5000.0,                       # M = -k phi
-    phi_hd=math.radians(-11.0), k_hd=3.0e4,  # M = k (phi_hd - phi) for phi < phi_hd
-    phi_gr=math.radians(2.0), k_gr=2.0e5, fv_ratio=-0.3,  # F_h = k d, F_v = ratio F_h
+    # The rings are fixed to the wheel (core/ring_placement.h), placed so that in
+    # the nominal state (A at R + lift, beta = chi = 0) the head touches the insert
+    # at phi_hd (its normal along the head's path) and the arm the cushion at
+    # phi_gr at the tube's height.
+    phi_hd=math.radians(-11.0), k_hd=3.0e4 / 0.18 ** 2,  # insert F = k d along its normal (N/m)
+    phi_gr=math.radians(2.0), reach=0.12,  # cushion: a torus of reach (cushion + arm radius) about the tube centre
+    k_gr=2.0e5, fv_ratio=-0.3, fv_per_offset=10.0,  # F_h = k d, F_v = (ratio + fv_per_offset o) F_h
     q0=(0.15, 0.0, 0.02), dt=1e-4, dt_out=0.01,
 )
 
@@ -166,11 +173,59 @@ def path_state(seg, t):
     return (ar * c - at * sn, ar * sn + at * c, theta, Om, 0.0, vr * c - vt * sn, vr * sn + vt * c)
 
 
+def A_position(seg, t):
+    """A in W on the wheel (phase 2), with the lift as in path_state."""
+    phase, lift, t0, t1 = seg
+    v = P['v']; R = P['R']
+    s = v * t
+    theta = (s - P['L1']) / R
+    l = 0.0
+    if lift == 'up' or lift == 'down':
+        up = lift == 'up'
+        u = (s - P['L1']) / P['ramp'] if up else (P['L1'] + R * P['wrap'] - s) / P['ramp']
+        l = P['lift'] * smoothstep(u)[0]
+    elif lift == 'hold':
+        l = P['lift']
+    return ((R + l) * math.cos(theta), (R + l) * math.sin(theta))
+
+
+def ring_places():
+    """The insert's point S, normal n and the tube centre, in (r, z), from the nominal state."""
+    L_AC = math.sqrt(sum(c * c for c in P['p_AC']))
+    hx, hz = (P['lever'] / L_AC * P['p_AC'][0], P['lever'] / L_AC * P['p_AC'][2])
+    rA = P['R'] + P['lift']
+    c, s = math.cos(P['phi_hd']), math.sin(P['phi_hd'])
+    x, z = c * hx + s * hz, -s * hx + c * hz
+    a = math.atan2(x, -z)
+    S = (rA + x, z); n = (-math.cos(a), -math.sin(a))
+    c, s = math.cos(P['phi_gr']), math.sin(P['phi_gr'])
+    px, pz = P['p_AC'][0], P['contact_height']
+    x, z = c * px + s * pz, -s * px + c * pz
+    tube = (rA + x - P['reach'], z)
+    return S, n, tube
+
+
+def radial(seg, t, p_rel):
+    """(r, z) and the outward horizontal unit vector (W) of the point A + p_rel."""
+    A = A_position(seg, t)
+    X, Y = A[0] + p_rel[0], A[1] + p_rel[1]
+    r = math.hypot(X, Y)
+    return r, p_rel[2], (X / r, Y / r, 0.0)
+
+
+def ring_depths(seg, t, pH, pP):
+    S, n, tube = ring_places()
+    r, z, _ = radial(seg, t, pH)
+    d_hd = n[0] * (S[0] - r) + n[1] * (S[1] - z)
+    r, z, _ = radial(seg, t, pP)
+    o = z - tube[1]
+    d_gr = (math.sqrt(P['reach'] ** 2 - o * o) if abs(o) < P['reach'] else 0.0) - (r - tube[0])
+    return d_hd, d_gr, o
+
+
 def main():
     f_M, f_rest, f_jw1, f_jH, f_jP, f_geo = derive()
-    # Guide-ring cushion surface: x0 of P at phi = phi_gr, beta = chi = 0 (K0 = W at theta = 0).
-    geo0 = f_geo(P['phi_gr'], 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
-    x_surface = geo0[12]
+    S, n_hd, tube = ring_places()
 
     def solve3(M, b):
         a = [list(M[i]) + [b[i]] for i in range(3)]
@@ -190,10 +245,8 @@ def main():
         if seg[0] != 2:
             return (-1.0, -1.0)
         geo = f_geo(*(list(y) + list(path_state(seg, t))))
-        x0 = geo[0:3]
-        pP = geo[12:15]
-        depth = x_surface - (pP[0] * x0[0] + pP[1] * x0[1] + pP[2] * x0[2])
-        return (P['phi_hd'] - y[0], depth)
+        d_hd, d_gr, _ = ring_depths(seg, t, geo[9:12], geo[12:15])
+        return (d_hd, d_gr)
 
     def rhs(seg, contact, t, y):
         ps = path_state(seg, t)
@@ -218,21 +271,20 @@ def main():
         Jw1 = f_jw1(*args)
         for k in range(3):
             Q[k] += sum(moment[i] * float(Jw1[i][k]) for i in range(3))
+        if seg[0] == 2 and (contact[0] or contact[1]):
+            d_hd, d_gr, o = ring_depths(seg, t, pH, pP)
         if seg[0] == 2 and contact[0]:
-            m_hd = P['k_hd'] * (P['phi_hd'] - phi)
-            ydot = sum(pH[i] * y0[i] for i in range(3))
-            rp = [pH[i] - ydot * y0[i] for i in range(3)]
-            n2 = sum(c * c for c in rp)
-            cr = (y0[1] * rp[2] - y0[2] * rp[1], y0[2] * rp[0] - y0[0] * rp[2], y0[0] * rp[1] - y0[1] * rp[0])
-            F = [m_hd * cr[i] / n2 for i in range(3)]
+            _, _, e_r = radial(seg, t, pH)
+            f = P['k_hd'] * d_hd
+            F = [f * (n_hd[0] * e_r[i] + n_hd[1] * z0[i]) for i in range(3)]
             JH = f_jH(*args)
             for k in range(3):
                 Q[k] += sum(F[i] * float(JH[i][k]) for i in range(3))
         if seg[0] == 2 and contact[1]:
-            depth = x_surface - sum(pP[i] * x0[i] for i in range(3))
-            fh = P['k_gr'] * depth
-            fv = P['fv_ratio'] * fh
-            F = [fh * x0[i] + fv * z0[i] for i in range(3)]
+            _, _, e_r = radial(seg, t, pP)
+            fh = P['k_gr'] * d_gr
+            fv = (P['fv_ratio'] + P['fv_per_offset'] * o) * fh
+            F = [fh * e_r[i] + fv * z0[i] for i in range(3)]
             JP = f_jP(*args)
             for k in range(3):
                 Q[k] += sum(F[i] * float(JP[i][k]) for i in range(3))
