@@ -1,6 +1,8 @@
 #include "core/units.h"
 #include "characteristics/fit_liner_stage.h"
 
+#include "core/table_provenance.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -216,6 +218,7 @@ void RunFitLinerStage(const Installation& installation, const std::filesystem::p
   m.emplace_back("out_of_range_note", "beyond the measured phi range the curve continues with its end slope "
                                       "(not validated by the pull test)");
   if (extrapolated) m.emplace_back("tension_extrapolated", "yes: rope.tension outside the pull test's tensions");
+  AddProvenance(LinerTableProvenance(installation), &table.metadata);
   const std::string json = FitReport(fit, installation, hash, test).dump(2) + "\n";
   const std::string script = PlotScript(fit, table, tension);
 

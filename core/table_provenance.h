@@ -1,10 +1,12 @@
 // The installation values a spring table was made for (issue 14,
-// "consistency between stages"). The combine stage writes them into the
-// hold-down ring's and the guide ring's tables as "# made_for.<key>: value"
-// metadata; the simulate stage compares them with the installation it runs
-// and refuses a table made for another design (say the insert curve of a
-// -11 deg ring under a file that says -5 deg, which silently pulls the head
-// in), naming both values, unless the user passes it on purpose.
+// "consistency between stages"). fit-liner and combine write them into the
+// liner's, the hold-down ring's and the guide ring's tables as
+// "# made_for.<key>: value" metadata, each value that matters by its name
+// (and a content hash for the rest: rubber, FE controls, pull-test files);
+// the simulate stage compares them with the installation it runs and refuses
+// a table made for another design (say a liner fitted at 180 kN under a file
+// that says 220 kN, or a 25 mm insert's curve under a 30 mm insert), naming
+// both values, unless the user passes it on purpose (--accept-table-mismatch).
 //
 // A table without made_for entries (hand-made, or written before they
 // existed) carries no claim and is not checked.
@@ -22,11 +24,16 @@ namespace simchair {
 using TableProvenance = std::vector<std::pair<std::string, std::string>>;  // key (without "made_for."), value
 
 // What simulate uses of hold_down_ring.csv depends on: the insert (its
-// geometry, friction, rubber and FE controls), not its place on the wheel.
+// geometry and friction by name; rubber and FE controls as a hash), not its
+// place on the wheel.
 TableProvenance HoldDownTableProvenance(const Installation& installation);
 // What guide_ring_effective(_offsets).csv depends on: the ring (steel,
 // cushion, rubber); its depth axis starts at the unloaded cushion surface.
 TableProvenance GuideRingTableProvenance(const Installation& installation);
+// What liner_moment.csv depends on: rope.tension_N, at which the fitted pull
+// test is evaluated, and the pull-test files (a hash; left out when they
+// cannot be read, so that a simulate without them still checks the tension).
+TableProvenance LinerTableProvenance(const Installation& installation);
 
 void AddProvenance(const TableProvenance& provenance, TableMetadata* metadata);
 

@@ -223,10 +223,12 @@ void CheckTablesFitInstallation(const Installation& installation, const Simulate
     if (mismatches.empty()) return;
     std::string message = name + ": made for other installation values than " + installation.source.string() + ":";
     for (const std::string& m : mismatches) message += "\n  " + m;
-    message += "\nrerun `simchair combine` (or `simchair run`) for this installation, or pass --accept-table-mismatch "
+    message += "\nrerun `simchair fit-liner` / `simchair combine` (or `simchair run`) for this installation, or pass "
+               "--accept-table-mismatch "
                "to use the table on purpose";
     throw InputError(message);
   };
+  check(tables.liner, tables.liner_name, LinerTableProvenance(installation));
   check(tables.hold_down, tables.hold_down_name, HoldDownTableProvenance(installation));
   check(tables.guide_ring, tables.guide_ring_name, GuideRingTableProvenance(installation));
 }

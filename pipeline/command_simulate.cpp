@@ -83,8 +83,8 @@ Command RegisterSimulateCommand(CLI::App& parent) {
                   "rest angle, 0 = off (default [simulation] entry_swing_phases)")
       ->check(CLI::Range(0, SimulationControls::kMaxEntrySwingPhases));
   app->add_flag("--accept-table-mismatch", o->accept_table_mismatch,
-               "use ring tables whose made_for metadata names other installation values (contact angles, lever, "
-               "insert, ring) on purpose");
+               "use liner or ring tables whose made_for metadata names other installation values (rope tension, "
+               "pull test, insert, ring) on purpose");
   app->add_flag("--no-plot", o->no_plot, "do not draw the SVG plots (Figs. 20-22)");
   app->add_flag("--full-timeseries", o->full_timeseries,
                 "write every sample to timeseries.csv (default: one row per 10 ms plus each column's peak)");

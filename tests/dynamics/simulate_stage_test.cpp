@@ -198,9 +198,12 @@ TEST_F(SimulateStageTest, ARingTableMadeForAnotherDesignIsRefusedUnlessAccepted)
   const fs::path out = dir_ / "out";
   const std::string error = ErrorOf([&] { RunSimulateStage(installation_, Options(5, 2.6), out, log_); });
   EXPECT_NE(error.find("hold_down_ring.csv"), std::string::npos) << error;
-  EXPECT_NE(error.find("made_for.hold_down_ring.insert: the table was made for a design with content hash "),
+  // The value that differs, by name and both values; the rest (the hash of the rubber and FE controls) fits.
+  EXPECT_NE(error.find("made_for.hold_down_ring.insert_thickness_m: the table was made for 0.025, the installation "
+                       "has 0.03"),
             std::string::npos)
       << error;
+  EXPECT_EQ(error.find("made_for.hold_down_ring.insert:"), std::string::npos) << error;
   EXPECT_EQ(error.find("guide_ring"), std::string::npos) << error;
   EXPECT_NE(error.find("--accept-table-mismatch"), std::string::npos) << error;
   EXPECT_FALSE(fs::exists(out));
@@ -215,6 +218,65 @@ TEST_F(SimulateStageTest, ARingTableMadeForAnotherDesignIsRefusedUnlessAccepted)
   SimulateOptions unclaimed = Options(5, 2.6);
   unclaimed.write_plots = false;
   EXPECT_NO_THROW(RunSimulateStage(installation_, unclaimed, dir_ / "out2", log_));
+}
+
+// The liner table is evaluated at the rope tension fit-liner was given: one
+// fitted at 180 kN under a file that says 220 kN is refused, naming both.
+TEST_F(SimulateStageTest, ALinerTableFittedAtAnotherRopeTensionIsRefusedUnlessAccepted) {
+  Installation at_180 = installation_;
+  at_180.rope.tension_N = 180.0e3;
+  installation_.rope.tension_N = 220.0e3;
+  SpringTable liner = testing::SyntheticLinerTable();
+  AddProvenance(LinerTableProvenance(at_180), &liner.metadata);
+  WriteSpringTable(dir_ / "tables/liner_moment.csv", liner);
+  const std::string error = ErrorOf([&] { RunSimulateStage(installation_, Options(6, 2.6), dir_ / "out", log_); });
+  EXPECT_NE(error.find("liner_moment.csv: made for other installation values"), std::string::npos) << error;
+  EXPECT_NE(error.find("made_for.rope.tension_N: the table was made for 180000, the installation has 220000"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error.find("liner.pull_test"), std::string::npos) << error;  // the same pull test
+  SimulateOptions on_purpose = Options(6, 2.6);
+  on_purpose.accept_table_mismatch = true;
+  on_purpose.write_plots = false;
+  EXPECT_NO_THROW(RunSimulateStage(installation_, on_purpose, dir_ / "out", log_));
+  // The same tension: accepted without the flag.
+  installation_.rope.tension_N = 180.0e3;
+  SimulateOptions plain = Options(6, 2.6);
+  plain.write_plots = false;
+  EXPECT_NO_THROW(RunSimulateStage(installation_, plain, dir_ / "out2", log_));
+}
+
+// Every value the ring tables depend on is recorded by name (and the rest as a
+// hash), each reading back as the installation's value.
+TEST(TableProvenance, TheRingAndLinerTablesNameTheValuesTheyDependOn) {
+  const Installation inst = LoadInstallation(testing::ReferenceInstallationFile());
+  const auto has = [](const TableProvenance& p, const std::string& key, const std::string& value) {
+    for (const auto& [k, v] : p)
+      if (k == key) return value.empty() || v == value;
+    return false;
+  };
+  const TableProvenance hd = HoldDownTableProvenance(inst);
+  EXPECT_TRUE(has(hd, "hold_down_ring.insert_thickness_m", "0.025"));
+  EXPECT_TRUE(has(hd, "hold_down_ring.head_radius_m", "0.03"));
+  EXPECT_TRUE(has(hd, "hold_down_ring.insert", ""));
+  const TableProvenance gr = GuideRingTableProvenance(inst);
+  EXPECT_TRUE(has(gr, "guide_ring.steel.radius_m", "2.242328"));
+  EXPECT_TRUE(has(gr, "guide_ring.position_deg", "15"));
+  EXPECT_TRUE(has(gr, "guide_ring.arm_radius_m", "0.0445"));
+  const TableProvenance li = LinerTableProvenance(inst);
+  EXPECT_TRUE(has(li, "rope.tension_N", "180000"));
+  EXPECT_TRUE(has(li, "liner.pull_test", ""));
+  // The placement on the wheel is not a table's input: moving a ring changes no claim.
+  Installation moved = inst;
+  PlaceHoldDownInsertAt(&moved, testing::Deg(-6.0));
+  moved.guide_ring.steel.height_m += 0.01;
+  moved.hold_down_ring.lead_in_angle_rad = testing::Deg(10.0);
+  EXPECT_EQ(HoldDownTableProvenance(moved), hd);
+  EXPECT_EQ(GuideRingTableProvenance(moved), gr);
+  // A different friction of the insert is.
+  Installation softer = inst;
+  softer.hold_down_ring.friction += 0.1;
+  EXPECT_FALSE(HoldDownTableProvenance(softer) == hd);
 }
 
 TEST_F(SimulateStageTest, InputHashFollowsTableContents) {
