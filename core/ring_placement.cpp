@@ -84,6 +84,14 @@ double FirstContact_rad(const std::function<double(double)>& depth, double sign,
   throw InputError(where.str());
 }
 
+// The keys that place a ring, with their values, for the messages.
+std::string Keys(const char* k1, double v1, const char* k2, double v2, const char* k3 = nullptr, double v3 = 0.0) {
+  std::ostringstream s;
+  s << k1 << " = " << v1 << ", " << k2 << " = " << v2;
+  if (k3 != nullptr) s << ", " << k3 << " = " << v3;
+  return s.str();
+}
+
 }  // namespace
 
 double NominalHoldDownContactAngle_rad(const Installation& installation) {
@@ -93,8 +101,8 @@ double NominalHoldDownContactAngle_rad(const Installation& installation) {
       [&](double phi) {
         return InsertDepth_m(InsertPoint_rz(ring), ring.insert_normal_rad, NominalPosition_rz(installation, p_AH_1, phi));
       },
-      -1.0,
-      "hold_down_ring.insert_radius, insert_height, insert_normal_deg");
+      -1.0, Keys("hold_down_ring.insert_radius", ring.insert_radius_m, "insert_height", ring.insert_height_m,
+                 "insert_normal_deg", ring.insert_normal_rad / kDegree));
 }
 
 double NominalGuideRingContactAngle_rad(const Installation& installation, double tube_outer_radius_m) {
@@ -106,7 +114,7 @@ double NominalGuideRingContactAngle_rad(const Installation& installation, double
                                  NominalPosition_rz(installation, p_AP_1, phi))
             .depth_m;
       },
-      1.0, "guide_ring.steel.radius, guide_ring.steel.height");
+      1.0, Keys("guide_ring.steel.radius", ring.steel.radius_m, "guide_ring.steel.height", ring.steel.height_m));
 }
 
 namespace {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/ring_placement.h"
 #include "dynamics/simulate_stage.h"
 #include "peers/simbody_carrier_model.h"
 
@@ -77,8 +78,11 @@ class SimbodyPeer : public ::testing::Test {
   }
 
   // Both programs on one load case; `perturb` changes the peer's model only.
-  static Agreement Compare(int load_case, bool rings, EntryModel entry, void (*perturb)(CarrierModel*) = nullptr) {
+  // `edit` changes the installation of both (ring placement, lead-in).
+  static Agreement Compare(int load_case, bool rings, EntryModel entry, void (*perturb)(CarrierModel*) = nullptr,
+                           void (*edit)(Installation*) = nullptr) {
     Installation installation = *installation_;
+    if (edit) edit(&installation);
     BullWheelParameters& wheel = installation.bull_wheel;
     SuddenSwitch sudden = SuddenSwitch::kMomentum;
     if (entry != EntryModel::kTransition) {
@@ -202,10 +206,25 @@ TEST_F(SimbodyPeer, TheReferenceHasTheFiniteTransition) {
   EXPECT_DOUBLE_EQ(installation_->bull_wheel.entry_transition_length_m, 0.30);
 }
 
+// The rings fixed to the wheel where they move relative to A (issue 14): LC5
+// with the insert placed for -5 deg (pressed from the entry instant) and a
+// 10 deg lead-in (the insert still rising along its normal when the head
+// meets it, 0.10 s after entry; the lead-in ends at 0.16 s), so the peer's own
+// wheel-axis geometry and lead-in ramp (written in W) are compared with
+// simchair's during a contact with a moving insert.
+TEST_F(SimbodyPeer, AgreesWithTheInsertMeetingTheHeadWhileItRises) {
+  const Agreement g = Compare(5, true, EntryModel::kTransition, nullptr, [](Installation* inst) {
+    PlaceHoldDownInsertAt(inst, -5.0 * M_PI / 180.0);
+    inst->hold_down_ring.lead_in_angle_rad = 10.0 * M_PI / 180.0;
+  });
+  EXPECT_GT(g.contacts, 0u);
+  ExpectAgreement(g);
+}
+
 // The comparison can fail: body 2's moment of inertia about the pin axis x1
 // 10 % too large in the peer only (a plausible input slip) must show up
-// outside the acceptance bounds (measured: chi 8.4e-3 rad, 84 times the
-// bound; M_C 1.2 % of its peak, 2.4 times; C 1.4 %).
+// outside the acceptance bounds (measured: chi 8.6e-3 rad, 86 times the
+// bound; M_C 1.2 % of its peak, 2.4 times; C 1.5 %).
 TEST_F(SimbodyPeer, AWrongInertiaInThePeerIsAClearDisagreement) {
   const Agreement g = Compare(6, true, EntryModel::kTransition, [](CarrierModel* m) { m->mass.I_G2_2(0, 0) *= 1.10; });
   EXPECT_GT(g.chi, 10.0 * kAngleTolerance_rad);
