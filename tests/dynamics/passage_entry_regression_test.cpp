@@ -7,6 +7,7 @@
 // derivation found, and compares load case 6 with its golden file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -129,6 +130,41 @@ TEST_F(EntryAndExit, WhatEachChoiceDoesToThePeakLoads) {
     EXPECT_NEAR(beta[Model::kTransitionStart][lc], beta[Model::kMomentumStart][lc],
                 0.25 * beta[Model::kMomentumStart][lc]) << lc;  // 0.30 m over 0.12 s: the torsion builds up a little less
   }
+}
+
+// Issue 14 "curves that cover the motion": the reference's insert curve
+// (computed to 65 % of the insert, 16.25 mm) and cushion table cover every
+// ring contact of the 30 passages of `simchair run` (six load cases, the
+// file's five speeds, defaults): no ring table is left for its linear
+// extension. (The liner's measured range is the pull test's; where LC3-LC6
+// swing past it at 2.6-2.8 m/s the excursion is counted, not hidden.)
+TEST_F(EntryAndExit, TheRingCurvesCoverTheMotionOfAllThirtyPassages) {
+  const Installation& inst = *installation_;
+  ASSERT_EQ(inst.rope.speeds_m_per_s.size(), 5u);
+  double deepest = 0.0;
+  int passages = 0, liner_beyond = 0;
+  for (const LoadCase& lc : inst.load_cases) {
+    for (double v : inst.rope.speeds_m_per_s) {
+      SimulateOptions o;
+      o.load_case_id = lc.id;
+      o.speed_m_per_s = v;
+      o.output_interval_s = 1e-3;
+      const PassageSimulation p = SimulatePassage(inst, o, *tables_);
+      ++passages;
+      for (const PassageSample& s : p.result.samples)
+        if (s.contact.hold_down) deepest = std::max(deepest, s.loads.hold_down_depth_m);
+      for (const TableExcursion& e : p.summary.table_excursions) {
+        EXPECT_EQ(e.table, "liner") << "LC" << lc.id << " at " << v << " m/s: " << e.table << " " << e.argument
+                                    << " reached " << e.reached;
+        liner_beyond += e.table == "liner";
+      }
+    }
+  }
+  std::printf("30 passages: deepest insert depth %.2f mm of the computed %.2f mm; liner range left in %d\n",
+              1e3 * deepest, 1e3 * 0.65 * inst.hold_down_ring.insert_thickness_m, liner_beyond);
+  EXPECT_EQ(passages, 30);
+  EXPECT_GT(deepest, 0.010);  // the old 10 mm curve did not cover it
+  EXPECT_LT(deepest, 0.65 * inst.hold_down_ring.insert_thickness_m);
 }
 
 // "start" makes the loads hinge on the arbitrary straight_before; "entry" does not.

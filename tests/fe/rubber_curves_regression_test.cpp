@@ -40,6 +40,10 @@ std::vector<Row> ComputeRows() {
     c->depth_increments = 6;
   };
   coarse(&inst.hold_down_ring.model, inst.hold_down_ring.insert_thickness_m);
+  // The golden file's insert range: 40 % of the thickness (the reference now
+  // presses its insert to 65 % for the passages, issue 14; this regression of
+  // the solver keeps the range it was written with).
+  inst.hold_down_ring.model.max_depth_fraction = 0.4;
   coarse(&inst.guide_ring.model, inst.guide_ring.cushion_thickness_m);
   const Log quiet(Log::Level::kQuiet);
   std::vector<Row> rows;

@@ -32,6 +32,10 @@ inline std::filesystem::path WriteCoarseInstallation(const std::filesystem::path
   // the rubber solver (tests/fe has those), and frictional contact costs ~10x.
   text = ReplaceOnce(text, "friction = 0.5                # rubber on steel                   (assumed)", "friction = 0.0");
   text = ReplaceOnce(text, "friction = 0.5                # (assumed)", "friction = 0.0");
+  // The reference's [hold_down_ring.model] (the insert pressed to 65 %) gives
+  // way to the coarse inline model below, at the default 40 %.
+  if (const auto block = text.find("[hold_down_ring.model]\n"); block != std::string::npos)
+    text.erase(block, text.find("\n[", block) + 1 - block);
   text = ReplaceOnce(text, "rubber = \"hold_down_rubber\"",
                      "rubber = \"hold_down_rubber\"\nmodel = { element_size = 0.0125, contact_element_size = 0.005, "
                      "depth_increments = 5 }");
