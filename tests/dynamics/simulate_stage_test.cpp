@@ -55,7 +55,7 @@ class SimulateStageTest : public ::testing::Test {
     const PassageTables t = testing::SyntheticTables(installation_);
     WriteSpringTable(dir_ / "tables/liner_moment.csv", *t.liner);
     WriteSpringTable(dir_ / "tables/hold_down_ring.csv", *t.hold_down);
-    WriteSpringTable(dir_ / "tables/guide_ring_effective.csv", *t.guide_ring);
+    WriteSpringTable(dir_ / "tables/guide_ring_effective_offsets.csv", *t.guide_ring);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -65,7 +65,7 @@ class SimulateStageTest : public ::testing::Test {
     o.speed_m_per_s = speed;
     o.liner_table = dir_ / "tables/liner_moment.csv";
     o.hold_down_table = dir_ / "tables/hold_down_ring.csv";
-    o.guide_ring_table = dir_ / "tables/guide_ring_effective.csv";
+    o.guide_ring_table = dir_ / "tables/guide_ring_effective_offsets.csv";
     o.output_interval_s = 0.01;
     return o;
   }
@@ -184,22 +184,26 @@ TEST_F(SimulateStageTest, RingsAndLiftCanBeSwitchedOffOneAtATime) {
 // Issue 14: a ring table made for other installation values is refused,
 // naming both values, unless passed on purpose.
 TEST_F(SimulateStageTest, ARingTableMadeForAnotherDesignIsRefusedUnlessAccepted) {
+  // The insert curve of a 25 mm insert under a file that says 30 mm.
   Installation other = installation_;
-  other.hold_down_ring.contact_angle_rad = -11.0 * M_PI / 180.0;
-  installation_.hold_down_ring.contact_angle_rad = -5.0 * M_PI / 180.0;
+  other.hold_down_ring.insert_thickness_m = 0.025;
+  installation_.hold_down_ring.insert_thickness_m = 0.030;
   SpringTable hold_down = testing::SyntheticHoldDownTable(other.hold_down_ring.contact_angle_rad);
   hold_down.metadata.entries.push_back({"out_of_range", "linear"});  // as combine writes it
   AddProvenance(HoldDownTableProvenance(other), &hold_down.metadata);
   WriteSpringTable(dir_ / "tables/hold_down_ring.csv", hold_down);
   SpringTable guide_ring = testing::SyntheticGuideRingTable();
   AddProvenance(GuideRingTableProvenance(installation_), &guide_ring.metadata);  // this one fits
-  WriteSpringTable(dir_ / "tables/guide_ring_effective.csv", guide_ring);
+  WriteSpringTable(dir_ / "tables/guide_ring_effective_offsets.csv", guide_ring);
   const fs::path out = dir_ / "out";
   const std::string error = ErrorOf([&] { RunSimulateStage(installation_, Options(5, 2.6), out, log_); });
   EXPECT_NE(error.find("hold_down_ring.csv"), std::string::npos) << error;
-  EXPECT_NE(error.find("made_for.hold_down_ring.contact_angle_deg: the table was made for -11, the installation has -5"),
+  // The value that differs, by name and both values; the rest (the hash of the rubber and FE controls) fits.
+  EXPECT_NE(error.find("made_for.hold_down_ring.insert_thickness_m: the table was made for 0.025, the installation "
+                       "has 0.03"),
             std::string::npos)
       << error;
+  EXPECT_EQ(error.find("made_for.hold_down_ring.insert:"), std::string::npos) << error;
   EXPECT_EQ(error.find("guide_ring"), std::string::npos) << error;
   EXPECT_NE(error.find("--accept-table-mismatch"), std::string::npos) << error;
   EXPECT_FALSE(fs::exists(out));
@@ -214,6 +218,65 @@ TEST_F(SimulateStageTest, ARingTableMadeForAnotherDesignIsRefusedUnlessAccepted)
   SimulateOptions unclaimed = Options(5, 2.6);
   unclaimed.write_plots = false;
   EXPECT_NO_THROW(RunSimulateStage(installation_, unclaimed, dir_ / "out2", log_));
+}
+
+// The liner table is evaluated at the rope tension fit-liner was given: one
+// fitted at 180 kN under a file that says 220 kN is refused, naming both.
+TEST_F(SimulateStageTest, ALinerTableFittedAtAnotherRopeTensionIsRefusedUnlessAccepted) {
+  Installation at_180 = installation_;
+  at_180.rope.tension_N = 180.0e3;
+  installation_.rope.tension_N = 220.0e3;
+  SpringTable liner = testing::SyntheticLinerTable();
+  AddProvenance(LinerTableProvenance(at_180), &liner.metadata);
+  WriteSpringTable(dir_ / "tables/liner_moment.csv", liner);
+  const std::string error = ErrorOf([&] { RunSimulateStage(installation_, Options(6, 2.6), dir_ / "out", log_); });
+  EXPECT_NE(error.find("liner_moment.csv: made for other installation values"), std::string::npos) << error;
+  EXPECT_NE(error.find("made_for.rope.tension_N: the table was made for 180000, the installation has 220000"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error.find("liner.pull_test"), std::string::npos) << error;  // the same pull test
+  SimulateOptions on_purpose = Options(6, 2.6);
+  on_purpose.accept_table_mismatch = true;
+  on_purpose.write_plots = false;
+  EXPECT_NO_THROW(RunSimulateStage(installation_, on_purpose, dir_ / "out", log_));
+  // The same tension: accepted without the flag.
+  installation_.rope.tension_N = 180.0e3;
+  SimulateOptions plain = Options(6, 2.6);
+  plain.write_plots = false;
+  EXPECT_NO_THROW(RunSimulateStage(installation_, plain, dir_ / "out2", log_));
+}
+
+// Every value the ring tables depend on is recorded by name (and the rest as a
+// hash), each reading back as the installation's value.
+TEST(TableProvenance, TheRingAndLinerTablesNameTheValuesTheyDependOn) {
+  const Installation inst = LoadInstallation(testing::ReferenceInstallationFile());
+  const auto has = [](const TableProvenance& p, const std::string& key, const std::string& value) {
+    for (const auto& [k, v] : p)
+      if (k == key) return value.empty() || v == value;
+    return false;
+  };
+  const TableProvenance hd = HoldDownTableProvenance(inst);
+  EXPECT_TRUE(has(hd, "hold_down_ring.insert_thickness_m", "0.025"));
+  EXPECT_TRUE(has(hd, "hold_down_ring.head_radius_m", "0.03"));
+  EXPECT_TRUE(has(hd, "hold_down_ring.insert", ""));
+  const TableProvenance gr = GuideRingTableProvenance(inst);
+  EXPECT_TRUE(has(gr, "guide_ring.steel.radius_m", "2.242328"));
+  EXPECT_TRUE(has(gr, "guide_ring.position_deg", "15"));
+  EXPECT_TRUE(has(gr, "guide_ring.arm_radius_m", "0.0445"));
+  const TableProvenance li = LinerTableProvenance(inst);
+  EXPECT_TRUE(has(li, "rope.tension_N", "180000"));
+  EXPECT_TRUE(has(li, "liner.pull_test", ""));
+  // The placement on the wheel is not a table's input: moving a ring changes no claim.
+  Installation moved = inst;
+  PlaceHoldDownInsertAt(&moved, testing::Deg(-6.0));
+  moved.guide_ring.steel.height_m += 0.01;
+  moved.hold_down_ring.lead_in_angle_rad = testing::Deg(10.0);
+  EXPECT_EQ(HoldDownTableProvenance(moved), hd);
+  EXPECT_EQ(GuideRingTableProvenance(moved), gr);
+  // A different friction of the insert is.
+  Installation softer = inst;
+  softer.hold_down_ring.friction += 0.1;
+  EXPECT_FALSE(HoldDownTableProvenance(softer) == hd);
 }
 
 TEST_F(SimulateStageTest, InputHashFollowsTableContents) {
@@ -249,7 +312,7 @@ TEST_F(SimulateStageTest, CommandLine) {
   fs::create_directories(dir_ / "run/combine");
   fs::copy_file(dir_ / "tables/liner_moment.csv", dir_ / "run/fit-liner/liner_moment.csv");
   fs::copy_file(dir_ / "tables/hold_down_ring.csv", dir_ / "run/combine/hold_down_ring.csv");
-  fs::copy_file(dir_ / "tables/guide_ring_effective.csv", dir_ / "run/combine/guide_ring_effective.csv");
+  fs::copy_file(dir_ / "tables/guide_ring_effective_offsets.csv", dir_ / "run/combine/guide_ring_effective_offsets.csv");
   EXPECT_EQ(RunCommand(base + " --load-case 5 --speed 1.4 --dt-out 0.01 --phi0-deg -3 --out " +
                            (dir_ / "run/simulate").string(),
                        &output),
@@ -363,14 +426,14 @@ TEST_F(SimulateStageTest, UnphysicalOrTruncatedTablesAreRefused) {
   WriteSpringTable(dir_ / "tables/hold_down_ring.csv", *good.hold_down);
 
   // Cut short at a line boundary: the "# rows:" line written with it says so.
-  std::ifstream in(dir_ / "tables/guide_ring_effective.csv");
+  std::ifstream in(dir_ / "tables/guide_ring_effective_offsets.csv");
   std::stringstream text;
   text << in.rdbuf();
   std::string full = text.str();
   full.erase(full.rfind('\n', full.size() - 2) + 1);
-  std::ofstream(dir_ / "tables/guide_ring_effective.csv") << full;
+  std::ofstream(dir_ / "tables/guide_ring_effective_offsets.csv") << full;
   expect_refused("truncated", "but its '# rows:' line says");
-  WriteSpringTable(dir_ / "tables/guide_ring_effective.csv", *good.guide_ring);
+  WriteSpringTable(dir_ / "tables/guide_ring_effective_offsets.csv", *good.guide_ring);
   EXPECT_NO_THROW(RunSimulateStage(installation_, Options(6, 2.6), dir_ / "out", log_));
 }
 
