@@ -14,7 +14,7 @@
 #include "dynamics_test_support.h"
 #include "fe/rubber_stage.h"
 
-namespace simchair {
+namespace simchair::ring_contact_test {
 namespace {
 
 using testing::Deg;
@@ -346,4 +346,4 @@ TEST(HoldDownInsert, TheLeadInRisesSmoothlyFromClearToTheFullPosition) {
 }
 
 }  // namespace
-}  // namespace simchair
+}  // namespace simchair::ring_contact_test
