@@ -114,18 +114,29 @@ TEST_F(SectionStressStage, CyclesAreTheRainflowOfEachPointsStress) {
   ASSERT_NE(cycles.metadata.Find("points"), nullptr);
   EXPECT_EQ(*cycles.metadata.Find("points"), "0=xp 1=xpyp 2=yp 3=xmyp 4=xm 5=xmym 6=ym 7=xpym");
   // Point 6 (ym): the sum of 2 n r is the series' total variation; the
-  // largest range its max - min (to the file's 9 digits).
+  // largest range its max - min. The cycles are counted on the unrounded
+  // samples, the file holds them rounded to kTimeseriesSignificantDigits
+  // (relative r each): the bounds below are that rounding summed over the
+  // terms (1e-9 MPa for the cycle table's own digits).
+  const double r = 0.5 * std::pow(10.0, 1 - kTimeseriesSignificantDigits);
   const Eigen::VectorXd sigma = ts.Column("sigma_AA_ym_MPa");
-  double variation = 0.0;
-  for (Eigen::Index i = 1; i < sigma.size(); ++i) variation += std::abs(sigma(i) - sigma(i - 1));
-  double counted = 0.0, largest = 0.0;
-  for (Eigen::Index r = 0; r < cycles.values.rows(); ++r) {
-    if (cycles.values(r, 0) != 6) continue;
-    counted += 2 * cycles.values(r, 3) * cycles.values(r, 1);
-    largest = std::max(largest, cycles.values(r, 1));
+  double variation = 0.0, variation_rounding = 0.0;
+  for (Eigen::Index i = 1; i < sigma.size(); ++i) {
+    variation += std::abs(sigma(i) - sigma(i - 1));
+    variation_rounding += r * (std::abs(sigma(i)) + std::abs(sigma(i - 1)));
   }
-  EXPECT_NEAR(counted, variation, 1e-6 * variation);
-  EXPECT_NEAR(largest, sigma.maxCoeff() - sigma.minCoeff(), 1e-6 * largest);
+  double counted = 0.0, largest = 0.0;
+  for (Eigen::Index row = 0; row < cycles.values.rows(); ++row) {
+    if (cycles.values(row, 0) != 6) continue;
+    counted += 2 * cycles.values(row, 3) * cycles.values(row, 1);
+    largest = std::max(largest, cycles.values(row, 1));
+  }
+  EXPECT_NEAR(counted, variation, variation_rounding + 1e-9);
+  EXPECT_NEAR(largest, sigma.maxCoeff() - sigma.minCoeff(),
+              r * (std::abs(sigma.maxCoeff()) + std::abs(sigma.minCoeff())) + 1e-9);
+  // The bounds must stay meaningful: the variation's is about 0.1 % of it
+  // (its samples are large against their steps), the range's 1e-5.
+  EXPECT_LT(variation_rounding, 2e-3 * variation);
 }
 
 TEST_F(SectionStressStage, TheSectionReachesTheInputHashAndFatigueDoesNot) {
