@@ -46,11 +46,13 @@ if(SIMCHAIR_SANITIZE)
   endif()
 endif()
 
-# simchair_layer(NAME <layer> DEPENDS <public deps...> PRIVATE <private deps...>)
+# simchair_layer(NAME <layer> [NO_UNITY] DEPENDS <public deps...> PRIVATE <private deps...>)
 # One static library per top-level folder, its sources globbed so that adding a
-# file needs no CMake edit.
+# file needs no CMake edit. NO_UNITY: compiled file by file even with
+# SIMCHAIR_UNITY_BUILD (a layer whose hot loops GCC optimises worse inside a
+# large unity translation unit).
 function(simchair_layer)
-  cmake_parse_arguments(L "" "NAME" "DEPENDS;PRIVATE" ${ARGN})
+  cmake_parse_arguments(L "NO_UNITY" "NAME" "DEPENDS;PRIVATE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   if(NOT sources)  # a layer still being written: headers only
     add_library(simchair_${L_NAME} INTERFACE)
@@ -59,7 +61,7 @@ function(simchair_layer)
     return()
   endif()
   add_library(simchair_${L_NAME} STATIC ${sources})
-  if(SIMCHAIR_UNITY_BUILD)
+  if(SIMCHAIR_UNITY_BUILD AND NOT L_NO_UNITY)
     set_target_properties(simchair_${L_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()
   target_include_directories(simchair_${L_NAME} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
