@@ -4,7 +4,8 @@
 #      cushion at its three offsets, friction 0.5, CSV + VTU + SVG) on the
 #      reference installation with the meshes and depth of the CalculiX peer
 #      test (tests/fe/rubber_*_calculix_peer_test.cpp: 30 % depth in 10
-#      increments, insert contact size t/6 elsewhere t/3, cushion t/6 and t/2;
+#      increments, insert contact size t/6 elsewhere t/3, cushion t/6 and t/2 (the peer test's
+#      cushion now uses t/4);
 #      ccx does not reach the stage's default 40 % depth), and the same with
 #      friction 0 (copies of the file in the work directory);
 #   2. CalculiX `ccx` on the same meshes and increments (fe/calculix_rubber_model.h,

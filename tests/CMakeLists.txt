@@ -71,7 +71,7 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
     # tests instead of ending on one long CalculiX run.
     set(cost 100)
     if(name MATCHES "rubber_cushion_calculix")
-      set(cost 2000)  # the longest of all: about 4 min of one core
+      set(cost 2000)  # the longest of all: about 1 min of one core
     elseif(name MATCHES "calculix")
       set(cost 1000)
     endif()

@@ -8,7 +8,7 @@ namespace {
 TEST(RubberCalculixPeer, GuideRingCushionCentreFrictionless) {
   if (!CcxOnPath()) GTEST_SKIP() << "ccx is not on PATH (Debian package calculix-ccx)";
   Installation inst = Reference();
-  PeerControls(&inst.guide_ring.model, inst.guide_ring.cushion_thickness_m, 6.0, 2.0);
+  PeerControls(&inst.guide_ring.model, inst.guide_ring.cushion_thickness_m, 4.0, 2.0);
   const Comparison c = Compare(GuideRingCushionSetup(inst.guide_ring, 0.0), false, "cushion offset 0 mu=0");
   EXPECT_LT(c.worst_relative, 0.05);
   EXPECT_LT(c.worst_angle_deg, 1.0);  // both horizontal by symmetry up to the mesh
