@@ -50,10 +50,10 @@ TEST(Installation, ReferenceParsesIntoSiValues) {
   EXPECT_EQ(inst.load_cases.size(), 6u);
   EXPECT_DOUBLE_EQ(inst.rope.tension_N, 180.0e3);
   EXPECT_DOUBLE_EQ(inst.bull_wheel.wrap_angle_rad, std::numbers::pi);
-  // Derived from the insert's placement (placed for -11 deg, rounded to 1 um; data/reference/SOURCE.md).
-  EXPECT_NEAR(inst.hold_down_ring.contact_angle_rad, -11.0 * std::numbers::pi / 180.0, 1e-5);
-  EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_radius_m, 2.510383);
-  EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_normal_rad, 35.444 * std::numbers::pi / 180.0);
+  // Derived from the insert's placement (placed for -6.5 deg, rounded to 1 um; data/reference/SOURCE.md).
+  EXPECT_NEAR(inst.hold_down_ring.contact_angle_rad, -6.5 * std::numbers::pi / 180.0, 1e-5);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_radius_m, 2.498556);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_normal_rad, 30.944 * std::numbers::pi / 180.0);
   EXPECT_EQ(inst.hold_down_ring.lead_in_angle_rad, 0.0);
   EXPECT_DOUBLE_EQ(inst.guide_ring.steel.height_m, -0.904563);
   EXPECT_DOUBLE_EQ(inst.guide_ring.steel.youngs_modulus_Pa, 210.0e9);
@@ -177,7 +177,7 @@ TEST(InstallationErrors, RingPlacementKeys) {
                     HasSubstr("simchair check")));
   EXPECT_THAT(ErrorOf(Edited("contact_height = -0.90", "contact_angle_deg = 9\ncontact_height = -0.90")),
               AllOf(HasSubstr("guide_ring.contact_angle_deg"), HasSubstr("guide_ring.steel.radius")));
-  EXPECT_THAT(ErrorOf(Edited("insert_normal_deg = 35.444", "insert_normal_deg = 135")),
+  EXPECT_THAT(ErrorOf(Edited("insert_normal_deg = 30.944", "insert_normal_deg = 135")),
               AllOf(HasSubstr("hold_down_ring.insert_normal_deg"), HasSubstr("got 135"), HasSubstr("[-90, 90]")));
   EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 0.0", "lead_in_angle_deg = -5")),
               AllOf(HasSubstr("hold_down_ring.lead_in_angle_deg"), HasSubstr("got -5"), HasSubstr(">= 0")));
@@ -186,10 +186,10 @@ TEST(InstallationErrors, RingPlacementKeys) {
   EXPECT_THAT(ErrorOf(Edited("height = -0.904563", "")),
               AllOf(HasSubstr("guide_ring.steel.height"), HasSubstr("missing key")));
   // An insert the head presses with the chair hanging straight, or never reaches: named, with the depth.
-  EXPECT_THAT(ErrorOf(Edited("insert_radius = 2.510383", "insert_radius = 2.45")),
+  EXPECT_THAT(ErrorOf(Edited("insert_radius = 2.498556", "insert_radius = 2.45")),
               AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("hold_down_ring.insert_radius"),
                     HasSubstr("pressed already at phi = 0")));
-  EXPECT_THAT(ErrorOf(Edited("insert_radius = 2.510383", "insert_radius = 3.5")),
+  EXPECT_THAT(ErrorOf(Edited("insert_radius = 2.498556", "insert_radius = 3.5")),
               AllOf(HasSubstr("hold_down_ring.insert_radius"), HasSubstr("does not reach the ring")));
   // The lead-in is optional (default 0).
   const Installation no_key = ParseInstallation(Edited("lead_in_angle_deg = 0.0", ""), kReference);

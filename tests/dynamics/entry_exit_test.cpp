@@ -262,15 +262,18 @@ TEST(EntryState, ResultsOnAndAfterTheWheelDoNotDependOnStraightBefore) {
     // the grid moves against the entry by the straight's travel time).
     EXPECT_NEAR(a.Peak("MC_abs_Nm").value, b.Peak("MC_abs_Nm").value, 2e-3 * std::abs(a.Peak("MC_abs_Nm").value));
   }
-  // With "start", the arbitrary straight decides the phase of arrival.
-  std::vector<double> start_peaks;
+  // With "start", the arbitrary straight decides the phase of arrival, and
+  // so the state the chair ends the passage in. (Not necessarily its peak:
+  // with the reference's swing damping on the wheel, 1500 N m s/rad, LC5's
+  // peak |M_C| moved only 0.2 % between the two straights.)
+  std::vector<Eigen::Matrix<double, 6, 1>> start_final;
   for (const double straight : {2.0, 5.0}) {
     ReferencePassage p;
     p.installation.bull_wheel.straight_before_m = straight;
     p.installation.simulation.initial_state = SimulationControls::InitialState::kStart;
-    start_peaks.push_back(p.Run().summary.Peak("MC_abs_Nm").value);
+    start_final.push_back(p.Run().result.final_state);
   }
-  EXPECT_GT(std::abs(start_peaks[0] - start_peaks[1]), 0.02 * std::abs(start_peaks[0]));
+  EXPECT_GT((start_final[0] - start_final[1]).norm(), 1e-3);
 }
 
 TEST(EntryState, NeedsHalfTheTransitionOfStraightBefore) {

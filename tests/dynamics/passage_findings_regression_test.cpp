@@ -169,10 +169,18 @@ TEST_F(PaperFindings, LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry
   std::printf("LC5 2.6 m/s, hold-down contact at -4.5 deg: peak |M_C| %.0f N m at %.3f s (entry %.3f s)\n",
               p.summary.Peak("MC_abs_Nm").value, p.summary.Peak("MC_abs_Nm").t_s, p.summary.t_entry_s);
   ExpectGreatestLoadsAtEntry(p);
-  // ... and on the reference itself the first contact comes well after entry.
+  // ... and on the reference itself (insert placed for -6.5 deg, issue 14;
+  // data/reference/SOURCE.md), in this paper's model, LC5 meets the insert at
+  // entry too, but its peak |M_C| comes later than 0.1 s after it (in the
+  // insert's first compression; docs/dynamics.md "A reference on which the
+  // paper holds").
   const PassageSimulation reference = Run(5, 2.6);
   ASSERT_FALSE(reference.summary.contacts.empty());
-  EXPECT_GT(reference.summary.contacts.front().t_on_s, reference.summary.t_entry_s + 0.3);
+  std::printf("LC5 2.6 m/s on the reference: first contact %.3f s after entry, peak |M_C| %.0f N m %.3f s after it\n",
+              reference.summary.contacts.front().t_on_s - reference.summary.t_entry_s,
+              reference.summary.Peak("MC_abs_Nm").value,
+              reference.summary.Peak("MC_abs_Nm").t_s - reference.summary.t_entry_s);
+  EXPECT_GT(reference.summary.Peak("MC_abs_Nm").t_s, reference.summary.t_entry_s + 0.1);
 }
 
 // Why no value of the assumed hold-down contact angle reproduces the LC5

@@ -147,7 +147,7 @@ TEST(GuideRingCushion, AnArmAtAKnownPlaceHasTheKnownOffsetAndDepth) {
 }
 
 // The reference: the derived contact angles against the hand calculation
-// (data/reference/SOURCE.md: the positions were placed for -11 and 9 deg and
+// (data/reference/SOURCE.md: the positions were placed for -6.5 and 9 deg and
 // rounded to 1 um), and the dynamics' depths zero there in the nominal state.
 TEST(RingPlacement, DerivedContactAnglesOfTheReference) {
   const Installation inst = LoadInstallation(testing::ReferenceInstallationFile());
@@ -156,11 +156,11 @@ TEST(RingPlacement, DerivedContactAnglesOfTheReference) {
   const double phi_gr = NominalGuideRingContactAngle_rad(inst, tube);
   std::printf("derived contact angles: hold-down %.6f deg, guide ring %.6f deg\n", phi_hd / Deg(1.0),
               phi_gr / Deg(1.0));
-  EXPECT_NEAR(phi_hd, Deg(-11.0), Deg(1e-3));
+  EXPECT_NEAR(phi_hd, Deg(-6.5), Deg(1e-3));
   EXPECT_NEAR(phi_gr, Deg(9.0), Deg(1e-3));
   EXPECT_DOUBLE_EQ(NominalHoldDownContactAngle_rad(inst), phi_hd);
-  // Hand calculation of the head at -11 deg: H = Ry(-11 deg) (lever / |AC|) AC, A at 2.406 m.
-  const double c = std::cos(Deg(-11.0)), s = std::sin(Deg(-11.0)), k = 0.18 / std::hypot(0.10, 0.22);
+  // Hand calculation of the head at -6.5 deg: H = Ry(-6.5 deg) (lever / |AC|) AC, A at 2.406 m.
+  const double c = std::cos(Deg(-6.5)), s = std::sin(Deg(-6.5)), k = 0.18 / std::hypot(0.10, 0.22);
   const Eigen::Vector2d H(2.406 + k * (0.10 * c - 0.22 * s), k * (-0.10 * s - 0.22 * c));
   EXPECT_NEAR(H.x(), inst.hold_down_ring.insert_radius_m, 1e-6);
   EXPECT_NEAR(H.y(), inst.hold_down_ring.insert_height_m, 1e-6);

@@ -222,11 +222,13 @@ TEST_F(SimbodyPeer, AgreesWithTheInsertMeetingTheHeadWhileItRises) {
 }
 
 // The comparison can fail: body 2's moment of inertia about the pin axis x1
-// 10 % too large in the peer only (a plausible input slip) must show up
-// outside the acceptance bounds (measured: chi 8.6e-3 rad, 86 times the
-// bound; M_C 1.2 % of its peak, 2.4 times; C 1.5 %).
+// 25 % too large in the peer only (a plausible input slip) must show up
+// outside the acceptance bounds. (10 % did before issue 14 revised the
+// reference's swing damping, 150 -> 1500 N m s/rad: then chi 8.6e-3 rad, 86
+// times the bound, M_C 1.2 % of its peak; with the damping, M_C 0.38 % and C
+// 0.38 %, inside the 0.5 % bound; chi still 5.9e-3 rad.)
 TEST_F(SimbodyPeer, AWrongInertiaInThePeerIsAClearDisagreement) {
-  const Agreement g = Compare(6, true, EntryModel::kTransition, [](CarrierModel* m) { m->mass.I_G2_2(0, 0) *= 1.10; });
+  const Agreement g = Compare(6, true, EntryModel::kTransition, [](CarrierModel* m) { m->mass.I_G2_2(0, 0) *= 1.25; });
   EXPECT_GT(g.chi, 10.0 * kAngleTolerance_rad);
   EXPECT_GT(g.MC, kLoadTolerance);
   EXPECT_GT(g.C, kLoadTolerance);

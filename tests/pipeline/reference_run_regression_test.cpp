@@ -14,6 +14,9 @@
 //   also evaluates the dense output on both sides of every event) lies
 //   between samples, in no time series, and is at least the column's
 //   extreme; how far it exceeds it is printed.
+// - The paper's statements hold on the reference (issue 14 "a reference on
+//   which the paper holds"; data/reference/SOURCE.md): read from the run's
+//   own files as an engineer would, each a test below.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -135,6 +138,162 @@ TEST_F(ReferenceRun, EveryPeakOfEveryPassageIsInItsTimeseries) {
   std::printf("  %d peaks on the sample grid of %d passages found in their timeseries.csv; %d at events, up to "
               "%.2f %% above the column's extreme\n",
               peaks, passages, event_peaks, 100.0 * largest_event_excess);
+}
+
+// --- The paper's statements on `simchair run` of the reference (issue 14) ---
+
+nlohmann::json Summary(const fs::path& run, const std::string& passage) {
+  std::ifstream in(run / "simulate" / passage / "summary.json");
+  return nlohmann::json::parse(in);
+}
+double PeakOf(const nlohmann::json& summary, const std::string& name) {
+  return std::abs(summary.at("peaks").at(name).at("value").get<double>());
+}
+// Largest |column| over the rows with t in [t0, t1], and its mean |.| there.
+std::pair<double, double> MaxAndMeanAbs(const std::map<std::string, std::vector<double>>& columns,
+                                        const std::string& name, double t0, double t1) {
+  const std::vector<double>& t = columns.at("t_s");
+  const std::vector<double>& x = columns.at(name);
+  double max = 0.0, sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0 && t[i] <= t1) max = std::max(max, std::abs(x[i])), sum += std::abs(x[i]), ++n;
+  return {max, n > 0 ? sum / n : 0.0};
+}
+
+// 1. "the empty chair contacts neither the hold-down ring nor the guide ring
+// when travelling at nominal speed".
+TEST_F(ReferenceRun, PaperStatement1TheEmptyChairTouchesNeitherRingAtNominalSpeed) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.output;
+  const nlohmann::json lc1 = Summary(out_, "lc1_v2.60");
+  EXPECT_TRUE(lc1.at("ring_contacts").empty()) << lc1.at("ring_contacts").dump();
+  std::printf("  LC1 2.6 m/s: phi from %.2f to %.2f deg, no ring contact\n",
+              lc1.at("phi_min_rad").at("value").get<double>() * 180 / M_PI,
+              lc1.at("phi_max_rad").at("value").get<double>() * 180 / M_PI);
+}
+
+// 2. Load case 6 "generates the greatest stress on the rope grip": at 2.6 m/s
+// the largest |C| and |M_C| of the six.
+TEST_F(ReferenceRun, PaperStatement2TheFullChairLoadsTheGripMost) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.output;
+  const nlohmann::json lc6 = Summary(out_, "lc6_v2.60");
+  for (int lc = 1; lc <= 5; ++lc) {
+    const nlohmann::json other = Summary(out_, "lc" + std::to_string(lc) + "_v2.60");
+    for (const char* name : {"MC_abs_Nm", "C_abs_N"})
+      EXPECT_LT(PeakOf(other, name), PeakOf(lc6, name)) << "LC" << lc << " " << name;
+  }
+}
+
+// 3. Load case 6: "the increase in the righting moment M_Cy/1 with
+// increasing dwell time of the chair on the bull wheel". A trend: the mean
+// |M_Cy| over the second half of the wheel passage is at least 1.3 times the
+// first half's (1.49 on the reference; 1.3 leaves room for a revised value
+// of +-20 %, docs/dynamics.md), and so is its largest value (1.35; the
+// entry's first swing into the insert is the first half's largest).
+TEST_F(ReferenceRun, PaperStatement3TheFullChairsMomentMCyGrowsWithTheDwellTime) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.output;
+  const nlohmann::json lc6 = Summary(out_, "lc6_v2.60");
+  const auto columns = ReadColumns(out_ / "simulate/lc6_v2.60/timeseries.csv");
+  const double t0 = lc6.at("t_entry_s").get<double>(), t1 = lc6.at("t_exit_s").get<double>(), mid = 0.5 * (t0 + t1);
+  const auto first = MaxAndMeanAbs(columns, "MC_y_Nm", t0, mid), second = MaxAndMeanAbs(columns, "MC_y_Nm", mid, t1);
+  std::printf("  LC6 2.6 m/s |M_Cy| on the wheel, first / second half: mean %.0f / %.0f N m, largest %.0f / %.0f N m\n",
+              first.second, second.second, first.first, second.first);
+  EXPECT_GT(second.second, 1.3 * first.second);
+  EXPECT_GT(second.first, 1.3 * first.first);
+}
+
+// 4. Torsion (beta) is set off at entry and at exit and dies out after exit.
+TEST_F(ReferenceRun, PaperStatement4TorsionIsSetOffAtEntryAndExitAndDiesOut) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.output;
+  const nlohmann::json lc6 = Summary(out_, "lc6_v2.60");
+  const auto columns = ReadColumns(out_ / "simulate/lc6_v2.60/timeseries.csv");
+  const double t0 = lc6.at("t_entry_s").get<double>(), t1 = lc6.at("t_exit_s").get<double>();
+  const double t_end = lc6.at("duration_s").get<double>();
+  const double at_entry = MaxAndMeanAbs(columns, "beta_rad", t0, t0 + 1.0).first;
+  const double at_exit = MaxAndMeanAbs(columns, "beta_rad", t1, t1 + 1.0).first;
+  const double after_exit = MaxAndMeanAbs(columns, "beta_rad", t1, t1 + 2.0).first;
+  const double last_second = MaxAndMeanAbs(columns, "beta_rad", t_end - 1.0, t_end).first;
+  std::printf("  LC6 2.6 m/s max|beta|: %.4f rad after entry, %.4f after exit, %.5f in the last second\n", at_entry,
+              at_exit, last_second);
+  EXPECT_GT(at_entry, 1e-3);
+  EXPECT_GT(at_exit, 1e-3);
+  EXPECT_LT(last_second, 0.5 * after_exit);
+}
+
+// 5. Load case 5 (phi0 = -7.02 deg): "the greatest stress arises on entry into
+// the bull wheel ... very large righting forces occur in the case of large
+// initial displacements", in the paper's hold-down model (lead-in 0). Read
+// as: the entry presses the head into the insert -- the contact begins within
+// the entry jolt (the lift ramp and the K0 transition, (0.30 + 0.30) m of
+// travel) -- and every peak load of the passage falls in that first
+// compression, before the insert first gives way (its moment back 1 % below
+// its largest so far). Not within 0.1 s of the entry instant: with the liner
+// of the pull test, no insert position gives that without putting the empty
+// chair on the ring (docs/dynamics.md "A reference on which the paper holds").
+TEST_F(ReferenceRun, PaperStatement5TheInsideLoadedChairsGreatestLoadComesAtEntry) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.output;
+  const nlohmann::json lc5 = Summary(out_, "lc5_v2.60");
+  const auto columns = ReadColumns(out_ / "simulate/lc5_v2.60/timeseries.csv");
+  const double t_entry = lc5.at("t_entry_s").get<double>();
+  const double jolt_s = (0.30 + 0.30) / 2.6;  // [bull_wheel.entry] ramp_length + transition_length, at 2.6 m/s
+  ASSERT_FALSE(lc5.at("ring_contacts").empty());
+  const nlohmann::json& first = lc5.at("ring_contacts").at(0);
+  EXPECT_EQ(first.at("ring").get<std::string>(), "hold_down");
+  const double t_on = first.at("t_on_s").get<double>();
+  EXPECT_GE(t_on, t_entry);
+  EXPECT_LE(t_on, t_entry + jolt_s);
+  const std::vector<double>& t = columns.at("t_s");
+  const std::vector<double>& m = columns.at("hold_down_M_Nm");
+  double largest = 0.0, t_gives_way = t.back();
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < t_on) continue;
+    if (m[i] >= largest) {
+      largest = m[i];
+    } else if (m[i] < 0.99 * largest) {
+      t_gives_way = t[i];
+      break;
+    }
+  }
+  std::printf("  LC5 2.6 m/s: insert contact from %.3f s after entry, first gives way %.3f s after it\n",
+              t_on - t_entry, t_gives_way - t_entry);
+  for (const char* name : {"MC_abs_Nm", "MC_y_Nm", "C_abs_N", "Mb_AA_y_Nm", "N_AA_N", "Q_AA_x_N"}) {
+    const double t_peak = lc5.at("peaks").at(name).at("t_s").get<double>();
+    std::printf("    peak %-10s %9.1f at %.3f s after entry\n", name, PeakOf(lc5, name), t_peak - t_entry);
+    EXPECT_GE(t_peak, t_entry) << name;
+    EXPECT_LE(t_peak, t_gives_way) << name;
+  }
+}
+
+// 6. The hold-down ring is in contact at phi = -7.4 deg (the paper's Fig. 8, its
+// FE model "when the grip is rotated through phi = -7.4 degrees"), in the
+// nominal state, and the insert's computed curve reaches that depth.
+TEST_F(ReferenceRun, PaperStatement6TheHoldDownRingIsInContactAtMinus7Point4Degrees) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.output;
+  const auto table = ReadColumns(out_ / "combine/hold_down_ring.csv");
+  const std::vector<double>& phi = table.at("phi_rad");
+  const std::vector<double>& depth = table.at("depth_m");
+  const double contact_rad = *std::max_element(phi.begin(), phi.end());  // the row of depth 0
+  const double lever_m = 0.18;                                            // [hold_down_ring] lever
+  const double depth_at_7_4 = lever_m * (contact_rad + 7.4 * M_PI / 180);
+  std::printf("  hold-down contact angle %.4f deg; at -7.4 deg the insert is pressed %.2f mm of the computed %.2f mm\n",
+              contact_rad * 180 / M_PI, 1e3 * depth_at_7_4, 1e3 * *std::max_element(depth.begin(), depth.end()));
+  EXPECT_GT(depth_at_7_4, 0.0);
+  EXPECT_LT(depth_at_7_4, *std::max_element(depth.begin(), depth.end()));
+}
+
+// 7. Every curve covers the motion of all 30 passages: no table's argument
+// left its computed range (summary.json "tables_beyond_range").
+TEST_F(ReferenceRun, PaperStatement7EveryCurveCoversTheMotionOfAllThirtyPassages) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.output;
+  int passages = 0;
+  for (const auto& run : fs::directory_iterator(out_ / "simulate")) {
+    if (!fs::is_regular_file(run.path() / "summary.json")) continue;
+    ++passages;
+    const nlohmann::json summary = Summary(out_, run.path().filename().string());
+    EXPECT_TRUE(summary.at("tables_beyond_range").empty())
+        << run.path().filename() << ": " << summary.at("tables_beyond_range").dump();
+  }
+  EXPECT_EQ(passages, 30);
 }
 
 }  // namespace
