@@ -36,6 +36,8 @@ CushionForceTable::CushionForceTable(const SpringTable& table, const std::string
     std::ostringstream block;
     block << name << " at offset " << o << " m";
     offsets_.push_back(o);
+    RequireOnlyPushes(depth.segment(r0, rows_per_block), F_h.segment(r0, rows_per_block),
+                      block.str() + ": F_h_N(depth_m)");
     F_h_.emplace_back(depth.segment(r0, rows_per_block), F_h.segment(r0, rows_per_block), policy,
                       block.str() + ": F_h_N(depth_m)");
     F_v_.emplace_back(depth.segment(r0, rows_per_block), F_v.segment(r0, rows_per_block), policy,

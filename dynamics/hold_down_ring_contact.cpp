@@ -50,6 +50,7 @@ SpringCharacteristic HoldDownInsertCurve(const SpringTable& table, const std::st
     depth = lever_m * (phi(0) - phi.array());
     force = M / lever_m;
   }
+  RequireOnlyPushes(depth, force, name + ": force_N(depth_m)");
   return SpringCharacteristic(depth, force, DeclaredOutOfRangePolicy(table, name), name + ": force_N(depth_m)");
 }
 
