@@ -14,6 +14,9 @@
 //   also evaluates the dense output on both sides of every event) lies
 //   between samples, in no time series, and is at least the column's
 //   extreme; how far it exceeds it is printed.
+// - Every output is the same, byte for byte, as the golden manifest records
+//   (tests/pipeline/golden/reference_run_manifest.txt; timing fields aside):
+//   the guard of a refactoring that must not move numbers (issue 16).
 // - The paper's statements hold on the reference (issue 14 "a reference on
 //   which the paper holds"; data/reference/SOURCE.md): read from the run's
 //   own files as an engineer would, each a test below.
@@ -21,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -31,6 +35,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "core/content_hash.h"
 #include "tests/pipeline/command_runner.h"
 
 namespace simchair {
@@ -294,6 +299,85 @@ TEST_F(ReferenceRun, PaperStatement7EveryCurveCoversTheMotionOfAllThirtyPassages
         << run.path().filename() << ": " << summary.at("tables_beyond_range").dump();
   }
   EXPECT_EQ(passages, 30);
+}
+
+// --- Every output byte for byte (issue 16: a redesign that must not move numbers) ---
+
+// A file's bytes without the lines that hold wall-clock timings (stage.json
+// "elapsed_s", summary.json "compute_time_s"): everything else of a run is
+// deterministic (two runs on one machine differ in those lines only).
+std::string WithoutTimings(const fs::path& file) {
+  std::istringstream in(testing::ReadTextFile(file));
+  std::string line, kept;
+  while (std::getline(in, line))
+    if (line.find("\"elapsed_s\":") == std::string::npos && line.find("\"compute_time_s\":") == std::string::npos)
+      kept += line + "\n";
+  return kept;
+}
+
+// The CPU's model name and the vector extensions glibc's libm and the BLAS
+// choose their kernels by at run time.
+std::string ThisCpu() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model = "unknown", flags;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0 && model == "unknown") model = line.substr(line.find(':') + 2);
+    if (line.rfind("flags", 0) == 0 && flags.empty()) flags = line + " ";
+  }
+  std::string extensions;
+  for (const char* x : {"sse4_2", "avx", "avx2", "fma", "avx512f"})
+    if (flags.find(std::string(" ") + x + " ") != std::string::npos) extensions += std::string(" ") + x;
+  return model + " (" + extensions.substr(extensions.empty() ? 0 : 1) + ")";
+}
+
+// The manifest: one line per file of the run directory, "<hash> <path>"
+// (ContentHash of WithoutTimings), under a header naming the CPU it was made
+// on. Bit-for-bit equality of floating-point results holds on one machine
+// and library set; on another CPU (another BLAS kernel, another libm path)
+// the numbers may differ in the last bit, so there the test is skipped,
+// saying so, and the tolerance-based golden tests speak for the numbers.
+// SIMCHAIR_UPDATE_GOLDEN=1 rewrites it (a reviewed commit that says why).
+TEST_F(ReferenceRun, EveryOutputIsByteIdenticalToTheGoldenManifest) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.output;
+  const fs::path manifest = SourcePath("tests/pipeline/golden/reference_run_manifest.txt");
+  std::map<std::string, std::string> now;
+  for (const auto& e : fs::recursive_directory_iterator(out_)) {
+    if (!e.is_regular_file() || e.path().filename() == ".simchair-lock") continue;
+    now[fs::relative(e.path(), out_).generic_string()] = HashOf(WithoutTimings(e.path()));
+  }
+  if (std::getenv("SIMCHAIR_UPDATE_GOLDEN")) {
+    fs::create_directories(manifest.parent_path());
+    std::ofstream out(manifest);
+    out << "# Every file of `simchair run data/reference/saloberkopf-like.toml`: ContentHash (FNV-1a 64) of its bytes\n"
+           "# without the lines holding \"elapsed_s\" or \"compute_time_s\" (tests/pipeline/reference_run_regression_test.cpp).\n"
+           "# cpu: " << ThisCpu() << "\n";
+    for (const auto& [path, hash] : now) out << hash << " " << path << "\n";
+    GTEST_SKIP() << "rewrote " << manifest;
+  }
+  std::ifstream in(manifest);
+  ASSERT_TRUE(in) << "no golden manifest " << manifest << " (SIMCHAIR_UPDATE_GOLDEN=1 writes it)";
+  std::map<std::string, std::string> golden;
+  std::string line, cpu;
+  while (std::getline(in, line)) {
+    if (line.rfind("# cpu: ", 0) == 0) cpu = line.substr(7);
+    if (line.empty() || line[0] == '#') continue;
+    golden[line.substr(line.find(' ') + 1)] = line.substr(0, line.find(' '));
+  }
+  if (cpu != ThisCpu()) GTEST_SKIP() << "the manifest was made on \"" << cpu << "\", this is \"" << ThisCpu() << "\"";
+  int same = 0;
+  for (const auto& [path, hash] : golden) {
+    const auto it = now.find(path);
+    if (it == now.end()) {
+      ADD_FAILURE() << path << ": in the golden run, not in this one";
+    } else if (it->second != hash) {
+      ADD_FAILURE() << path << ": differs from the golden run";
+    } else {
+      ++same;
+    }
+  }
+  for (const auto& [path, hash] : now)
+    if (!golden.count(path)) ADD_FAILURE() << path << ": new, not in the golden run";
+  std::printf("  %d of %zu files byte-identical to the golden run (timing lines aside)\n", same, golden.size());
 }
 
 }  // namespace
