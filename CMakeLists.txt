@@ -38,15 +38,18 @@ add_subdirectory(pipeline)
 
 # Not BUILD_TESTING: CGAL's CMake config declares that option OFF.
 option(SIMCHAIR_BUILD_TESTS "Build the test suite" ON)
-if(SIMCHAIR_BUILD_TESTS)
-  enable_testing()
-  # The peers (peers/): outside programs that check ours, for the tests only;
-  # no product library links them.
+option(SIMCHAIR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The peers (peers/): outside programs that check ours -- Simbody for the
+# dynamics, the CalculiX (ccx) decks for the FE -- for the tests and benches
+# only; no product library links them.
+if(SIMCHAIR_BUILD_TESTS OR SIMCHAIR_BUILD_BENCHMARKS)
   find_package(Simbody 3.7 REQUIRED CONFIG)  # libsimbody-dev
   add_subdirectory(peers)
+endif()
+if(SIMCHAIR_BUILD_TESTS)
+  enable_testing()
   add_subdirectory(tests)
 endif()
-option(SIMCHAIR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 if(SIMCHAIR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -15,7 +15,7 @@
 
 #include "core/atomic_file.h"
 #include "core/installation.h"
-#include "fe/calculix_beam_model.h"
+#include "peers/calculix_beam_model.h"
 #include "fe/guide_ring_stiffness.h"
 
 namespace simchair {

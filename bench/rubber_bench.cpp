@@ -5,7 +5,7 @@
 //
 //   rubber_bench [benchmark flags]
 //   rubber_bench --write-calculix-inputs DIR [INSTALLATION]   writes the same
-//       models for ccx (fe/calculix_rubber_model.h), for scripts/bench-rubber.sh:
+//       models for ccx (peers/calculix_rubber_model.h), for scripts/bench-rubber.sh:
 //       DIR/hold_down_insert.inp and DIR/guide_ring_cushion_offset_<i>.inp:
 //         the installation's curves (default the reference), its meshes,
 //         increments and friction (what `simchair rubber` computes);
@@ -22,7 +22,7 @@
 
 #include "core/atomic_file.h"
 #include "core/installation.h"
-#include "fe/calculix_rubber_model.h"
+#include "peers/calculix_rubber_model.h"
 #include "fe/rubber_stage.h"
 
 namespace simchair {

@@ -1,6 +1,8 @@
-# The outside peers of simchair's own models, linked by tests only (the top
-# CMakeLists adds this folder only with SIMCHAIR_BUILD_TESTS): Simbody for the
-# passage dynamics.
+# The outside peers of simchair's own models, linked by tests and benches
+# only (the top CMakeLists adds this folder only with SIMCHAIR_BUILD_TESTS or
+# SIMCHAIR_BUILD_BENCHMARKS): Simbody for the passage dynamics, and the
+# CalculiX input decks and result readers (calculix_*: the guide ring's beam
+# and solid models, the rubber sections) for the FE.
 #
 # Simbody itself is one C++17 translation unit (simbody/): Simbody 3.7's
 # headers do not compile as C++20 (ambiguous reversed operator== on its index

@@ -3,7 +3,7 @@
 #   1. the whole `simchair rubber` process (both curves: the insert and the
 #      cushion at its three offsets, friction 0.5, CSV + VTU + SVG) on the
 #      reference installation with the meshes and depth of the CalculiX peer
-#      test (tests/fe/rubber_*_calculix_peer_test.cpp: 30 % depth in 10
+#      test (tests/peers/rubber_*_calculix_peer_test.cpp: 30 % depth in 10
 #      increments, insert contact size t/6 elsewhere t/3, cushion t/6 and t/2 (the peer test's
 #      cushion now uses t/4);
 #      ccx does not reach the stage's default 40 % depth), and the same with

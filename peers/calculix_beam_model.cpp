@@ -1,4 +1,4 @@
-#include "fe/calculix_beam_model.h"
+#include "peers/calculix_beam_model.h"
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "fe/calculix_tube_solid_model.h"
+#include "peers/calculix_tube_solid_model.h"
 #include "meshes/beam_section.h"
 
 namespace simchair {

@@ -19,7 +19,7 @@
 #include <filesystem>
 #include <map>
 
-#include "fe/calculix_beam_model.h"
+#include "peers/calculix_beam_model.h"
 #include "fe/guide_ring_stiffness.h"
 
 namespace simchair {

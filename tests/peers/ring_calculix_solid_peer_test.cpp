@@ -25,7 +25,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "fe/calculix_tube_solid_model.h"
+#include "peers/calculix_tube_solid_model.h"
 #include "fe/guide_ring_stiffness.h"
 #include "meshes/beam_section.h"
 #include "tests/meshes/reference_guide_ring_steel.h"
@@ -159,7 +159,7 @@ TEST(RingCalculixSolidPeer, ClampedClampedSpanShearFlexibilityIsCowpers) {
   EXPECT_LT(means, 1.03 * faces);
   // ccx's one-brick expansion of a PIPE beam behaves like shear on the full
   // area A (measured 0.907 of Cowper, A_s = A 0.902): 9 % stiffer than the
-  // continuum here, the shear deficit of fe/calculix_beam_model.h's peer.
+  // continuum here, the shear deficit of peers/calculix_beam_model.h's peer.
   EXPECT_NEAR(pipe_beam / full_area, 1.0, 0.02);
   EXPECT_LT(pipe_beam, 0.95 * faces);
 }

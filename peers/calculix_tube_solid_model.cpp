@@ -1,4 +1,4 @@
-#include "fe/calculix_tube_solid_model.h"
+#include "peers/calculix_tube_solid_model.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "core/error.h"
-#include "fe/calculix_beam_model.h"
+#include "peers/calculix_beam_model.h"
 #include "meshes/guide_ring_mesh.h"
 
 namespace simchair {

@@ -1,4 +1,4 @@
-#include "fe/calculix_rubber_model.h"
+#include "peers/calculix_rubber_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "core/error.h"
-#include "fe/calculix_beam_model.h"
+#include "peers/calculix_beam_model.h"
 
 namespace simchair {
 namespace {
@@ -68,7 +68,7 @@ std::string CalculixIndentationInput(const IndentationSetup& setup, const Calcul
 
   std::ostringstream out;
   out.precision(12);  // ccx reads at most 20 characters per number
-  out << "** simchair " << setup.name << ": plane-strain rubber indentation (fe/calculix_rubber_model.h)\n";
+  out << "** simchair " << setup.name << ": plane-strain rubber indentation (peers/calculix_rubber_model.h)\n";
   out << "*NODE, NSET=NRUBBER\n";
   const int n_rubber = static_cast<int>(mesh.nodes_m.size());
   for (int i = 0; i < n_rubber; ++i)

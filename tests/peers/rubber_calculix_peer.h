@@ -3,7 +3,7 @@
 //
 // Independent peer for the rubber contact curves (paper Figs. 7-9 and 13-14):
 // the reference installation's hold-down insert and guide-ring cushion written
-// as CalculiX 2.20 models on the same mesh (fe/calculix_rubber_model.h: CPE6,
+// as CalculiX 2.20 models on the same mesh (peers/calculix_rubber_model.h: CPE6,
 // *HYPERELASTIC with D1 = 2/K, the indenter a fully driven ring sector,
 // surface-to-surface penalty contact), run with `ccx` in a temporary
 // directory, and compared with RunIndentation depth by depth up to 30 % of
@@ -29,7 +29,7 @@
 
 #include "core/installation.h"
 #include "core/log.h"
-#include "fe/calculix_rubber_model.h"
+#include "peers/calculix_rubber_model.h"
 #include "fe/rubber_stage.h"
 
 namespace simchair::rubber_peer {

@@ -17,7 +17,7 @@
 //    in the mean only (mean displacement and mean rotation zero, the section
 //    free to warp: a beam's clamp);
 //  - the same cantilever as ccx B32R PIPE beams (ccx expands each into one
-//    C3D20R brick), the model of fe/calculix_beam_model.h;
+//    C3D20R brick), the model of peers/calculix_beam_model.h;
 //  - the whole reference ring on its feet as hex20 tubes: the ring swept
 //    around its centre circle, the feet straight and vertical from the ring's
 //    centre line to their clamped upper ends (the beam model's geometry), the
@@ -32,7 +32,7 @@
 // section (and, in the ring, on its torus); element ends at every load angle
 // and foot. ccx runs with the caller's environment (set OMP_NUM_THREADS=1 on
 // a shared machine); RunCalculix and ParseCalculixDisplacements come from
-// fe/calculix_beam_model.h.
+// peers/calculix_beam_model.h.
 #pragma once
 
 #include <Eigen/Core>
