@@ -4,6 +4,8 @@
 // combine` are in docs/performance-characteristics.md.
 #include <benchmark/benchmark.h>
 
+#include "core/process_tuning.h"
+
 #include <cmath>
 
 #include "characteristics/liner_moment_equation.h"
@@ -64,4 +66,11 @@ BENCHMARK(BM_SeriesSpringCurve41Depths)->Unit(benchmark::kMicrosecond);
 }  // namespace
 }  // namespace simchair
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -10,6 +10,8 @@
 // (tests/dynamics/reference_tables, SOURCE.md there).
 #include <benchmark/benchmark.h>
 
+#include "core/process_tuning.h"
+
 #include <atomic>
 #include <filesystem>
 #include <thread>
@@ -117,4 +119,11 @@ BENCHMARK(BM_AllLoadCasesSpeedsWrittenNoPlot)->Unit(benchmark::kMillisecond)->Us
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -5,6 +5,8 @@
 // noise. Figures: docs/performance.md.
 #include <benchmark/benchmark.h>
 
+#include "core/process_tuning.h"
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -49,4 +51,11 @@ BENCHMARK_CAPTURE(BM_Rainflow, noisy_sine, SineHistory)->Arg(1000000)->Unit(benc
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

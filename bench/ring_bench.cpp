@@ -9,6 +9,8 @@
 //       unit load (r, z, t at every load point), for scripts/bench-ring.sh.
 #include <benchmark/benchmark.h>
 
+#include "core/process_tuning.h"
+
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -69,6 +71,7 @@ int WriteCalculixInputs(const std::filesystem::path& dir) {
 }  // namespace simchair
 
 int main(int argc, char** argv) {
+  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
   if (argc == 3 && std::strcmp(argv[1], "--write-calculix-inputs") == 0) {
     return simchair::WriteCalculixInputs(argv[2]);
   }

@@ -14,6 +14,8 @@
 //       DIR/insert_sizes.txt: "N elements" per line.
 #include <benchmark/benchmark.h>
 
+#include "core/process_tuning.h"
+
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
@@ -93,6 +95,7 @@ int WriteCalculixInputs(const std::filesystem::path& dir, const std::filesystem:
 }  // namespace simchair
 
 int main(int argc, char** argv) {
+  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
   if ((argc == 3 || argc == 4) && std::strcmp(argv[1], "--write-calculix-inputs") == 0) {
     return simchair::WriteCalculixInputs(
         argv[2], argc == 4 ? argv[3] : SIMCHAIR_SOURCE_DIR "/data/reference/saloberkopf-like.toml");

@@ -22,8 +22,13 @@ option(SIMCHAIR_BUILD_SLOW_TESTS "Build the regression and peer test programs (l
 # Each slow program stays one file, one program and one ctest entry: its
 # fixtures share one expensive run (SetUpTestSuite) instead of repeating it
 # per case (and gtest_discover_tests' PROPERTIES would split the label list).
+# Every test program's main (tests/support/test_main.cpp): the CLI's and the
+# benchmarks' allocator settings (core/process_tuning.h), then GoogleTest.
+add_library(simchair_test_main STATIC support/test_main.cpp)
+target_link_libraries(simchair_test_main PUBLIC simchair_core GTest::gtest GTest::gmock PRIVATE simchair_warnings)
+
 function(simchair_test_program target layer)
-  target_link_libraries(${target} PRIVATE simchair_${layer} GTest::gtest_main GTest::gmock simchair_warnings)
+  target_link_libraries(${target} PRIVATE simchair_${layer} simchair_test_main GTest::gmock simchair_warnings)
   target_compile_definitions(${target} PRIVATE
     SIMCHAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SIMCHAIR_BINARY="$<TARGET_FILE:simchair>")

@@ -1,12 +1,9 @@
 // simchair: the dynamic loads on a fixed-grip chair's rope grip as it passes
 // around the bull wheel (Luger, SIMCHAIR). One executable, one subcommand per
 // stage: check, ring, rubber, fit-liner, combine, simulate, run, compare, sweep.
-#include <malloc.h>
 #include <signal.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
-#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 
@@ -17,32 +14,11 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/process_tuning.h"
 #include "pipeline/command.h"
 #include "simchair/version.h"
 
 namespace {
-
-// Backs the main heap with transparent huge pages where the kernel gives them
-// on request (THP "madvise", Debian's default): a fresh process faults in
-// every 4 kB page it touches, ~5 us each on this machine, and `simchair ring`
-// touched ~1 400 heap pages (1 800 faults with start-up) for ~10 ms of its
-// ~50 ms; with 2 MB pages, 800 faults and 39 ms (perf stat, 2 x 20 runs).
-// The heap is grown once by 1 MB plus a 64 MB pad and advised; RSS grows only
-// by the 2 MB pages touched. Skipped when the allocator is not glibc's brk
-// heap (the sanitizers bring their own).
-void BackTheHeapWithHugePages() {
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  constexpr std::size_t kPad = std::size_t{64} << 20;
-  mallopt(M_TOP_PAD, static_cast<int>(kPad));
-  void* probe = std::malloc(std::size_t{1} << 20);  // larger than the heap's free top: grows it by 1 MB + the pad
-  const auto p = reinterpret_cast<std::uintptr_t>(probe);
-  const auto top = reinterpret_cast<std::uintptr_t>(::sbrk(0));
-  if (probe != nullptr && p < top && top - p <= kPad + 2 * kHugePage) {
-    const std::uintptr_t begin = (p + kHugePage - 1) & ~(kHugePage - 1), end = top & ~(kHugePage - 1);
-    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-  }
-  std::free(probe);
-}
 
 // Ctrl-C (SIGINT) or a kill (SIGTERM, SIGHUP) ends the process at once with
 // one line saying so: a stage's temporary directory ("rubber.tmp.PID") is
@@ -71,14 +47,7 @@ void ReportInterrupts(const std::string& command) {
 
 int main(int argc, char** argv) {
   using namespace simchair;
-  // UMFPACK allocates and frees its numeric workspace (tens of MB) at every
-  // factorisation of the frictional rubber tangent; glibc serves blocks that
-  // large by mmap and unmaps them on free, so every Newton iteration faulted
-  // its workspace in again (a third of the rubber stage's CPU time, measured
-  // with perf). Keep large blocks on the heap instead.
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  BackTheHeapWithHugePages();
+  TuneAllocatorForLargeSolves();  // as every test and benchmark program does (core/process_tuning.h)
   CLI::App app{"simchair: dynamic loads on a chair-lift rope grip passing the bull wheel.\n"
                "SI units throughout (m, kg, s, N, Pa); angles in degrees on the command line."};
   app.set_version_flag("--version", std::string("simchair ") + kVersion);
