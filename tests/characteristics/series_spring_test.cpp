@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::series_spring_test {
 namespace {
@@ -134,13 +135,10 @@ TEST(SeriesSpring, JacobianMatchesCentralDifferences) {
   for (double D : {0.004, 0.0135}) {
     for (const Eigen::Vector2d& u : {Eigen::Vector2d(-0.0011, 0.0003), Eigen::Vector2d(0.0023, -0.0007)}) {
       const Eigen::Matrix2d J = spring.Jacobian(D, u);
-      const double h = 1e-8;
-      for (int j = 0; j < 2; ++j) {
-        Eigen::Vector2d e = Eigen::Vector2d::Zero();
-        e(j) = h;
-        const Eigen::Vector2d fd = (spring.Residual(D, u + e) - spring.Residual(D, u - e)) / (2 * h);
-        EXPECT_NEAR((J.col(j) - fd).norm(), 0.0, 1e-6 * J.col(j).norm()) << "column " << j;
-      }
+      const Eigen::MatrixXd fd = testing::CentralDifferenceJacobian(
+          [&](const Eigen::VectorXd& x) { return spring.Residual(D, Eigen::Vector2d(x)); }, u, 1e-8);
+      for (int j = 0; j < 2; ++j)
+        EXPECT_NEAR((J.col(j) - fd.col(j)).norm(), 0.0, 1e-6 * J.col(j).norm()) << "column " << j;
     }
   }
 }

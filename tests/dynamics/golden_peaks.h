@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dynamics/simulate_stage.h"
+#include "tests/support/golden_file.h"
 
 namespace simchair::testing {
 
@@ -30,11 +31,12 @@ inline void ExpectPeaksMatchGoldenFile(const PassageSummary& summary, const std:
   std::vector<PeakValue> ours = summary.peaks;
   ours.push_back(summary.phi_min);
   ours.push_back(summary.phi_max);
-  if (std::getenv("SIMCHAIR_UPDATE_GOLDEN")) {
-    std::ofstream out(file);
+  if (UpdatingGoldenFiles()) {
+    std::ostringstream out;
     out << "# " << header << "\n" << "name,value,t_s,phase\n";
     out.precision(17);
     for (const PeakValue& v : ours) out << v.name << ',' << v.value << ',' << v.t_s << ',' << static_cast<int>(v.phase) << '\n';
+    WriteGoldenFile(file, out.str());
     GTEST_SKIP() << "golden file rewritten";
   }
   std::ifstream in(file);

@@ -15,6 +15,7 @@
 #include "dynamics/wheel_radial_position.h"
 #include "dynamics_test_support.h"
 #include "fe/rubber_stage.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::ring_contact_test {
 namespace {
@@ -70,15 +71,9 @@ TEST(HoldDownInsert, TheNormalIsMinusTheDepthGradient) {
   const AccompanyingFrameState f = ArcFrame(0.4, 2.406);
   const Eigen::Vector3d p(0.11, 0.07, -0.14);
   const HoldDownContact c = HoldDownInsertContact(insert, p, f);
-  const double h = 1e-6;
-  for (int i = 0; i < 3; ++i) {
-    Eigen::Vector3d plus = p, minus = p;
-    plus(i) += h;
-    minus(i) -= h;
-    const double grad =
-        (HoldDownInsertContact(insert, plus, f).depth_m - HoldDownInsertContact(insert, minus, f).depth_m) / (2 * h);
-    EXPECT_NEAR(-grad, c.normal_0(i), 1e-8) << i;
-  }
+  const Eigen::VectorXd grad = testing::CentralDifferenceGradient(
+      [&](const Eigen::VectorXd& x) { return HoldDownInsertContact(insert, Eigen::Vector3d(x), f).depth_m; }, p, 1e-6);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(-grad(i), c.normal_0(i), 1e-8) << i;
 }
 
 // What the integrator relies on: the ring's generalized force J_H^T F n_0 is
@@ -100,14 +95,9 @@ TEST(HoldDownInsert, TheGeneralizedForceIsMinusTheForceTimesTheDepthGradientInQ)
   ASSERT_GT(F, 10.0);
   EXPECT_DOUBLE_EQ(loads.hold_down_force_N, F);
   const Eigen::Vector3d Q_H = k.H.J_0.transpose() * loads.F_H_0;
-  const double h = 1e-6;
-  for (int i = 0; i < 3; ++i) {
-    Eigen::Vector3d plus = q, minus = q;
-    plus(i) += h;
-    minus(i) -= h;
-    const double dd_dq = (depth(plus) - depth(minus)) / (2 * h);
-    EXPECT_NEAR(Q_H(i), -F * dd_dq, 1e-7 * F) << i;
-  }
+  const Eigen::VectorXd dd_dq =
+      testing::CentralDifferenceGradient([&](const Eigen::VectorXd& x) { return depth(Eigen::Vector3d(x)); }, q, 1e-6);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(Q_H(i), -F * dd_dq(i), 1e-7 * F) << i;
 }
 
 // The cushion's depth at P: its horizontal gradient is -e_r_0 (F_h acts along
@@ -120,15 +110,8 @@ TEST(GuideRingCushion, TheDepthGradientIsTheRadialDirectionAndTheTorusSlope) {
   const GuideRingContact c = GuideRingCushionContact(cushion, p, f);
   const double o = c.offset_m;
   ASSERT_NEAR(o, 0.015, 1e-12);
-  const double h = 1e-6;
-  Eigen::Vector3d grad;
-  for (int i = 0; i < 3; ++i) {
-    Eigen::Vector3d plus = p, minus = p;
-    plus(i) += h;
-    minus(i) -= h;
-    grad(i) = (GuideRingCushionContact(cushion, plus, f).depth_m - GuideRingCushionContact(cushion, minus, f).depth_m) /
-              (2 * h);
-  }
+  const Eigen::Vector3d grad = testing::CentralDifferenceGradient(
+      [&](const Eigen::VectorXd& x) { return GuideRingCushionContact(cushion, Eigen::Vector3d(x), f).depth_m; }, p, 1e-6);
   EXPECT_NEAR(-grad.x(), c.e_r_0.x(), 1e-8);
   EXPECT_NEAR(-grad.y(), c.e_r_0.y(), 1e-8);
   EXPECT_NEAR(grad.z(), -o / std::sqrt(0.12165 * 0.12165 - o * o), 1e-8);

@@ -8,6 +8,7 @@
 
 #include "fe/frictional_contact.h"
 #include "fe/rubber_contact_model.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::contact_tangent_test {
 namespace {
@@ -53,18 +54,18 @@ bool CheckPoint(const ContactPoint& cp, const Case& c, const ContactParameters& 
   if (par.friction > 0.0) {
     EXPECT_EQ(st.slipping, expect_slip) << c.name;
   }
-  const double h = 1e-9;
-  Eigen::Matrix<double, 6, 6> K_fd;
-  for (int j = 0; j < 6; ++j) {
-    Eigen::Matrix<double, 3, 2> xp = x, xm = x;
-    xp(j / 2, j % 2) += h;
-    xm(j / 2, j % 2) -= h;
-    Eigen::Matrix<double, 6, 1> rp, rm;
-    ContactPointResidualAndTangent(cp, c.indenter, c.centre, par, xp, &rp, nullptr, nullptr);
-    ContactPointResidualAndTangent(cp, c.indenter, c.centre, par, xm, &rm, nullptr, nullptr);
-    K_fd.col(j) = (rp - rm) / (2.0 * h);
-  }
-  EXPECT_LT((K - K_fd).norm(), 1e-6 * K.norm()) << c.name << "\n" << K << "\n\n" << K_fd;
+  // The edge's nodal coordinates as one vector, x(j / 2, j % 2) = flat(j).
+  const auto residual = [&](const Eigen::VectorXd& flat) {
+    Eigen::Matrix<double, 3, 2> y;
+    for (int j = 0; j < 6; ++j) y(j / 2, j % 2) = flat(j);
+    Eigen::Matrix<double, 6, 1> ry;
+    ContactPointResidualAndTangent(cp, c.indenter, c.centre, par, y, &ry, nullptr, nullptr);
+    return Eigen::VectorXd(ry);
+  };
+  Eigen::VectorXd flat(6);
+  for (int j = 0; j < 6; ++j) flat(j) = x(j / 2, j % 2);
+  EXPECT_TRUE(testing::MatchesCentralDifferences(K, testing::CentralDifferenceJacobian(residual, flat, 1e-9), 1e-6))
+      << c.name;
   if (par.friction == 0.0) {
     EXPECT_LT((K - K.transpose()).norm(), 1e-9 * K.norm()) << c.name;
   }
@@ -137,16 +138,14 @@ TEST(ContactTangent, ModelTangentMatchesFiniteDifferences) {
   Eigen::SparseMatrix<double> K;
   ASSERT_TRUE(model.EvaluateFull(u, 0.7, &r, &K));
   const Eigen::MatrixXd Kd = Eigen::MatrixXd(K);
-  const double h = 1e-9;
-  double err = 0.0;
-  for (Eigen::Index j = 0; j < u.size(); ++j) {
-    Eigen::VectorXd up = u, um = u, rp, rm;
-    up(j) += h;
-    um(j) -= h;
-    ASSERT_TRUE(model.EvaluateFull(up, 0.7, &rp, nullptr));
-    ASSERT_TRUE(model.EvaluateFull(um, 0.7, &rm, nullptr));
-    err = std::max(err, ((rp - rm) / (2.0 * h) - Kd.col(j)).norm());
-  }
+  const auto residual = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd rv;
+    if (!model.EvaluateFull(v, 0.7, &rv, nullptr)) ADD_FAILURE() << "the model could not be evaluated";
+    return rv;
+  };
+  const Eigen::MatrixXd K_fd = testing::CentralDifferenceJacobian(residual, u, 1e-9);
+  double err = 0.0;  // the worst column, as before the shared checker
+  for (Eigen::Index j = 0; j < u.size(); ++j) err = std::max(err, (K_fd.col(j) - Kd.col(j)).norm());
   EXPECT_LT(err, 1e-6 * Kd.norm());
   EXPECT_GT((Kd - Kd.transpose()).norm(), 1e-8 * Kd.norm());  // friction: unsymmetric
 }

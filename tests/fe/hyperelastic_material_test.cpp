@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::hyperelastic_material_test {
 namespace {
@@ -33,15 +34,12 @@ TEST(HyperelasticMaterial, FirstPiolaIsTheDerivativeOfTheEnergy) {
     const Eigen::Matrix3d F = SomeF();
     const Eigen::Matrix3d P = IsochoricFirstPiola<double>(m, F) +
                               VolumetricStress(m, F.determinant()) * Cofactor3<double>(F);
-    const double h = 1e-6;
+    // F as a column-major 9-vector.
+    const Eigen::VectorXd dW_dF = testing::CentralDifferenceGradient(
+        [&](const Eigen::VectorXd& v) { return Energy(m, Eigen::Map<const Eigen::Matrix3d>(v.data())); },
+        Eigen::Map<const Eigen::VectorXd>(F.data(), 9), 1e-6);
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        Eigen::Matrix3d Fp = F, Fm = F;
-        Fp(i, j) += h;
-        Fm(i, j) -= h;
-        const double fd = (Energy(m, Fp) - Energy(m, Fm)) / (2.0 * h);
-        EXPECT_NEAR(P(i, j), fd, 1e-6 * P.norm()) << i << j;
-      }
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(P(i, j), dW_dF(i + 3 * j), 1e-6 * P.norm()) << i << j;
   }
 }
 

@@ -3,6 +3,7 @@
 // finite differences of the force, rigid motions are stress free, and the
 // reference volume is exact; plane strain and axisymmetric.
 #include "fe/large_strain_element.h"
+#include "tests/support/finite_difference.h"
 
 #include <gtest/gtest.h>
 
@@ -43,19 +44,17 @@ TEST_P(ElementTest, ForceIsEnergyGradientAndTangentIsForceDerivative) {
   T6Vector f;
   T6Matrix K;
   ASSERT_TRUE(T6ForceAndTangent(d, m, u, &f, &K));
-  const double h = 1e-8;
-  T6Matrix K_fd;
-  for (int j = 0; j < 12; ++j) {
-    T6Vector up = u, um = u, fp, fm;
-    up(j) += h;
-    um(j) -= h;
-    const double e_fd = (T6StrainEnergy(d, m, up) - T6StrainEnergy(d, m, um)) / (2.0 * h);
-    EXPECT_NEAR(f(j), e_fd, 1e-6 * f.norm()) << "dof " << j;
-    ASSERT_TRUE(T6ForceAndTangent(d, m, up, &fp, nullptr));
-    ASSERT_TRUE(T6ForceAndTangent(d, m, um, &fm, nullptr));
-    K_fd.col(j) = (fp - fm) / (2.0 * h);
-  }
-  EXPECT_LT((K - K_fd).norm(), 1e-6 * K.norm());
+  const Eigen::VectorXd f_fd = testing::CentralDifferenceGradient(
+      [&](const Eigen::VectorXd& v) { return T6StrainEnergy(d, m, T6Vector(v)); }, u, 1e-8);
+  for (int j = 0; j < 12; ++j) EXPECT_NEAR(f(j), f_fd(j), 1e-6 * f.norm()) << "dof " << j;
+  const Eigen::MatrixXd K_fd = testing::CentralDifferenceJacobian(
+      [&](const Eigen::VectorXd& v) {
+        T6Vector fv;
+        if (!T6ForceAndTangent(d, m, T6Vector(v), &fv, nullptr)) ADD_FAILURE() << "element inverted";
+        return Eigen::VectorXd(fv);
+      },
+      u, 1e-8);
+  EXPECT_TRUE(testing::MatchesCentralDifferences(K, K_fd, 1e-6));
   EXPECT_LT((K - K.transpose()).norm(), 1e-10 * K.norm());  // hyperelastic: symmetric
 }
 

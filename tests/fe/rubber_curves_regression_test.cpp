@@ -23,6 +23,7 @@
 
 #include "core/installation.h"
 #include "fe/rubber_stage.h"
+#include "tests/support/golden_file.h"
 
 namespace simchair {
 namespace {
@@ -61,13 +62,14 @@ std::vector<Row> ComputeRows() {
 TEST(RubberCurvesRegression, CoarseReferenceCurvesMatchTheGoldenFile) {
   const std::vector<Row> rows = ComputeRows();
   const std::string file = std::string(SIMCHAIR_SOURCE_DIR) + "/tests/fe/golden/rubber_curves_coarse.csv";
-  if (std::getenv("SIMCHAIR_UPDATE_GOLDEN")) {
-    std::ofstream out(file);
+  if (testing::UpdatingGoldenFiles()) {
+    std::ostringstream out;
     out << "# rubber_curves_regression_test: reference installation, coarse meshes (t/3, contact t/6), 6 increments\n";
     out << "# insert: a = force_N (downward on the head), b = contact_width_m; cushion: a = F_h_N, b = F_v_N\n";
     out << "curve,depth_m,a,b\n";
     out.precision(17);
     for (const Row& r : rows) out << r.curve << ',' << r.depth_m << ',' << r.a << ',' << r.b << '\n';
+    testing::WriteGoldenFile(file, out.str());
     GTEST_SKIP() << "golden file rewritten: " << file;
   }
   std::ifstream in(file);

@@ -37,6 +37,7 @@
 
 #include "core/content_hash.h"
 #include "tests/pipeline/command_runner.h"
+#include "tests/support/golden_file.h"
 
 namespace simchair {
 namespace {
@@ -345,13 +346,13 @@ TEST_F(ReferenceRun, EveryOutputIsByteIdenticalToTheGoldenManifest) {
     if (!e.is_regular_file() || e.path().filename() == ".simchair-lock") continue;
     now[fs::relative(e.path(), out_).generic_string()] = HashOf(WithoutTimings(e.path()));
   }
-  if (std::getenv("SIMCHAIR_UPDATE_GOLDEN")) {
-    fs::create_directories(manifest.parent_path());
-    std::ofstream out(manifest);
+  if (testing::UpdatingGoldenFiles()) {
+    std::ostringstream out;
     out << "# Every file of `simchair run data/reference/saloberkopf-like.toml`: ContentHash (FNV-1a 64) of its bytes\n"
            "# without the lines holding \"elapsed_s\" or \"compute_time_s\" (tests/pipeline/reference_run_regression_test.cpp).\n"
            "# cpu: " << ThisCpu() << "\n";
     for (const auto& [path, hash] : now) out << hash << " " << path << "\n";
+    testing::WriteGoldenFile(manifest, out.str());
     GTEST_SKIP() << "rewrote " << manifest;
   }
   std::ifstream in(manifest);
