@@ -37,6 +37,7 @@ function(simchair_test_program target layer)
   endif()
   if(layer STREQUAL "pipeline")
     add_dependencies(${target} simchair)  # the pipeline tests run the executable
+    target_link_libraries(${target} PRIVATE tomlplusplus::tomlplusplus)  # stage_key_map_test edits the TOML
   endif()
 endfunction()
 
