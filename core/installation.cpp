@@ -443,286 +443,315 @@ FatigueParameters ReadFatigue(TableReader r, const Installation& inst) {
   return f;
 }
 
+// [installation]
+void ReadInstallationName(TableReader r, Installation* inst) {
+  inst->name = r.String("name");
+  r.Finish();
+}
+
+// [rope]; a speed outside the usual band is a warning, not an error.
+void ReadRope(TableReader r, const std::string& file_name, Installation* inst) {
+  inst->rope.diameter_m = r.Number("diameter", Sign::kPositive);
+  inst->rope.tension_N = r.Number("tension", Sign::kPositive);
+  inst->rope.speed_m_per_s = r.Number("speed", Sign::kPositive);
+  inst->rope.speeds_m_per_s = r.Numbers("speeds", Sign::kPositive, 1);
+  auto check_speed = [&](const std::string& key, double v) {
+    if (std::string warning = CheckRopeSpeed(v, file_name + ": " + r.KeyPath(key)); !warning.empty())
+      inst->warnings.push_back(std::move(warning));
+  };
+  check_speed("speed", inst->rope.speed_m_per_s);
+  for (std::size_t i = 0; i < inst->rope.speeds_m_per_s.size(); ++i)
+    check_speed("speeds[" + std::to_string(i) + "]", inst->rope.speeds_m_per_s[i]);
+  r.Finish();
+}
+
+// [bull_wheel] and [bull_wheel.entry] (docs/dynamics.md "Entry and exit").
+void ReadBullWheel(TableReader r, Installation* inst) {
+  inst->bull_wheel.rope_radius_m = r.Number("rope_radius", Sign::kPositive);
+  const double wrap_deg = r.Number("wrap_angle_deg", Sign::kPositive);
+  CheckAngle(r, "wrap_angle_deg", wrap_deg, 1.0, 360.0);
+  inst->bull_wheel.wrap_angle_rad = wrap_deg * kDegree;
+  inst->bull_wheel.straight_before_m = r.Number("straight_before", Sign::kNonNegative);
+  inst->bull_wheel.straight_after_m = r.Number("straight_after", Sign::kNonNegative);
+  TableReader entry = r.Sub("entry");
+  inst->bull_wheel.entry_lift_m = entry.Number("lift", Sign::kNonNegative);
+  inst->bull_wheel.entry_ramp_length_m = entry.Number("ramp_length", Sign::kPositive);
+  const std::string switch_name = entry.Has("switch") ? entry.String("switch") : "momentum";
+  if (switch_name == "momentum") inst->bull_wheel.entry_switch = BullWheelParameters::Switch::kMomentum;
+  else if (switch_name == "paper") inst->bull_wheel.entry_switch = BullWheelParameters::Switch::kPaper;
+  else entry.Fail("switch", "got \"" + switch_name + "\", expected \"momentum\" or \"paper\"");
+  // The paper's switch is sudden by definition: without the key its transition is 0.
+  const bool paper = inst->bull_wheel.entry_switch == BullWheelParameters::Switch::kPaper;
+  inst->bull_wheel.entry_transition_length_m =
+      entry.NumberOr("transition_length", paper ? 0.0 : kDefaultTransitionLength_m, Sign::kNonNegative);
+  if (paper && inst->bull_wheel.entry_transition_length_m > 0.0)
+    entry.Fail("transition_length", "got " + Format(inst->bull_wheel.entry_transition_length_m) +
+                                        " m with switch = \"paper\": the paper's switch is sudden, expected 0 "
+                                        "(or switch = \"momentum\" for a finite transition)");
+  const double arc_m = inst->bull_wheel.rope_radius_m * inst->bull_wheel.wrap_angle_rad;
+  if (2.0 * inst->bull_wheel.entry_ramp_length_m > arc_m)
+    entry.Fail("ramp_length", "got " + Format(inst->bull_wheel.entry_ramp_length_m) +
+                                  " m, expected at most half the arc on the wheel (" + Format(arc_m / 2) + " m)");
+  if (inst->bull_wheel.entry_transition_length_m > arc_m)
+    entry.Fail("transition_length", "got " + Format(inst->bull_wheel.entry_transition_length_m) +
+                                        " m, expected at most the arc on the wheel (" + Format(arc_m) + " m)");
+  entry.Finish();
+  r.Finish();
+}
+
+// [liner]: the pull test's files relative to the installation file.
+void ReadLiner(TableReader r, const std::filesystem::path& base, Installation* inst) {
+  inst->liner.pulltest = std::filesystem::absolute(base / r.String("pulltest")).lexically_normal();
+  inst->liner.pulltest_geometry = std::filesystem::absolute(base / r.String("pulltest_geometry")).lexically_normal();
+  for (const auto& [key, path] : {std::pair{"pulltest", inst->liner.pulltest},
+                                  std::pair{"pulltest_geometry", inst->liner.pulltest_geometry}}) {
+    if (!std::filesystem::is_regular_file(path))
+      r.Fail(key, "the file " + path.string() + " does not exist (paths are relative to the installation file)");
+  }
+  inst->liner.torsion_stiffness_Nm_per_rad = r.Number("torsion_stiffness", Sign::kNonNegative);
+  inst->liner.torsion_damping_Nms_per_rad = r.Number("torsion_damping", Sign::kNonNegative);
+  inst->liner.rope_torsion_stiffness_Nm_per_rad = r.Number("rope_torsion_stiffness", Sign::kNonNegative);
+  inst->liner.rope_torsion_damping_Nms_per_rad = r.Number("rope_torsion_damping", Sign::kNonNegative);
+  inst->liner.swing_damping_Nms_per_rad = r.Number("swing_damping", Sign::kNonNegative);
+  r.Finish();
+}
+
+// [grip] (body 1) and its section A-A.
+void ReadGrip(TableReader r, const std::string& file_name, Installation* inst) {
+  inst->grip.mass_kg = r.Number("mass", Sign::kPositive);
+  inst->grip.p_AG1_1 = r.Vector3("centre_of_mass");
+  inst->grip.I_G1_1 = r.PrincipalInertia("inertia");
+  inst->grip.p_AC_1 = r.Vector3("joint_c");
+  // section_aa: the centre [x, y, z] alone (the original form), or a table
+  // with the centre and the section's shape for the stresses.
+  if (const toml::node& aa = r.Node("section_aa"); aa.is_table()) {
+    TableReader t(*aa.as_table(), "grip.section_aa", file_name);
+    inst->grip.section_aa = ReadGripSection(t, &inst->grip.p_AS_1);
+  } else {
+    inst->grip.p_AS_1 = r.Vector3("section_aa");
+  }
+  r.Finish();
+}
+
+// [hanger_chair] (body 2 without payload).
+void ReadHangerChair(TableReader r, Installation* inst) {
+  inst->hanger_chair.mass_kg = r.Number("mass", Sign::kPositive);
+  inst->hanger_chair.p_CG2_2 = r.Vector3("centre_of_mass");
+  inst->hanger_chair.I_G2_2 = r.PrincipalInertia("inertia");
+  r.Finish();
+}
+
+// [seats].
+void ReadSeats(TableReader r, Installation* inst) {
+  inst->seats.lateral_m = r.Numbers("lateral", Sign::kAny, 1);
+  inst->seats.height_m = r.Number("height");
+  inst->seats.forward_m = r.Number("forward");
+  inst->seats.passenger_inertia_kgm2 = r.PrincipalInertia("passenger_inertia");
+  r.Finish();
+}
+
+// [rubbers.*], by name.
+void ReadRubbers(TableReader r, const toml::table& root, Installation* inst) {
+  for (const auto& [key, node] : root["rubbers"].ref<toml::table>()) {
+    const std::string name(key.str());
+    inst->rubbers[name] = ReadRubber(r.Sub(name), name);
+  }
+  r.Finish();
+}
+
+// The [rubbers.*] table a ring's `key` names.
+RubberMaterial RubberNamed(TableReader& r, const std::string& key, const Installation& inst) {
+  const std::string name = r.String(key);
+  const auto it = inst.rubbers.find(name);
+  if (it == inst.rubbers.end()) {
+    std::string known;
+    for (const auto& [n, _] : inst.rubbers) known += (known.empty() ? "" : ", ") + n;
+    r.Fail(key, "got \"" + name + "\", expected the name of a [rubbers.*] table (" + known + ")");
+  }
+  return it->second;
+}
+
+// [hold_down_ring], placed on the wheel; its nominal contact angle derived (core/ring_placement.h).
+void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation* inst) {
+  HoldDownRingParameters& h = inst->hold_down_ring;
+  h.lever_m = r.Number("lever", Sign::kPositive);
+  RefuseContactAngle(r, "insert_radius, insert_height and insert_normal_deg (m from the wheel axis, m from the "
+                        "rope's plane, deg below the horizontal)");
+  h.insert_radius_m = r.Number("insert_radius", Sign::kPositive);
+  h.insert_height_m = r.Number("insert_height");
+  const double normal_deg = r.Number("insert_normal_deg");
+  CheckAngle(r, "insert_normal_deg", normal_deg, -90.0, 90.0);
+  h.insert_normal_rad = normal_deg * kDegree;
+  const double lead_in_deg = r.NumberOr("lead_in_angle_deg", 0.0, Sign::kNonNegative);
+  const double wrap_deg = inst->bull_wheel.wrap_angle_rad / kDegree;
+  if (lead_in_deg > 0.5 * wrap_deg)
+    r.Fail("lead_in_angle_deg", "got " + Format(lead_in_deg) + " deg, expected 0 .. half the wrap angle (" +
+                                    Format(0.5 * wrap_deg) + " deg) of wheel angle after the entry");
+  h.lead_in_angle_rad = lead_in_deg * kDegree;
+  h.head_radius_m = r.Number("head_radius", Sign::kPositive);
+  h.insert_thickness_m = r.Number("insert_thickness", Sign::kPositive);
+  h.insert_width_m = r.Number("insert_width", Sign::kPositive);
+  h.contact_length_m = r.Number("contact_length", Sign::kPositive);
+  h.friction = r.Number("friction", Sign::kNonNegative);
+  h.rubber = RubberNamed(r, "rubber", *inst);
+  h.model = ReadModelControls(r.OptionalSub("model"), h.insert_thickness_m);
+  r.Finish();
+  try {
+    h.contact_angle_rad = NominalHoldDownContactAngle_rad(*inst);
+  } catch (const InputError& e) {
+    throw InputError(file_name + ": " + e.what());
+  }
+}
+
+// [guide_ring], [guide_ring.steel], [guide_ring.cushion].
+void ReadGuideRing(TableReader r, Installation* inst) {
+  GuideRingParameters& g = inst->guide_ring;
+  g.contact_height_m = r.Number("contact_height", Sign::kNegative);
+  RefuseContactAngle(r, "guide_ring.steel.radius and guide_ring.steel.height (m from the wheel axis, m from the "
+                        "rope's plane)");
+  g.arm_radius_m = r.Number("arm_radius", Sign::kPositive);
+  g.friction = r.Number("friction", Sign::kNonNegative);
+  g.rubber = RubberNamed(r, "rubber", *inst);
+
+  TableReader s = r.Sub("steel");
+  GuideRingSteelParameters& steel = g.steel;
+  steel.radius_m = s.Number("radius", Sign::kPositive);
+  steel.height_m = s.Number("height");
+  steel.feet = s.Integer("feet", 3, 360);
+  steel.foot_length_m = s.Number("foot_length", Sign::kPositive);
+  steel.ring_section = s.String("ring_section");
+  steel.foot_section = s.String("foot_section");
+  steel.youngs_modulus_Pa = s.Number("youngs_modulus", Sign::kPositive);
+  steel.shear_modulus_Pa = s.Number("shear_modulus", Sign::kPositive);
+  steel.load_points = s.Integer("load_points", 2, 10000);
+  steel.elements_per_segment = s.IntegerOr("elements_per_segment", 24, 2, 100000);
+  steel.elements_per_foot = s.IntegerOr("elements_per_foot", 4, 1, 100000);
+  const std::string support = s.Has("foot_support") ? s.String("foot_support") : "clamped";
+  if (support == "clamped") steel.foot_support = GuideRingSteelParameters::FootSupport::kClamped;
+  else if (support == "pinned") steel.foot_support = GuideRingSteelParameters::FootSupport::kPinned;
+  else s.Fail("foot_support", "got \"" + support + "\", expected \"clamped\" or \"pinned\"");
+  s.Finish();
+
+  const double half_segment_deg = 180.0 / steel.feet;
+  const double position_deg = r.NumberOr("position_deg", half_segment_deg);
+  if (position_deg < 0.0 || position_deg > half_segment_deg)
+    r.Fail("position_deg", "got " + Format(position_deg) + " deg, expected a load position from a foot (0) to "
+                           "mid-segment (180/feet = " + Format(half_segment_deg) + " deg)");
+  g.position_rad = position_deg * kDegree;
+
+  TableReader c = r.Sub("cushion");
+  g.cushion_thickness_m = c.Number("thickness", Sign::kPositive);
+  g.cushion_contact_length_m = 2.0 * g.arm_radius_m;  // default: one arm diameter
+  if (c.Has("contact_length")) {
+    g.cushion_contact_length_m = c.Number("contact_length");
+    if (!(g.cushion_contact_length_m > 0.0))
+      c.Fail("contact_length", "got " + Format(g.cushion_contact_length_m) +
+                                   " m, expected a positive length in m along the ring (default 2 x arm_radius = " +
+                                   Format(2.0 * g.arm_radius_m) + " m)");
+  }
+  g.approach_offsets_m = c.Has("approach_offsets") ? c.Numbers("approach_offsets", Sign::kAny, 1)
+                                                   : std::vector<double>{-0.02, 0.0, 0.02};
+  g.model = ReadModelControls(c.OptionalSub("model"), g.cushion_thickness_m);
+  c.Finish();
+  r.Finish();
+}
+
+// [simulation] (optional; defaults from the tolerance study, docs/dynamics.md).
+void ReadSimulation(TableReader& top, Installation* inst) {
+  SimulationControls& sim = inst->simulation;
+  sim.relative_tolerance = 1e-7;  // tolerance study, docs/dynamics.md: joint moments to ~1e-7 of peak
+  sim.absolute_tolerance = 1e-10;
+  sim.output_interval_s = 1e-3;
+  if (auto r = top.OptionalSub("simulation")) {
+    sim.relative_tolerance = r->NumberOr("relative_tolerance", sim.relative_tolerance, Sign::kPositive);
+    sim.absolute_tolerance = r->NumberOr("absolute_tolerance", sim.absolute_tolerance, Sign::kPositive);
+    sim.output_interval_s = r->NumberOr("output_interval", sim.output_interval_s, Sign::kPositive);
+    if (r->Has("initial_state")) {
+      const std::string state = r->String("initial_state");
+      if (state == "entry") sim.initial_state = SimulationControls::InitialState::kEntry;
+      else if (state == "start") sim.initial_state = SimulationControls::InitialState::kStart;
+      else r->Fail("initial_state", "got \"" + state + "\", expected \"entry\" or \"start\"");
+    }
+    sim.entry_swing_phases =
+        r->IntegerOr("entry_swing_phases", 0, 0, SimulationControls::kMaxEntrySwingPhases);
+    r->Finish();
+  }
+}
+
+// [[load_cases]]: Table 1; each total mass checked against its parts.
+void ReadLoadCases(TableReader& top, const std::string& file_name, Installation* inst) {
+  const toml::array& cases = top.Array("load_cases");
+  if (cases.empty()) top.Fail("load_cases", "got an empty array, expected at least one [[load_cases]]");
+  std::set<int> ids;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = "load_cases[" + std::to_string(i) + "]";
+    if (!cases[i].is_table()) top.Fail(path, "got " + Describe(cases[i]) + ", expected a table");
+    TableReader r(*cases[i].as_table(), path, file_name);
+    LoadCase lc;
+    lc.id = r.Integer("id", 0, 1000000);
+    if (!ids.insert(lc.id).second) r.Fail("id", "got " + std::to_string(lc.id) + ", expected a unique id");
+    lc.description = r.String("description");
+    lc.total_mass_kg = r.Number("total_mass", Sign::kPositive);
+    const double phi0_deg = r.Number("phi0_deg");
+    CheckAngle(r, "phi0_deg", phi0_deg, -kMaximumPhi0_deg, kMaximumPhi0_deg);
+    lc.phi0_rad = phi0_deg * kDegree;
+    const toml::array& payload = r.Array("payload");
+    double mass_sum = inst->grip.mass_kg + inst->hanger_chair.mass_kg;
+    for (std::size_t j = 0; j < payload.size(); ++j) {
+      const std::string item_path = path + ".payload[" + std::to_string(j) + "]";
+      if (!payload[j].is_table()) r.Fail("payload[" + std::to_string(j) + "]",
+                                         "got " + Describe(payload[j]) + ", expected { mass = .., seat = .. } "
+                                         "or { mass = .., at = [x, y, z] }");
+      TableReader p(*payload[j].as_table(), item_path, file_name);
+      PayloadItem item;
+      item.mass_kg = p.Number("mass", Sign::kPositive);
+      if (p.Has("seat") == p.Has("at"))
+        p.Fail("seat", "expected exactly one of 'seat' (index into seats.lateral) and 'at' ([x, y, z] m from A)");
+      if (p.Has("seat")) {
+        const toml::node& node = p.Node("seat");
+        const auto seat = node.value_exact<int64_t>();
+        const int seats = static_cast<int>(inst->seats.lateral_m.size());
+        if (!seat || *seat < 0 || *seat >= seats)
+          p.Fail("seat", "got " + Describe(node) + ", expected a seat index 0.." + std::to_string(seats - 1) +
+                             " (seats.lateral has " + std::to_string(seats) + " seats)");
+        item.seat = static_cast<int>(*seat);
+        item.p_AP = {inst->seats.lateral_m[*item.seat], inst->seats.forward_m, inst->seats.height_m};
+      } else {
+        item.p_AP = p.Vector3("at");
+      }
+      p.Finish();
+      mass_sum += item.mass_kg;
+      lc.payload.push_back(item);
+    }
+    if (std::abs(mass_sum - lc.total_mass_kg) > 0.01)
+      r.Fail("total_mass", "load case " + std::to_string(lc.id) + " (" + lc.description + "): total_mass = " +
+                               Format(lc.total_mass_kg) + " kg but grip + hanger_chair + payload = " +
+                               Format(mass_sum) + " kg; expected equal within 0.01 kg");
+    r.Finish();
+    inst->load_cases.push_back(std::move(lc));
+  }
+}
+
 Installation Read(const toml::table& root, const std::filesystem::path& file) {
   const std::string file_name = file.string();
   const std::filesystem::path base = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   TableReader top(root, "", file_name);
   Installation inst;
   inst.source = file;
-
-  {
-    TableReader r = top.Sub("installation");
-    inst.name = r.String("name");
-    r.Finish();
-  }
-  {
-    TableReader r = top.Sub("rope");
-    inst.rope.diameter_m = r.Number("diameter", Sign::kPositive);
-    inst.rope.tension_N = r.Number("tension", Sign::kPositive);
-    inst.rope.speed_m_per_s = r.Number("speed", Sign::kPositive);
-    inst.rope.speeds_m_per_s = r.Numbers("speeds", Sign::kPositive, 1);
-    auto check_speed = [&](const std::string& key, double v) {
-      if (std::string warning = CheckRopeSpeed(v, file_name + ": " + r.KeyPath(key)); !warning.empty())
-        inst.warnings.push_back(std::move(warning));
-    };
-    check_speed("speed", inst.rope.speed_m_per_s);
-    for (std::size_t i = 0; i < inst.rope.speeds_m_per_s.size(); ++i)
-      check_speed("speeds[" + std::to_string(i) + "]", inst.rope.speeds_m_per_s[i]);
-    r.Finish();
-  }
-  {
-    TableReader r = top.Sub("bull_wheel");
-    inst.bull_wheel.rope_radius_m = r.Number("rope_radius", Sign::kPositive);
-    const double wrap_deg = r.Number("wrap_angle_deg", Sign::kPositive);
-    CheckAngle(r, "wrap_angle_deg", wrap_deg, 1.0, 360.0);
-    inst.bull_wheel.wrap_angle_rad = wrap_deg * kDegree;
-    inst.bull_wheel.straight_before_m = r.Number("straight_before", Sign::kNonNegative);
-    inst.bull_wheel.straight_after_m = r.Number("straight_after", Sign::kNonNegative);
-    TableReader entry = r.Sub("entry");
-    inst.bull_wheel.entry_lift_m = entry.Number("lift", Sign::kNonNegative);
-    inst.bull_wheel.entry_ramp_length_m = entry.Number("ramp_length", Sign::kPositive);
-    const std::string switch_name = entry.Has("switch") ? entry.String("switch") : "momentum";
-    if (switch_name == "momentum") inst.bull_wheel.entry_switch = BullWheelParameters::Switch::kMomentum;
-    else if (switch_name == "paper") inst.bull_wheel.entry_switch = BullWheelParameters::Switch::kPaper;
-    else entry.Fail("switch", "got \"" + switch_name + "\", expected \"momentum\" or \"paper\"");
-    // The paper's switch is sudden by definition: without the key its transition is 0.
-    const bool paper = inst.bull_wheel.entry_switch == BullWheelParameters::Switch::kPaper;
-    inst.bull_wheel.entry_transition_length_m =
-        entry.NumberOr("transition_length", paper ? 0.0 : kDefaultTransitionLength_m, Sign::kNonNegative);
-    if (paper && inst.bull_wheel.entry_transition_length_m > 0.0)
-      entry.Fail("transition_length", "got " + Format(inst.bull_wheel.entry_transition_length_m) +
-                                          " m with switch = \"paper\": the paper's switch is sudden, expected 0 "
-                                          "(or switch = \"momentum\" for a finite transition)");
-    const double arc_m = inst.bull_wheel.rope_radius_m * inst.bull_wheel.wrap_angle_rad;
-    if (2.0 * inst.bull_wheel.entry_ramp_length_m > arc_m)
-      entry.Fail("ramp_length", "got " + Format(inst.bull_wheel.entry_ramp_length_m) +
-                                    " m, expected at most half the arc on the wheel (" + Format(arc_m / 2) + " m)");
-    if (inst.bull_wheel.entry_transition_length_m > arc_m)
-      entry.Fail("transition_length", "got " + Format(inst.bull_wheel.entry_transition_length_m) +
-                                          " m, expected at most the arc on the wheel (" + Format(arc_m) + " m)");
-    entry.Finish();
-    r.Finish();
-  }
-  {
-    TableReader r = top.Sub("liner");
-    inst.liner.pulltest = std::filesystem::absolute(base / r.String("pulltest")).lexically_normal();
-    inst.liner.pulltest_geometry = std::filesystem::absolute(base / r.String("pulltest_geometry")).lexically_normal();
-    for (const auto& [key, path] : {std::pair{"pulltest", inst.liner.pulltest},
-                                    std::pair{"pulltest_geometry", inst.liner.pulltest_geometry}}) {
-      if (!std::filesystem::is_regular_file(path))
-        r.Fail(key, "the file " + path.string() + " does not exist (paths are relative to the installation file)");
-    }
-    inst.liner.torsion_stiffness_Nm_per_rad = r.Number("torsion_stiffness", Sign::kNonNegative);
-    inst.liner.torsion_damping_Nms_per_rad = r.Number("torsion_damping", Sign::kNonNegative);
-    inst.liner.rope_torsion_stiffness_Nm_per_rad = r.Number("rope_torsion_stiffness", Sign::kNonNegative);
-    inst.liner.rope_torsion_damping_Nms_per_rad = r.Number("rope_torsion_damping", Sign::kNonNegative);
-    inst.liner.swing_damping_Nms_per_rad = r.Number("swing_damping", Sign::kNonNegative);
-    r.Finish();
-  }
-  {
-    TableReader r = top.Sub("grip");
-    inst.grip.mass_kg = r.Number("mass", Sign::kPositive);
-    inst.grip.p_AG1_1 = r.Vector3("centre_of_mass");
-    inst.grip.I_G1_1 = r.PrincipalInertia("inertia");
-    inst.grip.p_AC_1 = r.Vector3("joint_c");
-    // section_aa: the centre [x, y, z] alone (the original form), or a table
-    // with the centre and the section's shape for the stresses.
-    if (const toml::node& aa = r.Node("section_aa"); aa.is_table()) {
-      TableReader t(*aa.as_table(), "grip.section_aa", file_name);
-      inst.grip.section_aa = ReadGripSection(t, &inst.grip.p_AS_1);
-    } else {
-      inst.grip.p_AS_1 = r.Vector3("section_aa");
-    }
-    r.Finish();
-  }
-  {
-    TableReader r = top.Sub("hanger_chair");
-    inst.hanger_chair.mass_kg = r.Number("mass", Sign::kPositive);
-    inst.hanger_chair.p_CG2_2 = r.Vector3("centre_of_mass");
-    inst.hanger_chair.I_G2_2 = r.PrincipalInertia("inertia");
-    r.Finish();
-  }
-  {
-    TableReader r = top.Sub("seats");
-    inst.seats.lateral_m = r.Numbers("lateral", Sign::kAny, 1);
-    inst.seats.height_m = r.Number("height");
-    inst.seats.forward_m = r.Number("forward");
-    inst.seats.passenger_inertia_kgm2 = r.PrincipalInertia("passenger_inertia");
-    r.Finish();
-  }
-  {
-    TableReader r = top.Sub("rubbers");
-    for (const auto& [key, node] : root["rubbers"].ref<toml::table>()) {
-      const std::string name(key.str());
-      inst.rubbers[name] = ReadRubber(r.Sub(name), name);
-    }
-    r.Finish();
-  }
-  auto rubber_named = [&](TableReader& r, const std::string& key) {
-    const std::string name = r.String(key);
-    const auto it = inst.rubbers.find(name);
-    if (it == inst.rubbers.end()) {
-      std::string known;
-      for (const auto& [n, _] : inst.rubbers) known += (known.empty() ? "" : ", ") + n;
-      r.Fail(key, "got \"" + name + "\", expected the name of a [rubbers.*] table (" + known + ")");
-    }
-    return it->second;
-  };
-  {
-    TableReader r = top.Sub("hold_down_ring");
-    HoldDownRingParameters& h = inst.hold_down_ring;
-    h.lever_m = r.Number("lever", Sign::kPositive);
-    RefuseContactAngle(r, "insert_radius, insert_height and insert_normal_deg (m from the wheel axis, m from the "
-                          "rope's plane, deg below the horizontal)");
-    h.insert_radius_m = r.Number("insert_radius", Sign::kPositive);
-    h.insert_height_m = r.Number("insert_height");
-    const double normal_deg = r.Number("insert_normal_deg");
-    CheckAngle(r, "insert_normal_deg", normal_deg, -90.0, 90.0);
-    h.insert_normal_rad = normal_deg * kDegree;
-    const double lead_in_deg = r.NumberOr("lead_in_angle_deg", 0.0, Sign::kNonNegative);
-    const double wrap_deg = inst.bull_wheel.wrap_angle_rad / kDegree;
-    if (lead_in_deg > 0.5 * wrap_deg)
-      r.Fail("lead_in_angle_deg", "got " + Format(lead_in_deg) + " deg, expected 0 .. half the wrap angle (" +
-                                      Format(0.5 * wrap_deg) + " deg) of wheel angle after the entry");
-    h.lead_in_angle_rad = lead_in_deg * kDegree;
-    h.head_radius_m = r.Number("head_radius", Sign::kPositive);
-    h.insert_thickness_m = r.Number("insert_thickness", Sign::kPositive);
-    h.insert_width_m = r.Number("insert_width", Sign::kPositive);
-    h.contact_length_m = r.Number("contact_length", Sign::kPositive);
-    h.friction = r.Number("friction", Sign::kNonNegative);
-    h.rubber = rubber_named(r, "rubber");
-    h.model = ReadModelControls(r.OptionalSub("model"), h.insert_thickness_m);
-    r.Finish();
-    try {
-      h.contact_angle_rad = NominalHoldDownContactAngle_rad(inst);
-    } catch (const InputError& e) {
-      throw InputError(file_name + ": " + e.what());
-    }
-  }
-  {
-    TableReader r = top.Sub("guide_ring");
-    GuideRingParameters& g = inst.guide_ring;
-    g.contact_height_m = r.Number("contact_height", Sign::kNegative);
-    RefuseContactAngle(r, "guide_ring.steel.radius and guide_ring.steel.height (m from the wheel axis, m from the "
-                          "rope's plane)");
-    g.arm_radius_m = r.Number("arm_radius", Sign::kPositive);
-    g.friction = r.Number("friction", Sign::kNonNegative);
-    g.rubber = rubber_named(r, "rubber");
-
-    TableReader s = r.Sub("steel");
-    GuideRingSteelParameters& steel = g.steel;
-    steel.radius_m = s.Number("radius", Sign::kPositive);
-    steel.height_m = s.Number("height");
-    steel.feet = s.Integer("feet", 3, 360);
-    steel.foot_length_m = s.Number("foot_length", Sign::kPositive);
-    steel.ring_section = s.String("ring_section");
-    steel.foot_section = s.String("foot_section");
-    steel.youngs_modulus_Pa = s.Number("youngs_modulus", Sign::kPositive);
-    steel.shear_modulus_Pa = s.Number("shear_modulus", Sign::kPositive);
-    steel.load_points = s.Integer("load_points", 2, 10000);
-    steel.elements_per_segment = s.IntegerOr("elements_per_segment", 24, 2, 100000);
-    steel.elements_per_foot = s.IntegerOr("elements_per_foot", 4, 1, 100000);
-    const std::string support = s.Has("foot_support") ? s.String("foot_support") : "clamped";
-    if (support == "clamped") steel.foot_support = GuideRingSteelParameters::FootSupport::kClamped;
-    else if (support == "pinned") steel.foot_support = GuideRingSteelParameters::FootSupport::kPinned;
-    else s.Fail("foot_support", "got \"" + support + "\", expected \"clamped\" or \"pinned\"");
-    s.Finish();
-
-    const double half_segment_deg = 180.0 / steel.feet;
-    const double position_deg = r.NumberOr("position_deg", half_segment_deg);
-    if (position_deg < 0.0 || position_deg > half_segment_deg)
-      r.Fail("position_deg", "got " + Format(position_deg) + " deg, expected a load position from a foot (0) to "
-                             "mid-segment (180/feet = " + Format(half_segment_deg) + " deg)");
-    g.position_rad = position_deg * kDegree;
-
-    TableReader c = r.Sub("cushion");
-    g.cushion_thickness_m = c.Number("thickness", Sign::kPositive);
-    g.cushion_contact_length_m = 2.0 * g.arm_radius_m;  // default: one arm diameter
-    if (c.Has("contact_length")) {
-      g.cushion_contact_length_m = c.Number("contact_length");
-      if (!(g.cushion_contact_length_m > 0.0))
-        c.Fail("contact_length", "got " + Format(g.cushion_contact_length_m) +
-                                     " m, expected a positive length in m along the ring (default 2 x arm_radius = " +
-                                     Format(2.0 * g.arm_radius_m) + " m)");
-    }
-    g.approach_offsets_m = c.Has("approach_offsets") ? c.Numbers("approach_offsets", Sign::kAny, 1)
-                                                     : std::vector<double>{-0.02, 0.0, 0.02};
-    g.model = ReadModelControls(c.OptionalSub("model"), g.cushion_thickness_m);
-    c.Finish();
-    r.Finish();
-  }
-  {
-    SimulationControls& sim = inst.simulation;
-    sim.relative_tolerance = 1e-7;  // tolerance study, docs/dynamics.md: joint moments to ~1e-7 of peak
-    sim.absolute_tolerance = 1e-10;
-    sim.output_interval_s = 1e-3;
-    if (auto r = top.OptionalSub("simulation")) {
-      sim.relative_tolerance = r->NumberOr("relative_tolerance", sim.relative_tolerance, Sign::kPositive);
-      sim.absolute_tolerance = r->NumberOr("absolute_tolerance", sim.absolute_tolerance, Sign::kPositive);
-      sim.output_interval_s = r->NumberOr("output_interval", sim.output_interval_s, Sign::kPositive);
-      if (r->Has("initial_state")) {
-        const std::string state = r->String("initial_state");
-        if (state == "entry") sim.initial_state = SimulationControls::InitialState::kEntry;
-        else if (state == "start") sim.initial_state = SimulationControls::InitialState::kStart;
-        else r->Fail("initial_state", "got \"" + state + "\", expected \"entry\" or \"start\"");
-      }
-      sim.entry_swing_phases =
-          r->IntegerOr("entry_swing_phases", 0, 0, SimulationControls::kMaxEntrySwingPhases);
-      r->Finish();
-    }
-  }
-  {
-    const toml::array& cases = top.Array("load_cases");
-    if (cases.empty()) top.Fail("load_cases", "got an empty array, expected at least one [[load_cases]]");
-    std::set<int> ids;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const std::string path = "load_cases[" + std::to_string(i) + "]";
-      if (!cases[i].is_table()) top.Fail(path, "got " + Describe(cases[i]) + ", expected a table");
-      TableReader r(*cases[i].as_table(), path, file_name);
-      LoadCase lc;
-      lc.id = r.Integer("id", 0, 1000000);
-      if (!ids.insert(lc.id).second) r.Fail("id", "got " + std::to_string(lc.id) + ", expected a unique id");
-      lc.description = r.String("description");
-      lc.total_mass_kg = r.Number("total_mass", Sign::kPositive);
-      const double phi0_deg = r.Number("phi0_deg");
-      CheckAngle(r, "phi0_deg", phi0_deg, -kMaximumPhi0_deg, kMaximumPhi0_deg);
-      lc.phi0_rad = phi0_deg * kDegree;
-      const toml::array& payload = r.Array("payload");
-      double mass_sum = inst.grip.mass_kg + inst.hanger_chair.mass_kg;
-      for (std::size_t j = 0; j < payload.size(); ++j) {
-        const std::string item_path = path + ".payload[" + std::to_string(j) + "]";
-        if (!payload[j].is_table()) r.Fail("payload[" + std::to_string(j) + "]",
-                                           "got " + Describe(payload[j]) + ", expected { mass = .., seat = .. } "
-                                           "or { mass = .., at = [x, y, z] }");
-        TableReader p(*payload[j].as_table(), item_path, file_name);
-        PayloadItem item;
-        item.mass_kg = p.Number("mass", Sign::kPositive);
-        if (p.Has("seat") == p.Has("at"))
-          p.Fail("seat", "expected exactly one of 'seat' (index into seats.lateral) and 'at' ([x, y, z] m from A)");
-        if (p.Has("seat")) {
-          const toml::node& node = p.Node("seat");
-          const auto seat = node.value_exact<int64_t>();
-          const int seats = static_cast<int>(inst.seats.lateral_m.size());
-          if (!seat || *seat < 0 || *seat >= seats)
-            p.Fail("seat", "got " + Describe(node) + ", expected a seat index 0.." + std::to_string(seats - 1) +
-                               " (seats.lateral has " + std::to_string(seats) + " seats)");
-          item.seat = static_cast<int>(*seat);
-          item.p_AP = {inst.seats.lateral_m[*item.seat], inst.seats.forward_m, inst.seats.height_m};
-        } else {
-          item.p_AP = p.Vector3("at");
-        }
-        p.Finish();
-        mass_sum += item.mass_kg;
-        lc.payload.push_back(item);
-      }
-      if (std::abs(mass_sum - lc.total_mass_kg) > 0.01)
-        r.Fail("total_mass", "load case " + std::to_string(lc.id) + " (" + lc.description + "): total_mass = " +
-                                 Format(lc.total_mass_kg) + " kg but grip + hanger_chair + payload = " +
-                                 Format(mass_sum) + " kg; expected equal within 0.01 kg");
-      r.Finish();
-      inst.load_cases.push_back(std::move(lc));
-    }
-  }
+  // In this order: a section reads the ones before it (the rings their
+  // rubbers and the wheel, the load cases the bodies' masses and the seats).
+  ReadInstallationName(top.Sub("installation"), &inst);
+  ReadRope(top.Sub("rope"), file_name, &inst);
+  ReadBullWheel(top.Sub("bull_wheel"), &inst);
+  ReadLiner(top.Sub("liner"), base, &inst);
+  ReadGrip(top.Sub("grip"), file_name, &inst);
+  ReadHangerChair(top.Sub("hanger_chair"), &inst);
+  ReadSeats(top.Sub("seats"), &inst);
+  ReadRubbers(top.Sub("rubbers"), root, &inst);
+  ReadHoldDownRing(top.Sub("hold_down_ring"), file_name, &inst);
+  ReadGuideRing(top.Sub("guide_ring"), &inst);
+  ReadSimulation(top, &inst);
+  ReadLoadCases(top, file_name, &inst);
   if (auto r = top.OptionalSub("fatigue")) inst.fatigue = ReadFatigue(*r, inst);
   top.Finish();
   Serialize(root, "", inst.canonical_sections);
