@@ -13,7 +13,7 @@ option(SIMCHAIR_BUILD_SLOW_TESTS "Build the regression and peer test programs (l
 # Each layer's quick tests (every *_test.cpp not named *_regression_test,
 # *_peer_test or *_slurm_test) are one program, <layer>_tests, compiled as a
 # unity build (batches of 8 files, as the libraries; SIMCHAIR_UNITY_BUILD)
-# with GoogleTest and Eigen precompiled: CI builds everything twice on two
+# with GoogleTest and Eigen precompiled (one PCH for all programs): CI builds everything twice on two
 # cores, and one program per file spent most of that compiling the same
 # headers and linking the same libraries 50 times. ctest still lists and runs
 # every test case on its own (gtest_discover_tests), so a crash or a sanitizer
@@ -22,7 +22,21 @@ option(SIMCHAIR_BUILD_SLOW_TESTS "Build the regression and peer test programs (l
 # Each slow program stays one file, one program and one ctest entry: its
 # fixtures share one expensive run (SetUpTestSuite) instead of repeating it
 # per case (and gtest_discover_tests' PROPERTIES would split the label list).
+# Every test program, quick or slow, reuses one precompiled header
+# (GoogleTest, GoogleMock, Eigen/Dense, <filesystem>, <string>, <vector>),
+# owned by simchair_test_pch: one PCH per program cost 20-28 s of CPU each,
+# twelve of them in the Release build and seven in the sanitizer build. Its
+# owner has no compile definitions of its own (SIMCHAIR_SOURCE_DIR and
+# SIMCHAIR_BINARY would invalidate it wherever they differed), so the layer
+# libraries' interface definitions (Ceres', Boost's) on the test programs are
+# only additions, which GCC accepts; -Winvalid-pch would say otherwise.
+add_library(simchair_test_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_stub.cpp)
+target_link_libraries(simchair_test_pch PRIVATE GTest::gtest_main GTest::gmock Eigen3::Eigen simchair_warnings)
+target_precompile_headers(simchair_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense> <filesystem>
+                          <string> <vector>)
+
 function(simchair_test_program target layer)
+  target_precompile_headers(${target} REUSE_FROM simchair_test_pch)
   target_link_libraries(${target} PRIVATE simchair_${layer} GTest::gtest_main GTest::gmock simchair_warnings)
   target_compile_definitions(${target} PRIVATE
     SIMCHAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -38,7 +52,6 @@ endfunction()
 foreach(layer core meshes fe characteristics dynamics pipeline peers)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   set(quick_sources "")
-  set(pch_target "")
   foreach(test_source ${tests})
     get_filename_component(name ${test_source} NAME_WE)
     if(NOT name MATCHES "_(regression|peer|slurm)_test$")
@@ -51,13 +64,6 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
     set(target ${layer}_${name})
     add_executable(${target} ${test_source})
     simchair_test_program(${target} ${layer})
-    if(pch_target)
-      target_precompile_headers(${target} REUSE_FROM ${pch_target})
-    else()
-      target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense> <filesystem>
-                                <string> <vector>)
-      set(pch_target ${target})
-    endif()
     set(labels ${layer} slow)
     if(name MATCHES "_peer_test$")
       list(APPEND labels peer)
@@ -85,8 +91,6 @@ foreach(layer core meshes fe characteristics dynamics pipeline peers)
     set(target ${layer}_tests)
     add_executable(${target} ${quick_sources})
     simchair_test_program(${target} ${layer})
-    target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense> <filesystem>
-                              <string> <vector>)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ${SIMCHAIR_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
     gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
