@@ -8,6 +8,12 @@ option(SIMCHAIR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # turn it off for quicker one-file rebuilds while editing. It requires that
 # no two files of a layer define the same name in an anonymous namespace.
 option(SIMCHAIR_UNITY_BUILD "Compile each layer library as a unity build" ON)
+# One precompiled header for all layer libraries (Eigen/Core and the standard
+# headers core/installation.h includes, which nearly every file includes):
+# parsing them was most of the time of a small file of fe/, compiled file by
+# file. It changes no generated code (the objects are identical, checked with
+# objdump -d against a build without it); OFF for compilers without PCH.
+option(SIMCHAIR_LAYER_PCH "Precompile the common headers of the layer libraries" ON)
 
 add_library(simchair_warnings INTERFACE)
 target_compile_options(simchair_warnings INTERFACE -Wall -Wextra)
@@ -46,13 +52,28 @@ if(SIMCHAIR_SANITIZE)
   endif()
 endif()
 
-# simchair_layer(NAME <layer> [NO_UNITY] DEPENDS <public deps...> PRIVATE <private deps...>)
+# The precompiled header every layer library reuses (REUSE_FROM needs a target
+# that owns it; this one compiles one empty file). It has no compile
+# definitions of its own, so any target with the same flags may use it: GCC
+# accepts a PCH when the macros defined at its creation are defined alike in
+# the user, and -Winvalid-pch (CMake adds it) would say if one were refused.
+if(SIMCHAIR_LAYER_PCH)
+  add_library(simchair_layer_pch OBJECT ${CMAKE_CURRENT_LIST_DIR}/pch_stub.cpp)
+  target_link_libraries(simchair_layer_pch PRIVATE Eigen3::Eigen simchair_warnings)
+  target_precompile_headers(simchair_layer_pch PRIVATE <Eigen/Core> <filesystem> <map> <optional> <string>
+                            <utility> <vector>)
+endif()
+
+# simchair_layer(NAME <layer> [NO_UNITY] [NO_PCH] DEPENDS <public deps...> PRIVATE <private deps...>)
 # One static library per top-level folder, its sources globbed so that adding a
 # file needs no CMake edit. NO_UNITY: compiled file by file even with
 # SIMCHAIR_UNITY_BUILD (a layer whose hot loops GCC optimises worse inside a
-# large unity translation unit).
+# large unity translation unit). NO_PCH: without the shared precompiled header,
+# for a layer whose compile options differ from it (meshes/: CGAL adds
+# -frounding-math, and the PCH's inline functions would carry the options it
+# was made with, not the layer's).
 function(simchair_layer)
-  cmake_parse_arguments(L "NO_UNITY" "NAME" "DEPENDS;PRIVATE" ${ARGN})
+  cmake_parse_arguments(L "NO_UNITY;NO_PCH" "NAME" "DEPENDS;PRIVATE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   if(NOT sources)  # a layer still being written: headers only
     add_library(simchair_${L_NAME} INTERFACE)
@@ -63,6 +84,9 @@ function(simchair_layer)
   add_library(simchair_${L_NAME} STATIC ${sources})
   if(SIMCHAIR_UNITY_BUILD AND NOT L_NO_UNITY)
     set_target_properties(simchair_${L_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+  if(SIMCHAIR_LAYER_PCH AND NOT L_NO_PCH)
+    target_precompile_headers(simchair_${L_NAME} REUSE_FROM simchair_layer_pch)
   endif()
   target_include_directories(simchair_${L_NAME} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
   target_link_libraries(simchair_${L_NAME} PUBLIC ${L_DEPENDS} PRIVATE simchair_warnings ${L_PRIVATE})

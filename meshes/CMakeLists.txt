@@ -1,1 +1,2 @@
-simchair_layer(NAME meshes DEPENDS simchair_core PRIVATE CGAL::CGAL)
+# NO_PCH: CGAL compiles with -frounding-math, the shared layer PCH without.
+simchair_layer(NAME meshes NO_PCH DEPENDS simchair_core PRIVATE CGAL::CGAL)
