@@ -8,6 +8,12 @@ option(SIMCHAIR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # turn it off for quicker one-file rebuilds while editing. It requires that
 # no two files of a layer define the same name in an anonymous namespace.
 option(SIMCHAIR_UNITY_BUILD "Compile each layer library as a unity build" ON)
+# The sanitizer build of CI compiles the NO_UNITY layers (fe/) in unity
+# batches too: its run time matters little, and fe/ file by file is 14
+# translation units each paying the sanitizers' instrumentation of the same
+# inline Eigen code. The normal build keeps fe/ file by file (its rubber stage
+# ran 40-55 % slower from unity batches, docs/performance.md).
+option(SIMCHAIR_UNITY_ALL_LAYERS "Unity batches also for the NO_UNITY layers (for the sanitizer build)" OFF)
 # One precompiled header for all layer libraries (Eigen/Core and the standard
 # headers core/installation.h includes, which nearly every file includes):
 # parsing them was most of the time of a small file of fe/, compiled file by
@@ -82,7 +88,7 @@ function(simchair_layer)
     return()
   endif()
   add_library(simchair_${L_NAME} STATIC ${sources})
-  if(SIMCHAIR_UNITY_BUILD AND NOT L_NO_UNITY)
+  if(SIMCHAIR_UNITY_BUILD AND (NOT L_NO_UNITY OR SIMCHAIR_UNITY_ALL_LAYERS))
     set_target_properties(simchair_${L_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()
   if(SIMCHAIR_LAYER_PCH AND NOT L_NO_PCH)
