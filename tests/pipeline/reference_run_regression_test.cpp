@@ -305,14 +305,22 @@ TEST_F(ReferenceRun, PaperStatement7EveryCurveCoversTheMotionOfAllThirtyPassages
 // --- Every output byte for byte (issue 16: a redesign that must not move numbers) ---
 
 // A file's bytes without the lines that hold wall-clock timings (stage.json
-// "elapsed_s", summary.json "compute_time_s"): everything else of a run is
-// deterministic (two runs on one machine differ in those lines only).
+// "elapsed_s", summary.json "compute_time_s") and with the source tree's
+// path written as "<source>" (liner_fit.json and the report name the input
+// files by their absolute paths): everything else of a run is deterministic
+// (two runs on one machine differ in those lines only; a clone elsewhere in
+// the source path).
 std::string WithoutTimings(const fs::path& file) {
   std::istringstream in(testing::ReadTextFile(file));
+  const std::string source = SIMCHAIR_SOURCE_DIR;
   std::string line, kept;
-  while (std::getline(in, line))
-    if (line.find("\"elapsed_s\":") == std::string::npos && line.find("\"compute_time_s\":") == std::string::npos)
-      kept += line + "\n";
+  while (std::getline(in, line)) {
+    if (line.find("\"elapsed_s\":") != std::string::npos || line.find("\"compute_time_s\":") != std::string::npos)
+      continue;
+    for (std::size_t at = line.find(source); at != std::string::npos; at = line.find(source, at + 8))
+      line.replace(at, source.size(), "<source>");
+    kept += line + "\n";
+  }
   return kept;
 }
 
@@ -349,7 +357,8 @@ TEST_F(ReferenceRun, EveryOutputIsByteIdenticalToTheGoldenManifest) {
   if (testing::UpdatingGoldenFiles()) {
     std::ostringstream out;
     out << "# Every file of `simchair run data/reference/saloberkopf-like.toml`: ContentHash (FNV-1a 64) of its bytes\n"
-           "# without the lines holding \"elapsed_s\" or \"compute_time_s\" (tests/pipeline/reference_run_regression_test.cpp).\n"
+           "# without the lines holding \"elapsed_s\" or \"compute_time_s\", the source tree's path as <source>\n"
+           "# (tests/pipeline/reference_run_regression_test.cpp).\n"
            "# cpu: " << ThisCpu() << "\n";
     for (const auto& [path, hash] : now) out << hash << " " << path << "\n";
     testing::WriteGoldenFile(manifest, out.str());
