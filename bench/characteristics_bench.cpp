@@ -4,7 +4,7 @@
 // combine` are in docs/performance-characteristics.md.
 #include <benchmark/benchmark.h>
 
-#include "core/process_tuning.h"
+#include "bench/bench_main.h"
 
 #include <cmath>
 
@@ -66,11 +66,4 @@ BENCHMARK(BM_SeriesSpringCurve41Depths)->Unit(benchmark::kMicrosecond);
 }  // namespace
 }  // namespace simchair
 
-int main(int argc, char** argv) {
-  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return simchair::RunBenchmarks(argc, argv); }

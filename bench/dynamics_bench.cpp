@@ -10,7 +10,7 @@
 // (tests/dynamics/reference_tables, SOURCE.md there).
 #include <benchmark/benchmark.h>
 
-#include "core/process_tuning.h"
+#include "bench/bench_main.h"
 
 #include <atomic>
 #include <filesystem>
@@ -119,11 +119,4 @@ BENCHMARK(BM_AllLoadCasesSpeedsWrittenNoPlot)->Unit(benchmark::kMillisecond)->Us
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return simchair::RunBenchmarks(argc, argv); }

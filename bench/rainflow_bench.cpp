@@ -5,7 +5,7 @@
 // noise. Figures: docs/performance.md.
 #include <benchmark/benchmark.h>
 
-#include "core/process_tuning.h"
+#include "bench/bench_main.h"
 
 #include <cmath>
 #include <numbers>
@@ -51,11 +51,4 @@ BENCHMARK_CAPTURE(BM_Rainflow, noisy_sine, SineHistory)->Arg(1000000)->Unit(benc
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return simchair::RunBenchmarks(argc, argv); }

@@ -9,7 +9,7 @@
 //       unit load (r, z, t at every load point), for scripts/bench-ring.sh.
 #include <benchmark/benchmark.h>
 
-#include "core/process_tuning.h"
+#include "bench/bench_main.h"
 
 #include <cstring>
 #include <filesystem>
@@ -71,13 +71,8 @@ int WriteCalculixInputs(const std::filesystem::path& dir) {
 }  // namespace simchair
 
 int main(int argc, char** argv) {
-  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
   if (argc == 3 && std::strcmp(argv[1], "--write-calculix-inputs") == 0) {
     return simchair::WriteCalculixInputs(argv[2]);
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return simchair::RunBenchmarks(argc, argv);
 }

@@ -14,7 +14,7 @@
 //       DIR/insert_sizes.txt: "N elements" per line.
 #include <benchmark/benchmark.h>
 
-#include "core/process_tuning.h"
+#include "bench/bench_main.h"
 
 #include <algorithm>
 #include <cstring>
@@ -95,14 +95,9 @@ int WriteCalculixInputs(const std::filesystem::path& dir, const std::filesystem:
 }  // namespace simchair
 
 int main(int argc, char** argv) {
-  simchair::TuneAllocatorForLargeSolves();  // as the CLI and the tests (core/process_tuning.h)
   if ((argc == 3 || argc == 4) && std::strcmp(argv[1], "--write-calculix-inputs") == 0) {
     return simchair::WriteCalculixInputs(
         argv[2], argc == 4 ? argv[3] : SIMCHAIR_SOURCE_DIR "/data/reference/saloberkopf-like.toml");
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return simchair::RunBenchmarks(argc, argv);
 }

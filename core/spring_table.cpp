@@ -57,6 +57,10 @@ TableMetadata NewTableMetadata(std::string producer, std::string input_hash) {
   return metadata;
 }
 
+bool SpringTable::HasColumn(const std::string& name) const {
+  return std::find(columns.begin(), columns.end(), name) != columns.end();
+}
+
 Eigen::Index SpringTable::ColumnIndex(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return static_cast<Eigen::Index>(i);

@@ -39,6 +39,7 @@ struct SpringTable {
   Eigen::MatrixXd values;                   // rows x columns
   TableMetadata metadata;
 
+  bool HasColumn(const std::string& name) const;
   Eigen::Index ColumnIndex(const std::string& name) const;   // throws InputError
   Eigen::VectorXd Column(const std::string& name) const;
 };

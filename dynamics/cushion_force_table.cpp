@@ -11,7 +11,7 @@ CushionForceTable::CushionForceTable(const SpringTable& table, const std::string
   const OutOfRange policy = DeclaredOutOfRangePolicy(table, name);
   offset_policy_ = policy;
   const Eigen::VectorXd depth = table.Column("depth_m"), F_h = table.Column("F_h_N"), F_v = table.Column("F_v_N");
-  const bool gridded = std::find(table.columns.begin(), table.columns.end(), "offset_m") != table.columns.end();
+  const bool gridded = table.HasColumn("offset_m");
   const Eigen::VectorXd offset = gridded ? table.Column("offset_m") : Eigen::VectorXd::Zero(depth.size());
   const Eigen::Index n = depth.size();
   Eigen::Index rows_per_block = 1;
@@ -36,8 +36,6 @@ CushionForceTable::CushionForceTable(const SpringTable& table, const std::string
     std::ostringstream block;
     block << name << " at offset " << o << " m";
     offsets_.push_back(o);
-    RequireOnlyPushes(depth.segment(r0, rows_per_block), F_h.segment(r0, rows_per_block),
-                      block.str() + ": F_h_N(depth_m)");
     F_h_.emplace_back(depth.segment(r0, rows_per_block), F_h.segment(r0, rows_per_block), policy,
                       block.str() + ": F_h_N(depth_m)");
     F_v_.emplace_back(depth.segment(r0, rows_per_block), F_v.segment(r0, rows_per_block), policy,

@@ -38,11 +38,8 @@ HoldDownContact HoldDownInsertContact(const HoldDownInsert& insert, const Eigen:
 }
 
 SpringCharacteristic HoldDownInsertCurve(const SpringTable& table, const std::string& name, double lever_m) {
-  const auto has = [&](const char* c) {
-    return std::find(table.columns.begin(), table.columns.end(), c) != table.columns.end();
-  };
   Eigen::VectorXd depth, force;
-  if (has("depth_m") && has("force_N")) {
+  if (table.HasColumn("depth_m") && table.HasColumn("force_N")) {
     depth = table.Column("depth_m").reverse();  // rows run phi up, depth down
     force = table.Column("force_N").reverse();
   } else {
@@ -50,7 +47,6 @@ SpringCharacteristic HoldDownInsertCurve(const SpringTable& table, const std::st
     depth = lever_m * (phi(0) - phi.array());
     force = M / lever_m;
   }
-  RequireOnlyPushes(depth, force, name + ": force_N(depth_m)");
   return SpringCharacteristic(depth, force, DeclaredOutOfRangePolicy(table, name), name + ": force_N(depth_m)");
 }
 

@@ -5,10 +5,14 @@
 //
 // - liner (phi_rad, M_Nm): a righting moment, M <= 0 for phi > 0 and M >= 0
 //   for phi < 0 (1 % of the largest |M| allowed for a fit's wiggle at phi = 0);
-// - hold-down ring (phi_rad, M_Nm): M >= 0 (it pushes the head back, phi up)
-//   and non-increasing in phi (the further in, the larger);
-// - guide ring (depth_m, F_h_N): F_h >= 0 (it pushes the arm back out) and
-//   non-decreasing in depth.
+// - hold-down ring (phi_rad, M_Nm; and the insert's depth_m, force_N, which
+//   the passage uses): M and force >= 0 (it pushes the head back, phi up),
+//   non-increasing in phi / non-decreasing in depth (the further in, the
+//   larger), and 0 at first touch (the contact angle, depth 0);
+// - guide ring (depth_m, F_h_N; each offset_m block of a grid): F_h >= 0 (it
+//   pushes the arm back out), non-decreasing in depth and 0 at depth 0.
+// Together: a ring only pushes (issue 14), and its force starts from zero,
+// so the contact switch at depth 0 puts no step into the force.
 #pragma once
 
 #include <string>

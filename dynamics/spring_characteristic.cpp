@@ -45,23 +45,6 @@ double SpringCharacteristic::Slope(double x) const {
   return curve_.Slope(x);
 }
 
-void RequireOnlyPushes(const Eigen::VectorXd& depth_m, const Eigen::VectorXd& force_N, const std::string& name) {
-  const Eigen::Index n = depth_m.size();
-  const auto refuse = [&](const std::string& what, Eigen::Index i) {
-    std::ostringstream message;
-    message.precision(6);
-    message << name << ": " << what << " at depth " << depth_m(i) << " m: force " << force_N(i)
-            << " N; a ring only pushes (expected a force >= 0 that is 0 at depth 0 and does not fall beyond "
-               "the deepest row)";
-    throw InputError(message.str());
-  };
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!(force_N(i) >= 0.0)) refuse("negative or not a number", i);
-    if (depth_m(i) == 0.0 && force_N(i) != 0.0) refuse("not zero at first touch", i);
-  }
-  if (n >= 2 && force_N(n - 1) < force_N(n - 2)) refuse("falls at the deepest row, so its extension would turn negative", n - 1);
-}
-
 void SpringCharacteristic::CheckCovers(double x, const char* what, double t_s) const {
   if (policy_ != OutOfRange::kError) return;
   // A relative slack of 1e-9 of the range: the event location lands on a table

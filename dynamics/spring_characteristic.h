@@ -38,12 +38,6 @@ class SpringCharacteristic {
   OutOfRange policy_;
 };
 
-// A ring only pushes (issue 14): a ring's force-depth curve (the insert's
-// force_N, the cushion's F_h_N) is zero at first touch, never negative, and
-// its linear extension beyond the deepest row does not turn back (end slope
-// >= 0). InputError naming the curve, the depth and the value otherwise.
-void RequireOnlyPushes(const Eigen::VectorXd& depth_m, const Eigen::VectorXd& force_N, const std::string& name);
-
 // The producer's declared out-of-range policy, kError when the table says nothing.
 OutOfRange DeclaredOutOfRangePolicy(const SpringTable& table, const std::string& file_name);
 

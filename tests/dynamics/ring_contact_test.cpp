@@ -3,10 +3,8 @@
 // closed-form geometry, the normal as the depth's gradient, the derived
 // contact angles, the old phi-only model recovered without lift, beta and chi,
 // the circle's effect of chi, the 2-D cushion table, and the lead-in ramp.
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -295,32 +293,6 @@ TEST(CushionForceTable, ReadFromAGridOrACurve) {
   // Not a full grid: refused.
   grid.values(3, 1) += 1e-4;
   EXPECT_THROW(CushionForceTable(grid, "bad grid"), InputError);
-}
-
-// A ring only pushes: a force-depth curve that pulls (negative), starts off
-// zero or falls at its deepest row (its extension would turn negative) is
-// bad input naming the curve and the depth, not a silent pull on the chair.
-TEST(RingCurves, ACurveThatWouldPullIsRefused) {
-  const SpringTable good = testing::SyntheticGuideRingTable();
-  const Eigen::Index F_h = std::find(good.columns.begin(), good.columns.end(), "F_h_N") - good.columns.begin();
-  const Eigen::Index last = good.values.rows() - 1;
-  EXPECT_NO_THROW(CushionForceTable(good, "cushion"));
-  SpringTable pulls = good;
-  pulls.values(1, F_h) = -5.0;
-  EXPECT_THAT([&] { CushionForceTable(pulls, "guide_ring_effective.csv"); },
-              ::testing::ThrowsMessage<InputError>(::testing::AllOf(
-                  ::testing::HasSubstr("guide_ring_effective.csv"), ::testing::HasSubstr("force -5 N"),
-                  ::testing::HasSubstr("a ring only pushes"))));
-  SpringTable falls = good;
-  falls.values(last, F_h) = 0.5 * falls.values(last - 1, F_h);
-  EXPECT_THROW(CushionForceTable(falls, "cushion"), InputError);
-  const SpringTable insert = testing::SyntheticHoldDownTable(Deg(-11.0), Deg(5.0));
-  EXPECT_NO_THROW(HoldDownInsertCurve(insert, "hold_down_ring.csv", 0.18));
-  SpringTable offset = insert;  // rows run phi down: the last row is depth 0
-  const Eigen::Index M = std::find(insert.columns.begin(), insert.columns.end(), "M_Nm") - insert.columns.begin();
-  offset.values(insert.values.rows() - 1, M) = 10.0;
-  EXPECT_THAT([&] { HoldDownInsertCurve(offset, "hold_down_ring.csv", 0.18); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("not zero at first touch")));
 }
 
 TEST(HoldDownInsert, TheLeadInRisesSmoothlyFromClearToTheFullPosition) {

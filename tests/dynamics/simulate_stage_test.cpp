@@ -423,7 +423,17 @@ TEST_F(SimulateStageTest, UnphysicalOrTruncatedTablesAreRefused) {
   std::swap(hold_down.values(0, M), hold_down.values(1, M));
   WriteSpringTable(dir_ / "tables/hold_down_ring.csv", hold_down);
   expect_refused("hold-down non-monotone", "expected M_Nm non-increasing in phi_rad");
+  // A ring only pushes, from zero at first touch (issue 14).
+  hold_down = *good.hold_down;
+  hold_down.values(hold_down.values.rows() - 1, M) = 50.0;  // the contact angle's row
+  WriteSpringTable(dir_ / "tables/hold_down_ring.csv", hold_down);
+  expect_refused("hold-down off zero at first touch", "expected 0 at first touch; a ring only pushes");
   WriteSpringTable(dir_ / "tables/hold_down_ring.csv", *good.hold_down);
+  SpringTable guide = *good.guide_ring;
+  guide.values(1, guide.ColumnIndex("F_h_N")) = -5.0;
+  WriteSpringTable(dir_ / "tables/guide_ring_effective_offsets.csv", guide);
+  expect_refused("guide ring pulls", "expected F_h_N >= 0, the ring pushing the arm back out");
+  WriteSpringTable(dir_ / "tables/guide_ring_effective_offsets.csv", *good.guide_ring);
 
   // Cut short at a line boundary: the "# rows:" line written with it says so.
   std::ifstream in(dir_ / "tables/guide_ring_effective_offsets.csv");

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "core/content_hash.h"
+#include "core/installation.h"
 #include "tests/pipeline/command_runner.h"
 #include "tests/support/golden_file.h"
 
@@ -241,7 +242,9 @@ TEST_F(ReferenceRun, PaperStatement5TheInsideLoadedChairsGreatestLoadComesAtEntr
   const nlohmann::json lc5 = Summary(out_, "lc5_v2.60");
   const auto columns = ReadColumns(out_ / "simulate/lc5_v2.60/timeseries.csv");
   const double t_entry = lc5.at("t_entry_s").get<double>();
-  const double jolt_s = (0.30 + 0.30) / 2.6;  // [bull_wheel.entry] ramp_length + transition_length, at 2.6 m/s
+  const Installation inst = LoadInstallation(SourcePath("data/reference/saloberkopf-like.toml"));
+  const double jolt_s = (inst.bull_wheel.entry_ramp_length_m + inst.bull_wheel.entry_transition_length_m) /
+                        lc5.at("speed_m_per_s").get<double>();
   ASSERT_FALSE(lc5.at("ring_contacts").empty());
   const nlohmann::json& first = lc5.at("ring_contacts").at(0);
   EXPECT_EQ(first.at("ring").get<std::string>(), "hold_down");
@@ -279,7 +282,8 @@ TEST_F(ReferenceRun, PaperStatement6TheHoldDownRingIsInContactAtMinus7Point4Degr
   const std::vector<double>& phi = table.at("phi_rad");
   const std::vector<double>& depth = table.at("depth_m");
   const double contact_rad = *std::max_element(phi.begin(), phi.end());  // the row of depth 0
-  const double lever_m = 0.18;                                            // [hold_down_ring] lever
+  const double lever_m =
+      LoadInstallation(SourcePath("data/reference/saloberkopf-like.toml")).hold_down_ring.lever_m;
   const double depth_at_7_4 = lever_m * (contact_rad + 7.4 * M_PI / 180);
   std::printf("  hold-down contact angle %.4f deg; at -7.4 deg the insert is pressed %.2f mm of the computed %.2f mm\n",
               contact_rad * 180 / M_PI, 1e3 * depth_at_7_4, 1e3 * *std::max_element(depth.begin(), depth.end()));

@@ -63,7 +63,7 @@ std::map<std::string, std::string> StageHashes(const Installation& inst) {
 }
 
 // Another valid value for a string key.
-std::string OtherString(const std::string& key, const std::string& value) {
+std::string OtherString(const std::string& value) {
   static const std::map<std::string, std::string> alternatives = {
       {"mooney-rivlin", "neo-hookean"}, {"neo-hookean", "mooney-rivlin"}, {"momentum", "paper"},
       {"entry", "start"},               {"ROUND 70", "ROUND 72"},        {"CHS 114.3x5", "CHS 114.3x6.3"},
@@ -71,7 +71,6 @@ std::string OtherString(const std::string& key, const std::string& value) {
       {"guide_ring_rubber", "hold_down_rubber"}};
   const auto it = alternatives.find(value);
   if (it != alternatives.end()) return it->second;
-  (void)key;
   return value + " (changed)";
 }
 
@@ -101,14 +100,14 @@ void CollectLeaves(toml::node& node, std::vector<std::string> path, const std::s
   }
   Leaf leaf{key, nullptr, path};
   const bool is_path = key == "liner.pulltest" || key == "liner.pulltest_geometry";
-  leaf.change = [key, is_path](toml::node& n, bool down) {
+  leaf.change = [is_path](toml::node& n, bool down) {
     if (is_path) return false;
     if (auto* d = n.as_floating_point()) {
       *d = d->get() == 0.0 ? (down ? -0.01 : 0.01) : d->get() * (down ? 0.99 : 1.01);
     } else if (auto* i = n.as_integer()) {
       *i = i->get() + (down ? -1 : 1);
     } else if (auto* s = n.as_string()) {
-      *s = OtherString(key, s->get());
+      *s = OtherString(s->get());
     } else if (auto* b = n.as_boolean()) {
       *b = !b->get();
     } else {
