@@ -28,12 +28,13 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # libmatio-dev (MAT v7.
 configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/simchair/version.h @ONLY)
 
 # Layers, lowest first; a layer links only the ones before it:
-#   core -> meshes -> fe -> characteristics -> dynamics -> pipeline
+#   core -> meshes -> fe -> characteristics -> dynamics -> stages -> pipeline
 add_subdirectory(core)
 add_subdirectory(meshes)
 add_subdirectory(fe)
 add_subdirectory(characteristics)
 add_subdirectory(dynamics)
+add_subdirectory(stages)
 add_subdirectory(pipeline)
 
 # Not BUILD_TESTING: CGAL's CMake config declares that option OFF.

@@ -16,7 +16,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 #include "tests/dynamics/dynamics_test_support.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// Time of the hold-down insert curve (fe/rubber_stage.h) against mesh size:
+// Time of the hold-down insert curve (stages/rubber_stage.h) against mesh size:
 // the frictionless reference insert to 20 % depth in 4 increments with the
 // contact element size thickness / N. Run by hand (scripts/bench-rubber.sh);
 // results in docs/performance-rubber.md.
@@ -25,7 +25,7 @@
 #include "core/atomic_file.h"
 #include "core/installation.h"
 #include "peers/calculix_rubber_model.h"
-#include "fe/rubber_stage.h"
+#include "stages/rubber_stage.h"
 
 namespace simchair {
 namespace {

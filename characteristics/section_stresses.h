@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 
 namespace simchair {
 

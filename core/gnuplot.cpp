@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <sstream>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -228,6 +230,40 @@ int RenderSvgPlots(const std::vector<SvgPlot>& plots, const Log& log) {
   if (plots.empty()) return 0;
   GnuplotSession session(log);
   return session.Render(plots);
+}
+
+namespace {
+
+template <typename Columns, typename Value>
+std::string DataBlock(std::string_view name, Eigen::Index rows, const Columns& columns, int digits, const Value& value) {
+  std::ostringstream out;
+  out.precision(digits);
+  out << '$' << name << " << EOD\n";
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    for (Eigen::Index c = 0; c < columns(r); ++c) {
+      if (c > 0) out << ' ';
+      const double v = value(r, c);
+      if (std::isfinite(v)) out << v; else out << "NaN";
+    }
+    out << '\n';
+  }
+  out << "EOD\n";
+  return out.str();
+}
+
+}  // namespace
+
+std::string GnuplotDataBlock(std::string_view name, const std::vector<std::vector<double>>& rows, int digits) {
+  return DataBlock(
+      name, static_cast<Eigen::Index>(rows.size()),
+      [&](Eigen::Index r) { return static_cast<Eigen::Index>(rows[static_cast<std::size_t>(r)].size()); }, digits,
+      [&](Eigen::Index r, Eigen::Index c) { return rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]; });
+}
+
+std::string GnuplotDataBlock(std::string_view name, const Eigen::MatrixXd& rows, int digits) {
+  return DataBlock(
+      name, rows.rows(), [&](Eigen::Index) { return rows.cols(); }, digits,
+      [&](Eigen::Index r, Eigen::Index c) { return rows(r, c); });
 }
 
 }  // namespace simchair

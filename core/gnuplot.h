@@ -10,9 +10,11 @@
 
 #include <sys/types.h>
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/log.h"
@@ -61,5 +63,13 @@ class GnuplotSession {
 bool RenderSvgPlot(const std::filesystem::path& svg_file, const std::string& script, const Log& log,
                    const std::string& size = "800,500");
 int RenderSvgPlots(const std::vector<SvgPlot>& plots, const Log& log);
+
+// The inline data block of a script, "$name << EOD", one line per row with
+// its values separated by a space, then "EOD": each value as printf's
+// "%.<digits>g" (enough for the picture, not the table: the tables keep
+// their own precision), a value that is not finite as NaN (gnuplot's missing
+// point). Every plot's data goes through here.
+std::string GnuplotDataBlock(std::string_view name, const std::vector<std::vector<double>>& rows, int digits = 6);
+std::string GnuplotDataBlock(std::string_view name, const Eigen::MatrixXd& rows, int digits = 6);
 
 }  // namespace simchair

@@ -32,7 +32,7 @@ RubberMaterial ReadRubber(TableReader reader, const std::string& name) {
     rubber.c01_Pa = reader.Number("c01", Sign::kNonNegative);
   }
   rubber.bulk_modulus_Pa = reader.Number("bulk_modulus", Sign::kPositive);
-  if (rubber.bulk_modulus_Pa < 10.0 * rubber.ShearModulus_Pa())
+  if (rubber.bulk_modulus_Pa < kMinimumBulkToShearModulus * rubber.ShearModulus_Pa())
     reader.Fail("bulk_modulus", "got " + Format(rubber.bulk_modulus_Pa) +
                                     " Pa, expected a nearly incompressible rubber: at least 10 x the shear "
                                     "modulus 2 (c10 + c01) = " + Format(rubber.ShearModulus_Pa()) + " Pa");
@@ -56,7 +56,9 @@ RubberModelControls ReadModelControls(std::optional<TableReader> reader, double 
   if (controls.max_depth_fraction >= 0.9)
     reader->Fail("max_depth_fraction", "got " + Format(controls.max_depth_fraction) +
                                            ", expected a fraction of the rubber thickness below 0.9");
-  controls.depth_increments = reader->IntegerOr("depth_increments", controls.depth_increments, 2, 10000);
+  controls.depth_increments = reader->IntegerOr("depth_increments", controls.depth_increments,
+                                                RubberModelControls::kMinimumDepthIncrements,
+                                                RubberModelControls::kMaximumDepthIncrements);
   if (reader->Has("profile")) {
     const toml::array& points = reader->Array("profile");
     if (points.size() < 3) reader->Fail("profile", "got " + std::to_string(points.size()) +

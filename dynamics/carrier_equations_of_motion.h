@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 #include "dynamics/bull_wheel_path.h"
 #include "dynamics/carrier_forces.h"
 #include "dynamics/carrier_kinematics.h"

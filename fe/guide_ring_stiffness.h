@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 #include "fe/linear_static_solver.h"
 #include "meshes/guide_ring_mesh.h"
 

@@ -19,9 +19,12 @@ HyperelasticMaterial HyperelasticMaterialFrom(const RubberMaterial& rubber, cons
   if (rubber.model == RubberMaterial::Model::kNeoHookean && rubber.c01_Pa != 0.0)
     fail("c01", rubber.c01_Pa, "0 for model = \"neo-hookean\" (use \"mooney-rivlin\")");
   HyperelasticMaterial m{rubber.c10_Pa, rubber.c01_Pa, rubber.bulk_modulus_Pa};
-  if (!(rubber.bulk_modulus_Pa > m.ShearModulus_Pa()) || !std::isfinite(rubber.bulk_modulus_Pa))
+  if (!(rubber.bulk_modulus_Pa >= kMinimumBulkToShearModulus * m.ShearModulus_Pa()) ||
+      !std::isfinite(rubber.bulk_modulus_Pa))
     fail("bulk_modulus", rubber.bulk_modulus_Pa,
-         "a bulk modulus in Pa larger than the shear modulus 2 (c10 + c01) = " + std::to_string(m.ShearModulus_Pa()));
+         "a nearly incompressible rubber: a bulk modulus in Pa of at least " +
+             std::to_string(kMinimumBulkToShearModulus) + " x the shear modulus 2 (c10 + c01) = " +
+             std::to_string(m.ShearModulus_Pa()));
   return m;
 }
 

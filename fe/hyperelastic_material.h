@@ -17,7 +17,7 @@
 #include <Eigen/LU>  // determinant()
 #include <string>
 
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 
 namespace simchair {
 
@@ -29,8 +29,9 @@ struct HyperelasticMaterial {
 };
 
 // Validates a material of the installation file: c10 > 0, c01 >= 0 (0 for
-// neo-Hookean), K > 0 and K > mu (Poisson ratio in (0, 0.5)). `key` names the
-// table for the error message, e.g. "rubbers.hold_down_rubber".
+// neo-Hookean), K >= kMinimumBulkToShearModulus x mu (nearly incompressible;
+// core/installation_parameters.h, the bound the file's reader checks too).
+// `key` names the table for the error message, e.g. "rubbers.hold_down_rubber".
 HyperelasticMaterial HyperelasticMaterialFrom(const RubberMaterial& rubber, const std::string& key);
 
 template <typename T>

@@ -31,7 +31,7 @@
 #include <string_view>
 #include <vector>
 
-#include "fe/rubber_stage.h"
+#include "fe/indentation.h"
 
 namespace simchair {
 

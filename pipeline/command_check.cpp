@@ -8,7 +8,7 @@
 #include "core/installation.h"
 #include "core/mass_properties.h"
 #include "core/ring_placement.h"
-#include "fe/rubber_stage.h"
+#include "stages/rubber_stage.h"
 #include "dynamics/section_stress_history.h"
 #include "pipeline/command.h"
 #include "pipeline/input_checks.h"

@@ -1,10 +1,10 @@
 // `simchair combine FILE --out DIR`: the effective guide-ring characteristic
 // (steel ring k1 in series with the rubber cushion, paper Fig. 10) and the
-// hold-down ring's moment table, characteristics/combine_stage.h.
+// hold-down ring's moment table, stages/combine_stage.h.
 #include <memory>
 #include <string>
 
-#include "characteristics/combine_stage.h"
+#include "stages/combine_stage.h"
 #include "core/installation.h"
 #include "pipeline/command.h"
 

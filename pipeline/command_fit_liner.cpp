@@ -1,9 +1,9 @@
 // `simchair fit-liner FILE --out DIR`: the liner's righting moment from the
-// pull test (paper Eq. 2, Figs. 5-6), characteristics/fit_liner_stage.h.
+// pull test (paper Eq. 2, Figs. 5-6), stages/fit_liner_stage.h.
 #include <memory>
 #include <string>
 
-#include "characteristics/fit_liner_stage.h"
+#include "stages/fit_liner_stage.h"
 #include "core/installation.h"
 #include "pipeline/command.h"
 

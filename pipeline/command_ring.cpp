@@ -1,10 +1,10 @@
 // `simchair ring FILE --out DIR`: the guide ring's steel stiffness k1 from the
-// 3-D beam model (paper Figs. 10-12), fe/ring_stage.h.
+// 3-D beam model (paper Figs. 10-12), stages/ring_stage.h.
 #include <memory>
 #include <string>
 
 #include "core/installation.h"
-#include "fe/ring_stage.h"
+#include "stages/ring_stage.h"
 #include "pipeline/command.h"
 
 namespace simchair {

@@ -1,5 +1,5 @@
 // `simchair rubber FILE --out DIR`: the rubber contact curves of the hold-down
-// ring insert and the guide-ring cushion (fe/rubber_stage.h).
+// ring insert and the guide-ring cushion (stages/rubber_stage.h).
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 #include "core/installation.h"
-#include "fe/rubber_stage.h"
+#include "stages/rubber_stage.h"
 #include "pipeline/command.h"
 
 namespace simchair {

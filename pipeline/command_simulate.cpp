@@ -11,7 +11,8 @@
 
 #include "core/error.h"
 #include "core/installation.h"
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
+#include "stages/table_contract.h"
 #include "pipeline/command.h"
 
 namespace simchair {
@@ -36,10 +37,10 @@ struct SimulateCommandOptions {
 };
 
 std::filesystem::path TableFile(const std::string& given, const std::string& tables_dir,
-                                const std::filesystem::path& out_dir, const char* stage, const char* name) {
+                                const std::filesystem::path& out_dir, const TableContract& table) {
   if (!given.empty()) return given;
-  if (!tables_dir.empty()) return std::filesystem::path(tables_dir) / name;
-  return out_dir.parent_path() / stage / name;
+  if (!tables_dir.empty()) return std::filesystem::path(tables_dir) / table.file;
+  return table.InRun(out_dir.parent_path());
 }
 
 std::string Number(double value) {
@@ -102,11 +103,10 @@ Command RegisterSimulateCommand(CLI::App& parent) {
             options.load_case_id = o->load_case;
             options.speed_m_per_s = o->speed_m_per_s;
             const std::filesystem::path out_dir = std::filesystem::absolute(o->out_dir);
-            options.liner_table = TableFile(o->liner_table, o->tables_dir, out_dir, "fit-liner", "liner_moment.csv");
-            options.hold_down_table =
-                TableFile(o->hold_down_table, o->tables_dir, out_dir, "combine", "hold_down_ring.csv");
+            options.liner_table = TableFile(o->liner_table, o->tables_dir, out_dir, LinerMomentContract());
+            options.hold_down_table = TableFile(o->hold_down_table, o->tables_dir, out_dir, HoldDownRingContract());
             options.guide_ring_table =
-                TableFile(o->guide_ring_table, o->tables_dir, out_dir, "combine", "guide_ring_effective_offsets.csv");
+                TableFile(o->guide_ring_table, o->tables_dir, out_dir, GuideRingEffectiveOffsetsContract());
             options.hold_down_ring_on = o->hold_down_ring == "on";
             options.guide_ring_on = o->guide_ring == "on";
             options.lift_m = o->lift_m;

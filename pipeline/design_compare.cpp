@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "pipeline/end_to_end_run.h"
 #include "pipeline/peak_summary.h"
-#include "pipeline/stage_stamp.h"
+#include "stages/stage_stamp.h"
 
 namespace simchair {
 namespace {

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -17,22 +16,23 @@
 #include <functional>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
-#include "characteristics/combine_stage.h"
-#include "characteristics/fit_liner_stage.h"
+#include "stages/combine_stage.h"
+#include "stages/fit_liner_stage.h"
 #include "core/content_hash.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "dynamics/section_stress_history.h"
-#include "dynamics/simulate_stage.h"
-#include "fe/ring_stage.h"
-#include "fe/rubber_stage.h"
-#include "pipeline/fatigue_stage.h"
+#include "stages/simulate_stage.h"
+#include "stages/ring_stage.h"
+#include "stages/rubber_stage.h"
+#include "stages/fatigue_stage.h"
 #include "pipeline/input_checks.h"
 #include "pipeline/peak_summary.h"
 #include "pipeline/report.h"
-#include "pipeline/stage_stamp.h"
+#include "stages/parallel_for.h"
+#include "stages/stage_stamp.h"
+#include "stages/table_contract.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -244,9 +244,9 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
                                     context,
                                     [&](const fs::path& dir) { RunFitLinerStage(installation, dir, log); }));
   CombineInputs combine_inputs;
-  combine_inputs.ring_k1 = out / "ring" / "guide_ring_k1.csv";
-  combine_inputs.hold_down_insert = out / "rubber" / "hold_down_insert.csv";
-  combine_inputs.guide_ring_cushion = out / "rubber" / "guide_ring_cushion.csv";
+  combine_inputs.ring_k1 = GuideRingK1Contract().InRun(out);
+  combine_inputs.hold_down_insert = HoldDownInsertContract().InRun(out);
+  combine_inputs.guide_ring_cushion = GuideRingCushionContract().InRun(out);
   outcome.stages.push_back(RunStage("combine", out / "combine", CombineStageInputHash(installation, combine_inputs),
                                     context, [&](const fs::path& dir) {
                                       RunCombineStage(installation, combine_inputs, dir, log);
@@ -275,9 +275,9 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
       job.options.full_timeseries = options.full_timeseries;
       job.options.timeseries_format = format;
       job.options.plotter = &plotter;
-      job.options.liner_table = out / "fit-liner" / "liner_moment.csv";
-      job.options.hold_down_table = out / "combine" / "hold_down_ring.csv";
-      job.options.guide_ring_table = out / "combine" / "guide_ring_effective_offsets.csv";
+      job.options.liner_table = LinerMomentContract().InRun(out);
+      job.options.hold_down_table = HoldDownRingContract().InRun(out);
+      job.options.guide_ring_table = GuideRingEffectiveOffsetsContract().InRun(out);
       job.name = SimulateRunName(id, v);
       job.dir = out / "simulate" / job.name;
       jobs.push_back(std::move(job));
@@ -285,31 +285,19 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   }
   fs::create_directories(out / "simulate");
   std::vector<StageOutcome> simulate_outcomes(jobs.size());
-  std::vector<std::exception_ptr> failures(jobs.size());
   std::vector<std::string> input_hashes(jobs.size());
-  std::atomic<std::size_t> next{0}, done{0};
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads =
-      std::min<std::size_t>(jobs.size(), options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : cores);
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      try {
+  ParallelFor(
+      jobs.size(), options.jobs,
+      [&](std::size_t i) {
         const Job& job = jobs[i];
         input_hashes[i] = SimulateStageInputHash(installation, job.options);
-        simulate_outcomes[i] = RunStage("simulate/" + job.name, job.dir, SimulateStageKey(input_hashes[i], job.options.timeseries_format), context,
-                                        [&](const fs::path& dir) { RunSimulateStage(installation, job.options, dir, log); });
-      } catch (...) {
-        failures[i] = std::current_exception();
-      }
-      log.Progress("simulate", std::to_string(++done) + "/" + std::to_string(jobs.size()) + " passages");
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
+        simulate_outcomes[i] =
+            RunStage("simulate/" + job.name, job.dir, SimulateStageKey(input_hashes[i], job.options.timeseries_format),
+                     context, [&](const fs::path& dir) { RunSimulateStage(installation, job.options, dir, log); });
+      },
+      [&](std::size_t done) {
+        log.Progress("simulate", std::to_string(done) + "/" + std::to_string(jobs.size()) + " passages");
+      });
   outcome.stages.insert(outcome.stages.end(), simulate_outcomes.begin(), simulate_outcomes.end());
 
   // Fatigue of section A-A (issue 18): with [fatigue], from every passage's
@@ -317,7 +305,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   // case or speed of the spectrum.
   std::vector<PassageCyclesFile> cycle_files;
   for (const Job& job : jobs)
-    cycle_files.push_back({job.options.load_case_id, job.options.speed_m_per_s, job.dir / kSectionCyclesFile});
+    cycle_files.push_back({job.options.load_case_id, job.options.speed_m_per_s, job.dir / SectionCyclesContract().file});
   bool fatigue_ran = installation.fatigue.present;
   for (const FatigueSpectrumEntry& e : installation.fatigue.spectrum) {
     const bool simulated = std::any_of(jobs.begin(), jobs.end(), [&](const Job& job) {

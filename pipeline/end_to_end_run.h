@@ -28,7 +28,7 @@ struct RunOptions {
   std::vector<int> load_case_ids;     // empty: every load case
   bool write_report = true;
   bool full_timeseries = false;       // every sample in timeseries.csv (default: every 10 ms and the peaks)
-  std::string timeseries_format = "csv";  // csv | csv.gz | mat (dynamics/timeseries_file.h)
+  std::string timeseries_format = "csv";  // csv | csv.gz | mat (stages/timeseries_file.h)
   // Optional content-addressed store of stage results shared between runs
   // (a sweep's points): CACHE/<stage>/<input hash>/.
   std::filesystem::path stage_cache_dir;

@@ -73,7 +73,7 @@ std::string Figures(const fs::path& dir) {
   return html;
 }
 
-std::string Number(double v) {
+std::string HtmlNumber(double v) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.6g", v);
   return text;
@@ -114,10 +114,10 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   std::string plot = "set title 'Peak joint moment |M_C| at C against rope speed'\nset xlabel 'rope speed v (m/s)'\n"
                      "set ylabel 'peak |M_C| (N m)'\nset key outside right\nset grid\n";
   for (const int id : ids) {
-    plot += "$lc" + std::to_string(id) + " << EOD\n";
+    std::vector<std::vector<double>> points;
     for (const SummaryRow& r : rows)
-      if (r.load_case_id == id) plot += Number(r.speed_m_per_s) + " " + Number(std::abs(r.peaks[mc].value)) + "\n";
-    plot += "EOD\n";
+      if (r.load_case_id == id) points.push_back({r.speed_m_per_s, std::abs(r.peaks[mc].value)});
+    plot += GnuplotDataBlock("lc" + std::to_string(id), points);
   }
   plot += "plot ";
   for (std::size_t i = 0; i < ids.size(); ++i)
@@ -168,15 +168,15 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const bool beyond = rows[r].AnyTableBeyond();
     html << "<tr" << (r == worst ? " class=\"worst\" title=\"worst case\"" : beyond ? " class=\"beyond\"" : "")
-         << "><td>" << rows[r].load_case_id << (beyond ? " *" : "") << "</td><td>" << Number(rows[r].speed_m_per_s)
+         << "><td>" << rows[r].load_case_id << (beyond ? " *" : "") << "</td><td>" << HtmlNumber(rows[r].speed_m_per_s)
          << "</td>";
     for (const PeakEntry& p : rows[r].peaks) {
       if (p.phase == kNoContactPhase)
         html << "<td data-value=\"0\" class=\"none\">no contact</td>";
       else
-        html << "<td data-value=\"" << Number(p.value) << "\">" << Number(p.value) << "<br><small>" << Number(p.t_s)
+        html << "<td data-value=\"" << HtmlNumber(p.value) << "\">" << HtmlNumber(p.value) << "<br><small>" << HtmlNumber(p.t_s)
              << " s, " << PhaseName(p.phase)
-             << (envelope_phases > 0 ? ", entry " + Number(p.entry_phase_deg) + "&deg;" : std::string())
+             << (envelope_phases > 0 ? ", entry " + HtmlNumber(p.entry_phase_deg) + "&deg;" : std::string())
              << "</small></td>";
     }
     html << "</tr>\n";
@@ -186,23 +186,23 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   std::ostringstream beyond_list;
   for (const SummaryRow& row : rows) {
     if (!row.AnyTableBeyond()) continue;
-    beyond_list << "<li>LC " << row.load_case_id << ", " << Number(row.speed_m_per_s) << " m/s:";
+    beyond_list << "<li>LC " << row.load_case_id << ", " << HtmlNumber(row.speed_m_per_s) << " m/s:";
     const auto& tables = SummaryTableNames();
     for (std::size_t t = 0; t < tables.size(); ++t) {
       const TableBeyond& b = row.beyond[t];
       if (!(b.beyond_by > 0.0)) continue;
       beyond_list << " " << tables[t] << " ";
       if (tables[t] == "hold_down_ring") {
-        beyond_list << "insert pressed " << Number(1e3 * row.hold_down_insert_depth_reached_m) << " mm deep, computed to "
-                    << Number(1e3 * row.hold_down_insert_depth_computed_m) << " mm";
+        beyond_list << "insert pressed " << HtmlNumber(1e3 * row.hold_down_insert_depth_reached_m) << " mm deep, computed to "
+                    << HtmlNumber(1e3 * row.hold_down_insert_depth_computed_m) << " mm";
       } else if (tables[t] == "guide_ring") {
-        beyond_list << Number(1e3 * b.beyond_by) << " mm past the computed depth";
+        beyond_list << HtmlNumber(1e3 * b.beyond_by) << " mm past the computed depth";
       } else if (tables[t] == "guide_ring_offset") {
-        beyond_list << Number(1e3 * b.beyond_by) << " mm past the computed approach offsets";
+        beyond_list << HtmlNumber(1e3 * b.beyond_by) << " mm past the computed approach offsets";
       } else {
-        beyond_list << Number(b.beyond_by * 180.0 / M_PI) << " deg past the measured phi";
+        beyond_list << HtmlNumber(b.beyond_by * 180.0 / M_PI) << " deg past the measured phi";
       }
-      beyond_list << " (for " << Number(b.duration_s) << " s);";
+      beyond_list << " (for " << HtmlNumber(b.duration_s) << " s);";
     }
     beyond_list << "</li>\n";
   }
@@ -231,7 +231,7 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
       if (r.load_case_id == id && (best < 0 || std::abs(r.speed_m_per_s - nominal) < std::abs(best - nominal)))
         best = r.speed_m_per_s;
     html << "<h3>Load case " << id << " (" << Escape(installation.FindLoadCase(id).description) << "), v = "
-         << Number(best) << " m/s</h3>\n"
+         << HtmlNumber(best) << " m/s</h3>\n"
          << Figures(run_dir / "simulate" / SimulateRunName(id, best));
   }
 

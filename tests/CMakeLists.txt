@@ -46,6 +46,13 @@ function(simchair_test_program target layer)
   target_compile_definitions(${target} PRIVATE
     SIMCHAIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SIMCHAIR_BINARY="$<TARGET_FILE:simchair>")
+  if(layer MATCHES "^(fe|dynamics|peers)$")
+    # Their regression and peer tests build the models of the reference
+    # installation through the stages' installation-to-model step
+    # (stages/rubber_stage.h HoldDownInsertSetup, stages/simulate_stage.h
+    # ReadPassageTables) and read the tables the stages wrote.
+    target_link_libraries(${target} PRIVATE simchair_stages)
+  endif()
   if(layer STREQUAL "core")
     target_link_libraries(${target} PRIVATE ZLIB::ZLIB)  # vtk_writer_test decodes the compressed arrays
   endif()
@@ -55,7 +62,7 @@ function(simchair_test_program target layer)
   endif()
 endfunction()
 
-foreach(layer core meshes fe characteristics dynamics pipeline peers)
+foreach(layer core meshes fe characteristics dynamics stages pipeline peers)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   set(quick_sources "")
   foreach(test_source ${tests})

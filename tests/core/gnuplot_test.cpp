@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -150,6 +152,20 @@ TEST(Gnuplot, WithoutGnuplotThePlotIsSkippedWithAWarning) {
   EXPECT_FALSE(rendered);
   EXPECT_NE(out.str().find("gnuplot not found"), std::string::npos) << out.str();
   EXPECT_EQ(FilesIn(dir), 0);
+}
+
+// Every plot's data goes through one writer: rows as printf's %.<digits>g,
+// a value that is not finite as gnuplot's missing point.
+TEST(Gnuplot, DataBlockRowsAtTheirDigits) {
+  EXPECT_EQ(GnuplotDataBlock("d", std::vector<std::vector<double>>{{1.0, 0.123456789}, {-2.5e-7, 3.0}}),
+            "$d << EOD\n1 0.123457\n-2.5e-07 3\nEOD\n");
+  EXPECT_EQ(GnuplotDataBlock("hd", std::vector<std::vector<double>>{{1.0 / 3.0}}, 10), "$hd << EOD\n0.3333333333\nEOD\n");
+  EXPECT_EQ(GnuplotDataBlock("f", std::vector<std::vector<double>>{{std::nan(""), std::numeric_limits<double>::infinity()}}),
+            "$f << EOD\nNaN NaN\nEOD\n");
+  Eigen::MatrixXd m(2, 2);
+  m << 1.0, 2.0, 3.0, 4.0;
+  EXPECT_EQ(GnuplotDataBlock("k1", m), "$k1 << EOD\n1 2\n3 4\nEOD\n");
+  EXPECT_EQ(GnuplotDataBlock("e", std::vector<std::vector<double>>{}), "$e << EOD\nEOD\n");
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The layers' one-way data flow, checked on the sources: a file in a layer
 // includes only its own layer and the layers before it
-// (core -> meshes -> fe -> characteristics -> dynamics -> pipeline), and no
+// (core -> meshes -> fe -> characteristics -> dynamics -> stages -> pipeline), and no
 // product layer includes the test-only peers (peers/, last).
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Layering, NoLayerIncludesAHigherOne) {
-  const std::vector<std::string> layers = {"core",     "meshes",   "fe",   "characteristics",
-                                           "dynamics", "pipeline", "peers"};
+  const std::vector<std::string> layers = {"core",     "meshes", "fe",       "characteristics",
+                                           "dynamics", "stages", "pipeline", "peers"};
   const std::regex include(R"(#include\s+"([a-z_]+)/)");
   int files = 0;
   for (std::size_t rank = 0; rank < layers.size(); ++rank) {

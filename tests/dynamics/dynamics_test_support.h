@@ -11,7 +11,7 @@
 #include "core/installation.h"
 #include "core/ring_placement.h"
 #include "core/spring_table.h"
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 
 namespace simchair::testing {
 

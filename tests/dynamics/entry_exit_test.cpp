@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "dynamics/carrier_equations_of_motion.h"
 #include "dynamics/passage_integrator.h"
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 #include "dynamics_test_support.h"
 
 namespace simchair::entry_exit_test {

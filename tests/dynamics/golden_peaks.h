@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 #include "tests/support/golden_file.h"
 
 namespace simchair::testing {

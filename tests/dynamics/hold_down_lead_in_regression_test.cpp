@@ -13,7 +13,7 @@
 #include <map>
 
 #include "core/ring_placement.h"
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 #include "dynamics_test_support.h"
 
 namespace simchair {

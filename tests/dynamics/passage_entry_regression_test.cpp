@@ -13,7 +13,7 @@
 #include <map>
 #include <sstream>
 
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 #include "dynamics_test_support.h"
 #include "golden_peaks.h"
 

@@ -12,7 +12,7 @@
 #include "dynamics/carrier_forces.h"
 #include "dynamics/wheel_radial_position.h"
 #include "dynamics_test_support.h"
-#include "fe/rubber_stage.h"
+#include "stages/rubber_stage.h"
 #include "tests/support/finite_difference.h"
 
 namespace simchair::ring_contact_test {

@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "core/error.h"
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 #include "tests/dynamics/dynamics_test_support.h"
 
 namespace simchair::section_stress_history_test {

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "core/installation.h"
-#include "fe/rubber_stage.h"
+#include "stages/rubber_stage.h"
 #include "tests/support/golden_file.h"
 
 namespace simchair {

@@ -30,8 +30,8 @@
 #include "core/installation.h"
 #include "core/spring_table.h"
 #include "fe/guide_ring_stiffness.h"
-#include "fe/ring_stage.h"
-#include "fe/rubber_stage.h"
+#include "stages/ring_stage.h"
+#include "stages/rubber_stage.h"
 #include "tests/fe/reference_hold_down_insert.h"
 
 namespace simchair {
@@ -184,7 +184,8 @@ TEST(VtkReaderPeer, ReadsEveryIncrementOfARubberCollection) {
   hd.model.depth_increments = kIncrements;
   const IndentationSetup setup = HoldDownInsertSetup(hd);
   const fs::path dir = FreshDirectory("rubber");
-  RunIndentation(setup, kIncrements, Log(Log::Level::kQuiet), dir);
+  RubberContactModel model = IndentationModel(setup, Log(Log::Level::kQuiet));
+  RunIndentationWritingVtk(setup, model, kIncrements, Log(Log::Level::kQuiet), dir);
 
   int status = -1;
   std::string messages;

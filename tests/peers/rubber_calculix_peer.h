@@ -30,7 +30,7 @@
 #include "core/installation.h"
 #include "core/log.h"
 #include "peers/calculix_rubber_model.h"
-#include "fe/rubber_stage.h"
+#include "stages/rubber_stage.h"
 
 namespace simchair::rubber_peer {
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/ring_placement.h"
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 #include "peers/simbody_carrier_model.h"
 
 namespace simchair::peers {

@@ -16,7 +16,7 @@
 #include <unistd.h>
 
 #include "pipeline/peak_summary.h"
-#include "pipeline/stage_stamp.h"
+#include "stages/stage_stamp.h"
 #include "tests/pipeline/coarse_installation.h"
 #include "tests/pipeline/command_runner.h"
 

@@ -27,14 +27,14 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "characteristics/combine_stage.h"
-#include "characteristics/fit_liner_stage.h"
+#include "stages/combine_stage.h"
+#include "stages/fit_liner_stage.h"
 #include "core/error.h"
 #include "core/installation.h"
-#include "dynamics/simulate_stage.h"
-#include "fe/ring_stage.h"
-#include "fe/rubber_stage.h"
-#include "pipeline/fatigue_stage.h"
+#include "stages/simulate_stage.h"
+#include "stages/ring_stage.h"
+#include "stages/rubber_stage.h"
+#include "stages/fatigue_stage.h"
 #include "tests/pipeline/command_runner.h"
 #include "tests/support/golden_file.h"
 

@@ -1,5 +1,5 @@
 // Stage stamps decide reuse: same hash and version with every file present.
-#include "pipeline/stage_stamp.h"
+#include "stages/stage_stamp.h"
 
 #include <gtest/gtest.h>
 

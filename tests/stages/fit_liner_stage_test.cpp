@@ -1,6 +1,6 @@
 // The fit-liner stage on the bundled pull test: the files it writes, their
 // metadata and sign, and that bad data writes nothing.
-#include "characteristics/fit_liner_stage.h"
+#include "stages/fit_liner_stage.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,6 @@
-#include "fe/rubber_stage.h"
+#include "stages/rubber_stage.h"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -15,6 +12,8 @@
 #include "core/spring_table.h"
 #include "core/vtk_writer.h"
 #include "meshes/beam_section.h"
+#include "stages/parallel_for.h"
+#include "stages/table_contract.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -46,8 +45,11 @@ void ControlsOrThrow(const RubberModelControls& c, const std::string& key) {
   RequirePositive(c.contact_element_size_m, key + ".contact_element_size", "a positive length in m");
   if (!(c.max_depth_fraction > 0.0 && c.max_depth_fraction < 0.9))
     throw InputError(key + ".max_depth_fraction = " + std::to_string(c.max_depth_fraction) + ": expected 0 < f < 0.9");
-  if (c.depth_increments < 1)
-    throw InputError(key + ".depth_increments = " + std::to_string(c.depth_increments) + ": expected >= 1");
+  if (c.depth_increments < RubberModelControls::kMinimumDepthIncrements ||
+      c.depth_increments > RubberModelControls::kMaximumDepthIncrements)
+    throw InputError(key + ".depth_increments = " + std::to_string(c.depth_increments) + ": expected " +
+                     std::to_string(RubberModelControls::kMinimumDepthIncrements) + " .. " +
+                     std::to_string(RubberModelControls::kMaximumDepthIncrements));
 }
 
 // The rigid circle (hanger head or arm) of radius r from `start` (clear of the
@@ -177,75 +179,18 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& gr, double off
   return s;
 }
 
-namespace {
-
-// Constructing the model checks its mesh and that the indenter starts clear
-// of the rubber (InputError).
-RubberContactModel IndentationModel(const IndentationSetup& setup, const Log& log) {
-  RubberContactProblem problem = setup.problem;
-  if (log.level() == Log::Level::kVerbose) problem.newton.verbose = true;
-  return RubberContactModel(std::move(problem));
-}
-
-IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactModel& model, int increments,
-                                  const Log& log, const std::filesystem::path& vtk_dir) {
-  IndentationCurve curve;
-  curve.elements = static_cast<int>(setup.problem.mesh.triangles.size());
+IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, RubberContactModel& model, int increments,
+                                          const Log& log, const std::filesystem::path& vtk_dir) {
   std::vector<PvdEntry> pvd;
-  const double factor = setup.half_model ? 2.0 : 1.0;
-  const Eigen::Vector2d across(-setup.approach.y(), setup.approach.x());
-  auto record = [&](int i) {
-    curve.depth_m.push_back(model.load_factor() * setup.max_depth_m);
-    Eigen::Vector2d f = model.IndenterForce_N() * setup.effective_length_m * factor;
-    if (setup.half_model) f.x() = 0.0;  // the halves' x forces cancel
-    curve.force_N.push_back(f);
-    double lo = 1e300, hi = -1e300;
-    for (const auto& st : model.ContactStates()) {
-      if (st.pressure_Pa <= 20.0 * setup.problem.indenter->contact.smoothing_Pa) continue;  // in contact
-      const double c = st.position_m.dot(across);
-      lo = std::min(lo, c), hi = std::max(hi, c);
-    }
-    double width = hi >= lo ? hi - lo : 0.0;
-    if (setup.half_model) width = hi >= lo ? 2.0 * std::max(std::abs(hi), std::abs(lo)) : 0.0;
-    curve.contact_width_m.push_back(width);
-    if (!vtk_dir.empty()) {
-      char name[256];
-      std::snprintf(name, sizeof name, "%s_%03d.vtu", setup.name.c_str(), i);
-      WriteVtu(vtk_dir / name, model.DeformedGrid());
-      pvd.push_back({curve.depth_m.back(), name});
-    }
-  };
-  record(0);
-  for (int i = 1; i <= increments; ++i) {
-    IncrementReport r;
-    try {
-      r = model.AdvanceTo(static_cast<double>(i) / increments, log);
-    } catch (const SolverError& e) {
-      std::ostringstream m;
-      m << setup.name << ", increment " << i << "/" << increments << " (depth " << Format(model.load_factor() * setup.max_depth_m * 1e3)
-        << " mm converged of " << Format(setup.max_depth_m * 1e3) << " mm): " << e.what();
-      throw SolverError(m.str());
-    }
-    curve.newton_iterations += r.newton_iterations;
-    curve.cutbacks += r.cutbacks;
-    record(i);
-    std::ostringstream msg;
-    msg << "increment " << i << "/" << increments << ", depth " << Format(curve.depth_m.back() * 1e3) << " mm, "
-        << r.newton_iterations << " Newton iterations, " << r.augmentations << " augmentations"
-        << (r.cutbacks ? ", " + std::to_string(r.cutbacks) + " cutbacks" : "");
-    log.Progress(setup.name, msg.str());
-    log.Verbose(setup.name + ": " + msg.str());
-  }
-  if (!vtk_dir.empty()) WritePvd(vtk_dir / (setup.name + ".pvd"), pvd);
+  const IndentationCurve curve =
+      SolveIndentation(setup, model, increments, log, [&](int i, double depth_m, const RubberContactModel& state) {
+        char name[256];
+        std::snprintf(name, sizeof name, "%s_%03d.vtu", setup.name.c_str(), i);
+        WriteVtu(vtk_dir / name, state.DeformedGrid());
+        pvd.push_back({depth_m, name});
+      });
+  WritePvd(vtk_dir / (setup.name + ".pvd"), pvd);
   return curve;
-}
-
-}  // namespace
-
-IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
-                                const std::filesystem::path& vtk_dir) {
-  RubberContactModel model = IndentationModel(setup, log);
-  return SolveIndentation(setup, model, increments, log, vtk_dir);
 }
 
 std::string RubberStageInputHash(const Installation& inst) {
@@ -274,6 +219,108 @@ std::string RubberStageInputHash(const Installation& inst) {
   add_controls(gr.model);
   return h.Hex();
 }
+
+namespace {
+
+// The two tables from the solved curves (columns: stages/table_contract.h).
+struct RubberTables {
+  SpringTable hold_down_insert, guide_ring_cushion;
+};
+
+RubberTables RubberStageTables(const Installation& inst, const std::string& hash, const IndentationSetup& insert,
+                               const IndentationSetup& cushion, const std::vector<double>& offsets,
+                               const IndentationCurve& insert_curve,
+                               const std::vector<IndentationCurve>& cushion_curves) {
+  RubberTables t;
+  SpringTable& hd = t.hold_down_insert;
+  SpringTable& gc = t.guide_ring_cushion;
+    hd.columns = HoldDownInsertContract().columns;
+  hd.values.resize(static_cast<Eigen::Index>(insert_curve.depth_m.size()), 3);
+  for (size_t i = 0; i < insert_curve.depth_m.size(); ++i)
+    hd.values.row(i) << insert_curve.depth_m[i], -insert_curve.force_N[i].dot(insert.approach),
+        insert_curve.contact_width_m[i];
+  hd.metadata = NewTableMetadata("simchair rubber", hash);
+  hd.metadata.entries = {
+      {"model", "plane strain 2-D section of the insert (half, symmetric), 6-node mean-dilatation triangles, "
+                "rigid circular hanger head; force = per-metre force x contact_length"},
+      {"contact_length_m", Format(inst.hold_down_ring.contact_length_m)},
+      {"friction", Format(inst.hold_down_ring.friction)},
+      {"elements", std::to_string(insert_curve.elements)},
+  };
+  gc.columns = GuideRingCushionContract().columns;
+  const Eigen::Index rows_per = static_cast<Eigen::Index>(cushion_curves.front().depth_m.size());
+  gc.values.resize(rows_per * static_cast<Eigen::Index>(offsets.size()), 7);
+  for (size_t o = 0; o < offsets.size(); ++o) {
+    const auto& c = cushion_curves[o];
+    for (Eigen::Index i = 0; i < rows_per; ++i) {
+      const Eigen::Vector2d f = c.force_N[i];
+      const double alpha = f.norm() > 0.0 ? std::atan2(f.x(), f.y()) * 180.0 / std::numbers::pi : 90.0;
+      gc.values.row(static_cast<Eigen::Index>(o) * rows_per + i) << offsets[o], c.depth_m[i], f.x(), f.y(), f.norm(),
+          alpha, c.contact_width_m[i];
+    }
+  }
+  gc.metadata = NewTableMetadata("simchair rubber", hash);
+  gc.metadata.entries = {
+      {"model", "plane strain 2-D section of the ring tube with its cushion bonded on the rigid tube, rigid "
+                "circular arm approaching horizontally towards the wheel axis; force = per-metre force x "
+                "effective length (arm diameter)"},
+      {"effective_length_m", Format(cushion.effective_length_m)},
+      {"tube_outer_radius_m", Format(TubeOuterRadius_m(inst.guide_ring.steel.ring_section))},
+      {"alpha", "angle between F_res and the vertical, atan2(F_h, F_v)"},
+      {"friction", Format(inst.guide_ring.friction)},
+  };
+  for (const auto* table : {&hd, &gc})
+    for (Eigen::Index i = 0; i < table->values.size(); ++i)
+      if (!std::isfinite(table->values.data()[i])) throw SolverError("rubber: a result is not finite");
+  HoldDownInsertContract().CheckWritten(hd);
+  GuideRingCushionContract().CheckWritten(gc);
+
+  return t;
+}
+
+// The two pictures: the insert's force and contact width, the cushion's
+// forces and direction per approach offset (paper Fig. 13).
+std::vector<SvgPlot> RubberStagePlots(const RubberTables& t, const std::vector<double>& offsets,
+                                      const std::filesystem::path& out_dir) {
+  const SpringTable& hd = t.hold_down_insert;
+  const SpringTable& gc = t.guide_ring_cushion;
+  const Eigen::Index rows_per = gc.values.rows() / static_cast<Eigen::Index>(offsets.size());
+  std::ostringstream p1;
+  p1 << "set title 'hold-down ring insert (2-D plane strain x contact length)'\nset xlabel 'depth [mm]'\n"
+        "set ylabel 'force [N]'\nset y2label 'contact width [mm]'\nset ytics nomirror\nset y2tics\nset grid\n"
+        "set key top left\n";
+  std::vector<std::vector<double>> insert_rows;
+  for (Eigen::Index i = 0; i < hd.values.rows(); ++i)
+    insert_rows.push_back({hd.values(i, 0) * 1e3, hd.values(i, 1), hd.values(i, 2) * 1e3});
+  p1 << GnuplotDataBlock("d", insert_rows) << "plot $d using 1:2 with linespoints title 'force', $d using 1:3 axes x1y2 with lines dt 2 title "
+        "'contact width'\n";
+
+  std::ostringstream p2;
+  p2 << "set title 'guide-ring cushion (paper Fig. 13)'\nset xlabel 'depth [mm]'\nset ylabel 'force [N]'\n"
+        "set y2label 'alpha [deg]'\nset ytics nomirror\nset y2tics\nset grid\nset key top left\n";
+  for (size_t o = 0; o < offsets.size(); ++o) {
+    std::vector<std::vector<double>> offset_rows;
+    for (Eigen::Index i = 0; i < rows_per; ++i) {
+      const auto r = gc.values.row(static_cast<Eigen::Index>(o) * rows_per + i);
+      offset_rows.push_back({r(1) * 1e3, r(2), r(3), r(4), r(5)});
+    }
+    std::string block = "o";
+    block += std::to_string(o);
+    p2 << GnuplotDataBlock(block, offset_rows);
+  }
+  p2 << "plot ";
+  for (size_t o = 0; o < offsets.size(); ++o) {
+    const std::string t = "offset " + Format(offsets[o] * 1e3) + " mm";
+    p2 << (o ? ", " : "") << "$o" << o << " using 1:4 with lines lw 2 lc " << o + 1 << " title 'F_{res} " << t
+       << "', $o" << o << " using 1:2 with lines dt 2 lc " << o + 1 << " title 'F_h', $o" << o
+       << " using 1:3 with lines dt 3 lc " << o + 1 << " title 'F_v', $o" << o << " using 1:5 axes x1y2 with lines dt 4 lc "
+       << o + 1 << " title 'alpha'";
+  }
+  p2 << "\n";
+  return {{out_dir / "hold_down_insert.svg", p1.str()}, {out_dir / "guide_ring_cushion.svg", p2.str(), "900,600"}};
+}
+
+}  // namespace
 
 void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs) {
   const std::string hash = RubberStageInputHash(inst);
@@ -313,117 +360,28 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
   // `jobs` threads, each model deterministic, so the tables do not depend on
   // the number of threads.
   std::vector<IndentationCurve> curves(models.size());
-  std::vector<std::exception_ptr> failures(models.size());
-  {
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      for (std::size_t i = next++; i < models.size(); i = next++) {
-        try {
-          log.Info("rubber: " + setups[i]->name + ", " + std::to_string(setups[i]->problem.mesh.triangles.size()) +
-                   " elements");
-          curves[i] = SolveIndentation(*setups[i], models[i], increments[i], log, vtk_tmp);
-        } catch (...) {
-          failures[i] = std::current_exception();
-        }
-      }
-    };
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t n_threads =
-        std::min<std::size_t>(models.size(), jobs > 0 ? static_cast<std::size_t>(jobs) : cores);
-    std::vector<std::thread> threads;
-    for (std::size_t t = 1; t < n_threads; ++t) threads.emplace_back(worker);
-    worker();
-    for (auto& t : threads) t.join();
-  }
-  for (const auto& f : failures) {
-    if (!f) continue;
+  try {
+    ParallelFor(models.size(), jobs, [&](std::size_t i) {
+      log.Info("rubber: " + setups[i]->name + ", " + std::to_string(setups[i]->problem.mesh.triangles.size()) +
+               " elements");
+      curves[i] = RunIndentationWritingVtk(*setups[i], models[i], increments[i], log, vtk_tmp);
+    });
+  } catch (...) {
     std::filesystem::remove_all(vtk_tmp);
-    std::rethrow_exception(f);
+    throw;
   }
-  const IndentationCurve insert_curve = curves.front();
-  const std::vector<IndentationCurve> cushion_curves(curves.begin() + 1, curves.end());
-
-  SpringTable hd;
-  hd.columns = {"depth_m", "force_N", "contact_width_m"};
-  hd.values.resize(static_cast<Eigen::Index>(insert_curve.depth_m.size()), 3);
-  for (size_t i = 0; i < insert_curve.depth_m.size(); ++i)
-    hd.values.row(i) << insert_curve.depth_m[i], -insert_curve.force_N[i].dot(insert.approach),
-        insert_curve.contact_width_m[i];
-  hd.metadata = NewTableMetadata("simchair rubber", hash);
-  hd.metadata.entries = {
-      {"model", "plane strain 2-D section of the insert (half, symmetric), 6-node mean-dilatation triangles, "
-                "rigid circular hanger head; force = per-metre force x contact_length"},
-      {"contact_length_m", Format(inst.hold_down_ring.contact_length_m)},
-      {"friction", Format(inst.hold_down_ring.friction)},
-      {"elements", std::to_string(insert_curve.elements)},
-  };
-  SpringTable gc;
-  gc.columns = {"offset_m", "depth_m", "F_h_N", "F_v_N", "F_res_N", "alpha_deg", "contact_width_m"};
-  const Eigen::Index rows_per = static_cast<Eigen::Index>(cushion_curves.front().depth_m.size());
-  gc.values.resize(rows_per * static_cast<Eigen::Index>(offsets.size()), 7);
-  for (size_t o = 0; o < offsets.size(); ++o) {
-    const auto& c = cushion_curves[o];
-    for (Eigen::Index i = 0; i < rows_per; ++i) {
-      const Eigen::Vector2d f = c.force_N[i];
-      const double alpha = f.norm() > 0.0 ? std::atan2(f.x(), f.y()) * 180.0 / std::numbers::pi : 90.0;
-      gc.values.row(static_cast<Eigen::Index>(o) * rows_per + i) << offsets[o], c.depth_m[i], f.x(), f.y(), f.norm(),
-          alpha, c.contact_width_m[i];
-    }
-  }
-  gc.metadata = NewTableMetadata("simchair rubber", hash);
-  gc.metadata.entries = {
-      {"model", "plane strain 2-D section of the ring tube with its cushion bonded on the rigid tube, rigid "
-                "circular arm approaching horizontally towards the wheel axis; force = per-metre force x "
-                "effective length (arm diameter)"},
-      {"effective_length_m", Format(cushions.front().effective_length_m)},
-      {"tube_outer_radius_m", Format(TubeOuterRadius_m(inst.guide_ring.steel.ring_section))},
-      {"alpha", "angle between F_res and the vertical, atan2(F_h, F_v)"},
-      {"friction", Format(inst.guide_ring.friction)},
-  };
-  for (const auto* t : {&hd, &gc})
-    for (Eigen::Index i = 0; i < t->values.size(); ++i)
-      if (!std::isfinite(t->values.data()[i])) throw SolverError("rubber: a result is not finite");
-
+  const RubberTables tables = RubberStageTables(inst, hash, insert, cushions.front(), offsets, curves.front(),
+                                                std::vector<IndentationCurve>(curves.begin() + 1, curves.end()));
   std::filesystem::create_directories(out_dir);
   for (const auto& entry : std::filesystem::directory_iterator(vtk_tmp)) {
     const auto target = out_dir / entry.path().filename();
     std::filesystem::rename(entry.path(), target);
   }
   std::filesystem::remove_all(vtk_tmp);
-  WriteSpringTable(out_dir / "hold_down_insert.csv", hd);
-  WriteSpringTable(out_dir / "guide_ring_cushion.csv", gc);
+  WriteSpringTable(out_dir / HoldDownInsertContract().file, tables.hold_down_insert);
+  WriteSpringTable(out_dir / GuideRingCushionContract().file, tables.guide_ring_cushion);
 
-  std::ostringstream p1;
-  p1 << "set title 'hold-down ring insert (2-D plane strain x contact length)'\nset xlabel 'depth [mm]'\n"
-        "set ylabel 'force [N]'\nset y2label 'contact width [mm]'\nset ytics nomirror\nset y2tics\nset grid\n"
-        "set key top left\n$d << EOD\n";
-  for (Eigen::Index i = 0; i < hd.values.rows(); ++i)
-    p1 << hd.values(i, 0) * 1e3 << " " << hd.values(i, 1) << " " << hd.values(i, 2) * 1e3 << "\n";
-  p1 << "EOD\nplot $d using 1:2 with linespoints title 'force', $d using 1:3 axes x1y2 with lines dt 2 title "
-        "'contact width'\n";
-
-  std::ostringstream p2;
-  p2 << "set title 'guide-ring cushion (paper Fig. 13)'\nset xlabel 'depth [mm]'\nset ylabel 'force [N]'\n"
-        "set y2label 'alpha [deg]'\nset ytics nomirror\nset y2tics\nset grid\nset key top left\n";
-  for (size_t o = 0; o < offsets.size(); ++o) {
-    p2 << "$o" << o << " << EOD\n";
-    for (Eigen::Index i = 0; i < rows_per; ++i) {
-      const auto r = gc.values.row(static_cast<Eigen::Index>(o) * rows_per + i);
-      p2 << r(1) * 1e3 << " " << r(2) << " " << r(3) << " " << r(4) << " " << r(5) << "\n";
-    }
-    p2 << "EOD\n";
-  }
-  p2 << "plot ";
-  for (size_t o = 0; o < offsets.size(); ++o) {
-    const std::string t = "offset " + Format(offsets[o] * 1e3) + " mm";
-    p2 << (o ? ", " : "") << "$o" << o << " using 1:4 with lines lw 2 lc " << o + 1 << " title 'F_{res} " << t
-       << "', $o" << o << " using 1:2 with lines dt 2 lc " << o + 1 << " title 'F_h', $o" << o
-       << " using 1:3 with lines dt 3 lc " << o + 1 << " title 'F_v', $o" << o << " using 1:5 axes x1y2 with lines dt 4 lc "
-       << o + 1 << " title 'alpha'";
-  }
-  p2 << "\n";
-  RenderSvgPlots({{out_dir / "hold_down_insert.svg", p1.str()}, {out_dir / "guide_ring_cushion.svg", p2.str(), "900,600"}},
-                 log);
+  RenderSvgPlots(RubberStagePlots(tables, offsets, out_dir), log);
 }
 
 }  // namespace simchair

@@ -1,5 +1,5 @@
 #include "core/units.h"
-#include "characteristics/fit_liner_stage.h"
+#include "stages/fit_liner_stage.h"
 
 #include "core/table_provenance.h"
 
@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/spring_table.h"
+#include "stages/table_contract.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -56,28 +57,25 @@ std::string PlotScript(const LinerMomentFit& fit, const SpringTable& table, doub
     }
   }
   for (std::size_t k = 0; k < tensions.size(); ++k) {
-    s << "$points" << k << " << EOD\n";
+    std::vector<std::vector<double>> points, curve;
     for (std::size_t i = 0; i < fit.samples().size(); ++i) {
       const LinerMomentSample& p = fit.samples()[i];
-      if (p.rope_tension_N == tensions[k] && !flagged[i]) s << p.phi_rad / kDegree << " " << p.M_Nm << "\n";
+      if (p.rope_tension_N == tensions[k] && !flagged[i]) points.push_back({p.phi_rad / kDegree, p.M_Nm});
     }
-    s << "EOD\n$curve" << k << " << EOD\n";
     const TableRange r = MeasuredRange(fit);
     for (int i = 0; i <= 100; ++i) {
       const double phi = r.phi_min + (r.phi_max - r.phi_min) * i / 100.0;
-      s << phi / kDegree << " " << fit.Moment(phi, tensions[k]) << "\n";
+      curve.push_back({phi / kDegree, fit.Moment(phi, tensions[k])});
     }
-    s << "EOD\n";
+    s << GnuplotDataBlock("points" + std::to_string(k), points, 10)
+      << GnuplotDataBlock("curve" + std::to_string(k), curve, 10);
   }
-  s << "$flagged << EOD\n";
-  for (const DownWeightedPoint& d : fit.down_weighted()) s << d.phi_rad / kDegree << " " << d.M_Nm << "\n";
-  if (fit.down_weighted().empty()) s << "NaN NaN\n";
-  s << "EOD\n$table << EOD\n";
-  for (Eigen::Index i = 0; i < table.values.rows(); ++i) {
-    s << table.values(i, 0) / kDegree << " " << table.values(i, 1) << " " << table.values(i, 2) << " "
-      << table.values(i, 3) << "\n";
-  }
-  s << "EOD\n"
+  std::vector<std::vector<double>> down_weighted, band;
+  for (const DownWeightedPoint& d : fit.down_weighted()) down_weighted.push_back({d.phi_rad / kDegree, d.M_Nm});
+  if (down_weighted.empty()) down_weighted.push_back({std::nan(""), std::nan("")});  // an empty block is an error
+  for (Eigen::Index i = 0; i < table.values.rows(); ++i)
+    band.push_back({table.values(i, 0) / kDegree, table.values(i, 1), table.values(i, 2), table.values(i, 3)});
+  s << GnuplotDataBlock("flagged", down_weighted, 10) << GnuplotDataBlock("table", band, 10)
     << "set title 'Liner righting moment from the pull test (paper Eq. 2, Fig. 6), form: " << fit.chosen().name
     << "'\nset xlabel 'side swing phi [deg]'\nset ylabel 'liner moment about y0, M [N m]'\n"
     << "set grid\nset key top right\nset style fill transparent solid 0.3 noborder\n"
@@ -199,7 +197,7 @@ void RunFitLinerStage(const Installation& installation, const std::filesystem::p
   }
   const TableRange range = MeasuredRange(fit);
   SpringTable table;
-  table.columns = {"phi_rad", "M_Nm", "M_lo_Nm", "M_hi_Nm"};
+  table.columns = LinerMomentContract().columns;
   table.values.resize(kTableRows, 4);
   for (int i = 0; i < kTableRows; ++i) {
     const double phi = range.phi_min + (range.phi_max - range.phi_min) * i / (kTableRows - 1);
@@ -222,7 +220,8 @@ void RunFitLinerStage(const Installation& installation, const std::filesystem::p
   const std::string json = FitReport(fit, installation, hash, test).dump(2) + "\n";
   const std::string script = PlotScript(fit, table, tension);
 
-  WriteSpringTable(out_dir / "liner_moment.csv", table);
+  LinerMomentContract().CheckWritten(table);
+  WriteSpringTable(out_dir / LinerMomentContract().file, table);
   WriteFileAtomically(out_dir / "liner_fit.json", json);
   RenderSvgPlot(out_dir / "liner_fit.svg", script, log);
 

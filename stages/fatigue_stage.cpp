@@ -1,4 +1,4 @@
-#include "pipeline/fatigue_stage.h"
+#include "stages/fatigue_stage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,11 @@
 
 #include "characteristics/fatigue_damage.h"
 #include "core/atomic_file.h"
+#include "core/gnuplot.h"
 #include "core/content_hash.h"
 #include "core/error.h"
 #include "simchair/version.h"
+#include "stages/table_contract.h"
 
 namespace simchair {
 namespace {
@@ -45,11 +47,7 @@ std::string Escape(const std::string& text) {
 }
 
 PassageCycles ReadCycles(const PassageCyclesFile& source) {
-  TableReadOptions read;
-  read.layout = TableLayout::kFree;
-  read.minimum_rows = 0;
-  read.required_columns = {"point_index", "range_MPa", "mean_MPa", "count_cycles"};
-  const SpringTable table = ReadSpringTable(source.file, read);
+  const SpringTable table = ReadSpringTable(source.file, SectionCyclesContract().ReadOptions());
   PassageCycles passage;
   passage.source = source;
   const std::string* names = table.metadata.Find("points");
@@ -112,113 +110,138 @@ std::string FatigueStageInputHash(const Installation& installation, const std::v
   return hash.Hex();
 }
 
-void RunFatigueStage(const Installation& installation, const std::vector<PassageCyclesFile>& sources,
-                     const fs::path& out_dir, GnuplotSession& plotter, const Log& log) {
-  const FatigueParameters& f = installation.fatigue;
-  const SnCurve curve = CurveOf(f);
-  const PartialFactors factors{f.load_factor, f.partial_factor};
-  std::vector<PassageCycles> passages;
-  for (const PassageCyclesFile& source : sources) {
-    passages.push_back(ReadCycles(source));
-    PassageCycles& p = passages.back();
-    for (const std::vector<RainflowCycle>& cycles : p.cycles) p.damage.push_back(MinerDamage(cycles, curve, factors, kMPa));
-    if (p.points != passages.front().points)
-      throw InputError(source.file.string() + ": critical points differ from " + passages.front().source.file.string() +
-                       " (rerun simulate)");
-  }
-  if (passages.empty()) throw InputError(f.where + ": no passage with section cycles to assess");
-  const std::vector<std::string>& points = passages.front().points;
-  const double passages_per_year = f.passages_per_hour * f.hours_per_year;
+namespace {
 
-  // The spectrum's passages; damage per year per point.
-  std::vector<const PassageCycles*> entry_passage;
+// The spectrum's damage at every critical point: each passage's cycles read
+// and summed by Miner's rule, weighted by the spectrum's shares (docs/fatigue.md).
+struct SpectrumAssessment {
+  SnCurve curve;
+  PartialFactors factors;
+  std::vector<PassageCycles> passages;
+  std::vector<const PassageCycles*> entry_passage;  // per spectrum entry, into passages
+  std::vector<std::string> points;
+  double passages_per_year = 0.0;
+  std::vector<double> damage_per_year;  // per point
+  std::size_t g = 0;                    // the governing point
+  double total_per_year = 0.0, years = 0.0, life_damage = 0.0, equivalent_Pa = 0.0;
+};
+
+SpectrumAssessment AssessSpectrum(const FatigueParameters& f, const std::vector<PassageCyclesFile>& sources) {
+  SpectrumAssessment a{CurveOf(f), PartialFactors{f.load_factor, f.partial_factor}, {}, {}, {}, 0.0, {}, 0, 0.0,
+                       0.0, 0.0, 0.0};
+  for (const PassageCyclesFile& source : sources) {
+    a.passages.push_back(ReadCycles(source));
+    PassageCycles& p = a.passages.back();
+    for (const std::vector<RainflowCycle>& cycles : p.cycles)
+      p.damage.push_back(MinerDamage(cycles, a.curve, a.factors, kMPa));
+    if (p.points != a.passages.front().points)
+      throw InputError(source.file.string() + ": critical points differ from " +
+                       a.passages.front().source.file.string() + " (rerun simulate)");
+  }
+  if (a.passages.empty()) throw InputError(f.where + ": no passage with section cycles to assess");
+  a.points = a.passages.front().points;
+  a.passages_per_year = f.passages_per_hour * f.hours_per_year;
   for (const FatigueSpectrumEntry& e : f.spectrum) {
     const PassageCycles* found = nullptr;
-    for (const PassageCycles& p : passages)
+    for (const PassageCycles& p : a.passages)
       if (p.source.load_case_id == e.load_case_id && SameSpeed(p.source.speed_m_per_s, e.speed_m_per_s)) found = &p;
     if (found == nullptr)
       throw InputError(f.where + ".spectrum: load case " + std::to_string(e.load_case_id) + " at " + G(e.speed_m_per_s) +
                        " m/s was not simulated in this run; run every load case and speed of the spectrum");
-    entry_passage.push_back(found);
+    a.entry_passage.push_back(found);
   }
-  std::vector<double> damage_per_year(points.size(), 0.0);
+  a.damage_per_year.assign(a.points.size(), 0.0);
   for (std::size_t k = 0; k < f.spectrum.size(); ++k)
-    for (std::size_t p = 0; p < points.size(); ++p)
-      damage_per_year[p] += passages_per_year * f.spectrum[k].share * entry_passage[k]->damage[p];
-  const std::size_t g = static_cast<std::size_t>(std::max_element(damage_per_year.begin(), damage_per_year.end()) -
-                                                 damage_per_year.begin());
-  const double total_per_year = damage_per_year[g];
-  const double years = total_per_year > 0.0 ? 1.0 / total_per_year : std::numeric_limits<double>::infinity();
-  const double life_damage = total_per_year * f.design_life_years;
-  const double equivalent_Pa = EquivalentRangeAt2e6(life_damage, curve, factors);
+    for (std::size_t p = 0; p < a.points.size(); ++p)
+      a.damage_per_year[p] += a.passages_per_year * f.spectrum[k].share * a.entry_passage[k]->damage[p];
+  a.g = static_cast<std::size_t>(std::max_element(a.damage_per_year.begin(), a.damage_per_year.end()) -
+                                 a.damage_per_year.begin());
+  a.total_per_year = a.damage_per_year[a.g];
+  a.years = a.total_per_year > 0.0 ? 1.0 / a.total_per_year : std::numeric_limits<double>::infinity();
+  a.life_damage = a.total_per_year * f.design_life_years;
+  a.equivalent_Pa = EquivalentRangeAt2e6(a.life_damage, a.curve, a.factors);
+  return a;
+}
 
-  // damage.csv: per spectrum entry, at the governing point.
+// One spectrum entry at the governing point.
+struct EntryDamage {
+  double per_passage, per_year, fraction, max_range;
+};
+
+EntryDamage EntryDamageAt(const SpectrumAssessment& a, const FatigueSpectrumEntry& e, std::size_t k) {
+  const PassageCycles& p = *a.entry_passage[k];
+  EntryDamage d{p.damage[a.g], 0.0, 0.0, 0.0};
+  d.per_year = a.passages_per_year * e.share * d.per_passage;
+  for (const RainflowCycle& c : p.cycles[a.g]) d.max_range = std::max(d.max_range, c.range);
+  d.fraction = a.total_per_year > 0.0 ? d.per_year / a.total_per_year : 0.0;
+  return d;
+}
+
+// damage.csv: per spectrum entry, at the governing point.
+SpringTable DamageTable(const FatigueParameters& f, const SpectrumAssessment& a, const std::string& input_hash) {
   SpringTable damage;
-  damage.metadata = NewTableMetadata("simchair run (fatigue)", FatigueStageInputHash(installation, sources));
+  damage.metadata = NewTableMetadata("simchair run (fatigue)", input_hash);
   damage.metadata.entries.push_back({"curve", CurveText(f)});
   damage.metadata.entries.push_back({"partial_factors", "gamma_Ff = " + G(f.load_factor) + ", gamma_Mf = " + G(f.partial_factor)});
-  damage.metadata.entries.push_back({"governing_point", points[g] + " (sigma_AA_" + points[g] + "_MPa)"});
-  damage.metadata.entries.push_back({"total_damage_per_year", G(total_per_year, 6)});
-  damage.metadata.entries.push_back({"years_to_damage_1", std::isfinite(years) ? G(years, 6) : "never (no damaging cycle)"});
+  damage.metadata.entries.push_back({"governing_point", a.points[a.g] + " (sigma_AA_" + a.points[a.g] + "_MPa)"});
+  damage.metadata.entries.push_back({"total_damage_per_year", G(a.total_per_year, 6)});
+  damage.metadata.entries.push_back({"years_to_damage_1", std::isfinite(a.years) ? G(a.years, 6) : "never (no damaging cycle)"});
   damage.columns = {"load_case_id", "speed_m_per_s", "share", "passages_per_year", "damage_per_passage",
                     "damage_per_year", "damage_fraction", "max_range_MPa"};
   damage.values.resize(static_cast<Eigen::Index>(f.spectrum.size()), 8);
-  std::ostringstream rows_html;
   for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
     const FatigueSpectrumEntry& e = f.spectrum[k];
-    const PassageCycles& p = *entry_passage[k];
-    const double per_passage = p.damage[g];
-    const double per_year = passages_per_year * e.share * per_passage;
-    double max_range = 0.0;
-    for (const RainflowCycle& c : p.cycles[g]) max_range = std::max(max_range, c.range);
-    const double fraction = total_per_year > 0.0 ? per_year / total_per_year : 0.0;
+    const EntryDamage d = EntryDamageAt(a, e, k);
     damage.values.row(static_cast<Eigen::Index>(k)) << e.load_case_id, e.speed_m_per_s, e.share,
-        passages_per_year * e.share, per_passage, per_year, fraction, max_range;
-    rows_html << "<tr><td>" << e.load_case_id << "</td><td style=\"text-align:left\">"
-              << Escape(installation.FindLoadCase(e.load_case_id).description) << "</td><td>" << G(e.speed_m_per_s)
-              << "</td><td>" << G(e.share) << "</td><td>" << G(passages_per_year * e.share) << "</td><td>"
-              << G(per_passage) << "</td><td>" << G(per_year) << "</td><td>" << G(100.0 * fraction, 3)
-              << "</td><td>" << (per_year > 0.0 ? G(1.0 / per_year) : "never") << "</td><td>" << G(max_range)
-              << "</td></tr>\n";
+        a.passages_per_year * e.share, d.per_passage, d.per_year, d.fraction, d.max_range;
   }
-  WriteSpringTable(out_dir / "damage.csv", damage);
+  return damage;
+}
 
-  // passage_damage.csv: every simulated passage, every point.
+// passage_damage.csv: every simulated passage, every point.
+SpringTable PassageDamageTable(const SpectrumAssessment& a, const TableMetadata& metadata) {
   SpringTable per_passage;
-  per_passage.metadata = damage.metadata;
-  per_passage.columns = {"load_case_id", "speed_m_per_s", "damage_per_passage"};
-  for (const std::string& name : points) per_passage.columns.push_back("damage_" + name);
-  per_passage.values.resize(static_cast<Eigen::Index>(passages.size()), static_cast<Eigen::Index>(3 + points.size()));
-  for (std::size_t i = 0; i < passages.size(); ++i) {
+  per_passage.metadata = metadata;
+  per_passage.columns = PassageDamageContract().columns;
+  for (const std::string& name : a.points) per_passage.columns.push_back("damage_" + name);
+  per_passage.values.resize(static_cast<Eigen::Index>(a.passages.size()), static_cast<Eigen::Index>(3 + a.points.size()));
+  for (std::size_t i = 0; i < a.passages.size(); ++i) {
     const Eigen::Index r = static_cast<Eigen::Index>(i);
-    per_passage.values(r, 0) = passages[i].source.load_case_id;
-    per_passage.values(r, 1) = passages[i].source.speed_m_per_s;
-    per_passage.values(r, 2) = passages[i].damage[g];
-    for (std::size_t p = 0; p < points.size(); ++p) per_passage.values(r, static_cast<Eigen::Index>(3 + p)) = passages[i].damage[p];
+    per_passage.values(r, 0) = a.passages[i].source.load_case_id;
+    per_passage.values(r, 1) = a.passages[i].source.speed_m_per_s;
+    per_passage.values(r, 2) = a.passages[i].damage[a.g];
+    for (std::size_t p = 0; p < a.points.size(); ++p)
+      per_passage.values(r, static_cast<Eigen::Index>(3 + p)) = a.passages[i].damage[p];
   }
-  WriteSpringTable(out_dir / "passage_damage.csv", per_passage);
+  PassageDamageContract().CheckWritten(per_passage);
+  return per_passage;
+}
 
+nlohmann::json FatigueJson(const FatigueParameters& f, const SpectrumAssessment& a) {
   nlohmann::json j;
   j["producer"] = "simchair run (fatigue)";
   j["version"] = kVersion;
   j["curve"] = CurveText(f);
   j["load_factor_gamma_Ff"] = f.load_factor;
   j["partial_factor_gamma_Mf"] = f.partial_factor;
-  j["passages_per_year"] = passages_per_year;
-  j["governing_point"] = points[g];
+  j["passages_per_year"] = a.passages_per_year;
+  j["governing_point"] = a.points[a.g];
   nlohmann::json per_point = nlohmann::json::object();
-  for (std::size_t p = 0; p < points.size(); ++p) per_point[points[p]] = damage_per_year[p];
+  for (std::size_t p = 0; p < a.points.size(); ++p) per_point[a.points[p]] = a.damage_per_year[p];
   j["damage_per_year_by_point"] = per_point;
-  j["damage_per_year"] = total_per_year;
-  j["years_to_damage_1"] = std::isfinite(years) ? nlohmann::json(years) : nlohmann::json(nullptr);
+  j["damage_per_year"] = a.total_per_year;
+  j["years_to_damage_1"] = std::isfinite(a.years) ? nlohmann::json(a.years) : nlohmann::json(nullptr);
   j["design_life_years"] = f.design_life_years;
-  j["damage_over_design_life"] = life_damage;
-  j["equivalent_range_2e6_MPa"] = equivalent_Pa / kMPa;
-  WriteFileAtomically(out_dir / "fatigue.json", j.dump(2) + "\n");
+  j["damage_over_design_life"] = a.life_damage;
+  j["equivalent_range_2e6_MPa"] = a.equivalent_Pa / kMPa;
+  return j;
+}
 
-  // Histograms: per load case of the spectrum, the governing point's cycles per speed.
+// Histograms: per load case of the spectrum, the governing point's cycles per speed.
+std::vector<SvgPlot> RainflowPlots(const FatigueParameters& f, const SpectrumAssessment& a, const fs::path& out_dir) {
   constexpr std::size_t kBins = 30;
-  const double cutoff_MPa = curve.cutoff_range_Pa() / (factors.load * factors.strength) / kMPa;
+  const std::size_t g = a.g;
+  const double cutoff_MPa = a.curve.cutoff_range_Pa() / (a.factors.load * a.factors.strength) / kMPa;
   std::vector<int> ids;
   for (const FatigueSpectrumEntry& e : f.spectrum)
     if (std::find(ids.begin(), ids.end(), e.load_case_id) == ids.end()) ids.push_back(e.load_case_id);
@@ -227,8 +250,8 @@ void RunFatigueStage(const Installation& installation, const std::vector<Passage
     double max_range = 0.0;
     for (std::size_t k = 0; k < f.spectrum.size(); ++k)
       if (f.spectrum[k].load_case_id == id)
-        for (const RainflowCycle& c : entry_passage[k]->cycles[g]) max_range = std::max(max_range, c.range);
-    std::string script = "set title 'Rainflow histogram, LC " + std::to_string(id) + ", sigma at point " + points[g] +
+        for (const RainflowCycle& c : a.entry_passage[k]->cycles[g]) max_range = std::max(max_range, c.range);
+    std::string script = "set title 'Rainflow histogram, LC " + std::to_string(id) + ", sigma at point " + a.points[g] +
                          " of A-A (one passage)'\nset xlabel 'stress range (MPa)'\nset ylabel 'cycles per passage'\n"
                          "set logscale y\nset grid\nset key outside right\n";
     script += "set arrow from " + G(cutoff_MPa, 8) + ", graph 0 to " + G(cutoff_MPa, 8) +
@@ -238,55 +261,82 @@ void RunFatigueStage(const Installation& installation, const std::vector<Passage
     int series = 0;
     for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
       if (f.spectrum[k].load_case_id != id) continue;
-      const std::vector<double> counts = RangeHistogram(entry_passage[k]->cycles[g], kBins, max_range);
-      const std::string block = "$v" + std::to_string(series);
-      script += block + " << EOD\n";
+      const std::vector<double> counts = RangeHistogram(a.entry_passage[k]->cycles[g], kBins, max_range);
+      std::string block = "v";
+      block += std::to_string(series);
       const double width = max_range > 0.0 ? max_range / kBins : 1.0;
+      std::vector<std::vector<double>> bins;
       for (std::size_t b = 0; b < kBins; ++b)
-        if (counts[b] > 0.0) script += G((b + 0.5) * width, 8) + " " + G(counts[b], 8) + "\n";
-      script += "EOD\n";
-      plot += std::string(series ? ", " : "") + block + " with linespoints pt 7 title 'v = " +
+        if (counts[b] > 0.0) bins.push_back({(b + 0.5) * width, counts[b]});
+      script += GnuplotDataBlock(block, bins, 8);
+      plot += std::string(series ? ", " : "") + "$" + block + " with linespoints pt 7 title 'v = " +
               G(f.spectrum[k].speed_m_per_s) + " m/s'";
       ++series;
     }
     if (max_range <= 0.0) continue;  // nothing counted: no plot
     plots.push_back({out_dir / ("rainflow_lc" + std::to_string(id) + ".svg"), script + plot + "\n"});
   }
-  if (!plots.empty()) plotter.Render(plots);
+  return plots;
+}
 
+// section.html, the report's fatigue section.
+std::string SectionHtml(const Installation& installation, const SpectrumAssessment& a) {
+  const FatigueParameters& f = installation.fatigue;
+  std::ostringstream rows_html;
+  for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
+    const FatigueSpectrumEntry& e = f.spectrum[k];
+    const EntryDamage d = EntryDamageAt(a, e, k);
+    rows_html << "<tr><td>" << e.load_case_id << "</td><td style=\"text-align:left\">"
+              << Escape(installation.FindLoadCase(e.load_case_id).description) << "</td><td>" << G(e.speed_m_per_s)
+              << "</td><td>" << G(e.share) << "</td><td>" << G(a.passages_per_year * e.share) << "</td><td>"
+              << G(d.per_passage) << "</td><td>" << G(d.per_year) << "</td><td>" << G(100.0 * d.fraction, 3)
+              << "</td><td>" << (d.per_year > 0.0 ? G(1.0 / d.per_year) : "never") << "</td><td>" << G(d.max_range)
+              << "</td></tr>\n";
+  }
   std::ostringstream html;
   html << "<h2>Fatigue of section A-A</h2>\n<p>Normal stress at the critical points of A-A (section "
-       << Escape(passages.front().points.empty() ? "" : installation.grip.section_aa.designation.empty()
+       << Escape(a.passages.front().points.empty() ? "" : installation.grip.section_aa.designation.empty()
                                                              ? std::string("explicit properties")
                                                              : installation.grip.section_aa.designation)
        << ", K_t = " << G(installation.grip.section_aa.K_t_normal) << "), rainflow-counted per passage (ASTM "
        << "E1049-85), damage by Miner's rule on " << Escape(CurveText(f)) << "; gamma_Ff = " << G(f.load_factor)
        << ", gamma_Mf = " << G(f.partial_factor) << "; " << G(f.passages_per_hour) << " passages/h x "
-       << G(f.hours_per_year) << " h/a = " << G(passages_per_year) << " passages a year. Governing point: <b>"
-       << Escape(points[g]) << "</b>.</p>\n";
+       << G(f.hours_per_year) << " h/a = " << G(a.passages_per_year) << " passages a year. Governing point: <b>"
+       << Escape(a.points[a.g]) << "</b>.</p>\n";
   html << "<table id=\"damage\"><thead><tr><th>load case</th><th>description</th><th>speed (m/s)</th><th>share</th>"
           "<th>passages/a</th><th>damage per passage</th><th>damage per year</th><th>% of damage</th>"
           "<th>years to D = 1 (alone)</th><th>max range (MPa)</th></tr></thead><tbody>\n"
        << rows_html.str() << "<tr class=\"worst\"><td>total</td><td></td><td></td><td>1</td><td>"
-       << G(passages_per_year) << "</td><td></td><td>" << G(total_per_year) << "</td><td>100</td><td>"
-       << (std::isfinite(years) ? G(years) : "never") << "</td><td></td></tr>\n</tbody></table>\n";
-  html << "<p>Over a design life of " << G(f.design_life_years) << " years: D = " << G(life_damage)
-       << "; equivalent constant-amplitude range at 2e6 cycles Delta_sigma_E,2 = " << G(equivalent_Pa / kMPa)
+       << G(a.passages_per_year) << "</td><td></td><td>" << G(a.total_per_year) << "</td><td>100</td><td>"
+       << (std::isfinite(a.years) ? G(a.years) : "never") << "</td><td></td></tr>\n</tbody></table>\n";
+  html << "<p>Over a design life of " << G(f.design_life_years) << " years: D = " << G(a.life_damage)
+       << "; equivalent constant-amplitude range at 2e6 cycles Delta_sigma_E,2 = " << G(a.equivalent_Pa / kMPa)
        << " MPa (D &lt;= 1 when gamma_Ff Delta_sigma_E,2 &lt;= Delta_sigma_C / gamma_Mf). Damage per year by point:";
-  for (std::size_t p = 0; p < points.size(); ++p) html << " " << Escape(points[p]) << " " << G(damage_per_year[p]);
+  for (std::size_t p = 0; p < a.points.size(); ++p) html << " " << Escape(a.points[p]) << " " << G(a.damage_per_year[p]);
   html << ". Tables: <code>fatigue/damage.csv</code>, <code>fatigue/passage_damage.csv</code>, "
           "<code>fatigue/fatigue.json</code>.</p>\n";
-  WriteFileAtomically(out_dir / "section.html", html.str());
-  log.Info("fatigue: damage per year " + G(total_per_year) + " at point " + points[g] + ", " +
-           (std::isfinite(years) ? G(years) + " years to D = 1" : std::string("no damaging cycle")));
+  return html.str();
+}
+
+}  // namespace
+
+void RunFatigueStage(const Installation& installation, const std::vector<PassageCyclesFile>& sources,
+                     const fs::path& out_dir, GnuplotSession& plotter, const Log& log) {
+  const FatigueParameters& f = installation.fatigue;
+  const SpectrumAssessment a = AssessSpectrum(f, sources);
+  const SpringTable damage = DamageTable(f, a, FatigueStageInputHash(installation, sources));
+  WriteSpringTable(out_dir / "damage.csv", damage);
+  WriteSpringTable(out_dir / PassageDamageContract().file, PassageDamageTable(a, damage.metadata));
+  WriteFileAtomically(out_dir / "fatigue.json", FatigueJson(f, a).dump(2) + "\n");
+  const std::vector<SvgPlot> plots = RainflowPlots(f, a, out_dir);
+  if (!plots.empty()) plotter.Render(plots);
+  WriteFileAtomically(out_dir / "section.html", SectionHtml(installation, a));
+  log.Info("fatigue: damage per year " + G(a.total_per_year) + " at point " + a.points[a.g] + ", " +
+           (std::isfinite(a.years) ? G(a.years) + " years to D = 1" : std::string("no damaging cycle")));
 }
 
 std::map<std::pair<int, double>, double> ReadPassageDamage(const fs::path& fatigue_dir) {
-  TableReadOptions read;
-  read.layout = TableLayout::kFree;
-  read.minimum_rows = 0;
-  read.required_columns = {"load_case_id", "speed_m_per_s", "damage_per_passage"};
-  const SpringTable table = ReadSpringTable(fatigue_dir / "passage_damage.csv", read);
+  const SpringTable table = ReadSpringTable(fatigue_dir / PassageDamageContract().file, PassageDamageContract().ReadOptions());
   std::map<std::pair<int, double>, double> damage;
   for (Eigen::Index r = 0; r < table.values.rows(); ++r)
     damage[{static_cast<int>(table.values(r, 0)), table.values(r, 1)}] = table.values(r, 2);

@@ -1,9 +1,9 @@
-#include "dynamics/timeseries_file.h"
+#include "stages/timeseries_file.h"
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/gzip.h"
-#include "dynamics/mat_table_writer.h"
+#include "stages/mat_table_writer.h"
 
 namespace simchair {
 

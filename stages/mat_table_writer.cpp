@@ -1,4 +1,4 @@
-#include "dynamics/mat_table_writer.h"
+#include "stages/mat_table_writer.h"
 
 #include <matio.h>
 #include <unistd.h>

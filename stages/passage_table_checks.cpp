@@ -1,4 +1,4 @@
-#include "dynamics/passage_table_checks.h"
+#include "stages/passage_table_checks.h"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 // The combine stage on small synthetic ring and rubber tables: closed forms
 // through the whole stage, the tables' layout and metadata, stale and missing
 // inputs.
-#include "characteristics/combine_stage.h"
+#include "stages/combine_stage.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 
 #include "core/error.h"
 #include "core/spring_table.h"
-#include "fe/ring_stage.h"
-#include "fe/rubber_stage.h"
+#include "stages/ring_stage.h"
+#include "stages/rubber_stage.h"
 
 namespace simchair::combine_stage_test {
 namespace {

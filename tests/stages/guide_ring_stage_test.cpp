@@ -1,6 +1,6 @@
 // The `simchair ring` stage and command: the k1 table's format, units and
 // values, the deformed-ring VTU files, the input hash, and the CLI.
-#include "fe/ring_stage.h"
+#include "stages/ring_stage.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The simulate stage and `simchair simulate`: outputs, bad input, no partial output.
-#include "dynamics/simulate_stage.h"
+#include "stages/simulate_stage.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "core/error.h"
 #include "core/table_provenance.h"
-#include "dynamics_test_support.h"
+#include "tests/dynamics/dynamics_test_support.h"
 
 namespace simchair::simulate_stage_test {
 namespace {

@@ -1,4 +1,4 @@
-#include "pipeline/stage_stamp.h"
+#include "stages/stage_stamp.h"
 
 #include <algorithm>
 #include <fstream>

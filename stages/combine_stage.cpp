@@ -1,5 +1,5 @@
 #include "core/units.h"
-#include "characteristics/combine_stage.h"
+#include "stages/combine_stage.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,8 +19,9 @@
 #include "core/gnuplot.h"
 #include "core/interpolation.h"
 #include "core/spring_table.h"
-#include "fe/ring_stage.h"
-#include "fe/rubber_stage.h"
+#include "stages/ring_stage.h"
+#include "stages/rubber_stage.h"
+#include "stages/table_contract.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -35,12 +36,13 @@ std::string RerunCommand(const char* command, const Installation& installation, 
 }
 
 // An upstream table, refused when missing or stale.
-SpringTable ReadUpstreamTable(const fs::path& file, const TableReadOptions& options, const char* command,
-                              const std::string& expected_hash, const Installation& installation) {
+SpringTable ReadUpstreamTable(const fs::path& file, const TableContract& contract, const std::string& expected_hash,
+                              const Installation& installation) {
+  const char* command = contract.stage.c_str();
   if (!fs::exists(file)) {
     throw InputError(file.string() + ": not found; run " + RerunCommand(command, installation, file) + " first");
   }
-  SpringTable table = ReadSpringTable(file, options);
+  SpringTable table = ReadSpringTable(file, contract.ReadOptions());
   if (table.metadata.input_hash != expected_hash) {
     throw InputError(file.string() + ": stale (its input_hash is '" + table.metadata.input_hash +
                      "', the current installation gives '" + expected_hash + "'); rerun " +
@@ -183,9 +185,6 @@ Eigen::RowVectorXd EffectiveRow(const SeriesSpring::Solution& s) {
   return row;
 }
 
-const std::vector<std::string> kEffectiveColumns = {"depth_m",        "F_res_N",    "alpha_deg",  "F_h_N",
-                                                    "F_v_N",          "rubber_depth_m", "ring_u_r_m", "ring_u_z_m"};
-
 void AddGuideRingMetadata(TableMetadata& metadata) {
   auto& m = metadata.entries;
   m.emplace_back("quantity", "guide ring: steel ring k1 in series with the rubber cushion (paper Figs. 10, 13)");
@@ -195,18 +194,6 @@ void AddGuideRingMetadata(TableMetadata& metadata) {
                            "atan2(F_h, F_v) from the vertical");
   m.emplace_back("ring_u", "displacement of the steel ring at the load point (r outward, z up); the vertical "
                            "relative movement of arm and ring is taken as sliding");
-}
-
-std::string DataBlock(const std::string& name, const std::vector<std::vector<double>>& rows) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "$" << name << " << EOD\n";
-  for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) s << (c ? " " : "") << row[c];
-    s << "\n";
-  }
-  s << "EOD\n";
-  return s.str();
 }
 
 std::string GuideRingScript(const SeriesSpring& spring, const CushionCurve& cushion, const SpringTable& effective,
@@ -227,7 +214,7 @@ std::string GuideRingScript(const SeriesSpring& spring, const CushionCurve& cush
   ring.push_back({F_max * radial_compliance * 1e3, F_max / 1e3});
   (void)spring;
   std::ostringstream s;
-  s << DataBlock("eff", eff) << DataBlock("rubber", rubber) << DataBlock("ring", ring);
+  s << GnuplotDataBlock("eff", eff, 10) << GnuplotDataBlock("rubber", rubber, 10) << GnuplotDataBlock("ring", ring, 10);
   s << "set title 'Guide ring: steel ring k1 in series with the rubber cushion at " << position_deg
     << " deg from a foot (paper Figs. 10, 13)'\n"
     << "set xlabel 'depth [mm] (arm into the unloaded cushion; rubber: its own compression)'\n"
@@ -250,7 +237,7 @@ std::string HoldDownScript(const HoldDownRingMoment& m, double lever_m, double c
     rows.push_back({m.depth_m(i) * 1e3, m.force_N(i) / 1e3, m.phi_rad(i) / kDegree, m.M_Nm(i) / 1e3});
   }
   std::ostringstream s;
-  s << DataBlock("hd", rows) << "set termoption noenhanced\nset multiplot layout 1,2 title 'Hold-down ring (paper Fig. 9): rubber insert "
+  s << GnuplotDataBlock("hd", rows, 10) << "set termoption noenhanced\nset multiplot layout 1,2 title 'Hold-down ring (paper Fig. 9): rubber insert "
     << "and its moment on the carrier; steel taken as rigid'\n"
     << "set grid\nset key top left\n"
     << "set xlabel 'insert depth [mm]'\nset ylabel 'insert force [kN]'\n"
@@ -279,8 +266,7 @@ SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& c
   }
   const Eigen::VectorXd arm_depth = Eigen::VectorXd::LinSpaced(rows, 0.0, depth_max);
   SpringTable table;
-  table.columns = kEffectiveColumns;
-  table.columns.insert(table.columns.begin(), "offset_m");
+  table.columns = GuideRingEffectiveOffsetsContract().columns;
   const Eigen::Index blocks = static_cast<Eigen::Index>(offsets.size());
   table.values.resize(rows * blocks, static_cast<Eigen::Index>(table.columns.size()));
   for (Eigen::Index b = 0; b < blocks; ++b) {
@@ -306,7 +292,7 @@ SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& c
 }  // namespace
 
 CombineInputs CombineInputs::InDirectory(const fs::path& dir) {
-  return {dir / "guide_ring_k1.csv", dir / "hold_down_insert.csv", dir / "guide_ring_cushion.csv"};
+  return {dir / GuideRingK1Contract().file, dir / HoldDownInsertContract().file, dir / GuideRingCushionContract().file};
 }
 
 std::string CombineStageInputHash(const Installation& installation, const CombineInputs& inputs) {
@@ -332,20 +318,11 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   const std::string ring_hash = RingStageInputHash(installation);
   const std::string rubber_hash = RubberStageInputHash(installation);
 
-  TableReadOptions k1_options;
-  k1_options.required_columns = {"theta_deg", "k_rr_N_per_m", "k_rz_N_per_m", "k_zr_N_per_m", "k_zz_N_per_m"};
-  k1_options.layout = TableLayout::kCurve;
-  TableReadOptions insert_options;
-  insert_options.required_columns = {"depth_m", "force_N"};
-  insert_options.layout = TableLayout::kCurve;
-  TableReadOptions cushion_options;
-  cushion_options.required_columns = {"offset_m", "depth_m", "F_h_N", "F_v_N", "F_res_N", "alpha_deg"};
-  cushion_options.layout = TableLayout::kGrid;
-  const SpringTable k1_table = ReadUpstreamTable(inputs.ring_k1, k1_options, "ring", ring_hash, installation);
+  const SpringTable k1_table = ReadUpstreamTable(inputs.ring_k1, GuideRingK1Contract(), ring_hash, installation);
   const SpringTable insert_table =
-      ReadUpstreamTable(inputs.hold_down_insert, insert_options, "rubber", rubber_hash, installation);
+      ReadUpstreamTable(inputs.hold_down_insert, HoldDownInsertContract(), rubber_hash, installation);
   const SpringTable cushion_table =
-      ReadUpstreamTable(inputs.guide_ring_cushion, cushion_options, "rubber", rubber_hash, installation);
+      ReadUpstreamTable(inputs.guide_ring_cushion, GuideRingCushionContract(), rubber_hash, installation);
 
   // Guide ring.
   const int feet = installation.guide_ring.steel.feet;
@@ -367,8 +344,8 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   const Eigen::VectorXd arm_depth = Eigen::VectorXd::LinSpaced(rows, 0.0, arm_depth_max);
 
   SpringTable effective;
-  effective.columns = kEffectiveColumns;
-  effective.values.resize(rows, static_cast<Eigen::Index>(kEffectiveColumns.size()));
+  effective.columns = GuideRingEffectiveContract().columns;
+  effective.values.resize(rows, static_cast<Eigen::Index>(effective.columns.size()));
   const EffectiveCurve here = Combine(spring, arm_depth);
   for (Eigen::Index i = 0; i < rows; ++i) effective.values.row(i) = EffectiveRow(here.points[i]);
   effective.metadata = NewTableMetadata("simchair combine", hash);
@@ -380,8 +357,7 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   AddProvenance(GuideRingTableProvenance(installation), &effective.metadata);
 
   SpringTable grid;
-  grid.columns = kEffectiveColumns;
-  grid.columns.insert(grid.columns.begin(), "position_deg");
+  grid.columns = GuideRingEffectiveGridContract().columns;
   grid.values.resize(rows * k1.theta_deg().size(), static_cast<Eigen::Index>(grid.columns.size()));
   for (Eigen::Index p = 0; p < k1.theta_deg().size(); ++p) {
     const EffectiveCurve curve = Combine(grid_springs[static_cast<std::size_t>(p)], arm_depth);
@@ -413,7 +389,7 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   const HoldDownRingMoment moment = HoldDownRingMomentFromInsert(
       insert_depth, insert_force, hd.lever_m, hd.contact_angle_rad, inputs.hold_down_insert.string());
   SpringTable hold_down;
-  hold_down.columns = {"phi_rad", "M_Nm", "depth_m", "force_N"};
+  hold_down.columns = HoldDownRingContract().columns;
   hold_down.values.resize(moment.phi_rad.size(), 4);
   hold_down.values << moment.phi_rad, moment.M_Nm, moment.depth_m, moment.force_N;
   hold_down.metadata = NewTableMetadata("simchair combine", hash);
@@ -435,10 +411,13 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   const std::string guide_script = GuideRingScript(spring, cushion_curve, effective, position_deg, k1_here);
   const std::string hold_down_script = HoldDownScript(moment, hd.lever_m, hd.contact_angle_rad);
 
-  WriteSpringTable(out_dir / "guide_ring_effective.csv", effective);
-  WriteSpringTable(out_dir / "guide_ring_effective_grid.csv", grid);
-  WriteSpringTable(out_dir / "guide_ring_effective_offsets.csv", offsets);
-  WriteSpringTable(out_dir / "hold_down_ring.csv", hold_down);
+  const std::pair<const TableContract*, const SpringTable*> written[] = {
+      {&GuideRingEffectiveContract(), &effective},
+      {&GuideRingEffectiveGridContract(), &grid},
+      {&GuideRingEffectiveOffsetsContract(), &offsets},
+      {&HoldDownRingContract(), &hold_down}};
+  for (const auto& [contract, table] : written) contract->CheckWritten(*table);
+  for (const auto& [contract, table] : written) WriteSpringTable(out_dir / contract->file, *table);
   RenderSvgPlots({{out_dir / "guide_ring_effective.svg", guide_script},
                   {out_dir / "hold_down_ring.svg", hold_down_script, "1000,450"}},
                  log);

@@ -2,7 +2,7 @@
 // `simchair simulate` and `simchair run`): the stage writes exactly one of
 //   csv     timeseries.csv     the simchair table (core/spring_table.h), the default
 //   csv.gz  timeseries.csv.gz  the same text, gzip-compressed (zcat gives timeseries.csv byte for byte)
-//   mat     timeseries.mat     MAT v7.3, one variable per column with its unit (dynamics/mat_table_writer.h)
+//   mat     timeseries.mat     MAT v7.3, one variable per column with its unit (stages/mat_table_writer.h)
 // The tables between stages stay CSV; this is the format for people and their
 // tools (MATLAB, Octave, h5py, pandas).
 #pragma once

@@ -18,35 +18,14 @@
 //    ring, the crossing width of arm and tube).
 #pragma once
 
-#include <Eigen/Core>
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "core/installation.h"
 #include "core/log.h"
-#include "fe/rubber_contact_model.h"
+#include "fe/indentation.h"
 
 namespace simchair {
-
-// One indentation model ready to run: the problem, how far and where.
-struct IndentationSetup {
-  std::string name;                      // "hold_down_insert", "guide_ring_cushion_offset_0"
-  RubberContactProblem problem;
-  double max_depth_m = 0.0;              // depth at s = 1
-  Eigen::Vector2d approach = Eigen::Vector2d(0.0, -1.0);  // unit, direction the indenter moves
-  double effective_length_m = 1.0;       // plane strain: force per metre times this
-  bool half_model = false;               // symmetric half: forces and width doubled
-};
-
-struct IndentationCurve {
-  std::vector<double> depth_m;
-  std::vector<Eigen::Vector2d> force_N;  // of the rubber on the indenter, whole part, model axes
-  std::vector<double> contact_width_m;   // chord of the contact zone across the approach
-  int newton_iterations = 0;
-  int cutbacks = 0;
-  int elements = 0;
-};
 
 // The tube outer radius from "CHS 114.3x5" (mm) -> 0.05715 m. InputError otherwise.
 double TubeOuterRadius_m(const std::string& ring_section);
@@ -55,11 +34,10 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& p);
 // The cushion model for the approach at `offset_m` above the tube centre.
 IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offset_m);
 
-// Runs the indentation to max depth in `increments` equal depth steps (each
-// cut back automatically). vtk_dir non-empty: writes <name>_NNN.vtu there and
-// <name>.pvd. Throws SolverError when an increment fails.
-IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
-                                const std::filesystem::path& vtk_dir = {});
+// RunIndentation (fe/indentation.h) writing <name>_NNN.vtu of each converged
+// state into vtk_dir and, when the run is complete, <name>.pvd.
+IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, RubberContactModel& model, int increments,
+                                          const Log& log, const std::filesystem::path& vtk_dir);
 
 std::string RubberStageInputHash(const Installation& inst);
 // The whole stage; the insert and the cushion offsets run on `jobs` threads

@@ -5,7 +5,7 @@
 // the tube radius is read from the ring section; a small frictionless insert
 // curve rises monotonically; the cushion force scales with
 // guide_ring.cushion.contact_length.
-#include "fe/rubber_stage.h"
+#include "stages/rubber_stage.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

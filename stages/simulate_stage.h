@@ -1,12 +1,9 @@
-// The `simulate` stage: one passage of one load case at one rope speed (paper
-// "Results of the Simulation Runs", Figs. 20-22), from the installation and
-// the spring tables the other stages write (liner_moment.csv,
-// hold_down_ring.csv, guide_ring_effective.csv).
-//
-// SimulatePassage is pure (no files, no global state, thread-safe): the
-// pipeline runs load cases x speeds on threads and the benchmark times it.
-// RunSimulateStage adds reading the tables and writing timeseries.csv,
-// summary.json and the plots; it writes nothing unless the whole run succeeded.
+// The `simulate` stage: one passage (dynamics/passage_simulation.h) of one
+// load case at one rope speed, from the installation and the spring tables
+// the other stages write (liner_moment.csv, hold_down_ring.csv,
+// guide_ring_effective_offsets.csv). RunSimulateStage reads and checks the
+// tables, simulates and writes timeseries.csv, summary.json and the plots; it
+// writes nothing unless the whole run succeeded.
 #pragma once
 
 #include <filesystem>
@@ -18,37 +15,22 @@
 #include "core/installation.h"
 #include "core/log.h"
 #include "core/spring_table.h"
-#include "dynamics/passage_integrator.h"
-#include "dynamics/passage_summary.h"
+#include "dynamics/passage_simulation.h"
 #include "dynamics/table_coverage.h"
-#include "dynamics/timeseries_file.h"
+#include "stages/timeseries_file.h"
 #include "dynamics/timeseries_table.h"
 
 namespace simchair {
 
-struct SimulateOptions {
-  int load_case_id = 0;
-  double speed_m_per_s = 0.0;
+// The stage's options: the passage's (dynamics/passage_simulation.h) and
+// where its tables come from and what it writes.
+struct SimulateOptions : PassageOptions {
   std::filesystem::path liner_table, hold_down_table, guide_ring_table;
-  bool hold_down_ring_on = true, guide_ring_on = true;
-  std::optional<double> lift_m, phi0_rad, beta0_rad, chi0_rad;
-  std::optional<int> entry_swing_phases;                // default: [simulation] entry_swing_phases
-  double output_interval_s = 0.0;                       // 0: [simulation] output_interval, else 1 ms
-  std::optional<double> relative_tolerance, absolute_tolerance;  // default: [simulation], else the study's
   bool full_timeseries = false;                         // timeseries.csv: every sample, not every 10 ms
   TimeseriesFormat timeseries_format = TimeseriesFormat::kCsv;  // timeseries.csv, .csv.gz or .mat
   bool write_plots = true;                              // the SVGs (gnuplot) of RunSimulateStage
   bool accept_table_mismatch = false;  // use ring tables made for other installation values (made_for metadata)
   GnuplotSession* plotter = nullptr;                    // draws them; nullptr: a gnuplot of the run's own
-};
-
-// The spring tables of one run, already read (the rings' only when switched on).
-struct PassageTables {
-  std::optional<SpringTable> liner;       // phi_rad, M_Nm
-  std::optional<SpringTable> hold_down;   // phi_rad, M_Nm
-  std::optional<SpringTable> guide_ring;  // depth_m, F_h_N, F_v_N
-  std::string liner_name = "liner_moment.csv", hold_down_name = "hold_down_ring.csv",
-              guide_ring_name = "guide_ring_effective.csv";
 };
 
 PassageTables ReadPassageTables(const SimulateOptions& options);  // InputError naming the file
@@ -59,19 +41,6 @@ PassageTables ReadPassageTables(const SimulateOptions& options);  // InputError 
 void CheckTablesFitInstallation(const Installation& installation, const SimulateOptions& options,
                                 const PassageTables& tables);
 
-
-struct PassageSimulation {
-  PassageResult result;
-  PassageSummary summary;
-};
-
-// Carrier model of a load case with the given tables (tests build tables by hand).
-CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
-                               const SimulateOptions& options, const PassageTables& tables);
-
-// Pure: simulates without touching files.
-PassageSimulation SimulatePassage(const Installation& installation, const SimulateOptions& options,
-                                  const PassageTables& tables);
 
 // The installation values the stage reads, the table files' contents, the
 // options and the version: the input_hash of its tables and summary.json. The

@@ -5,7 +5,7 @@
 //           each equals the csv's value at its kTimeseriesSignificantDigits
 //           (6) digits to within half a unit of the last digit:
 //           |mat - csv| <= 0.5 10^(1-digits) |csv|.
-#include "dynamics/timeseries_file.h"
+#include "stages/timeseries_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -19,8 +19,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "dynamics/simulate_stage.h"
-#include "dynamics_test_support.h"
+#include "stages/simulate_stage.h"
+#include "tests/dynamics/dynamics_test_support.h"
 
 namespace simchair::timeseries_format_test {
 namespace {

@@ -1,5 +1,5 @@
 #include "core/units.h"
-#include "fe/ring_stage.h"
+#include "stages/ring_stage.h"
 
 #include <optional>
 #include <chrono>
@@ -12,13 +12,11 @@
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/vtk_writer.h"
+#include "stages/table_contract.h"
 #include "simchair/version.h"
 
 namespace simchair {
 namespace {
-
-
-const char* kRzt = "rzt";
 
 // `which` = 0: load at the first load point (a foot), 1: at the last (mid-segment).
 VtkUnstructuredGrid DeformedRing(const GuideRingStiffness& k, int which) {
@@ -49,12 +47,7 @@ VtkUnstructuredGrid DeformedRing(const GuideRingStiffness& k, int which) {
 
 std::string PlotScript(const SpringTable& table, int feet) {
   std::ostringstream s;
-  s << "$k1 << EOD\n";
-  for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
-    for (Eigen::Index c = 0; c < table.values.cols(); ++c) s << (c ? " " : "") << table.values(r, c);
-    s << "\n";
-  }
-  s << "EOD\n"
+  s << GnuplotDataBlock("k1", table.values)
     << "set title 'Guide ring steel stiffness k1 between two feet (paper Fig. 12)'\n"
     << "set xlabel 'theta from a foot (deg); " << 180.0 / feet << " deg = mid-segment'\n"
     << "set ylabel 'stiffness (MN/m)'\n"
@@ -81,12 +74,7 @@ SpringTable GuideRingK1Table(const GuideRingStiffness& k, const std::string& inp
   const bool clamped = k.structure.restrained.empty() || k.mesh.support_nodes.empty() ||
                        k.structure.restrained[static_cast<size_t>(kFrameDofsPerNode * k.mesh.support_nodes[0] + 3)];
   SpringTable table;
-  table.columns = {"theta_deg", "k_rr_N_per_m", "k_rz_N_per_m", "k_zr_N_per_m", "k_zz_N_per_m"};
-  for (int a = 0; a < 3; ++a) {
-    for (int b = 0; b < 3; ++b) {
-      table.columns.push_back(std::string("k3_") + kRzt[a] + kRzt[b] + "_N_per_m");
-    }
-  }
+  table.columns = GuideRingK1Contract().columns;
   const Eigen::Index rows = static_cast<Eigen::Index>(k.points.size());
   table.values.resize(rows, static_cast<Eigen::Index>(table.columns.size()));
   for (Eigen::Index i = 0; i < rows; ++i) {
@@ -147,7 +135,8 @@ void RunRingStage(const Installation& installation, const std::filesystem::path&
   const VtkUnstructuredGrid at_foot = DeformedRing(k, 0);
   const VtkUnstructuredGrid at_mid = DeformedRing(k, 1);
 
-  WriteSpringTable(out_dir / "guide_ring_k1.csv", table);
+  GuideRingK1Contract().CheckWritten(table);
+  WriteSpringTable(out_dir / GuideRingK1Contract().file, table);
   WriteVtu(out_dir / "ring_theta0.vtu", at_foot);
   WriteVtu(out_dir / "ring_mid.vtu", at_mid);
   if (options.plot) {

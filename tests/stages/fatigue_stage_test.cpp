@@ -2,7 +2,7 @@
 // spectrum: damage per passage, per year and years to D = 1 by hand; the
 // summary column; the stage's input hash follows [fatigue] and the cycles;
 // a spectrum passage that is missing is an error.
-#include "pipeline/fatigue_stage.h"
+#include "stages/fatigue_stage.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,0 +1,193 @@
+#include "dynamics/passage_simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/mass_properties.h"
+#include "dynamics/timeseries_table.h"
+#include "meshes/beam_section.h"
+
+namespace simchair {
+namespace {
+
+// The modelled range (core/installation.h); the warning band is the caller's.
+void CheckSpeed(double speed) { CheckRopeSpeed(speed, "--speed"); }
+
+// The samples a passage keeps are bounded (kMaximumTimeseriesRows): a clear
+// error before integrating instead of an allocation failure or hours of output.
+void CheckTimeseriesRows(double duration_s, double output_interval_s, int load_case_id, double speed_m_per_s) {
+  const double rows = std::floor(duration_s / output_interval_s) + 1.0;
+  if (!(rows <= static_cast<double>(kMaximumTimeseriesRows))) {
+    std::ostringstream message;
+    message << "LC" << load_case_id << " at " << speed_m_per_s << " m/s: a passage of " << duration_s
+            << " s sampled every " << output_interval_s << " s gives " << rows << " time-series rows, more than the "
+            << kMaximumTimeseriesRows << " simchair keeps; expected a larger output interval (--dt-out, "
+               "[simulation] output_interval) of at least "
+            << duration_s / static_cast<double>(kMaximumTimeseriesRows - 1) << " s";
+    throw InputError(message.str());
+  }
+}
+
+}  // namespace
+
+IntegratorSettings PassageIntegratorSettings(const Installation& installation, const PassageOptions& options) {
+  IntegratorSettings settings;
+  const SimulationControls& sim = installation.simulation;
+  settings.relative_tolerance = options.relative_tolerance.value_or(
+      sim.relative_tolerance > 0.0 ? sim.relative_tolerance : kDefaultRelativeTolerance);
+  settings.absolute_tolerance = options.absolute_tolerance.value_or(
+      sim.absolute_tolerance > 0.0 ? sim.absolute_tolerance : kDefaultAbsoluteTolerance);
+  settings.output_interval_s = options.output_interval_s > 0.0   ? options.output_interval_s
+                               : sim.output_interval_s > 0.0 ? sim.output_interval_s
+                                                             : 1e-3;
+  return settings;
+}
+
+CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
+                               const PassageOptions& options, const PassageTables& tables) {
+  const MassProperties grip = GripMassProperties(installation);
+  const MassProperties body2 = CarrierBody2MassProperties(installation, load_case);
+  CarrierModel model;
+  model.mass.grip_mass_kg = grip.mass_kg;
+  model.mass.I_G1_1 = grip.I_G;
+  model.mass.body2_mass_kg = body2.mass_kg;
+  model.mass.I_G2_2 = body2.I_G;
+  model.geometry = CarrierGeometryFrom(installation, body2.p_OG);
+  model.geometry.p_AG1_1 = grip.p_OG;
+
+  CarrierForceModel& f = model.forces;
+  f.grip_mass_kg = grip.mass_kg;
+  f.body2_mass_kg = body2.mass_kg;
+  const LinerParameters& liner = installation.liner;
+  f.restraints.torsion_stiffness_Nm_per_rad = liner.torsion_stiffness_Nm_per_rad;
+  f.restraints.torsion_damping_Nms_per_rad = liner.torsion_damping_Nms_per_rad;
+  f.restraints.rope_torsion_stiffness_Nm_per_rad = liner.rope_torsion_stiffness_Nm_per_rad;
+  f.restraints.rope_torsion_damping_Nms_per_rad = liner.rope_torsion_damping_Nms_per_rad;
+  f.restraints.swing_damping_Nms_per_rad = liner.swing_damping_Nms_per_rad;
+  if (tables.liner) f.liner.emplace(*tables.liner, "phi_rad", "M_Nm", tables.liner_name);
+  f.hold_down_insert = HoldDownInsertFrom(installation);
+  if (options.hold_down_ring_on && tables.hold_down) {
+    f.hold_down = HoldDownInsertCurve(*tables.hold_down, tables.hold_down_name, installation.hold_down_ring.lever_m);
+  }
+  f.guide_ring_cushion =
+      GuideRingCushionFrom(installation, CircularTubeDimensionsOf(installation.guide_ring.steel.ring_section,
+                                                               "guide_ring.steel.ring_section (the rubber cushion model)")
+                                          .outer_radius_m);
+  if (options.guide_ring_on && tables.guide_ring) f.guide_ring.emplace(*tables.guide_ring, tables.guide_ring_name);
+  return model;
+}
+
+namespace {
+
+// The instant and kind of the initial state.
+double InitialStateInstant_s(const Installation& installation, const BullWheelPath& path) {
+  if (installation.simulation.initial_state == SimulationControls::InitialState::kStart) return 0.0;
+  const double t = path.t_arrival_s();
+  if (t < 0.0) {
+    std::ostringstream message;
+    message << installation.source.string() << ": bull_wheel.straight_before = "
+            << installation.bull_wheel.straight_before_m
+            << " m: expected at least half the entry transition (bull_wheel.entry.transition_length / 2 = "
+            << 0.5 * installation.bull_wheel.entry_transition_length_m
+            << " m) for [simulation] initial_state = \"entry\", which holds phi0 where the transition begins";
+    throw InputError(message.str());
+  }
+  return t;
+}
+
+
+}  // namespace
+
+PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
+                                  const PassageTables& tables) {
+  const auto start = std::chrono::steady_clock::now();
+  CheckSpeed(options.speed_m_per_s);
+  const LoadCase& load_case = installation.FindLoadCase(options.load_case_id);
+  const CarrierModel model = BuildCarrierModel(installation, load_case, options, tables);
+  const BullWheelPath path(PathParametersFrom(installation, options.speed_m_per_s, options.lift_m));
+  const double phi0 = options.phi0_rad.value_or(load_case.phi0_rad);
+  const double beta0 = options.beta0_rad.value_or(0.0);
+  const double chi0 = options.chi0_rad.value_or(StaticChi_rad(model.geometry, phi0, beta0));
+  IntegratorSettings settings = PassageIntegratorSettings(installation, options);
+  settings.sudden_switch = installation.bull_wheel.entry_switch == BullWheelParameters::Switch::kPaper
+                               ? SuddenSwitch::kPaper
+                               : SuddenSwitch::kMomentum;
+  const double t_initial = InitialStateInstant_s(installation, path);
+  const int phases = options.entry_swing_phases.value_or(installation.simulation.entry_swing_phases);
+  if (phases < 0 || phases > SimulationControls::kMaxEntrySwingPhases) {
+    throw InputError("entry swing phases = " + std::to_string(phases) + ": expected 0 (off) .. " +
+                     std::to_string(SimulationControls::kMaxEntrySwingPhases));
+  }
+  const Eigen::Vector3d q0(phi0, beta0, chi0);
+  CheckTimeseriesRows(path.duration_s(), settings.output_interval_s, load_case.id, options.speed_m_per_s);
+
+  PassageSimulation simulation;
+  simulation.result = IntegratePassage(model, path, PassageStart{t_initial, q0, Eigen::Vector3d::Zero()}, settings);
+  simulation.summary = Summarize(simulation.result);
+  PassageSummary& summary = simulation.summary;
+  summary.table_excursions = TableExcursions(model, simulation.result, settings.output_interval_s);
+  summary.load_case_id = load_case.id;
+  summary.speed_m_per_s = options.speed_m_per_s;
+  summary.q0 = q0;
+  summary.t_initial_s = t_initial;
+  summary.initial_state =
+      installation.simulation.initial_state == SimulationControls::InitialState::kStart ? "start" : "entry";
+  summary.transition_length_m = path.parameters().transition_length_m;
+  summary.entry_switch = summary.transition_length_m > 0.0                 ? "transition"
+                         : settings.sudden_switch == SuddenSwitch::kPaper ? "paper"
+                                                                           : "momentum";
+  summary.rate_jumps = simulation.result.rate_jumps;
+  summary.t_entry_s = path.t_entry_s();
+  summary.t_exit_s = path.t_exit_s();
+  summary.duration_s = path.duration_s();
+  summary.relative_tolerance = settings.relative_tolerance;
+  summary.absolute_tolerance = settings.absolute_tolerance;
+  if (phases > 0) {
+    // Phase 0 is the passage above; phases 1 .. N-1 start from the free swing.
+    // A chair entering at (numerically) its rest angle does not swing: every
+    // phase is then the entry state itself.
+    const double phi_rest = StaticPoseOnStraightRope(installation, load_case).phi_rad;
+    constexpr double kNoSwing_rad = 1e-6;
+    FreeSwing swing;
+    if (std::abs(phi0 - phi_rest) > kNoSwing_rad) {
+      swing = FreeSwingOnTheStraight(model, path, q0, phases, settings);
+    } else {
+      swing.q.assign(static_cast<std::size_t>(phases), q0);
+      swing.q_dot.assign(static_cast<std::size_t>(phases), Eigen::Vector3d::Zero());
+    }
+    EntrySwingEnvelope envelope;
+    envelope.phases = phases;
+    envelope.phi_rest_rad = phi_rest;
+    envelope.amplitude_rad = std::abs(phi0 - phi_rest);
+    envelope.period_s = swing.period_s;
+    envelope.q_entry = swing.q;
+    envelope.q_dot_entry = swing.q_dot;
+    AddToEnvelope(&envelope, summary, 0);
+    // The further phases' peaks on a grid of at least kEnvelopeSampleInterval_s
+    // (docs/dynamics.md "Entry-swing envelope": within 1e-3 of the 1 ms peaks,
+    // far inside the envelope's own resolution of 360/N degrees of phase).
+    IntegratorSettings envelope_settings = settings;
+    envelope_settings.output_interval_s = std::max(settings.output_interval_s, kEnvelopeSampleInterval_s);
+    for (int k = 1; k < phases; ++k) {
+      // From the arrival on: the approach of phase k is the same free swing
+      // whose loads phase 0's phase 1 already holds (no ring, no liner).
+      const PassageResult result =
+          IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false},
+                           envelope_settings);
+      PassageSummary phase_summary = Summarize(result);
+      phase_summary.table_excursions = TableExcursions(model, result, envelope_settings.output_interval_s);
+      AddToEnvelope(&envelope, phase_summary, k);
+      summary.statistics.accepted_steps += result.statistics.accepted_steps;
+      summary.statistics.rhs_evaluations += result.statistics.rhs_evaluations;
+      summary.statistics.sample_evaluations += result.statistics.sample_evaluations;
+    }
+    summary.envelope = std::move(envelope);
+  }
+  summary.compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return simulation;
+}
+
+}  // namespace simchair

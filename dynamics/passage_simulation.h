@@ -1,0 +1,64 @@
+// One passage of one load case at one rope speed (paper "Results of the
+// Simulation Runs", Figs. 20-22): the carrier model of Eqs. 3-7 assembled
+// from the installation and the spring tables, integrated before, on and
+// after the bull wheel, and its summary (peaks, phases, table coverage; the
+// entry-swing envelope when asked for).
+//
+// Pure: tables already read in, a result out; no file, no plot, no global
+// state, thread-safe (the pipeline runs load cases x speeds on threads, the
+// benchmark times it). Reading the tables and writing the outputs is the
+// simulate stage's (stages/simulate_stage.h).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/installation.h"
+#include "core/spring_table.h"
+#include "dynamics/passage_integrator.h"
+#include "dynamics/passage_summary.h"
+
+namespace simchair {
+
+// What a passage is run with besides the installation: the load case, the
+// speed, the rings on or off and the overrides of the initial state and the
+// integrator (each defaulting to the installation's).
+struct PassageOptions {
+  int load_case_id = 0;
+  double speed_m_per_s = 0.0;
+  bool hold_down_ring_on = true, guide_ring_on = true;
+  std::optional<double> lift_m, phi0_rad, beta0_rad, chi0_rad;
+  std::optional<int> entry_swing_phases;                // default: [simulation] entry_swing_phases
+  double output_interval_s = 0.0;                       // 0: [simulation] output_interval, else 1 ms
+  std::optional<double> relative_tolerance, absolute_tolerance;  // default: [simulation], else the study's
+};
+
+// The spring tables of one passage, already read (the rings' only when
+// switched on), with the names errors give them.
+struct PassageTables {
+  std::optional<SpringTable> liner;       // phi_rad, M_Nm
+  std::optional<SpringTable> hold_down;   // phi_rad, M_Nm
+  std::optional<SpringTable> guide_ring;  // depth_m, F_h_N, F_v_N
+  std::string liner_name = "liner_moment.csv", hold_down_name = "hold_down_ring.csv",
+              guide_ring_name = "guide_ring_effective.csv";
+};
+
+struct PassageSimulation {
+  PassageResult result;
+  PassageSummary summary;
+};
+
+// The integrator's tolerances and sample interval: the options' overrides,
+// else [simulation]'s, else the defaults (passage_integrator.h; 1 ms).
+IntegratorSettings PassageIntegratorSettings(const Installation& installation, const PassageOptions& options);
+
+// Carrier model of a load case with the given tables (tests build tables by hand).
+CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
+                               const PassageOptions& options, const PassageTables& tables);
+
+// InputError for a speed outside the modelled range, an unknown load case, a
+// time series past kMaximumTimeseriesRows or an initial state the path cannot hold.
+PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
+                                  const PassageTables& tables);
+
+}  // namespace simchair

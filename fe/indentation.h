@@ -1,0 +1,57 @@
+// A rigid indenter pressed into a rubber cross-section, increment by
+// increment: the force-depth (and contact-width) curve of the hold-down
+// ring's insert (paper Figs. 7-9) and of the guide ring's cushion (Figs. 10,
+// 13, 14) from the 2-D large-strain contact model (rubber_contact_model.h).
+//
+// Pure: a problem in, a curve out; what to do with each converged state (the
+// stage writes a .vtu of it) is the caller's observer. How an installation's
+// insert and cushion become an IndentationSetup is the rubber stage's
+// (stages/rubber_stage.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/log.h"
+#include "fe/rubber_contact_model.h"
+
+namespace simchair {
+
+// One indentation model ready to run: the problem, how far and where.
+struct IndentationSetup {
+  std::string name;                      // "hold_down_insert", "guide_ring_cushion_offset_0"
+  RubberContactProblem problem;
+  double max_depth_m = 0.0;              // depth at s = 1
+  Eigen::Vector2d approach = Eigen::Vector2d(0.0, -1.0);  // unit, direction the indenter moves
+  double effective_length_m = 1.0;       // plane strain: force per metre times this
+  bool half_model = false;               // symmetric half: forces and width doubled
+};
+
+struct IndentationCurve {
+  std::vector<double> depth_m;
+  std::vector<Eigen::Vector2d> force_N;  // of the rubber on the indenter, whole part, model axes
+  std::vector<double> contact_width_m;   // chord of the contact zone across the approach
+  int newton_iterations = 0;
+  int cutbacks = 0;
+  int elements = 0;
+};
+
+// Called with each converged state: increment 0 (undeformed) .. increments,
+// its depth in m, and the model in that state.
+using IndentationObserver = std::function<void(int increment, double depth_m, const RubberContactModel& model)>;
+
+// Constructing the model checks its mesh and that the indenter starts clear
+// of the rubber (InputError); verbose logging turns on Newton's own log.
+RubberContactModel IndentationModel(const IndentationSetup& setup, const Log& log);
+
+// Runs the indentation to max depth in `increments` equal depth steps (each
+// cut back automatically). Throws SolverError naming the setup, the
+// increment and the depth reached when an increment fails.
+IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactModel& model, int increments,
+                                  const Log& log, const IndentationObserver& observer = {});
+IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
+                                const IndentationObserver& observer = {});
+
+}  // namespace simchair

@@ -1,0 +1,113 @@
+#include "stages/table_contract.h"
+
+#include <stdexcept>
+
+#include "dynamics/section_stress_history.h"
+
+namespace simchair {
+namespace {
+
+// The effective guide-ring characteristic (stages/combine_stage.h), after
+// its grid column.
+std::vector<std::string> EffectiveColumns(const std::string& grid_column) {
+  std::vector<std::string> c = {"depth_m", "F_res_N", "alpha_deg", "F_h_N", "F_v_N",
+                                "rubber_depth_m", "ring_u_r_m", "ring_u_z_m"};
+  if (!grid_column.empty()) c.insert(c.begin(), grid_column);
+  return c;
+}
+
+std::vector<std::string> K1Columns() {
+  std::vector<std::string> c = {"theta_deg", "k_rr_N_per_m", "k_rz_N_per_m", "k_zr_N_per_m", "k_zz_N_per_m"};
+  const char* rzt = "rzt";  // radial outward, vertical up, tangential (increasing theta)
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) c.push_back(std::string("k3_") + rzt[a] + rzt[b] + "_N_per_m");
+  return c;
+}
+
+}  // namespace
+
+std::filesystem::path TableContract::InRun(const std::filesystem::path& out_dir) const {
+  return out_dir / stage / file;
+}
+
+TableReadOptions TableContract::ReadOptions() const {
+  TableReadOptions options;
+  options.required_columns = required;
+  options.layout = layout;
+  options.minimum_rows = minimum_rows;
+  return options;
+}
+
+void TableContract::CheckWritten(const SpringTable& table) const {
+  const bool leading = table.columns.size() >= columns.size() &&
+                       std::equal(columns.begin(), columns.end(), table.columns.begin());
+  if (!leading || (!more_columns && table.columns.size() != columns.size()))
+    throw std::logic_error(file + ": written with other columns than its contract (stages/table_contract.h)");
+}
+
+const TableContract& GuideRingK1Contract() {
+  static const TableContract c{"guide_ring_k1.csv", "ring", K1Columns(),
+                               {"theta_deg", "k_rr_N_per_m", "k_rz_N_per_m", "k_zr_N_per_m", "k_zz_N_per_m"},
+                               TableLayout::kCurve};
+  return c;
+}
+
+const TableContract& HoldDownInsertContract() {
+  static const TableContract c{"hold_down_insert.csv", "rubber", {"depth_m", "force_N", "contact_width_m"},
+                               {"depth_m", "force_N"}, TableLayout::kCurve};
+  return c;
+}
+
+const TableContract& GuideRingCushionContract() {
+  static const TableContract c{"guide_ring_cushion.csv", "rubber",
+                               {"offset_m", "depth_m", "F_h_N", "F_v_N", "F_res_N", "alpha_deg", "contact_width_m"},
+                               {"offset_m", "depth_m", "F_h_N", "F_v_N", "F_res_N", "alpha_deg"},
+                               TableLayout::kGrid};
+  return c;
+}
+
+const TableContract& LinerMomentContract() {
+  static const TableContract c{"liner_moment.csv", "fit-liner", {"phi_rad", "M_Nm", "M_lo_Nm", "M_hi_Nm"},
+                               {"phi_rad", "M_Nm"}, TableLayout::kCurve};
+  return c;
+}
+
+const TableContract& GuideRingEffectiveContract() {
+  static const TableContract c{"guide_ring_effective.csv", "combine", EffectiveColumns(""),
+                               {"depth_m", "F_h_N", "F_v_N"}, TableLayout::kCurve};
+  return c;
+}
+
+const TableContract& GuideRingEffectiveGridContract() {
+  static const TableContract c{"guide_ring_effective_grid.csv", "combine", EffectiveColumns("position_deg"),
+                               {"position_deg", "depth_m", "F_h_N", "F_v_N"}, TableLayout::kGrid};
+  return c;
+}
+
+const TableContract& GuideRingEffectiveOffsetsContract() {
+  static const TableContract c{"guide_ring_effective_offsets.csv", "combine", EffectiveColumns("offset_m"),
+                               {"offset_m", "depth_m", "F_h_N", "F_v_N"}, TableLayout::kGrid};
+  return c;
+}
+
+const TableContract& HoldDownRingContract() {
+  static const TableContract c{"hold_down_ring.csv", "combine", {"phi_rad", "M_Nm", "depth_m", "force_N"},
+                               {"phi_rad", "M_Nm"}, TableLayout::kCurve};
+  return c;
+}
+
+const TableContract& SectionCyclesContract() {
+  static const TableContract c{kSectionCyclesFile, "simulate", {"point_index", "range_MPa", "mean_MPa", "count_cycles"},
+                               {"point_index", "range_MPa", "mean_MPa", "count_cycles"}, TableLayout::kFree,
+                               /*more_columns=*/false, /*minimum_rows=*/0};
+  return c;
+}
+
+const TableContract& PassageDamageContract() {
+  static const TableContract c{"passage_damage.csv", "fatigue", {"load_case_id", "speed_m_per_s", "damage_per_passage"},
+                               {"load_case_id", "speed_m_per_s", "damage_per_passage"}, TableLayout::kFree,
+                               /*more_columns=*/true, /*minimum_rows=*/0};
+  return c;
+}
+
+}  // namespace simchair

@@ -1,0 +1,52 @@
+// The tables stages hand each other: for each, its file name, the stage that
+// writes it (the folder under `simchair run --out`, the command that
+// rewrites it), its columns in order with the unit in each name, and its
+// layout (core/spring_table.h). The writer takes its columns from here and
+// the reader its required columns, so that the two cannot drift apart; the
+// file names in the pipeline and the commands come from here too.
+// docs/architecture.md "Stages and the tables between them" lists them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/spring_table.h"
+
+namespace simchair {
+
+struct TableContract {
+  std::string file;                  // "liner_moment.csv"
+  std::string stage;                 // "fit-liner": its folder in a run and `simchair fit-liner`
+  std::vector<std::string> columns;  // as written, in order; unit in the name
+  std::vector<std::string> required; // what its readers use of it
+  TableLayout layout = TableLayout::kCurve;
+  bool more_columns = false;         // the writer adds columns named by the installation (per stress point)
+  Eigen::Index minimum_rows = 2;     // 0: a passage without a cycle writes none
+
+  // out_dir / stage / file: where `simchair run --out out_dir` keeps it.
+  std::filesystem::path InRun(const std::filesystem::path& out_dir) const;
+  // TableReadOptions with the required columns and the layout.
+  TableReadOptions ReadOptions() const;
+  // A logic_error unless `table` has exactly these columns (a programming
+  // error in the writer, not bad input).
+  void CheckWritten(const SpringTable& table) const;
+};
+
+// `simchair ring`
+const TableContract& GuideRingK1Contract();             // guide_ring_k1.csv
+// `simchair rubber`
+const TableContract& HoldDownInsertContract();          // hold_down_insert.csv
+const TableContract& GuideRingCushionContract();        // guide_ring_cushion.csv
+// `simchair fit-liner`
+const TableContract& LinerMomentContract();             // liner_moment.csv
+// `simchair combine`
+const TableContract& GuideRingEffectiveContract();      // guide_ring_effective.csv
+const TableContract& GuideRingEffectiveGridContract();  // guide_ring_effective_grid.csv
+const TableContract& GuideRingEffectiveOffsetsContract();  // guide_ring_effective_offsets.csv (simulate's)
+const TableContract& HoldDownRingContract();            // hold_down_ring.csv
+// `simchair simulate` (per passage) and the fatigue stage of `simchair run`
+const TableContract& SectionCyclesContract();           // section_cycles.csv
+const TableContract& PassageDamageContract();           // fatigue/passage_damage.csv
+
+}  // namespace simchair
