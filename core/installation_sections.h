@@ -1,5 +1,7 @@
-// Internal to core: the readers of the installation file's sections
-// (core/installation_sections.cpp), used by core/installation.cpp's Read.
+// Internal to core: the readers of the installation file's sections, used by
+// core/installation.cpp's Read (in dependency order: carrier, rings, runs).
+// Each reader checks its own keys through the TableReader and fails with the
+// file, key and expected value.
 #pragma once
 
 #include <filesystem>
@@ -11,12 +13,9 @@
 
 namespace simchair::installation_toml {
 
-RubberMaterial ReadRubber(TableReader reader, const std::string& name);
-RubberModelControls ReadModelControls(std::optional<TableReader> reader, double thickness_m);
-void RefuseContactAngle(TableReader& reader, const std::string& placed_by);
+// The carrier and its path (installation_sections.cpp).
 void CheckAngle(TableReader& reader, const std::string& key, double value_deg, double lo, double hi);
 GripSectionParameters ReadGripSection(TableReader& t, Eigen::Vector3d* centre);
-FatigueParameters ReadFatigue(TableReader r, const Installation& inst);
 void ReadInstallationName(TableReader r, Installation* inst);
 void ReadRope(TableReader r, const std::string& file_name, Installation* inst);
 void ReadBullWheel(TableReader r, Installation* inst);
@@ -24,11 +23,20 @@ void ReadLiner(TableReader r, const std::filesystem::path& base, Installation* i
 void ReadGrip(TableReader r, const std::string& file_name, Installation* inst);
 void ReadHangerChair(TableReader r, Installation* inst);
 void ReadSeats(TableReader r, Installation* inst);
+
+// The rubbers and the rings (installation_ring_sections.cpp).
+RubberMaterial ReadRubber(TableReader reader, const std::string& name);
+RubberModelControls ReadModelControls(std::optional<TableReader> reader, double thickness_m);
+void RefuseContactAngle(TableReader& reader, const std::string& placed_by);
 void ReadRubbers(TableReader r, const toml::table& root, Installation* inst);
 RubberMaterial RubberNamed(TableReader& r, const std::string& key, const Installation& inst);
 void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation* inst);
 void ReadGuideRing(TableReader r, Installation* inst);
+
+// The simulation, the load cases and the fatigue assessment
+// (installation_case_sections.cpp).
 void ReadSimulation(TableReader& top, Installation* inst);
 void ReadLoadCases(TableReader& top, const std::string& file_name, Installation* inst);
+FatigueParameters ReadFatigue(TableReader r, const Installation& inst);
 
 }  // namespace simchair::installation_toml

@@ -1,0 +1,197 @@
+// The readers of the installation file's run sections: [simulation] (the
+// integrator's tolerances and initial state), [[load_cases]] (the paper's
+// Table 1, each total mass checked against its parts) and [fatigue] (S-N
+// curve, partial factors, load spectrum; read after the load cases, which the
+// spectrum names). Called by core/installation.cpp's Read last.
+#include "core/installation_sections.h"
+
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/units.h"
+
+namespace simchair::installation_toml {
+
+// [simulation] (optional; defaults from the tolerance study, docs/dynamics.md).
+void ReadSimulation(TableReader& top, Installation* inst) {
+  SimulationControls& sim = inst->simulation;
+  sim.relative_tolerance = 1e-7;  // tolerance study, docs/dynamics.md: joint moments to ~1e-7 of peak
+  sim.absolute_tolerance = 1e-10;
+  sim.output_interval_s = 1e-3;
+  if (auto r = top.OptionalSub("simulation")) {
+    sim.relative_tolerance = r->NumberOr("relative_tolerance", sim.relative_tolerance, Sign::kPositive);
+    sim.absolute_tolerance = r->NumberOr("absolute_tolerance", sim.absolute_tolerance, Sign::kPositive);
+    sim.output_interval_s = r->NumberOr("output_interval", sim.output_interval_s, Sign::kPositive);
+    if (r->Has("initial_state")) {
+      const std::string state = r->String("initial_state");
+      if (state == "entry") sim.initial_state = SimulationControls::InitialState::kEntry;
+      else if (state == "start") sim.initial_state = SimulationControls::InitialState::kStart;
+      else r->Fail("initial_state", "got \"" + state + "\", expected \"entry\" or \"start\"");
+    }
+    sim.entry_swing_phases =
+        r->IntegerOr("entry_swing_phases", 0, 0, SimulationControls::kMaxEntrySwingPhases);
+    r->Finish();
+  }
+}
+
+// [[load_cases]]: Table 1; each total mass checked against its parts.
+void ReadLoadCases(TableReader& top, const std::string& file_name, Installation* inst) {
+  const toml::array& cases = top.Array("load_cases");
+  if (cases.empty()) top.Fail("load_cases", "got an empty array, expected at least one [[load_cases]]");
+  std::set<int> ids;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = "load_cases[" + std::to_string(i) + "]";
+    if (!cases[i].is_table()) top.Fail(path, "got " + Describe(cases[i]) + ", expected a table");
+    TableReader r(*cases[i].as_table(), path, file_name);
+    LoadCase lc;
+    lc.id = r.Integer("id", 0, 1000000);
+    if (!ids.insert(lc.id).second) r.Fail("id", "got " + std::to_string(lc.id) + ", expected a unique id");
+    lc.description = r.String("description");
+    lc.total_mass_kg = r.Number("total_mass", Sign::kPositive);
+    const double phi0_deg = r.Number("phi0_deg");
+    CheckAngle(r, "phi0_deg", phi0_deg, -kMaximumPhi0_deg, kMaximumPhi0_deg);
+    lc.phi0_rad = phi0_deg * kDegree;
+    const toml::array& payload = r.Array("payload");
+    double mass_sum = inst->grip.mass_kg + inst->hanger_chair.mass_kg;
+    for (std::size_t j = 0; j < payload.size(); ++j) {
+      const std::string item_path = path + ".payload[" + std::to_string(j) + "]";
+      if (!payload[j].is_table()) r.Fail("payload[" + std::to_string(j) + "]",
+                                         "got " + Describe(payload[j]) + ", expected { mass = .., seat = .. } "
+                                         "or { mass = .., at = [x, y, z] }");
+      TableReader p(*payload[j].as_table(), item_path, file_name);
+      PayloadItem item;
+      item.mass_kg = p.Number("mass", Sign::kPositive);
+      if (p.Has("seat") == p.Has("at"))
+        p.Fail("seat", "expected exactly one of 'seat' (index into seats.lateral) and 'at' ([x, y, z] m from A)");
+      if (p.Has("seat")) {
+        const toml::node& node = p.Node("seat");
+        const auto seat = node.value_exact<int64_t>();
+        const int seats = static_cast<int>(inst->seats.lateral_m.size());
+        if (!seat || *seat < 0 || *seat >= seats)
+          p.Fail("seat", "got " + Describe(node) + ", expected a seat index 0.." + std::to_string(seats - 1) +
+                             " (seats.lateral has " + std::to_string(seats) + " seats)");
+        item.seat = static_cast<int>(*seat);
+        item.p_AP = {inst->seats.lateral_m[*item.seat], inst->seats.forward_m, inst->seats.height_m};
+      } else {
+        item.p_AP = p.Vector3("at");
+      }
+      p.Finish();
+      mass_sum += item.mass_kg;
+      lc.payload.push_back(item);
+    }
+    if (std::abs(mass_sum - lc.total_mass_kg) > 0.01)
+      r.Fail("total_mass", "load case " + std::to_string(lc.id) + " (" + lc.description + "): total_mass = " +
+                               Format(lc.total_mass_kg) + " kg but grip + hanger_chair + payload = " +
+                               Format(mass_sum) + " kg; expected equal within 0.01 kg");
+    r.Finish();
+    inst->load_cases.push_back(std::move(lc));
+  }
+}
+
+namespace {
+
+// [fatigue]'s S-N curve: either EN 1993-1-9's detail category (delta_sigma_c
+// with its slopes, knee and cut-off) or explicit points.
+void ReadSnCurve(TableReader& r, FatigueParameters* f) {
+  if (r.Has("delta_sigma_c") == r.Has("sn_points"))
+    r.Fail("delta_sigma_c", "expected exactly one of delta_sigma_c (Pa at 2e6 cycles, EN 1993-1-9 detail "
+                            "category) and sn_points ([[cycles, range_Pa], ...])");
+  if (r.Has("delta_sigma_c")) {
+    f->delta_sigma_C_Pa = r.Number("delta_sigma_c", Sign::kPositive);
+    f->m1 = r.NumberOr("m1", 3.0, Sign::kPositive);
+    f->m2 = r.NumberOr("m2", 5.0, Sign::kPositive);
+    f->knee_cycles = r.NumberOr("knee_cycles", 5e6, Sign::kPositive);
+    f->cutoff_cycles = r.NumberOr("cutoff_cycles", 1e8, Sign::kPositive);
+    if (!(f->knee_cycles >= 2e6))
+      r.Fail("knee_cycles", "got " + Format(f->knee_cycles) + ", expected at least 2e6 (EN 1993-1-9: 5e6)");
+    if (!(f->cutoff_cycles > f->knee_cycles))
+      r.Fail("cutoff_cycles", "got " + Format(f->cutoff_cycles) + ", expected more than knee_cycles = " +
+                                  Format(f->knee_cycles) + " (EN 1993-1-9: 1e8)");
+    return;
+  }
+  const toml::array& points = r.Array("sn_points");
+  if (points.size() < 2)
+    r.Fail("sn_points", "got " + std::to_string(points.size()) + " points, expected at least 2 [cycles, range_Pa]");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string key = "sn_points[" + std::to_string(i) + "]";
+    const toml::array* pair = points[i].as_array();
+    if (pair == nullptr || pair->size() != 2)
+      r.Fail(key, "got " + Describe(points[i]) + ", expected [cycles, range_Pa]");
+    const double n = r.CheckedNumber((*pair)[0], key + "[0]", Sign::kPositive);
+    const double range = r.CheckedNumber((*pair)[1], key + "[1]", Sign::kPositive);
+    if (i > 0 && !(n > f->sn_points.back().first && range < f->sn_points.back().second))
+      r.Fail(key, "got [" + Format(n) + ", " + Format(range) + "], expected more cycles and a smaller range "
+                  "than the point before (a falling S-N curve)");
+    f->sn_points.emplace_back(n, range);
+  }
+}
+
+// [fatigue].spectrum: { load_case, speed, share } items, each load case and
+// speed once, the shares summing to 1.
+std::vector<FatigueSpectrumEntry> ReadFatigueSpectrum(TableReader& r, const Installation& inst) {
+  std::vector<FatigueSpectrumEntry> entries;
+  const toml::array& spectrum = r.Array("spectrum");
+  if (spectrum.empty()) r.Fail("spectrum", "got an empty array, expected { load_case, speed, share } items");
+  double sum = 0.0;
+  for (std::size_t i = 0; i < spectrum.size(); ++i) {
+    const std::string path = "fatigue.spectrum[" + std::to_string(i) + "]";
+    if (!spectrum[i].is_table())
+      r.Fail("spectrum[" + std::to_string(i) + "]", "got " + Describe(spectrum[i]) +
+                                                    ", expected { load_case = id, speed = m/s, share = 0..1 }");
+    TableReader e(*spectrum[i].as_table(), path, r.file());
+    FatigueSpectrumEntry entry;
+    entry.load_case_id = e.Integer("load_case", 0, 1000000);
+    bool known = false;
+    std::string ids;
+    for (const LoadCase& lc : inst.load_cases) {
+      known = known || lc.id == entry.load_case_id;
+      ids += (ids.empty() ? "" : ", ") + std::to_string(lc.id);
+    }
+    if (!known) e.Fail("load_case", "got " + std::to_string(entry.load_case_id) + ", expected a load case id (" + ids + ")");
+    // Not checked against rope.speeds here: a sweep or `run --speeds` may
+    // simulate other speeds; `simchair run` skips the fatigue stage with a
+    // warning naming the entry when its passage was not simulated.
+    entry.speed_m_per_s = e.Number("speed", Sign::kPositive);
+    entry.share = e.Number("share", Sign::kNonNegative);
+    if (entry.share > 1.0) e.Fail("share", "got " + Format(entry.share) + ", expected a share of passages 0..1");
+    for (const FatigueSpectrumEntry& other : entries)
+      if (other.load_case_id == entry.load_case_id && other.speed_m_per_s == entry.speed_m_per_s)
+        e.Fail("load_case", "load case " + std::to_string(entry.load_case_id) + " at " + Format(entry.speed_m_per_s) +
+                                " m/s is in the spectrum twice; expected each load case and speed once");
+    e.Finish();
+    sum += entry.share;
+    entries.push_back(entry);
+  }
+  if (std::abs(sum - 1.0) > 1e-6)
+    r.Fail("spectrum", "the shares sum to " + Format(sum) + ", expected 1 (within 1e-6): every passage has one "
+                       "load case and speed");
+  return entries;
+}
+
+}  // namespace
+
+// [fatigue]: S-N curve, partial factors and the load spectrum (after the
+// load cases, which the spectrum names).
+FatigueParameters ReadFatigue(TableReader r, const Installation& inst) {
+  FatigueParameters f;
+  f.present = true;
+  f.where = r.file() + ": fatigue";
+  if (!inst.grip.section_aa.described)
+    r.Fail("spectrum", "a fatigue assessment needs the section: write grip.section_aa as a table "
+                       "([grip.section_aa] with centre and a designation or explicit properties)");
+  ReadSnCurve(r, &f);
+  f.partial_factor = r.NumberOr("partial_factor", 1.0, Sign::kPositive);
+  f.load_factor = r.NumberOr("load_factor", 1.0, Sign::kPositive);
+  f.passages_per_hour = r.Number("passages_per_hour", Sign::kPositive);
+  f.hours_per_year = r.Number("hours_per_year", Sign::kPositive);
+  if (f.hours_per_year > 8784.0)
+    r.Fail("hours_per_year", "got " + Format(f.hours_per_year) + ", expected at most 8784 (a leap year)");
+  f.design_life_years = r.NumberOr("design_life_years", 40.0, Sign::kPositive);
+  f.spectrum = ReadFatigueSpectrum(r, inst);
+  r.Finish();
+  return f;
+}
+
+}  // namespace simchair::installation_toml

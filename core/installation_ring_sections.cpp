@@ -1,0 +1,192 @@
+// The readers of the installation file's ring sections: [rubbers.*] (the
+// rubber materials), [hold_down_ring] and [guide_ring] with their steel,
+// cushion and rubber-model tables. The rings are placed on the wheel
+// (core/ring_placement.h) and their contact angles derived, so a file that
+// still gives one is refused. Called by core/installation.cpp's Read after
+// the carrier's sections (installation_sections.cpp), whose wrap angle the
+// hold-down ring's lead-in is checked against.
+#include "core/installation_sections.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/ring_placement.h"
+#include "core/units.h"
+
+namespace simchair::installation_toml {
+
+RubberMaterial ReadRubber(TableReader reader, const std::string& name) {
+  RubberMaterial rubber;
+  rubber.name = name;
+  const std::string model = reader.String("model");
+  if (model == "neo-hookean") {
+    rubber.model = RubberMaterial::Model::kNeoHookean;
+  } else if (model == "mooney-rivlin") {
+    rubber.model = RubberMaterial::Model::kMooneyRivlin;
+  } else {
+    reader.Fail("model", "got \"" + model + "\", expected \"neo-hookean\" or \"mooney-rivlin\"");
+  }
+  rubber.c10_Pa = reader.Number("c10", Sign::kPositive);
+  if (rubber.model == RubberMaterial::Model::kMooneyRivlin) {
+    rubber.c01_Pa = reader.Number("c01", Sign::kNonNegative);
+  }
+  rubber.bulk_modulus_Pa = reader.Number("bulk_modulus", Sign::kPositive);
+  if (rubber.bulk_modulus_Pa < 10.0 * rubber.ShearModulus_Pa())
+    reader.Fail("bulk_modulus", "got " + Format(rubber.bulk_modulus_Pa) +
+                                    " Pa, expected a nearly incompressible rubber: at least 10 x the shear "
+                                    "modulus 2 (c10 + c01) = " + Format(rubber.ShearModulus_Pa()) + " Pa");
+  reader.Finish();
+  return rubber;
+}
+
+RubberModelControls ReadModelControls(std::optional<TableReader> reader, double thickness_m) {
+  RubberModelControls controls;
+  // Defaults from the rubber mesh study (docs/rubber-model.md): 0.15 % on the
+  // insert force against a mesh twice as fine at the contact.
+  controls.element_size_m = thickness_m / 4.0;
+  controls.contact_element_size_m = thickness_m / 10.0;
+  controls.max_depth_fraction = 0.4;
+  controls.depth_increments = 10;
+  if (!reader) return controls;
+  controls.element_size_m = reader->NumberOr("element_size", controls.element_size_m, Sign::kPositive);
+  controls.contact_element_size_m =
+      reader->NumberOr("contact_element_size", controls.contact_element_size_m, Sign::kPositive);
+  controls.max_depth_fraction = reader->NumberOr("max_depth_fraction", controls.max_depth_fraction, Sign::kPositive);
+  if (controls.max_depth_fraction >= 0.9)
+    reader->Fail("max_depth_fraction", "got " + Format(controls.max_depth_fraction) +
+                                           ", expected a fraction of the rubber thickness below 0.9");
+  controls.depth_increments = reader->IntegerOr("depth_increments", controls.depth_increments, 2, 10000);
+  if (reader->Has("profile")) {
+    const toml::array& points = reader->Array("profile");
+    if (points.size() < 3) reader->Fail("profile", "got " + std::to_string(points.size()) +
+                                                       " points, expected a polygon of at least 3 [x, y] points (m)");
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const std::string key = "profile[" + std::to_string(i) + "]";
+      const toml::array* xy = points[i].as_array();
+      if (xy == nullptr || xy->size() != 2)
+        reader->Fail(key, "got " + Describe(points[i]) + ", expected a point [x, y] (m)");
+      controls.profile_m.emplace_back(reader->CheckedNumber((*xy)[0], key + "[0]", Sign::kAny),
+                                      reader->CheckedNumber((*xy)[1], key + "[1]", Sign::kAny));
+    }
+  }
+  reader->Finish();
+  return controls;
+}
+
+// The rings are placed by their position on the wheel (core/ring_placement.h);
+// the contact angles are derived from it, so a file must not give them too.
+void RefuseContactAngle(TableReader& reader, const std::string& placed_by) {
+  if (!reader.Has("contact_angle_deg")) return;
+  reader.Fail("contact_angle_deg", "no longer an input (value " + Describe(reader.Node("contact_angle_deg")) +
+                                       "): the ring is placed on the wheel by " + placed_by +
+                                       ", and its contact angle is derived from that (`simchair check` prints it)");
+}
+
+// [rubbers.*], by name.
+void ReadRubbers(TableReader r, const toml::table& root, Installation* inst) {
+  for (const auto& [key, node] : root["rubbers"].ref<toml::table>()) {
+    const std::string name(key.str());
+    inst->rubbers[name] = ReadRubber(r.Sub(name), name);
+  }
+  r.Finish();
+}
+
+// The [rubbers.*] table a ring's `key` names.
+RubberMaterial RubberNamed(TableReader& r, const std::string& key, const Installation& inst) {
+  const std::string name = r.String(key);
+  const auto it = inst.rubbers.find(name);
+  if (it == inst.rubbers.end()) {
+    std::string known;
+    for (const auto& [n, _] : inst.rubbers) known += (known.empty() ? "" : ", ") + n;
+    r.Fail(key, "got \"" + name + "\", expected the name of a [rubbers.*] table (" + known + ")");
+  }
+  return it->second;
+}
+
+// [hold_down_ring], placed on the wheel; its nominal contact angle derived (core/ring_placement.h).
+void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation* inst) {
+  HoldDownRingParameters& h = inst->hold_down_ring;
+  h.lever_m = r.Number("lever", Sign::kPositive);
+  RefuseContactAngle(r, "insert_radius, insert_height and insert_normal_deg (m from the wheel axis, m from the "
+                        "rope's plane, deg below the horizontal)");
+  h.insert_radius_m = r.Number("insert_radius", Sign::kPositive);
+  h.insert_height_m = r.Number("insert_height");
+  const double normal_deg = r.Number("insert_normal_deg");
+  CheckAngle(r, "insert_normal_deg", normal_deg, -90.0, 90.0);
+  h.insert_normal_rad = normal_deg * kDegree;
+  const double lead_in_deg = r.NumberOr("lead_in_angle_deg", 0.0, Sign::kNonNegative);
+  const double wrap_deg = inst->bull_wheel.wrap_angle_rad / kDegree;
+  if (lead_in_deg > 0.5 * wrap_deg)
+    r.Fail("lead_in_angle_deg", "got " + Format(lead_in_deg) + " deg, expected 0 .. half the wrap angle (" +
+                                    Format(0.5 * wrap_deg) + " deg) of wheel angle after the entry");
+  h.lead_in_angle_rad = lead_in_deg * kDegree;
+  h.head_radius_m = r.Number("head_radius", Sign::kPositive);
+  h.insert_thickness_m = r.Number("insert_thickness", Sign::kPositive);
+  h.insert_width_m = r.Number("insert_width", Sign::kPositive);
+  h.contact_length_m = r.Number("contact_length", Sign::kPositive);
+  h.friction = r.Number("friction", Sign::kNonNegative);
+  h.rubber = RubberNamed(r, "rubber", *inst);
+  h.model = ReadModelControls(r.OptionalSub("model"), h.insert_thickness_m);
+  r.Finish();
+  try {
+    h.contact_angle_rad = NominalHoldDownContactAngle_rad(*inst);
+  } catch (const InputError& e) {
+    throw InputError(file_name + ": " + e.what());
+  }
+}
+
+// [guide_ring], [guide_ring.steel], [guide_ring.cushion].
+void ReadGuideRing(TableReader r, Installation* inst) {
+  GuideRingParameters& g = inst->guide_ring;
+  g.contact_height_m = r.Number("contact_height", Sign::kNegative);
+  RefuseContactAngle(r, "guide_ring.steel.radius and guide_ring.steel.height (m from the wheel axis, m from the "
+                        "rope's plane)");
+  g.arm_radius_m = r.Number("arm_radius", Sign::kPositive);
+  g.friction = r.Number("friction", Sign::kNonNegative);
+  g.rubber = RubberNamed(r, "rubber", *inst);
+
+  TableReader s = r.Sub("steel");
+  GuideRingSteelParameters& steel = g.steel;
+  steel.radius_m = s.Number("radius", Sign::kPositive);
+  steel.height_m = s.Number("height");
+  steel.feet = s.Integer("feet", 3, 360);
+  steel.foot_length_m = s.Number("foot_length", Sign::kPositive);
+  steel.ring_section = s.String("ring_section");
+  steel.foot_section = s.String("foot_section");
+  steel.youngs_modulus_Pa = s.Number("youngs_modulus", Sign::kPositive);
+  steel.shear_modulus_Pa = s.Number("shear_modulus", Sign::kPositive);
+  steel.load_points = s.Integer("load_points", 2, 10000);
+  steel.elements_per_segment = s.IntegerOr("elements_per_segment", 24, 2, 100000);
+  steel.elements_per_foot = s.IntegerOr("elements_per_foot", 4, 1, 100000);
+  const std::string support = s.Has("foot_support") ? s.String("foot_support") : "clamped";
+  if (support == "clamped") steel.foot_support = GuideRingSteelParameters::FootSupport::kClamped;
+  else if (support == "pinned") steel.foot_support = GuideRingSteelParameters::FootSupport::kPinned;
+  else s.Fail("foot_support", "got \"" + support + "\", expected \"clamped\" or \"pinned\"");
+  s.Finish();
+
+  const double half_segment_deg = 180.0 / steel.feet;
+  const double position_deg = r.NumberOr("position_deg", half_segment_deg);
+  if (position_deg < 0.0 || position_deg > half_segment_deg)
+    r.Fail("position_deg", "got " + Format(position_deg) + " deg, expected a load position from a foot (0) to "
+                           "mid-segment (180/feet = " + Format(half_segment_deg) + " deg)");
+  g.position_rad = position_deg * kDegree;
+
+  TableReader c = r.Sub("cushion");
+  g.cushion_thickness_m = c.Number("thickness", Sign::kPositive);
+  g.cushion_contact_length_m = 2.0 * g.arm_radius_m;  // default: one arm diameter
+  if (c.Has("contact_length")) {
+    g.cushion_contact_length_m = c.Number("contact_length");
+    if (!(g.cushion_contact_length_m > 0.0))
+      c.Fail("contact_length", "got " + Format(g.cushion_contact_length_m) +
+                                   " m, expected a positive length in m along the ring (default 2 x arm_radius = " +
+                                   Format(2.0 * g.arm_radius_m) + " m)");
+  }
+  g.approach_offsets_m = c.Has("approach_offsets") ? c.Numbers("approach_offsets", Sign::kAny, 1)
+                                                   : std::vector<double>{-0.02, 0.0, 0.02};
+  g.model = ReadModelControls(c.OptionalSub("model"), g.cushion_thickness_m);
+  c.Finish();
+  r.Finish();
+}
+
+}  // namespace simchair::installation_toml
