@@ -5,124 +5,14 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "fe/rubber_contact_assembly.h"
 #include "fe/sparse_solvers.h"
 
 namespace simchair {
-namespace {
 
-T6Coordinates ElementCoordinates(const TriangleMesh6& mesh, const std::array<int, 6>& t) {
-  T6Coordinates X;
-  for (int a = 0; a < 6; ++a) X.row(a) = mesh.nodes_m[t[a]].transpose();
-  return X;
-}
-
-T6Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int, 6>& t) {
-  T6Vector ue;
-  for (int a = 0; a < 6; ++a) ue.segment<2>(2 * a) = u.segment<2>(2 * t[a]);
-  return ue;
-}
-
-// Assembles R(u, s) and (optionally) K over all DOFs; `map` sends a global DOF
-// to its row/column or -1 (dropped). Contact history is read from `points`.
-// With `pressures_Pa` (one per element) the elements are two-field (u, p)
-// (T6MixedInternalForce): the residual gets elements.size() more rows after
-// the n_rows displacement rows, mu r_p,e (in force units, so that the merit
-// function of the line search weighs them like forces), and K is the tangent
-// with the pressures condensed out element by element,
-//   K_uu + (K / V_e) g_e g_e^T,
-// whose g_e = dv_e/du are returned in *g for the step recovery
-// (IncrementSystem::ReducedResidual, RecoverStep).
-bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>& elements,
-              const std::vector<ContactPoint>& points, const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
-              double s, const std::vector<int>* map, Eigen::Index n_rows, const Eigen::VectorXd* pressures_Pa,
-              Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g = nullptr) {
-  Eigen::VectorXd full = Eigen::VectorXd::Zero(u.size());
-  std::vector<Eigen::Triplet<double>> triplets;
-  if (K) triplets.reserve(elements.size() * (pressures_Pa ? 169 : 144) + points.size() * 36);
-  auto index = [&](int global) { return map ? (*map)[global] : global; };
-  const Eigen::Index n_elements = static_cast<Eigen::Index>(elements.size());
-  Eigen::VectorXd pressure_rows(pressures_Pa ? n_elements : 0);
-  if (K && g) g->resize(elements.size());
-  const double mu = p.material.ShearModulus_Pa();
-  T6Vector fe;
-  T6Matrix Ke;
-  T6MixedTangent mixed;
-  for (size_t e = 0; e < elements.size(); ++e) {
-    const auto& t = p.mesh.triangles[e];
-    const T6Vector ue = ElementDisplacement(u, t);
-    if (pressures_Pa) {
-      const double p_e = (*pressures_Pa)(static_cast<Eigen::Index>(e));
-      const double V = elements[e].volume;
-      if (K) {
-        if (!T6MixedForceAndTangent(elements[e], p.material, ue, p_e, &mixed)) return false;
-        fe = mixed.f_u;
-        Ke = mixed.K_uu + (p.material.bulk_modulus_Pa / V) * mixed.g * mixed.g.transpose();
-        if (g) (*g)[e] = mixed.g;
-      } else {
-        if (!T6MixedInternalForce<double>(elements[e], p.material, ue, p_e, &fe, &mixed.volume)) return false;
-      }
-      pressure_rows(static_cast<Eigen::Index>(e)) =
-          mu * (mixed.volume - V - V * p_e / p.material.bulk_modulus_Pa);
-    } else if (K) {
-      if (!T6ForceAndTangent(elements[e], p.material, ue, &fe, &Ke)) return false;
-    } else {
-      if (!T6InternalForce<double>(elements[e], p.material, ue, &fe)) return false;
-    }
-    for (int a = 0; a < 6; ++a) {
-      full.segment<2>(2 * t[a]) += fe.segment<2>(2 * a);
-      if (!K) continue;
-      for (int i = 0; i < 2; ++i) {
-        const int row = index(2 * t[a] + i);
-        if (row < 0) continue;
-        for (int b = 0; b < 6; ++b)
-          for (int j = 0; j < 2; ++j) {
-            const int col = index(2 * t[b] + j);
-            if (col >= 0) triplets.emplace_back(row, col, Ke(2 * a + i, 2 * b + j));
-          }
-      }
-    }
-  }
-  if (p.indenter) {
-    Eigen::Matrix<double, 6, 1> rc;
-    Eigen::Matrix<double, 6, 6> Kc;
-    for (const auto& cp : points) {
-      Eigen::Matrix<double, 3, 2> x_edge;
-      for (int i = 0; i < 3; ++i)
-        x_edge.row(i) = (p.mesh.nodes_m[cp.nodes[i]] + u.segment<2>(2 * cp.nodes[i])).transpose();
-      ContactPointResidualAndTangent(cp, p.indenter->indenter, centre, p.indenter->contact, x_edge, &rc,
-                                     K ? &Kc : nullptr, nullptr);
-      for (int i = 0; i < 3; ++i) {
-        full.segment<2>(2 * cp.nodes[i]) += rc.segment<2>(2 * i);
-        if (!K) continue;
-        for (int a = 0; a < 2; ++a) {
-          const int row = index(2 * cp.nodes[i] + a);
-          if (row < 0) continue;
-          for (int j = 0; j < 3; ++j)
-            for (int b = 0; b < 2; ++b) {
-              const int col = index(2 * cp.nodes[j] + b);
-              if (col >= 0) triplets.emplace_back(row, col, Kc(2 * i + a, 2 * j + b));
-            }
-        }
-      }
-    }
-  }
-  if (p.external_force.size() == full.size()) full -= s * p.external_force;
-  r->resize(n_rows + pressure_rows.size());
-  if (map) {
-    for (Eigen::Index k = 0; k < full.size(); ++k)
-      if ((*map)[k] >= 0) (*r)((*map)[k]) = full(k);
-  } else {
-    r->head(full.size()) = full;
-  }
-  r->tail(pressure_rows.size()) = pressure_rows;
-  if (K) {
-    K->resize(n_rows, n_rows);
-    K->setFromTriplets(triplets.begin(), triplets.end());
-  }
-  return true;
-}
-
-}  // namespace
+using rubber_contact::Assemble;
+using rubber_contact::ElementCoordinates;
+using rubber_contact::ForEachContactState;
 
 // The equilibrium of one load factor: x = [free displacements; q_e = p_e / mu]
 // for the two-field elements, or the free displacements alone.
@@ -323,8 +213,7 @@ Eigen::VectorXd RubberContactModel::TangentPredictor(double s) const {
   return x;
 }
 
-bool RubberContactModel::SolveAt(double s, IncrementReport* report, const Log& log) {
-  IncrementSystem system(*this, s);
+Eigen::VectorXd RubberContactModel::Predict(IncrementSystem& system, double s) const {
   Eigen::VectorXd x = system.State();
   const Eigen::Index n_free = static_cast<Eigen::Index>(free_dofs_.size());
   if (has_previous_ && load_factor_ > previous_load_factor_) {
@@ -340,64 +229,66 @@ bool RubberContactModel::SolveAt(double s, IncrementReport* report, const Log& l
   } else {
     x.head(n_free) += TangentPredictor(s);
   }
-  {
-    // Keep the predictor only if it gives an admissible state; else halve it.
-    Eigen::VectorXd r;
-    Eigen::VectorXd x0 = system.State();
-    Eigen::VectorXd dx = x - x0;
-    for (int k = 0; k < 8 && !system.Evaluate(x, &r, nullptr); ++k) {
-      dx *= 0.5;
-      x = x0 + dx;
-    }
+  // Keep the predictor only if it gives an admissible state; else halve it.
+  Eigen::VectorXd r;
+  const Eigen::VectorXd x0 = system.State();
+  Eigen::VectorXd dx = x - x0;
+  for (int k = 0; k < 8 && !system.Evaluate(x, &r, nullptr); ++k) {
+    dx *= 0.5;
+    x = x0 + dx;
   }
-  const std::vector<ContactPoint> saved = contact_points_;
+  return x;
+}
+
+double RubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector2d& centre) const {
+  double max_penetration = 0.0;
+  ForEachContactState(problem_, contact_points_, u, centre,
+                      [&](const ContactPoint&, const Eigen::Vector2d&, const ContactPointState& st) {
+                        if (st.pressure_Pa > 0.0) max_penetration = std::max(max_penetration, -st.gap_m);
+                      });
+  return max_penetration;
+}
+
+bool RubberContactModel::SolveAugmented(IncrementSystem& system, double s, Eigen::VectorXd* x,
+                                        IncrementReport* report, const Log& log) {
   const int max_aug = problem_.indenter ? problem_.indenter->max_augmentations : 0;
   Eigen::VectorXd x_converged;
   std::vector<ContactPoint> points_converged;
   for (int aug = 0; aug <= max_aug; ++aug) {
-    const NewtonReport nr = SolveNewton(system, &x, problem_.newton, log);
+    const NewtonReport nr = SolveNewton(system, x, problem_.newton, log);
     report->newton_iterations += nr.iterations;
     if (!nr.converged && aug > 0) {
       // An augmentation is a refinement of an already converged penalty
       // solution: if it fails, keep the last converged one.
       if (problem_.newton.verbose) log.Verbose("    augmentation " + std::to_string(aug) + " failed; keeping the last");
-      x = x_converged;
+      *x = x_converged;
       contact_points_ = points_converged;
-      break;
+      return true;
     }
     report->last_residual_norms = nr.residual_norms;
     if (!nr.converged) {
       if (problem_.newton.verbose) log.Verbose("    increment to s = " + std::to_string(s) + " failed: " + nr.failure);
-      contact_points_ = saved;
       return false;
     }
     report->augmentations = aug;
-    if (!problem_.indenter) break;
-    x_converged = x;
+    if (!problem_.indenter) return true;
+    x_converged = *x;
     points_converged = contact_points_;
     // Augmented Lagrangian (Uzawa) update: lambda <- p; stop once the
     // penetration of every active point is below the tolerance.
-    double max_penetration = 0.0;
     const Eigen::Vector2d c = CentreAt(s);
     Eigen::VectorXd u_full = system.full();
-    for (size_t i = 0; i < free_dofs_.size(); ++i) u_full(free_dofs_[i]) = x(i);
-    for (auto& cp : contact_points_) {
-      Eigen::Vector2d xp = Eigen::Vector2d::Zero();
-      for (int i = 0; i < 3; ++i) xp += cp.N[i] * (problem_.mesh.nodes_m[cp.nodes[i]] + u_full.segment<2>(2 * cp.nodes[i]));
-      ContactPointState st;
-      ContactTraction<double>(cp, problem_.indenter->indenter, c, problem_.indenter->contact, xp, &st);
-      if (st.pressure_Pa > 0.0) max_penetration = std::max(max_penetration, -st.gap_m);
-    }
-    if (max_penetration <= problem_.indenter->penetration_tolerance_m || aug == max_aug) break;
-    for (auto& cp : contact_points_) {
-      Eigen::Vector2d xp = Eigen::Vector2d::Zero();
-      for (int i = 0; i < 3; ++i) xp += cp.N[i] * (problem_.mesh.nodes_m[cp.nodes[i]] + u_full.segment<2>(2 * cp.nodes[i]));
-      ContactPointState st;
-      ContactTraction<double>(cp, problem_.indenter->indenter, c, problem_.indenter->contact, xp, &st);
-      cp.multiplier_Pa = st.pressure_Pa;
-    }
+    for (size_t i = 0; i < free_dofs_.size(); ++i) u_full(free_dofs_[i]) = (*x)(i);
+    if (MaxPenetration_m(u_full, c) <= problem_.indenter->penetration_tolerance_m || aug == max_aug) return true;
+    ForEachContactState(problem_, contact_points_, u_full, c,
+                        [](ContactPoint& cp, const Eigen::Vector2d&, const ContactPointState& st) {
+                          cp.multiplier_Pa = st.pressure_Pa;
+                        });
   }
-  // Commit: displacement and the contact history of the converged state.
+  return true;
+}
+
+void RubberContactModel::Commit(double s, const Eigen::VectorXd& x) {
   previous_u_ = u_;
   previous_pressures_Pa_ = pressures_Pa_;
   previous_load_factor_ = load_factor_;
@@ -407,18 +298,27 @@ bool RubberContactModel::SolveAt(double s, IncrementReport* report, const Log& l
   for (const auto& [dof, value] : problem_.prescribed) u_(dof) = s * value;
   if (problem_.indenter) {
     const Eigen::Vector2d c = CentreAt(s);
-    for (auto& cp : contact_points_) {
-      Eigen::Vector2d xp = Eigen::Vector2d::Zero();
-      for (int i = 0; i < 3; ++i) xp += cp.N[i] * (problem_.mesh.nodes_m[cp.nodes[i]] + u_.segment<2>(2 * cp.nodes[i]));
-      ContactPointState st;
-      ContactTraction<double>(cp, problem_.indenter->indenter, c, problem_.indenter->contact, xp, &st);
-      cp.tangential_traction_Pa = st.tangential_traction_Pa;
-      cp.slipping = st.slipping;
-      cp.position_m = xp;
-      cp.indenter_centre_m = c;
-    }
+    ForEachContactState(problem_, contact_points_, u_, c,
+                        [&](ContactPoint& cp, const Eigen::Vector2d& xp, const ContactPointState& st) {
+                          cp.tangential_traction_Pa = st.tangential_traction_Pa;
+                          cp.slipping = st.slipping;
+                          cp.position_m = xp;
+                          cp.indenter_centre_m = c;
+                        });
   }
   load_factor_ = s;
+}
+
+bool RubberContactModel::SolveAt(double s, IncrementReport* report, const Log& log) {
+  IncrementSystem system(*this, s);
+  Eigen::VectorXd x = Predict(system, s);
+  const std::vector<ContactPoint> saved = contact_points_;
+  if (!SolveAugmented(system, s, &x, report, log)) {
+    contact_points_ = saved;
+    return false;
+  }
+  // Displacement and the contact history of the converged state.
+  Commit(s, x);
   return true;
 }
 
@@ -444,79 +344,6 @@ IncrementReport RubberContactModel::AdvanceTo(double target, const Log& log) {
   }
   report.load_factor = load_factor_;
   return report;
-}
-
-Eigen::Vector2d RubberContactModel::IndenterForce_N() const {
-  Eigen::Vector2d f = Eigen::Vector2d::Zero();
-  const auto states = ContactStates();
-  for (size_t i = 0; i < states.size(); ++i) f -= contact_points_[i].weight * states[i].traction_Pa;
-  return f;
-}
-
-std::vector<ContactPointState> RubberContactModel::ContactStates() const {
-  std::vector<ContactPointState> states(contact_points_.size());
-  if (!problem_.indenter) return states;
-  const Eigen::Vector2d c = IndenterCentre();
-  for (size_t k = 0; k < contact_points_.size(); ++k) {
-    const auto& cp = contact_points_[k];
-    Eigen::Vector2d xp = Eigen::Vector2d::Zero();
-    for (int i = 0; i < 3; ++i) xp += cp.N[i] * (problem_.mesh.nodes_m[cp.nodes[i]] + u_.segment<2>(2 * cp.nodes[i]));
-    // The committed history equals this state, so evaluate with the state
-    // before the commit: the traction follows from multiplier and gap; the
-    // tangential part was committed as tau_n.
-    ContactPoint frozen = cp;
-    ContactTraction<double>(frozen, problem_.indenter->indenter, c, problem_.indenter->contact, xp, &states[k]);
-    states[k].slipping = cp.slipping;  // from the increment that produced this state
-  }
-  return states;
-}
-
-Eigen::VectorXd RubberContactModel::ReactionForces() const {
-  Eigen::VectorXd r;
-  EvaluateFull(u_, load_factor_, &r, nullptr);
-  return r;
-}
-
-double RubberContactModel::ReferenceVolume() const {
-  double v = 0.0;
-  for (const auto& e : elements_) v += e.volume;
-  return v;
-}
-
-double RubberContactModel::Volume() const {
-  double v = 0.0;
-  for (size_t e = 0; e < elements_.size(); ++e) v += elements_[e].volume * T6Stresses(elements_[e], problem_.material, ElementDisplacement(u_, problem_.mesh.triangles[e])).dilatation;
-  return v;
-}
-
-VtkUnstructuredGrid RubberContactModel::DeformedGrid() const {
-  const auto& mesh = problem_.mesh;
-  VtkUnstructuredGrid g;
-  const Eigen::Index n = static_cast<Eigen::Index>(mesh.nodes_m.size());
-  g.points.resize(n, 3);
-  VtkField disp{"displacement_m", Eigen::MatrixXd::Zero(n, 3)};
-  for (Eigen::Index k = 0; k < n; ++k) {
-    g.points.row(k) << mesh.nodes_m[k].x() + u_(2 * k), mesh.nodes_m[k].y() + u_(2 * k + 1), 0.0;
-    disp.values.row(k) << u_(2 * k), u_(2 * k + 1), 0.0;
-  }
-  const Eigen::Index m = static_cast<Eigen::Index>(mesh.triangles.size());
-  VtkField vm{"von_Mises_Pa", Eigen::MatrixXd::Zero(m, 1)}, pr{"pressure_Pa", Eigen::MatrixXd::Zero(m, 1)};
-  for (Eigen::Index e = 0; e < m; ++e) {
-    const auto& t = mesh.triangles[e];
-    g.cells.emplace_back(t.begin(), t.end());
-    g.cell_types.push_back(VtkCellType::kQuadraticTriangle);
-    const T6StressResult sr = T6Stresses(elements_[e], problem_.material, ElementDisplacement(u_, t));
-    vm.values(e, 0) = sr.von_mises_Pa;
-    pr.values(e, 0) = sr.pressure_Pa;
-  }
-  // The deformed points stay Float64; the fields are for colouring and
-  // warping a picture (the curves' numbers are in the CSV tables), so single
-  // precision: a full reference run stays under 30 MB (issue 15).
-  for (VtkField* f : {&disp, &vm, &pr}) f->precision = VtkPrecision::kFloat32;
-  g.point_data.push_back(std::move(disp));
-  g.cell_data.push_back(std::move(vm));
-  g.cell_data.push_back(std::move(pr));
-  return g;
 }
 
 }  // namespace simchair

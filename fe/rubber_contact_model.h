@@ -94,7 +94,16 @@ class RubberContactModel {
 
  private:
   class IncrementSystem;
+  // One increment to load factor s: predictor, Newton with augmentations,
+  // commit. False (state unchanged): Newton did not converge.
   bool SolveAt(double s, IncrementReport* report, const Log& log);
+  Eigen::VectorXd Predict(IncrementSystem& system, double s) const;
+  // False: the first Newton solve failed (contact history may be changed).
+  bool SolveAugmented(IncrementSystem& system, double s, Eigen::VectorXd* x, IncrementReport* report,
+                      const Log& log);
+  // Largest penetration of the points in contact at displacement u.
+  double MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector2d& centre) const;
+  void Commit(double s, const Eigen::VectorXd& x);
   Eigen::VectorXd TangentPredictor(double s) const;
   Eigen::Vector2d CentreAt(double s) const;
 

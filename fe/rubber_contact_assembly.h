@@ -1,0 +1,61 @@
+// Internal to fe: the global residual R(u, s) and tangent K of the rubber
+// contact model (rubber_contact_model.h): the T6 elements' internal forces,
+// the indenter's contact points, the external forces s f; and the contact
+// points' current positions and tractions for the augmentation and the
+// output. The paper's 2-D FE model of the hold-down insert (Fig. 8) and the
+// guide-ring cushion (Fig. 14).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <array>
+#include <vector>
+
+#include "fe/frictional_contact.h"
+#include "fe/large_strain_element.h"
+#include "fe/rubber_contact_model.h"
+
+namespace simchair::rubber_contact {
+
+T6Coordinates ElementCoordinates(const TriangleMesh6& mesh, const std::array<int, 6>& t);
+T6Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int, 6>& t);
+
+// Assembles R(u, s) and (optionally) K over all DOFs; `map` sends a global DOF
+// to its row/column or -1 (dropped). Contact history is read from `points`.
+// With `pressures_Pa` (one per element) the elements are two-field (u, p)
+// (T6MixedInternalForce): the residual gets elements.size() more rows after
+// the n_rows displacement rows, mu r_p,e (in force units, so that the merit
+// function of the line search weighs them like forces), and K is the tangent
+// with the pressures condensed out element by element,
+//   K_uu + (K / V_e) g_e g_e^T,
+// whose g_e = dv_e/du are returned in *g for the step recovery
+// (RubberContactModel::IncrementSystem's ReducedResidual and RecoverStep).
+// False: an element is inverted.
+bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>& elements,
+              const std::vector<ContactPoint>& points, const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
+              double s, const std::vector<int>* map, Eigen::Index n_rows, const Eigen::VectorXd* pressures_Pa,
+              Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g = nullptr);
+
+// x_p = sum_i N_i (X_i + u_i): where a contact point is at displacement u.
+inline Eigen::Vector2d ContactPointPosition(const TriangleMesh6& mesh, const ContactPoint& cp,
+                                            const Eigen::VectorXd& u) {
+  Eigen::Vector2d xp = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 3; ++i) xp += cp.N[i] * (mesh.nodes_m[cp.nodes[i]] + u.segment<2>(2 * cp.nodes[i]));
+  return xp;
+}
+
+// Calls f(cp, x_p, state) for every contact point in order, with its
+// position at displacement u and its traction state against the indenter at
+// `centre` (the history of cp as it is before f sees it). p.indenter must be set.
+template <typename Points, typename F>
+void ForEachContactState(const RubberContactProblem& p, Points& points, const Eigen::VectorXd& u,
+                         const Eigen::Vector2d& centre, F&& f) {
+  for (auto& cp : points) {
+    const Eigen::Vector2d xp = ContactPointPosition(p.mesh, cp, u);
+    ContactPointState state;
+    ContactTraction<double>(cp, p.indenter->indenter, centre, p.indenter->contact, xp, &state);
+    f(cp, xp, state);
+  }
+}
+
+}  // namespace simchair::rubber_contact

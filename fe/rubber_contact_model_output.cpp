@@ -1,0 +1,89 @@
+// The output of RubberContactModel's converged state (rubber_contact_model.h):
+// the indenter's force and the contact points' tractions, the reactions, the
+// volumes, and the deformed grid for ParaView.
+#include "fe/rubber_contact_model.h"
+
+#include <cstddef>
+#include <utility>
+
+#include "fe/rubber_contact_assembly.h"
+
+namespace simchair {
+
+using rubber_contact::ElementDisplacement;
+using rubber_contact::ForEachContactState;
+
+Eigen::Vector2d RubberContactModel::IndenterForce_N() const {
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  const auto states = ContactStates();
+  for (size_t i = 0; i < states.size(); ++i) f -= contact_points_[i].weight * states[i].traction_Pa;
+  return f;
+}
+
+std::vector<ContactPointState> RubberContactModel::ContactStates() const {
+  std::vector<ContactPointState> states(contact_points_.size());
+  if (!problem_.indenter) return states;
+  // The traction follows from multiplier and gap; `slipping` is the one of
+  // the increment that produced this state (committed with it).
+  std::size_t k = 0;
+  ForEachContactState(problem_, contact_points_, u_, IndenterCentre(),
+                      [&](const ContactPoint& cp, const Eigen::Vector2d&, const ContactPointState& st) {
+                        states[k] = st;
+                        states[k].slipping = cp.slipping;
+                        ++k;
+                      });
+  return states;
+}
+
+Eigen::VectorXd RubberContactModel::ReactionForces() const {
+  Eigen::VectorXd r;
+  EvaluateFull(u_, load_factor_, &r, nullptr);
+  return r;
+}
+
+double RubberContactModel::ReferenceVolume() const {
+  double v = 0.0;
+  for (const auto& e : elements_) v += e.volume;
+  return v;
+}
+
+double RubberContactModel::Volume() const {
+  double v = 0.0;
+  for (size_t e = 0; e < elements_.size(); ++e) {
+    const T6Vector ue = ElementDisplacement(u_, problem_.mesh.triangles[e]);
+    v += elements_[e].volume * T6Stresses(elements_[e], problem_.material, ue).dilatation;
+  }
+  return v;
+}
+
+VtkUnstructuredGrid RubberContactModel::DeformedGrid() const {
+  const auto& mesh = problem_.mesh;
+  VtkUnstructuredGrid g;
+  const Eigen::Index n = static_cast<Eigen::Index>(mesh.nodes_m.size());
+  g.points.resize(n, 3);
+  VtkField disp{"displacement_m", Eigen::MatrixXd::Zero(n, 3)};
+  for (Eigen::Index k = 0; k < n; ++k) {
+    g.points.row(k) << mesh.nodes_m[k].x() + u_(2 * k), mesh.nodes_m[k].y() + u_(2 * k + 1), 0.0;
+    disp.values.row(k) << u_(2 * k), u_(2 * k + 1), 0.0;
+  }
+  const Eigen::Index m = static_cast<Eigen::Index>(mesh.triangles.size());
+  VtkField vm{"von_Mises_Pa", Eigen::MatrixXd::Zero(m, 1)}, pr{"pressure_Pa", Eigen::MatrixXd::Zero(m, 1)};
+  for (Eigen::Index e = 0; e < m; ++e) {
+    const auto& t = mesh.triangles[e];
+    g.cells.emplace_back(t.begin(), t.end());
+    g.cell_types.push_back(VtkCellType::kQuadraticTriangle);
+    const T6StressResult sr = T6Stresses(elements_[e], problem_.material, ElementDisplacement(u_, t));
+    vm.values(e, 0) = sr.von_mises_Pa;
+    pr.values(e, 0) = sr.pressure_Pa;
+  }
+  // The deformed points stay Float64; the fields are for colouring and
+  // warping a picture (the curves' numbers are in the CSV tables), so single
+  // precision: a full reference run stays under 30 MB (issue 15).
+  for (VtkField* f : {&disp, &vm, &pr}) f->precision = VtkPrecision::kFloat32;
+  g.point_data.push_back(std::move(disp));
+  g.cell_data.push_back(std::move(vm));
+  g.cell_data.push_back(std::move(pr));
+  return g;
+}
+
+}  // namespace simchair
