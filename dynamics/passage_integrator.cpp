@@ -8,115 +8,27 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "dynamics/passage_segment_ode.h"
 
 namespace simchair {
 
-namespace {
-
+using passage::AllFinite;
+using passage::CheckSettings;
+using passage::CheckTablesCover;
+using passage::ContactFromEvents;
+using passage::ContactSwitch;
+using passage::DenseStepper;
+using passage::EarliestContactSwitch;
+using passage::EvaluateEvents;
+using passage::EventValues;
+using passage::MakeDenseStepper;
+using passage::Positions;
+using passage::Rates;
+using passage::ReversedSegmentOde;
+using passage::SegmentOde;
+using passage::State;
+using passage::StateAt;
 namespace odeint = boost::numeric::odeint;
-using State = std::array<double, 6>;
-
-Eigen::Vector3d Positions(const State& x) { return Eigen::Vector3d(x[0], x[1], x[2]); }
-Eigen::Vector3d Rates(const State& x) { return Eigen::Vector3d(x[3], x[4], x[5]); }
-
-bool AllFinite(const State& x) {
-  for (double v : x)
-    if (!std::isfinite(v)) return false;
-  return true;
-}
-
-// The right-hand side on one segment with the contacts frozen; copied by the
-// stepper, so it holds pointers.
-struct SegmentOde {
-  const CarrierModel* model;
-  const BullWheelPath* path;
-  const PathSegment* segment;
-  ContactState contact;
-  long* evaluations;
-
-  void operator()(const State& x, State& dxdt, double t) const {
-    ++*evaluations;
-    const AccompanyingFrameState frame = path->StateAt(*segment, t);
-    const CarrierEvaluation e = EvaluateCarrier(*model, frame, contact, Positions(x), Rates(x));
-    for (int i = 0; i < 3; ++i) {
-      dxdt[i] = x[3 + i];
-      dxdt[3 + i] = e.q_ddot(i);
-    }
-  }
-};
-
-// Event functions, positive in contact; only rings that exist on this segment.
-struct EventValues {
-  double hold_down = -1.0;
-  double guide_ring = -1.0;
-};
-
-EventValues EvaluateEvents(const CarrierModel& model, const BullWheelPath& path, const PathSegment& segment,
-                           const State& x, double t) {
-  EventValues g;
-  if (segment.phase != PassagePhase::kBullWheel) return g;
-  if (!model.forces.hold_down && !model.forces.guide_ring) return g;
-  const AccompanyingFrameState frame = path.StateAt(segment, t);
-  const CarrierConfiguration<double> c = CarrierConfigurationAt(model.geometry, Positions(x));
-  if (model.forces.hold_down) g.hold_down = HoldDownDepth_m(model.forces, frame, c.p_AH_0);
-  if (model.forces.guide_ring) g.guide_ring = GuideRingDepth_m(model.forces, frame, c.p_AP_0);
-  return g;
-}
-
-ContactState ContactFromEvents(const EventValues& g) { return {g.hold_down > 0.0, g.guide_ring > 0.0}; }
-
-// The motion must stay inside the tables it uses (unless their policy extends them).
-void CheckTablesCover(const CarrierModel& model, const BullWheelPath& path, const PathSegment& segment,
-                      const ContactState& contact, const State& x, double t) {
-  if (segment.phase != PassagePhase::kBullWheel) return;
-  const CarrierForceModel& f = model.forces;
-  if (f.liner) f.liner->CheckCovers(x[0], "phi_rad", t);
-  if (!(contact.hold_down && f.hold_down) && !(contact.guide_ring && f.guide_ring)) return;
-  const AccompanyingFrameState frame = path.StateAt(segment, t);
-  const CarrierConfiguration<double> c = CarrierConfigurationAt(model.geometry, Positions(x));
-  if (contact.hold_down && f.hold_down) {
-    f.hold_down->CheckCovers(HoldDownDepth_m(f, frame, c.p_AH_0), "depth_m", t);
-  }
-  if (contact.guide_ring && f.guide_ring) {
-    const GuideRingContact g = GuideRingCushionContact(f.guide_ring_cushion, c.p_AP_0, frame);
-    f.guide_ring->CheckCovers(g.offset_m, g.depth_m, t);
-  }
-}
-
-template <typename Dense>
-State StateAt(const Dense& dense, double t) {
-  State x;
-  dense.calc_state(t, x);
-  return x;
-}
-
-// Illinois (modified regula falsi) on the dense output for the root of one
-// event function in [t_lo, t_hi], g(t_lo) and g(t_hi) of opposite sign.
-// Returns the bracket end on the new side.
-template <typename Dense, typename G>
-double LocateEvent(const Dense& dense, const G& g_of_state, double t_lo, double g_lo, double t_hi, double g_hi) {
-  int side = 0;
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    if (t_hi - t_lo <= 1e-12 + 1e-15 * std::abs(t_hi)) break;
-    double t = (t_lo * g_hi - t_hi * g_lo) / (g_hi - g_lo);
-    if (!(t > t_lo && t < t_hi)) t = 0.5 * (t_lo + t_hi);
-    const double g = g_of_state(StateAt(dense, t), t);
-    if ((g > 0.0) == (g_hi > 0.0)) {
-      t_hi = t;
-      g_hi = g;
-      if (side == 1) g_lo *= 0.5;
-      side = 1;
-    } else {
-      t_lo = t;
-      g_lo = g;
-      if (side == -1) g_hi *= 0.5;
-      side = -1;
-    }
-  }
-  return t_hi;
-}
-
-}  // namespace
 
 PassageSample EvaluateSample(const CarrierModel& model, const BullWheelPath& path, const PathSegment& segment,
                              const ContactState& contact, double t, const Eigen::Vector3d& q,
@@ -139,16 +51,6 @@ PassageSample EvaluateSample(const CarrierModel& model, const BullWheelPath& pat
 }
 
 namespace {
-
-// The reversed ODE on a phase-1 segment, tau = t_start - t: dy/dtau = -f(y, t).
-struct ReversedSegmentOde {
-  SegmentOde forward;
-  double t_start;
-  void operator()(const State& y, State& dydtau, double tau) const {
-    forward(y, dydtau, t_start - tau);
-    for (double& v : dydtau) v = -v;
-  }
-};
 
 // One passage being integrated: the shared state of the forward and backward
 // sweeps (samples, contact intervals, statistics) and their steps.
@@ -173,6 +75,15 @@ class PassageRun {
   void Open(Ring ring, double t);
   void Close(Ring ring, double t);
   void ApplySuddenSwitch(const PathSegment& previous, const PathSegment& segment, State* x);
+  // One segment from t_begin to its end; *x the state at t_begin, then at the end.
+  void ForwardSegment(const PathSegment& segment, double t_begin, State* x);
+  // The forward samples on the output grid up to t_reached, with the model of this step.
+  void EmitSamplesUpTo(const DenseStepper& dense, const PathSegment& segment, const ContactState& contact,
+                       double t_reached);
+  // The event of `ring` at t: both sides' samples, the contact interval, and
+  // the event functions g on the new side.
+  void SwitchContact(Ring ring, const PathSegment& segment, double t, const State& x, ContactState* contact,
+                     EventValues* g);
   // One controlled step, every failure a SolverError naming the time t = t0 +
   // sign * (the stepper's time): sign -1, t0 = t_start on the reversed ODE.
   template <typename Dense, typename Ode>
@@ -260,8 +171,7 @@ void PassageRun::Backward(double t_start, const State& x_start) {
     if (segment.t_begin_s >= t_start) continue;
     const double t_hi = std::min(segment.t_end_s, t_start), t_lo = segment.t_begin_s;
     Emit(segment, ContactState{}, t_hi, y, &boundaries);
-    auto dense = odeint::make_dense_output(settings_.absolute_tolerance, settings_.relative_tolerance,
-                                           settings_.max_step_s, odeint::runge_kutta_dopri5<State>());
+    DenseStepper dense = MakeDenseStepper(settings_);
     ReversedSegmentOde ode{SegmentOde{&model_, &path_, &segment, ContactState{}, &result_.statistics.rhs_evaluations},
                            t_start};
     const double tau_end = t_start - t_lo;
@@ -300,86 +210,7 @@ void PassageRun::Forward(double t_start, State x) {
     }
     if (previous != nullptr && segment.t_begin_s >= t_start) ApplySuddenSwitch(*previous, segment, &x);
     previous = &segment;
-    const double t_begin = std::max(segment.t_begin_s, t_start);
-    const double t_end = segment.t_end_s;
-    EventValues g_old = EvaluateEvents(model_, path_, segment, x, t_begin);
-    ContactState contact = ContactFromEvents(g_old);
-    if (contact.hold_down) Open(Ring::kHoldDown, t_begin);
-    if (contact.guide_ring) Open(Ring::kGuideRing, t_begin);
-    CheckTablesCover(model_, path_, segment, contact, x, t_begin);
-    Emit(segment, contact, t_begin, x, &result_.boundary_samples);
-
-    auto dense = odeint::make_dense_output(settings_.absolute_tolerance, settings_.relative_tolerance,
-                                           settings_.max_step_s, odeint::runge_kutta_dopri5<State>());
-    SegmentOde ode{&model_, &path_, &segment, contact, &result_.statistics.rhs_evaluations};
-    dense.initialize(x, t_begin, std::min(dt_, t_end - t_begin));
-    double t = t_begin;
-    while (t < t_end) {
-      const std::pair<double, double> step = Advance(dense, ode, t, 1.0, 0.0);
-      const double t_stop = std::min(step.second, t_end);
-      State x_stop = step.second <= t_end ? dense.current_state() : StateAt(dense, t_stop);
-
-      // Events in (t, t_stop]: the earliest sign change against the frozen contact.
-      const EventValues g_new = EvaluateEvents(model_, path_, segment, x_stop, t_stop);
-      double t_event = t_stop;
-      int which = -1;  // 0 hold-down, 1 guide ring
-      auto consider = [&](int index, double g0, double g1, bool in_contact, auto g_of_state) {
-        const bool switches = in_contact ? g1 < 0.0 : g1 > 0.0;
-        if (!switches) return;
-        const double te = LocateEvent(dense, g_of_state, t, g0, t_stop, g1);
-        if (te < t_event || which < 0) {
-          t_event = te;
-          which = index;
-        }
-      };
-      if (segment.phase == PassagePhase::kBullWheel) {
-        if (model_.forces.hold_down) {
-          consider(0, g_old.hold_down, g_new.hold_down, contact.hold_down,
-                   [&](const State& s, double ts) { return EvaluateEvents(model_, path_, segment, s, ts).hold_down; });
-        }
-        if (model_.forces.guide_ring) {
-          consider(1, g_old.guide_ring, g_new.guide_ring, contact.guide_ring,
-                   [&](const State& s, double ts) { return EvaluateEvents(model_, path_, segment, s, ts).guide_ring; });
-        }
-      }
-      if (which >= 0) x_stop = StateAt(dense, t_event);
-      const double t_reached = which >= 0 ? t_event : t_stop;
-
-      // Samples on (t, t_reached] with the model of this step.
-      while (SampleTime(next_sample_) <= t_reached + 1e-12 * dt_out && SampleTime(next_sample_) <= t_final) {
-        const double ts = std::min(SampleTime(next_sample_), t_reached);
-        const State xs = StateAt(dense, ts);
-        CheckTablesCover(model_, path_, segment, contact, xs, ts);
-        Emit(segment, contact, ts, xs, &result_.samples);
-        ++next_sample_;
-      }
-      CheckTablesCover(model_, path_, segment, contact, x_stop, t_reached);
-      t = t_reached;
-      dt_ = dense.current_time_step();
-      if (which >= 0) {
-        ++result_.statistics.events;
-        ++result_.statistics.restarts;
-        Emit(segment, contact, t, x_stop, &result_.boundary_samples);
-        const Ring ring = which == 0 ? Ring::kHoldDown : Ring::kGuideRing;
-        bool& state_of_ring = which == 0 ? contact.hold_down : contact.guide_ring;
-        state_of_ring = !state_of_ring;
-        if (state_of_ring) Open(ring, t); else Close(ring, t);
-        Emit(segment, contact, t, x_stop, &result_.boundary_samples);
-        ode.contact = contact;
-        g_old = EvaluateEvents(model_, path_, segment, x_stop, t);
-        // Keep the new side's sign exactly (the root is located on the new side).
-        if (which == 0) g_old.hold_down = contact.hold_down ? std::max(g_old.hold_down, 0.0) : std::min(g_old.hold_down, 0.0);
-        if (which == 1) g_old.guide_ring = contact.guide_ring ? std::max(g_old.guide_ring, 0.0) : std::min(g_old.guide_ring, 0.0);
-        dense.initialize(x_stop, t, std::min(dt_, std::max(t_end - t, 1e-12)));
-      } else {
-        g_old = g_new;
-      }
-      x = x_stop;
-    }
-    Emit(segment, contact, t_end, x, &result_.boundary_samples);
-    Close(Ring::kHoldDown, t_end);
-    Close(Ring::kGuideRing, t_end);
-    ++result_.statistics.restarts;
+    ForwardSegment(segment, std::max(segment.t_begin_s, t_start), &x);
   }
   // The final instant, when the output grid does not end on it.
   if (result_.samples.empty() || result_.samples.back().t_s < t_final - 1e-9 * dt_out) {
@@ -388,19 +219,78 @@ void PassageRun::Forward(double t_start, State x) {
   x_final_ = x;
 }
 
+void PassageRun::ForwardSegment(const PathSegment& segment, double t_begin, State* x) {
+  const double t_end = segment.t_end_s;
+  EventValues g_old = EvaluateEvents(model_, path_, segment, *x, t_begin);
+  ContactState contact = ContactFromEvents(g_old);
+  if (contact.hold_down) Open(Ring::kHoldDown, t_begin);
+  if (contact.guide_ring) Open(Ring::kGuideRing, t_begin);
+  CheckTablesCover(model_, path_, segment, contact, *x, t_begin);
+  Emit(segment, contact, t_begin, *x, &result_.boundary_samples);
+
+  DenseStepper dense = MakeDenseStepper(settings_);
+  SegmentOde ode{&model_, &path_, &segment, contact, &result_.statistics.rhs_evaluations};
+  dense.initialize(*x, t_begin, std::min(dt_, t_end - t_begin));
+  double t = t_begin;
+  while (t < t_end) {
+    const std::pair<double, double> step = Advance(dense, ode, t, 1.0, 0.0);
+    const double t_stop = std::min(step.second, t_end);
+    State x_stop = step.second <= t_end ? dense.current_state() : StateAt(dense, t_stop);
+    const EventValues g_new = EvaluateEvents(model_, path_, segment, x_stop, t_stop);
+    const ContactSwitch event =
+        EarliestContactSwitch(dense, model_, path_, segment, contact, g_old, g_new, t, t_stop);
+    if (event.ring) x_stop = StateAt(dense, event.t_s);
+    const double t_reached = event.ring ? event.t_s : t_stop;
+    EmitSamplesUpTo(dense, segment, contact, t_reached);
+    CheckTablesCover(model_, path_, segment, contact, x_stop, t_reached);
+    t = t_reached;
+    dt_ = dense.current_time_step();
+    if (event.ring) {
+      SwitchContact(*event.ring, segment, t, x_stop, &contact, &g_old);
+      ode.contact = contact;
+      dense.initialize(x_stop, t, std::min(dt_, std::max(t_end - t, 1e-12)));
+    } else {
+      g_old = g_new;
+    }
+    *x = x_stop;
+  }
+  Emit(segment, contact, t_end, *x, &result_.boundary_samples);
+  Close(Ring::kHoldDown, t_end);
+  Close(Ring::kGuideRing, t_end);
+  ++result_.statistics.restarts;
+}
+
+void PassageRun::EmitSamplesUpTo(const DenseStepper& dense, const PathSegment& segment, const ContactState& contact,
+                                 double t_reached) {
+  const double dt_out = settings_.output_interval_s;
+  const double t_final = path_.duration_s();
+  while (SampleTime(next_sample_) <= t_reached + 1e-12 * dt_out && SampleTime(next_sample_) <= t_final) {
+    const double ts = std::min(SampleTime(next_sample_), t_reached);
+    const State xs = StateAt(dense, ts);
+    CheckTablesCover(model_, path_, segment, contact, xs, ts);
+    Emit(segment, contact, ts, xs, &result_.samples);
+    ++next_sample_;
+  }
+}
+
+void PassageRun::SwitchContact(Ring ring, const PathSegment& segment, double t, const State& x,
+                               ContactState* contact, EventValues* g) {
+  ++result_.statistics.events;
+  ++result_.statistics.restarts;
+  Emit(segment, *contact, t, x, &result_.boundary_samples);
+  bool& in_contact = ring == Ring::kHoldDown ? contact->hold_down : contact->guide_ring;
+  in_contact = !in_contact;
+  if (in_contact) Open(ring, t); else Close(ring, t);
+  Emit(segment, *contact, t, x, &result_.boundary_samples);
+  *g = EvaluateEvents(model_, path_, segment, x, t);
+  // Keep the new side's sign exactly (the root is located on the new side).
+  double& g_ring = ring == Ring::kHoldDown ? g->hold_down : g->guide_ring;
+  g_ring = in_contact ? std::max(g_ring, 0.0) : std::min(g_ring, 0.0);
+}
+
 PassageResult PassageRun::Finish() {
   for (int i = 0; i < 6; ++i) result_.final_state(i) = x_final_[i];
   return std::move(result_);
-}
-
-void CheckSettings(const IntegratorSettings& settings) {
-  if (!(settings.relative_tolerance > 0.0) || !(settings.absolute_tolerance > 0.0)) {
-    throw InputError("simulation tolerances must be positive (relative " + std::to_string(settings.relative_tolerance) +
-                     ", absolute " + std::to_string(settings.absolute_tolerance) + ")");
-  }
-  if (!(settings.output_interval_s > 0.0)) {
-    throw InputError("output interval = " + std::to_string(settings.output_interval_s) + " s: expected > 0");
-  }
 }
 
 }  // namespace
@@ -445,62 +335,6 @@ Eigen::Vector3d RatesAfterMomentumSwitch(const CarrierModel& model, const Accomp
                       " rad)");
   }
   return q_dot_before + llt.solve(p_before - p_after);
-}
-
-FreeSwing FreeSwingOnTheStraight(const CarrierModel& model, const BullWheelPath& path, const Eigen::Vector3d& q0,
-                                 int phases, const IntegratorSettings& settings) {
-  CheckSettings(settings);
-  if (phases < 1) throw InputError("entry swing phases = " + std::to_string(phases) + ": expected at least 1");
-  // The straight rope of phase 1 (K0 translating, no ring, no liner), for as
-  // long as it takes; its formulas hold for any t.
-  const PathSegment straight{PassagePhase::kStraightBefore, LiftShape::kNone, 0.0, 1e9};
-  long evaluations = 0;
-  const SegmentOde ode{&model, &path, &straight, ContactState{}, &evaluations};
-  auto dense = odeint::make_dense_output(settings.absolute_tolerance, settings.relative_tolerance, settings.max_step_s,
-                                         odeint::runge_kutta_dopri5<State>());
-  const State x0{q0(0), q0(1), q0(2), 0.0, 0.0, 0.0};
-  dense.initialize(x0, 0.0, settings.initial_step_s);
-  // From the turning point q0, phi' keeps one sign for half a period and the
-  // other for the next half: the period ends at phi''s second sign change.
-  constexpr double kMaxPeriod_s = 60.0;
-  double phi_dot_old = 0.0;
-  int sign_changes = 0, first_sign = 0;
-  double period = 0.0;
-  long steps = 0;
-  while (period == 0.0) {
-    const std::pair<double, double> step = dense.do_step(ode);
-    if (++steps > settings.max_steps || step.second > kMaxPeriod_s) {
-      throw SolverError("the free swing on the straight from phi0 did not return within " +
-                        std::to_string(kMaxPeriod_s) + " s (is the chair at rest at phi0?)");
-    }
-    const double phi_dot = dense.current_state()[3];
-    if (first_sign == 0) {
-      if (phi_dot != 0.0) first_sign = phi_dot > 0.0 ? 1 : -1;
-    } else {
-      const bool changed = (phi_dot > 0.0) != (phi_dot_old > 0.0);
-      if (changed && ++sign_changes == 2) {
-        period = LocateEvent(dense, [](const State& s, double) { return s[3]; }, step.first, phi_dot_old, step.second,
-                             phi_dot);
-      }
-    }
-    phi_dot_old = phi_dot;
-  }
-  if (first_sign == 0) throw SolverError("the chair does not swing from phi0");
-  // The states at k T / N, on a fresh pass so that each is an interpolation
-  // of the same accurate solution.
-  FreeSwing swing;
-  swing.period_s = period;
-  auto sampler = odeint::make_dense_output(settings.absolute_tolerance, settings.relative_tolerance,
-                                           settings.max_step_s, odeint::runge_kutta_dopri5<State>());
-  sampler.initialize(x0, 0.0, settings.initial_step_s);
-  for (int k = 0; k < phases; ++k) {
-    const double t_k = period * k / phases;
-    while (sampler.current_time() < t_k) sampler.do_step(ode);
-    const State x = k == 0 ? x0 : StateAt(sampler, t_k);
-    swing.q.push_back(Positions(x));
-    swing.q_dot.push_back(Rates(x));
-  }
-  return swing;
 }
 
 }  // namespace simchair
