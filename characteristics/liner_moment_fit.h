@@ -29,6 +29,10 @@
 
 namespace simchair {
 
+namespace liner_fit {
+struct FitData;
+}  // namespace liner_fit
+
 struct LinerMomentFitOptions {
   double cauchy_scale = 2.385;          // in units of sigma
   double down_weight_threshold = 0.25;  // report points whose weight is below this
@@ -100,6 +104,11 @@ class LinerMomentFit {
 
  private:
   LinerMomentFit() = default;
+  // Scores the candidates (AICc, BIC, cross-validation RMS) and chooses the
+  // one of the smallest RMS; SolverError when none converged or validated.
+  void ChooseByCrossValidation(const liner_fit::FitData& data);
+  // The chosen form's covariance, down-weighted points and band quantile.
+  void SetChosenUncertainty(const liner_fit::FitData& data);
   std::vector<LinerMomentSample> samples_;
   std::vector<std::shared_ptr<LinerMomentModel>> candidate_models_;
   std::vector<LinerModelCandidate> candidates_;
