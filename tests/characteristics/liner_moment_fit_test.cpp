@@ -13,9 +13,13 @@
 #include "characteristics/liner_moment_equation.h"
 #include "characteristics/pulltest_data.h"
 #include "core/error.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::liner_moment_fit_test {
 namespace {
+
+using testing::CentralDifferenceGradient;
+using testing::MatchesCentralDifferences;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::string kSource = SIMCHAIR_SOURCE_DIR;
@@ -176,13 +180,22 @@ TEST(LinerMomentFit, BandGradientMatchesCentralDifferences) {
       const double tau = 0.13;
       Eigen::VectorXd g(p.size());
       model->Moment(p.data(), phi, tau, g.data());
+      // The step 1e-6 max(1, |p_i|) of each parameter: differences in the
+      // scaled parameters s_i = p_i / D_i, D_i = max(1, |p_i|), at h = 1e-6.
+      const Eigen::VectorXd D = p.cwiseAbs().cwiseMax(1.0);
+      const Eigen::VectorXd fd =
+          CentralDifferenceGradient(
+              [&](const Eigen::VectorXd& s) {
+                const Eigen::VectorXd scaled = s.cwiseProduct(D);
+                return model->Moment(scaled.data(), phi, tau);
+              },
+              p.cwiseQuotient(D), 1e-6)
+              .cwiseQuotient(D);
+      // Entry by entry, each against its own relative bound as before.
       for (Eigen::Index i = 0; i < p.size(); ++i) {
-        const double h = 1e-6 * std::max(1.0, std::abs(p(i)));
-        Eigen::VectorXd up = p, down = p;
-        up(i) += h;
-        down(i) -= h;
-        const double fd = (model->Moment(up.data(), phi, tau) - model->Moment(down.data(), phi, tau)) / (2 * h);
-        EXPECT_NEAR(g(i), fd, 1e-6 * std::max(1.0, std::abs(fd))) << model->name() << " parameter " << i;
+        EXPECT_TRUE(MatchesCentralDifferences(g.segment<1>(i), fd.segment<1>(i), 0.0,
+                                              1e-6 * std::max(1.0, std::abs(fd(i)))))
+            << model->name() << " parameter " << i;
       }
     }
   }

@@ -12,12 +12,16 @@
 #include "dynamics/joint_forces.h"
 #include "dynamics/passage_integrator.h"
 #include "dynamics_test_support.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::carrier_equations_of_motion_test {
 namespace {
 
 using testing::AsymmetricModel;
+using testing::CentralDifferenceGradient;
+using testing::CentralDifferenceJacobian;
 using testing::EmptyChairModel;
+using testing::MatchesCentralDifferences;
 
 // A straight of `duration` seconds only (phase 1), K0 translating at 2.6 m/s.
 BullWheelPath StraightOnly(double duration_s) {
@@ -257,18 +261,16 @@ TEST(EquationsOfMotion, VelocityTermsMatchLagrangeByFiniteDifferences) {
   const CarrierEvaluation e = EvaluateCarrier(model, frame, {}, q, q_dot);
   // With q'' = 0: d/dt(dT/dq') = (d/dtau) dT/dq'(q + q' tau, q') ; k = that - dT/dq.
   const double h = 1e-5;
-  auto dT_dqdot = [&](const Eigen::Vector3d& qq, int j) {
-    Eigen::Vector3d d = Eigen::Vector3d::Zero();
-    d(j) = h;
-    return (kinetic(qq, q_dot + d) - kinetic(qq, q_dot - d)) / (2 * h);
+  const auto dT_dqdot = [&](const Eigen::Vector3d& qq) {
+    return CentralDifferenceGradient([&](const Eigen::VectorXd& qd) { return kinetic(qq, qd); }, q_dot, h);
   };
-  for (int j = 0; j < 3; ++j) {
-    Eigen::Vector3d d = Eigen::Vector3d::Zero();
-    d(j) = h;
-    const double dT_dq = (kinetic(q + d, q_dot) - kinetic(q - d, q_dot)) / (2 * h);
-    const double ddt = (dT_dqdot(q + q_dot * h, j) - dT_dqdot(q - q_dot * h, j)) / (2 * h);
-    EXPECT_NEAR(e.equations.k(j), ddt - dT_dq, 1e-4 * std::max(1.0, e.equations.k.norm())) << j;
-  }
+  const Eigen::VectorXd dT_dq =
+      CentralDifferenceGradient([&](const Eigen::VectorXd& qq) { return kinetic(qq, q_dot); }, q, h);
+  const Eigen::VectorXd ddt = CentralDifferenceJacobian(
+      [&](const Eigen::VectorXd& tau) { return dT_dqdot(q + q_dot * tau(0)); }, Eigen::VectorXd::Zero(1), h);
+  // The former per-component bound, now on the norm of the error (stricter
+  // by at most sqrt(3)).
+  EXPECT_TRUE(MatchesCentralDifferences(e.equations.k, ddt - dT_dq, 0.0, 1e-4 * std::max(1.0, e.equations.k.norm())));
 }
 
 }  // namespace

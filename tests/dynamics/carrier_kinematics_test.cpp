@@ -9,11 +9,15 @@
 #include "core/error.h"
 #include "dynamics/bull_wheel_path.h"
 #include "dynamics_test_support.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::carrier_kinematics_test {
 namespace {
 
 using testing::AsymmetricModel;
+using testing::CentralDifferenceGradient;
+using testing::CentralDifferenceJacobian;
+using testing::MatchesCentralDifferences;
 
 BullWheelPathParameters ReferencePath(double transition_length_m = 0.0) {
   BullWheelPathParameters p;
@@ -34,8 +38,13 @@ TEST(QuinticSmoothstep, DerivativesMatchFiniteDifferences) {
   const double h = 1e-5;
   for (double u : {0.1, 0.37, 0.5, 0.81}) {
     const RampValue r = QuinticSmoothstep(u);
-    EXPECT_NEAR(r.dh_du, (QuinticSmoothstep(u + h).h - QuinticSmoothstep(u - h).h) / (2 * h), 1e-8);
-    EXPECT_NEAR(r.d2h_du2, (QuinticSmoothstep(u + h).dh_du - QuinticSmoothstep(u - h).dh_du) / (2 * h), 1e-6);
+    const Eigen::VectorXd at = Eigen::VectorXd::Constant(1, u);
+    const auto h_of = [](const Eigen::VectorXd& x) { return QuinticSmoothstep(x(0)).h; };
+    const auto dh_of = [](const Eigen::VectorXd& x) { return QuinticSmoothstep(x(0)).dh_du; };
+    EXPECT_TRUE(MatchesCentralDifferences(Eigen::VectorXd::Constant(1, r.dh_du), CentralDifferenceGradient(h_of, at, h),
+                                          0.0, 1e-8));
+    EXPECT_TRUE(MatchesCentralDifferences(Eigen::VectorXd::Constant(1, r.d2h_du2),
+                                          CentralDifferenceGradient(dh_of, at, h), 0.0, 1e-6));
   }
   EXPECT_DOUBLE_EQ(QuinticSmoothstep(0.0).h, 0.0);
   EXPECT_DOUBLE_EQ(QuinticSmoothstep(1.0).h, 1.0);
@@ -81,17 +90,23 @@ TEST(BullWheelPath, VelocityAndAccelerationOfAAreExactDerivatives) {
     for (double f : {0.2, 0.5, 0.8}) {
       const double t = seg.t_begin_s + f * (seg.t_end_s - seg.t_begin_s);
       const AccompanyingFrameState s = path.StateAt(seg, t);
-      const Eigen::Vector3d p_plus = path.StateAt(seg, t + h).p_WA_W, p_minus = path.StateAt(seg, t - h).p_WA_W;
+      const Eigen::VectorXd at = Eigen::VectorXd::Constant(1, t);
+      const auto state_at = [&](const Eigen::VectorXd& x) { return path.StateAt(seg, x(0)); };
       const Eigen::Matrix3d R_W0 = Rz(s.theta_rad);
-      const Eigen::Vector3d v_fd = (p_plus - p_minus) / (2 * h);
+      const Eigen::MatrixXd v_fd =
+          CentralDifferenceJacobian([&](const Eigen::VectorXd& x) { return state_at(x).p_WA_W; }, at, h);
+      EXPECT_TRUE(MatchesCentralDifferences(R_W0 * s.v_A_0, v_fd, 0.0, 1e-8));
+      // A second difference, which the shared checker does not take.
+      const Eigen::Vector3d p_plus = path.StateAt(seg, t + h).p_WA_W, p_minus = path.StateAt(seg, t - h).p_WA_W;
       const Eigen::Vector3d a_fd = (p_plus - 2 * s.p_WA_W + p_minus) / (h * h);
-      EXPECT_LT((R_W0 * s.v_A_0 - v_fd).norm(), 1e-8);
       EXPECT_LT((R_W0 * s.a_A_0 - a_fd).norm(), 2e-4);  // FD error ~ h^2 p'''' plus round-off eps/h^2
-      const double th_fd = (path.StateAt(seg, t + h).theta_rad - path.StateAt(seg, t - h).theta_rad) / (2 * h);
-      EXPECT_NEAR(s.w_0.z(), th_fd, 1e-9);
+      const auto theta_of = [&](const Eigen::VectorXd& x) { return state_at(x).theta_rad; };
+      EXPECT_TRUE(MatchesCentralDifferences(Eigen::VectorXd::Constant(1, s.w_0.z()),
+                                            CentralDifferenceGradient(theta_of, at, h), 0.0, 1e-9));
       // Omega-dot (zero but on a transition) against differences of Omega.
-      const double w_fd = (path.StateAt(seg, t + h).w_0.z() - path.StateAt(seg, t - h).w_0.z()) / (2 * h);
-      EXPECT_NEAR(s.alpha_0.z(), w_fd, 1e-6);
+      const auto omega_of = [&](const Eigen::VectorXd& x) { return state_at(x).w_0.z(); };
+      EXPECT_TRUE(MatchesCentralDifferences(Eigen::VectorXd::Constant(1, s.alpha_0.z()),
+                                            CentralDifferenceGradient(omega_of, at, h), 0.0, 1e-6));
       EXPECT_EQ(s.alpha_0.head<2>().norm(), 0.0);
     }
   }
@@ -201,21 +216,32 @@ TEST(CarrierKinematics, JacobiansMatchCentralFiniteDifferences) {
   const AccompanyingFrameState frame;  // K0 at rest
   const CarrierKinematics k = EvaluateCarrierKinematics(g, q, q_dot, frame);
   const double h = 1e-6;
-  const PointKinematics* points[] = {&k.G1, &k.C, &k.G2, &k.H, &k.P};
-  for (int j = 0; j < 3; ++j) {
-    Eigen::Vector3d dq = Eigen::Vector3d::Zero();
-    dq(j) = h;
-    const CarrierConfiguration<double> plus = CarrierConfigurationAt(g, Eigen::Vector3d(q + dq));
-    const CarrierConfiguration<double> minus = CarrierConfigurationAt(g, Eigen::Vector3d(q - dq));
-    const Eigen::Vector3d fd[] = {(plus.p_AG1_0 - minus.p_AG1_0) / (2 * h), (plus.p_AC_0 - minus.p_AC_0) / (2 * h),
-                                  (plus.p_AG2_0 - minus.p_AG2_0) / (2 * h), (plus.p_AH_0 - minus.p_AH_0) / (2 * h),
-                                  (plus.p_AP_0 - minus.p_AP_0) / (2 * h)};
-    for (int i = 0; i < 5; ++i) EXPECT_LT((points[i]->J_0.col(j) - fd[i]).norm(), 1e-8) << "point " << i << " q" << j;
-    // Angular-velocity Jacobian: vee((dR/dq_j) R^T).
-    const Eigen::Matrix3d dR1 = (plus.R_0_1 - minus.R_0_1) / (2 * h);
-    const Eigen::Matrix3d dR2 = (plus.R_0_2 - minus.R_0_2) / (2 * h);
-    EXPECT_LT((k.body1.J_0.col(j) - VeeOfSkewPart(dR1 * k.body1.R_0_i.transpose())).norm(), 1e-8);
-    EXPECT_LT((k.body2.J_0.col(j) - VeeOfSkewPart(dR2 * k.body2.R_0_i.transpose())).norm(), 1e-8);
+  const auto at = [&](const Eigen::VectorXd& x) { return CarrierConfigurationAt(g, Eigen::Vector3d(x)); };
+  // The former per-column bound 1e-8, now on the Frobenius norm of the 3 x 3
+  // error (stricter by at most sqrt(3)).
+  using Configuration = CarrierConfiguration<double>;
+  const std::pair<const PointKinematics*, Eigen::Vector3d Configuration::*> points[] = {
+      {&k.G1, &Configuration::p_AG1_0}, {&k.C, &Configuration::p_AC_0}, {&k.G2, &Configuration::p_AG2_0},
+      {&k.H, &Configuration::p_AH_0},   {&k.P, &Configuration::p_AP_0}};
+  for (const auto& [point, p_AX_0] : points) {
+    const Eigen::MatrixXd J_fd =
+        CentralDifferenceJacobian([&](const Eigen::VectorXd& x) { return Eigen::Vector3d(at(x).*p_AX_0); }, q, h);
+    EXPECT_TRUE(MatchesCentralDifferences(point->J_0, J_fd, 0.0, 1e-8));
+  }
+  // Angular-velocity Jacobian: column j = vee((dR/dq_j) R^T), from the
+  // differences of the nine entries of R.
+  const std::pair<const BodyKinematics*, Eigen::Matrix3d Configuration::*> bodies[] = {
+      {&k.body1, &Configuration::R_0_1}, {&k.body2, &Configuration::R_0_2}};
+  for (const auto& [body, R_0_i] : bodies) {
+    const Eigen::MatrixXd dR_fd = CentralDifferenceJacobian(
+        [&](const Eigen::VectorXd& x) { return Eigen::Matrix<double, 9, 1>::Map((at(x).*R_0_i).data()).eval(); }, q,
+        h);
+    Eigen::Matrix3d J_fd;
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Matrix3d dR = Eigen::Matrix3d::Map(dR_fd.col(j).data());
+      J_fd.col(j) = VeeOfSkewPart(dR * body->R_0_i.transpose());
+    }
+    EXPECT_TRUE(MatchesCentralDifferences(body->J_0, J_fd, 0.0, 1e-8));
   }
   // Known columns: phi turns about y0, beta about z1, chi about x1 (conventions).
   EXPECT_LT((k.body1.J_0.col(0) - Eigen::Vector3d::UnitY()).norm(), 1e-14);
@@ -244,8 +270,12 @@ TEST(CarrierKinematics, InertialAccelerationsMatchFiniteDifferencesOnEverySegmen
     const InertialPose pm = PoseAt(g, path, seg, t - h, q_at(-h));
     const Eigen::Matrix3d R_W0 = Rz(frame.theta_rad);
     const PointKinematics* points[] = {&k.G1, &k.C, &k.G2, &k.H, &k.P};
+    // Along the motion q(t + dt) = q_at(dt): first differences by the shared
+    // checker, the second ones (which it does not take) by hand.
+    const auto pose_after = [&](double dt) { return PoseAt(g, path, seg, t + dt, q_at(dt)); };
     for (int i = 0; i < 5; ++i) {
-      const Eigen::Vector3d v_fd = (pp.points[i] - pm.points[i]) / (2 * h);
+      const Eigen::Vector3d v_fd = CentralDifferenceJacobian(
+          [&](const Eigen::VectorXd& dt) { return pose_after(dt(0)).points[i]; }, Eigen::VectorXd::Zero(1), h);
       const Eigen::Vector3d a_fd = (pp.points[i] - 2 * p0.points[i] + pm.points[i]) / (h * h);
       const Eigen::Vector3d v = R_W0 * (points[i]->J_0 * q_dot + (points[i]->v_0 - points[i]->J_0 * q_dot));
       EXPECT_LT((R_W0 * points[i]->v_0 - v_fd).norm(), 1e-6) << "segment " << seg.t_begin_s << " point " << i;
@@ -257,22 +287,24 @@ TEST(CarrierKinematics, InertialAccelerationsMatchFiniteDifferencesOnEverySegmen
     const BodyKinematics* bodies[] = {&k.body1, &k.body2};
     const Eigen::Matrix3d* R[3][2] = {{&p0.R_W1, &p0.R_W2}, {&pp.R_W1, &pp.R_W2}, {&pm.R_W1, &pm.R_W2}};
     for (int b = 0; b < 2; ++b) {
-      auto omega_fd = [&](double dt) {
-        // w at t + dt from R(t + dt +- e) by central differences of the pose.
+      const auto R_W = [&](double dt) {
+        const InertialPose pose = pose_after(dt);
+        return Eigen::Matrix3d(b == 0 ? pose.R_W1 : pose.R_W2);
+      };
+      const auto omega_fd = [&](double dt) {
+        // w at t + dt = vee(R' R^T), R' by central differences of the pose.
         const double e = 1e-5;
-        const InertialPose a = PoseAt(g, path, seg, t + dt + e, q_at(dt + e));
-        const InertialPose c = PoseAt(g, path, seg, t + dt - e, q_at(dt - e));
-        const InertialPose m = PoseAt(g, path, seg, t + dt, q_at(dt));
-        const Eigen::Matrix3d& Ra = b == 0 ? a.R_W1 : a.R_W2;
-        const Eigen::Matrix3d& Rc = b == 0 ? c.R_W1 : c.R_W2;
-        const Eigen::Matrix3d& Rm = b == 0 ? m.R_W1 : m.R_W2;
-        return Eigen::Vector3d(VeeOfSkewPart((Ra - Rc) / (2 * e) * Rm.transpose()));
+        const Eigen::MatrixXd dR = CentralDifferenceJacobian(
+            [&](const Eigen::VectorXd& de) { return Eigen::Matrix<double, 9, 1>::Map(R_W(dt + de(0)).data()).eval(); },
+            Eigen::VectorXd::Zero(1), e);
+        return Eigen::Vector3d(VeeOfSkewPart(Eigen::Matrix3d::Map(dR.data()) * R_W(dt).transpose()));
       };
       (void)R;
-      const Eigen::Vector3d w_fd = omega_fd(0.0);
-      EXPECT_LT((R_W0 * bodies[b]->w_0 - w_fd).norm(), 1e-7) << "body " << b + 1;
-      const Eigen::Vector3d alpha_fd = (omega_fd(h) - omega_fd(-h)) / (2 * h);
-      EXPECT_LT((R_W0 * (bodies[b]->J_0 * q_ddot + bodies[b]->alpha_star_0) - alpha_fd).norm(), 1e-4)
+      EXPECT_TRUE(MatchesCentralDifferences(R_W0 * bodies[b]->w_0, omega_fd(0.0), 0.0, 1e-7)) << "body " << b + 1;
+      const Eigen::MatrixXd alpha_fd = CentralDifferenceJacobian(
+          [&](const Eigen::VectorXd& dt) { return omega_fd(dt(0)); }, Eigen::VectorXd::Zero(1), h);
+      EXPECT_TRUE(MatchesCentralDifferences(R_W0 * (bodies[b]->J_0 * q_ddot + bodies[b]->alpha_star_0), alpha_fd, 0.0,
+                                            1e-4))
           << "body " << b + 1 << " segment " << seg.t_begin_s;
     }
   }

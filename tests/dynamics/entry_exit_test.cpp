@@ -12,11 +12,14 @@
 #include "dynamics/passage_integrator.h"
 #include "dynamics/simulate_stage.h"
 #include "dynamics_test_support.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::entry_exit_test {
 namespace {
 
+using testing::CentralDifferenceGradient;
 using testing::Deg;
+using testing::MatchesCentralDifferences;
 
 BullWheelPathParameters ShortPath(double transition_length_m) {
   BullWheelPathParameters p;
@@ -84,13 +87,12 @@ TEST(GeneralizedMomenta, AreTheGradientOfTheGroundKineticEnergyInTheRates) {
   for (const AccompanyingFrameState& frame : {FramesAtEntry(path).before, FramesAtEntry(path).after}) {
     const CarrierKinematics k = EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frame, false, false);
     const Eigen::Vector3d p = GeneralizedMomenta(model.mass, k);
-    const double h = 1e-6;
+    const Eigen::VectorXd fd = CentralDifferenceGradient(
+        [&](const Eigen::VectorXd& q_dot) { return GroundKineticEnergy(model, kQ, q_dot, frame); }, kQDot, 1e-6);
+    // Entry by entry, each against its own relative bound as before.
     for (int i = 0; i < 3; ++i) {
-      Eigen::Vector3d e = Eigen::Vector3d::Zero();
-      e(i) = h;
-      const double fd = (GroundKineticEnergy(model, kQ, kQDot + e, frame) -
-                         GroundKineticEnergy(model, kQ, kQDot - e, frame)) / (2 * h);
-      EXPECT_NEAR(p(i), fd, 1e-7 * std::max(1.0, std::abs(p(i)))) << i;
+      EXPECT_TRUE(MatchesCentralDifferences(p.segment<1>(i), fd.segment<1>(i), 0.0, 1e-7 * std::max(1.0, std::abs(p(i)))))
+          << i;
     }
     // Affine in q' with slope M(q).
     const Eigen::Matrix3d M = AssembleEquationsOfMotion(model.mass, k, Eigen::Vector3d::Zero()).M;

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "tests/support/finite_difference.h"
 
 namespace simchair::peers {
 namespace {
@@ -93,10 +94,15 @@ TEST(K0PrescribedMotion, ChordHeadingIsConsistentAndTurnsOmegaOnOverTheTransitio
   for (const MotionSegment& segment : motion.segments()) {
     for (int k = 0; k <= 10; ++k) {
       const double t = segment.t_begin_s + (segment.t_end_s - segment.t_begin_s) * k / 10.0;
-      const PlanarMotion m = motion.At(segment, t), mp = motion.At(segment, t + h), mm = motion.At(segment, t - h);
+      const PlanarMotion m = motion.At(segment, t);
+      const Eigen::VectorXd at = Eigen::VectorXd::Constant(1, t);
       // Central differences, O(h^2) ~ 1e-10 relative to the derivatives here.
-      EXPECT_LT(((mp.q - mm.q) / (2 * h) - m.q_dot).norm(), 1e-7) << t;
-      EXPECT_LT(((mp.q_dot - mm.q_dot) / (2 * h) - m.q_ddot).norm(), 1e-6) << t;
+      const Eigen::MatrixXd q_dot_fd = testing::CentralDifferenceJacobian(
+          [&](const Eigen::VectorXd& x) { return motion.At(segment, x(0)).q; }, at, h);
+      const Eigen::MatrixXd q_ddot_fd = testing::CentralDifferenceJacobian(
+          [&](const Eigen::VectorXd& x) { return motion.At(segment, x(0)).q_dot; }, at, h);
+      EXPECT_TRUE(testing::MatchesCentralDifferences(m.q_dot, q_dot_fd, 0.0, 1e-7)) << t;
+      EXPECT_TRUE(testing::MatchesCentralDifferences(m.q_ddot, q_ddot_fd, 0.0, 1e-6)) << t;
       EXPECT_GE(m.q_dot(0), -1e-12) << t;
       EXPECT_LE(m.q_dot(0), Omega * (1 + 1e-12)) << t;
     }
