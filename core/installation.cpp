@@ -30,6 +30,9 @@ void Serialize(const toml::node& node, const std::string& path, std::map<std::st
                                                                      path + "." + std::string(key.str()), out);
   } else if (const toml::array* array = node.as_array()) {
     os << toml::toml_formatter(*array, toml::format_flags::none);
+    // Each element too ("load_cases[2]", "load_cases[2].payload[0].at"): a
+    // stage may read one load case of the array.
+    for (std::size_t i = 0; i < array->size(); ++i) Serialize((*array)[i], path + "[" + std::to_string(i) + "]", out);
   } else {
     os << toml::toml_formatter(node, toml::format_flags::none);
   }

@@ -35,8 +35,9 @@ struct Installation {
   // command that reads the file logs them as warnings.
   std::vector<std::string> warnings;
 
-  // Canonical text of a table or array of the file by its dotted path
-  // ("guide_ring.steel", "rubbers.hold_down_rubber", "load_cases"), as written
+  // Canonical text of a table, array, array element or value of the file by
+  // its dotted path ("guide_ring.steel", "rubbers.hold_down_rubber",
+  // "load_cases", "load_cases[2]", "rope.tension"), as written
   // (defaults not added), for input hashes: comments, formatting and key order
   // do not change it. A path absent from the file gives "".
   std::map<std::string, std::string> canonical_sections;

@@ -99,6 +99,56 @@ double InitialStateInstant_s(const Installation& installation, const BullWheelPa
 }
 
 
+// The entry-swing envelope (docs/dynamics.md "Entry-swing envelope"): the
+// passage's peaks over `phases` phases of the free swing on the straight
+// before entry. Phase 0 is the passage already summarised in *summary (its
+// integrator statistics get the further phases' too).
+EntrySwingEnvelope EntrySwingEnvelopeOf(const Installation& installation, const LoadCase& load_case,
+                                        const CarrierModel& model, const BullWheelPath& path,
+                                        const Eigen::Vector3d& q0, double t_initial, int phases,
+                                        const IntegratorSettings& settings, PassageSummary* summary) {
+  const double phi0 = q0(0);
+  // Phase 0 is the passage in *summary; phases 1 .. N-1 start from the free swing.
+  // A chair entering at (numerically) its rest angle does not swing: every
+  // phase is then the entry state itself.
+  const double phi_rest = StaticPoseOnStraightRope(installation, load_case).phi_rad;
+  constexpr double kNoSwing_rad = 1e-6;
+  FreeSwing swing;
+  if (std::abs(phi0 - phi_rest) > kNoSwing_rad) {
+    swing = FreeSwingOnTheStraight(model, path, q0, phases, settings);
+  } else {
+    swing.q.assign(static_cast<std::size_t>(phases), q0);
+    swing.q_dot.assign(static_cast<std::size_t>(phases), Eigen::Vector3d::Zero());
+  }
+  EntrySwingEnvelope envelope;
+  envelope.phases = phases;
+  envelope.phi_rest_rad = phi_rest;
+  envelope.amplitude_rad = std::abs(phi0 - phi_rest);
+  envelope.period_s = swing.period_s;
+  envelope.q_entry = swing.q;
+  envelope.q_dot_entry = swing.q_dot;
+  AddToEnvelope(&envelope, *summary, 0);
+  // The further phases' peaks on a grid of at least kEnvelopeSampleInterval_s
+  // (docs/dynamics.md "Entry-swing envelope": within 1e-3 of the 1 ms peaks,
+  // far inside the envelope's own resolution of 360/N degrees of phase).
+  IntegratorSettings envelope_settings = settings;
+  envelope_settings.output_interval_s = std::max(settings.output_interval_s, kEnvelopeSampleInterval_s);
+  for (int k = 1; k < phases; ++k) {
+    // From the arrival on: the approach of phase k is the same free swing
+    // whose loads phase 0's phase 1 already holds (no ring, no liner).
+    const PassageResult result =
+        IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false},
+                         envelope_settings);
+    PassageSummary phase_summary = Summarize(result);
+    phase_summary.table_excursions = TableExcursions(model, result, envelope_settings.output_interval_s);
+    AddToEnvelope(&envelope, phase_summary, k);
+    summary->statistics.accepted_steps += result.statistics.accepted_steps;
+    summary->statistics.rhs_evaluations += result.statistics.rhs_evaluations;
+    summary->statistics.sample_evaluations += result.statistics.sample_evaluations;
+  }
+  return envelope;
+}
+
 }  // namespace
 
 PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
@@ -146,45 +196,8 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
   summary.relative_tolerance = settings.relative_tolerance;
   summary.absolute_tolerance = settings.absolute_tolerance;
   if (phases > 0) {
-    // Phase 0 is the passage above; phases 1 .. N-1 start from the free swing.
-    // A chair entering at (numerically) its rest angle does not swing: every
-    // phase is then the entry state itself.
-    const double phi_rest = StaticPoseOnStraightRope(installation, load_case).phi_rad;
-    constexpr double kNoSwing_rad = 1e-6;
-    FreeSwing swing;
-    if (std::abs(phi0 - phi_rest) > kNoSwing_rad) {
-      swing = FreeSwingOnTheStraight(model, path, q0, phases, settings);
-    } else {
-      swing.q.assign(static_cast<std::size_t>(phases), q0);
-      swing.q_dot.assign(static_cast<std::size_t>(phases), Eigen::Vector3d::Zero());
-    }
-    EntrySwingEnvelope envelope;
-    envelope.phases = phases;
-    envelope.phi_rest_rad = phi_rest;
-    envelope.amplitude_rad = std::abs(phi0 - phi_rest);
-    envelope.period_s = swing.period_s;
-    envelope.q_entry = swing.q;
-    envelope.q_dot_entry = swing.q_dot;
-    AddToEnvelope(&envelope, summary, 0);
-    // The further phases' peaks on a grid of at least kEnvelopeSampleInterval_s
-    // (docs/dynamics.md "Entry-swing envelope": within 1e-3 of the 1 ms peaks,
-    // far inside the envelope's own resolution of 360/N degrees of phase).
-    IntegratorSettings envelope_settings = settings;
-    envelope_settings.output_interval_s = std::max(settings.output_interval_s, kEnvelopeSampleInterval_s);
-    for (int k = 1; k < phases; ++k) {
-      // From the arrival on: the approach of phase k is the same free swing
-      // whose loads phase 0's phase 1 already holds (no ring, no liner).
-      const PassageResult result =
-          IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false},
-                           envelope_settings);
-      PassageSummary phase_summary = Summarize(result);
-      phase_summary.table_excursions = TableExcursions(model, result, envelope_settings.output_interval_s);
-      AddToEnvelope(&envelope, phase_summary, k);
-      summary.statistics.accepted_steps += result.statistics.accepted_steps;
-      summary.statistics.rhs_evaluations += result.statistics.rhs_evaluations;
-      summary.statistics.sample_evaluations += result.statistics.sample_evaluations;
-    }
-    summary.envelope = std::move(envelope);
+    summary.envelope =
+        EntrySwingEnvelopeOf(installation, load_case, model, path, q0, t_initial, phases, settings, &summary);
   }
   summary.compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return simulation;

@@ -91,14 +91,4 @@ SpringTable SectionCycleTable(const SectionStressHistory& history, const TableMe
   return table;
 }
 
-std::string SectionAaHashText(const GripSectionParameters& s) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "section_aa " << s.described << ' ' << s.designation;
-  for (const double v : {s.area_m2, s.I_x_m4, s.I_y_m4, s.W_x_m3, s.W_y_m3, s.W_t_m3, s.shear_area_x_m2,
-                         s.shear_area_y_m2, s.K_t_normal, s.K_t_shear})
-    out << ' ' << v;
-  return out.str();
-}
-
 }  // namespace simchair

@@ -47,7 +47,5 @@ void AppendSectionStressColumns(const SectionStressHistory& history, SpringTable
 inline constexpr const char* kSectionCyclesFile = "section_cycles.csv";
 SpringTable SectionCycleTable(const SectionStressHistory& history, const TableMetadata& metadata);
 
-// The section description for the simulate stage's input hash.
-std::string SectionAaHashText(const GripSectionParameters& section);
 
 }  // namespace simchair

@@ -178,6 +178,66 @@ std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
 }
 
 namespace {
+
+// One passage of a run: its options, its directory and its name.
+struct Job {
+  SimulateOptions options;
+  fs::path dir;
+  std::string name;
+};
+
+// Every load case at every speed, in that order, reading the run's tables.
+std::vector<Job> SimulateJobs(const Installation& installation, const RunOptions& options,
+                              const std::vector<int>& ids, const std::vector<double>& speeds,
+                              TimeseriesFormat format, GnuplotSession* plotter) {
+  // Plots only where the report shows them: the speed closest to the nominal.
+  double plotted_speed = speeds.front();
+  for (const double v : speeds)
+    if (std::abs(v - installation.rope.speed_m_per_s) < std::abs(plotted_speed - installation.rope.speed_m_per_s))
+      plotted_speed = v;
+  std::vector<Job> jobs;
+  for (const int id : ids) {
+    for (const double v : speeds) {
+      Job job;
+      job.options.load_case_id = id;
+      job.options.speed_m_per_s = v;
+      job.options.write_plots = v == plotted_speed;
+      job.options.full_timeseries = options.full_timeseries;
+      job.options.timeseries_format = format;
+      job.options.plotter = plotter;
+      job.options.liner_table = LinerMomentContract().InRun(options.out_dir);
+      job.options.hold_down_table = HoldDownRingContract().InRun(options.out_dir);
+      job.options.guide_ring_table = GuideRingEffectiveOffsetsContract().InRun(options.out_dir);
+      job.name = SimulateRunName(id, v);
+      job.dir = options.out_dir / "simulate" / job.name;
+      jobs.push_back(std::move(job));
+    }
+  }
+  return jobs;
+}
+
+// Whether the run simulated every load case and speed of the fatigue
+// spectrum; a warning naming the first one it left out if not.
+bool SpectrumSimulated(const Installation& installation, const std::vector<Job>& jobs,
+                       const std::vector<double>& speeds, const Log& log) {
+  for (const FatigueSpectrumEntry& e : installation.fatigue.spectrum) {
+    const bool simulated = std::any_of(jobs.begin(), jobs.end(), [&](const Job& job) {
+      return job.options.load_case_id == e.load_case_id && std::abs(job.options.speed_m_per_s - e.speed_m_per_s) <=
+                                                                1e-9 * e.speed_m_per_s;
+    });
+    if (!simulated) {
+      std::ostringstream message;
+      message << installation.fatigue.where << ": stage skipped: the spectrum's load case " << e.load_case_id
+              << " at " << e.speed_m_per_s << " m/s was not simulated in this run (speeds";
+      for (const double v : speeds) message << ' ' << v;
+      message << " m/s)";
+      log.Warning(message.str());
+      return false;
+    }
+  }
+  return true;
+}
+
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
                      const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format);
 }  // namespace
@@ -255,34 +315,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   // Simulate: every load case at every speed, on `jobs` threads. Each run has
   // its own directory and stamp; results are gathered in job order, so the
   // summary does not depend on the thread count.
-  struct Job {
-    SimulateOptions options;
-    fs::path dir;
-    std::string name;
-  };
-  // Plots only where the report shows them: the speed closest to the nominal.
-  double plotted_speed = speeds.front();
-  for (const double v : speeds)
-    if (std::abs(v - installation.rope.speed_m_per_s) < std::abs(plotted_speed - installation.rope.speed_m_per_s))
-      plotted_speed = v;
-  std::vector<Job> jobs;
-  for (const int id : ids) {
-    for (const double v : speeds) {
-      Job job;
-      job.options.load_case_id = id;
-      job.options.speed_m_per_s = v;
-      job.options.write_plots = v == plotted_speed;
-      job.options.full_timeseries = options.full_timeseries;
-      job.options.timeseries_format = format;
-      job.options.plotter = &plotter;
-      job.options.liner_table = LinerMomentContract().InRun(out);
-      job.options.hold_down_table = HoldDownRingContract().InRun(out);
-      job.options.guide_ring_table = GuideRingEffectiveOffsetsContract().InRun(out);
-      job.name = SimulateRunName(id, v);
-      job.dir = out / "simulate" / job.name;
-      jobs.push_back(std::move(job));
-    }
-  }
+  const std::vector<Job> jobs = SimulateJobs(installation, options, ids, speeds, format, &plotter);
   fs::create_directories(out / "simulate");
   std::vector<StageOutcome> simulate_outcomes(jobs.size());
   std::vector<std::string> input_hashes(jobs.size());
@@ -306,22 +339,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   std::vector<PassageCyclesFile> cycle_files;
   for (const Job& job : jobs)
     cycle_files.push_back({job.options.load_case_id, job.options.speed_m_per_s, job.dir / SectionCyclesContract().file});
-  bool fatigue_ran = installation.fatigue.present;
-  for (const FatigueSpectrumEntry& e : installation.fatigue.spectrum) {
-    const bool simulated = std::any_of(jobs.begin(), jobs.end(), [&](const Job& job) {
-      return job.options.load_case_id == e.load_case_id && std::abs(job.options.speed_m_per_s - e.speed_m_per_s) <=
-                                                                1e-9 * e.speed_m_per_s;
-    });
-    if (!simulated && fatigue_ran) {
-      std::ostringstream message;
-      message << installation.fatigue.where << ": stage skipped: the spectrum's load case " << e.load_case_id
-              << " at " << e.speed_m_per_s << " m/s was not simulated in this run (speeds";
-      for (const double v : speeds) message << ' ' << v;
-      message << " m/s)";
-      log.Warning(message.str());
-      fatigue_ran = false;
-    }
-  }
+  const bool fatigue_ran = installation.fatigue.present && SpectrumSimulated(installation, jobs, speeds, log);
   if (fatigue_ran) {
     outcome.stages.push_back(RunStage("fatigue", out / "fatigue", FatigueStageInputHash(installation, cycle_files),
                                       context, [&](const fs::path& dir) {

@@ -30,6 +30,7 @@
 
 #include "core/installation.h"
 #include "core/log.h"
+#include "stages/stage_descriptor.h"
 
 namespace simchair {
 
@@ -41,9 +42,11 @@ struct CombineInputs {
   static CombineInputs InDirectory(const std::filesystem::path& dir);
 };
 
-// ContentHash of the program version, the upstream stages' input hashes, the
-// keys combine reads (hold_down_ring.lever, contact_angle; guide_ring.position,
-// steel.feet) and the contents of the three tables (a marker when absent).
+// Reads the ring's and the rubber's tables, the load position and what places
+// the hold-down insert; writes the effective tables.
+const StageDescriptor& CombineStage();
+// DeclaredInputHash of CombineStage() with the three tables' contents (a
+// marker when absent).
 std::string CombineStageInputHash(const Installation& installation, const CombineInputs& inputs);
 
 void RunCombineStage(const Installation& installation, const CombineInputs& inputs,

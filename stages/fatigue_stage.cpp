@@ -96,18 +96,29 @@ bool SameSpeed(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(s
 
 }  // namespace
 
+const StageDescriptor& FatigueStage() {
+  // Besides [fatigue]: what section.html prints beside the numbers, the
+  // section's name and notch factor and the load cases' descriptions.
+  static const StageDescriptor stage{"fatigue",
+                                     "miner-1",
+                                     {"fatigue", "grip.section_aa.designation", "grip.section_aa.K_t_normal",
+                                      "load_cases[*].description"},
+                                     {},
+                                     {},
+                                     {&PassageDamageContract()}};
+  return stage;
+}
+
 std::string FatigueStageInputHash(const Installation& installation, const std::vector<PassageCyclesFile>& passages) {
-  ContentHash hash;
-  hash.Add("simchair fatigue").Add(kVersion).Add(installation.CanonicalSection("fatigue"));
-  // What section.html prints besides the numbers: the section and the load cases' descriptions.
-  hash.Add(installation.grip.section_aa.designation).Add(installation.grip.section_aa.K_t_normal);
-  for (const LoadCase& lc : installation.load_cases) hash.Add(lc.description);
+  StageInputs run;
+  std::ostringstream text;
+  text.precision(17);
   for (const PassageCyclesFile& p : passages) {
-    hash.Add(static_cast<double>(p.load_case_id)).Add(p.speed_m_per_s);
-    if (fs::exists(p.file)) hash.AddFile(p.file);
-    else hash.Add("missing");
+    text << "LC" << p.load_case_id << " at " << p.speed_m_per_s << " m/s; ";
+    run.tables.push_back(p.file);
   }
-  return hash.Hex();
+  run.options = text.str();
+  return DeclaredInputHash(FatigueStage(), installation, run);
 }
 
 namespace {

@@ -27,6 +27,7 @@
 #include "core/installation.h"
 #include "core/log.h"
 #include "core/spring_table.h"
+#include "stages/stage_descriptor.h"
 
 namespace simchair {
 
@@ -39,6 +40,9 @@ struct PassageCyclesFile {
 // Version, [fatigue] as written (its canonical text) and every cycles file's
 // content: [fatigue] changes rerun this stage alone; a section or passage
 // change reaches it through the files simulate rewrote.
+// Reads [fatigue], the section's name and notch factor, the load cases'
+// descriptions and every passage's section_cycles.csv; writes the damage tables.
+const StageDescriptor& FatigueStage();
 std::string FatigueStageInputHash(const Installation& installation, const std::vector<PassageCyclesFile>& passages);
 
 // InputError naming the file or key for unreadable tables or a spectrum entry

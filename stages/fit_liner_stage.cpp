@@ -163,14 +163,20 @@ nlohmann::json FitReport(const LinerMomentFit& fit, const Installation& installa
 
 }  // namespace
 
+const StageDescriptor& FitLinerStage() {
+  static const StageDescriptor stage{
+      "fit-liner",
+      "liner-fit-1",
+      {"rope.tension"},
+      {{"liner.pulltest", [](const Installation& i) { return i.liner.pulltest; }},
+       {"liner.pulltest_geometry", [](const Installation& i) { return i.liner.pulltest_geometry; }}},
+      {},
+      {&LinerMomentContract()}};
+  return stage;
+}
+
 std::string FitLinerStageInputHash(const Installation& installation) {
-  return ContentHash()
-      .Add("simchair fit-liner")
-      .Add(kVersion)
-      .Add(installation.rope.tension_N)
-      .AddFile(installation.liner.pulltest)
-      .AddFile(installation.liner.pulltest_geometry)
-      .Hex();
+  return DeclaredInputHash(FitLinerStage(), installation, {});
 }
 
 void RunFitLinerStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log) {

@@ -16,12 +16,14 @@
 
 #include "core/installation.h"
 #include "core/log.h"
+#include "stages/stage_descriptor.h"
 
 namespace simchair {
 
-// ContentHash of the program version, rope.tension and the contents of the
-// pull-test CSV and geometry TOML named in [liner].
-std::string FitLinerStageInputHash(const Installation& installation);
+// Reads rope.tension and the pull-test CSV and geometry TOML that [liner]
+// names; writes liner_moment.csv.
+const StageDescriptor& FitLinerStage();
+std::string FitLinerStageInputHash(const Installation& installation);  // DeclaredInputHash of FitLinerStage()
 
 // InputError for bad data (file, line, column, value), SolverError (nothing
 // written) when the fit does not converge.

@@ -62,12 +62,13 @@ std::string PlotScript(const SpringTable& table, int feet) {
 
 }  // namespace
 
+const StageDescriptor& RingStage() {
+  static const StageDescriptor stage{"ring", "beam-3d-1", {"guide_ring.steel"}, {}, {}, {&GuideRingK1Contract()}};
+  return stage;
+}
+
 std::string RingStageInputHash(const Installation& installation) {
-  return ContentHash()
-      .Add("simchair ring")
-      .Add(installation.CanonicalSection("guide_ring.steel"))
-      .Add(kVersion)
-      .Hex();
+  return DeclaredInputHash(RingStage(), installation, {});
 }
 
 SpringTable GuideRingK1Table(const GuideRingStiffness& k, const std::string& input_hash) {

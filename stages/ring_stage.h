@@ -20,11 +20,13 @@
 #include "core/log.h"
 #include "core/spring_table.h"
 #include "fe/guide_ring_stiffness.h"
+#include "stages/stage_descriptor.h"
 
 namespace simchair {
 
-// ContentHash of CanonicalSection("guide_ring.steel") and the program version.
-std::string RingStageInputHash(const Installation& installation);
+// Reads [guide_ring.steel]; writes guide_ring_k1.csv.
+const StageDescriptor& RingStage();
+std::string RingStageInputHash(const Installation& installation);  // DeclaredInputHash of RingStage()
 
 // The k1 table (columns above) with its metadata.
 SpringTable GuideRingK1Table(const GuideRingStiffness& stiffness, const std::string& input_hash);

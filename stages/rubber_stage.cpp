@@ -19,7 +19,6 @@
 namespace simchair {
 namespace {
 
-constexpr const char* kStageVersion = "rubber-2d-1";
 
 void RequirePositive(double v, const std::string& key, const std::string& what) {
   if (!(v > 0.0) || !std::isfinite(v)) {
@@ -193,32 +192,24 @@ IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, RubberC
   return curve;
 }
 
-std::string RubberStageInputHash(const Installation& inst) {
-  ContentHash h;
-  h.Add(kStageVersion).Add(kVersion);
-  auto add_rubber = [&](const RubberMaterial& r) {
-    h.Add(r.name).Add(static_cast<double>(r.model == RubberMaterial::Model::kMooneyRivlin)).Add(r.c10_Pa)
-        .Add(r.c01_Pa).Add(r.bulk_modulus_Pa);
-  };
-  auto add_controls = [&](const RubberModelControls& c) {
-    h.Add(c.element_size_m).Add(c.contact_element_size_m).Add(c.max_depth_fraction)
-        .Add(static_cast<double>(c.depth_increments)).Add(static_cast<double>(c.profile_m.size()));
-    for (const auto& v : c.profile_m) h.Add(v.x()).Add(v.y());
-  };
-  const auto& hd = inst.hold_down_ring;
-  h.Add("hold_down_ring").Add(hd.head_radius_m).Add(hd.insert_thickness_m).Add(hd.insert_width_m)
-      .Add(hd.contact_length_m).Add(hd.friction);
-  add_rubber(hd.rubber);
-  add_controls(hd.model);
-  const auto& gr = inst.guide_ring;
-  h.Add("guide_ring").Add(gr.arm_radius_m).Add(gr.friction).Add(gr.cushion_thickness_m).Add(gr.steel.ring_section);
-  h.Add(gr.cushion_contact_length_m);
-  h.Add(static_cast<double>(gr.approach_offsets_m.size()));
-  for (double o : gr.approach_offsets_m) h.Add(o);
-  add_rubber(gr.rubber);
-  add_controls(gr.model);
-  return h.Hex();
+const StageDescriptor& RubberStage() {
+  // The insert's and the cushion's own geometry, friction, rubber and FE
+  // controls; not where the rings sit on the wheel (that acts in combine and
+  // simulate), the tube's size from the steel ring's section alone.
+  static const StageDescriptor stage{
+      "rubber",
+      "rubber-2d-1",
+      {"hold_down_ring.head_radius", "hold_down_ring.insert_thickness", "hold_down_ring.insert_width",
+       "hold_down_ring.contact_length", "hold_down_ring.friction", "hold_down_ring.rubber", "hold_down_ring.model",
+       "rubbers.{hold_down_ring.rubber}", "guide_ring.arm_radius", "guide_ring.friction", "guide_ring.rubber",
+       "guide_ring.cushion", "guide_ring.steel.ring_section", "rubbers.{guide_ring.rubber}"},
+      {},
+      {},
+      {&HoldDownInsertContract(), &GuideRingCushionContract()}};
+  return stage;
 }
+
+std::string RubberStageInputHash(const Installation& inst) { return DeclaredInputHash(RubberStage(), inst, {}); }
 
 namespace {
 

@@ -24,6 +24,7 @@
 #include "core/installation.h"
 #include "core/log.h"
 #include "fe/indentation.h"
+#include "stages/stage_descriptor.h"
 
 namespace simchair {
 
@@ -39,7 +40,10 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offs
 IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, RubberContactModel& model, int increments,
                                           const Log& log, const std::filesystem::path& vtk_dir);
 
-std::string RubberStageInputHash(const Installation& inst);
+// Reads the insert's and the cushion's keys and their rubbers; writes
+// hold_down_insert.csv and guide_ring_cushion.csv.
+const StageDescriptor& RubberStage();
+std::string RubberStageInputHash(const Installation& inst);  // DeclaredInputHash of RubberStage()
 // The whole stage; the insert and the cushion offsets run on `jobs` threads
 // (0: all cores), with results independent of the number of threads.
 void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs = 0);

@@ -80,61 +80,52 @@ void CheckTablesFitInstallation(const Installation& installation, const Simulate
   check(tables.guide_ring, tables.guide_ring_name, GuideRingTableProvenance(installation));
 }
 
+const StageDescriptor& SimulateStage() {
+  // The carrier (bodies, seats, the load case run), the path, the liner's
+  // restraints, where the rings sit and how deep their rubber is (the curves
+  // come in the tables), the section A-A and the integrator's controls.
+  static const StageDescriptor stage{
+      "simulate",
+      "carrier-3dof-1",
+      {"bull_wheel", "liner.torsion_stiffness", "liner.torsion_damping", "liner.rope_torsion_stiffness",
+       "liner.rope_torsion_damping", "liner.swing_damping", "grip", "hanger_chair", "seats", "hold_down_ring.lever",
+       "hold_down_ring.insert_radius", "hold_down_ring.insert_height", "hold_down_ring.insert_normal_deg",
+       "hold_down_ring.lead_in_angle_deg", "hold_down_ring.insert_thickness", "guide_ring.contact_height",
+       "guide_ring.arm_radius", "guide_ring.cushion.thickness", "guide_ring.steel.radius", "guide_ring.steel.height",
+       "guide_ring.steel.ring_section", "load_cases[id].id", "load_cases[id].total_mass", "load_cases[id].phi0_deg",
+       "load_cases[id].payload", "simulation"},
+      {},
+      {},
+      {&SectionCyclesContract()}};
+  return stage;
+}
+
 std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options) {
-  ContentHash hash;
-  hash.Add("simchair simulate").Add(kVersion);
-  const BullWheelParameters& w = installation.bull_wheel;
-  for (double v : {w.rope_radius_m, w.wrap_angle_rad, w.straight_before_m, w.straight_after_m, w.entry_lift_m,
-                   w.entry_ramp_length_m, w.entry_transition_length_m})
-    hash.Add(v);
-  hash.Add(w.entry_switch == BullWheelParameters::Switch::kPaper ? "switch paper" : "switch momentum");
-  const LinerParameters& l = installation.liner;
-  for (double v : {l.torsion_stiffness_Nm_per_rad, l.torsion_damping_Nms_per_rad, l.rope_torsion_stiffness_Nm_per_rad,
-                   l.rope_torsion_damping_Nms_per_rad, l.swing_damping_Nms_per_rad})
-    hash.Add(v);
-  const GripParameters& g = installation.grip;
-  hash.Add(g.mass_kg).Add(SectionAaHashText(g.section_aa));
-  for (int i = 0; i < 3; ++i) hash.Add(g.p_AG1_1(i)).Add(g.p_AC_1(i)).Add(g.p_AS_1(i));
-  for (int i = 0; i < 9; ++i) hash.Add(g.I_G1_1(i));
-  const HangerChairParameters& h = installation.hanger_chair;
-  hash.Add(h.mass_kg);
-  for (int i = 0; i < 3; ++i) hash.Add(h.p_CG2_2(i));
-  for (int i = 0; i < 9; ++i) hash.Add(h.I_G2_2(i));
-  const SeatParameters& s = installation.seats;
-  for (double v : s.lateral_m) hash.Add(v);
-  hash.Add(s.height_m).Add(s.forward_m);
-  for (int i = 0; i < 9; ++i) hash.Add(s.passenger_inertia_kgm2(i));
-  const HoldDownRingParameters& hd = installation.hold_down_ring;
-  hash.Add(hd.lever_m).Add(hd.insert_radius_m).Add(hd.insert_height_m).Add(hd.insert_normal_rad);
-  hash.Add(hd.lead_in_angle_rad).Add(hd.insert_thickness_m);
-  const GuideRingParameters& gr = installation.guide_ring;
-  hash.Add(gr.contact_height_m).Add(gr.steel.radius_m).Add(gr.steel.height_m).Add(gr.arm_radius_m);
-  hash.Add(gr.cushion_thickness_m).Add(gr.steel.ring_section);
-  const LoadCase& lc = installation.FindLoadCase(options.load_case_id);
-  hash.Add(static_cast<double>(lc.id)).Add(lc.total_mass_kg).Add(lc.phi0_rad);
-  for (const PayloadItem& p : lc.payload) {
-    hash.Add(p.mass_kg).Add(p.seat ? static_cast<double>(*p.seat) : -1.0);
-    for (int i = 0; i < 3; ++i) hash.Add(p.p_AP(i));
+  installation.FindLoadCase(options.load_case_id);  // InputError naming the load cases there are
+  std::ostringstream text;
+  text.precision(17);
+  text << "speed " << options.speed_m_per_s << "; hold-down " << (options.hold_down_ring_on ? "on" : "off")
+       << "; guide ring " << (options.guide_ring_on ? "on" : "off");
+  const std::pair<const char*, const std::optional<double>*> overrides[] = {
+      {"lift", &options.lift_m},        {"phi0", &options.phi0_rad},
+      {"beta0", &options.beta0_rad},    {"chi0", &options.chi0_rad},
+      {"rtol", &options.relative_tolerance}, {"atol", &options.absolute_tolerance}};
+  for (const auto& [name, value] : overrides) {
+    text << "; " << name << " ";
+    if (*value) text << **value; else text << "default";
   }
-  const SimulationControls& sim = installation.simulation;
-  hash.Add(sim.relative_tolerance).Add(sim.absolute_tolerance).Add(sim.output_interval_s);
-  hash.Add(sim.initial_state == SimulationControls::InitialState::kStart ? "initial state start" : "initial state entry");
-  hash.Add(static_cast<double>(options.entry_swing_phases.value_or(sim.entry_swing_phases)));
-  // Options.
-  hash.Add(options.speed_m_per_s).Add(options.hold_down_ring_on ? "hold-down on" : "hold-down off");
-  hash.Add(options.guide_ring_on ? "guide ring on" : "guide ring off");
-  for (const std::optional<double>& v : {options.lift_m, options.phi0_rad, options.beta0_rad, options.chi0_rad,
-                                         options.relative_tolerance, options.absolute_tolerance}) {
-    if (v) hash.Add(*v); else hash.Add("default");
-  }
-  hash.Add(options.output_interval_s);
-  hash.Add(options.full_timeseries ? "timeseries: every sample" : "timeseries: every 10 ms");
-  hash.Add(options.accept_table_mismatch ? "tables accepted as they are" : "tables checked");
-  // Table contents.
-  hash.AddFile(options.liner_table);
-  if (options.hold_down_ring_on) hash.AddFile(options.hold_down_table);
-  if (options.guide_ring_on) hash.AddFile(options.guide_ring_table);
-  return hash.Hex();
+  text << "; entry swing phases "
+       << (options.entry_swing_phases ? std::to_string(*options.entry_swing_phases) : std::string("default"))
+       << "; output interval " << options.output_interval_s
+       << (options.full_timeseries ? "; timeseries: every sample" : "; timeseries: every 10 ms")
+       << (options.accept_table_mismatch ? "; tables accepted as they are" : "; tables checked");
+  StageInputs run;
+  run.load_case_id = options.load_case_id;
+  run.options = text.str();
+  run.tables.push_back(options.liner_table);
+  if (options.hold_down_ring_on) run.tables.push_back(options.hold_down_table);
+  if (options.guide_ring_on) run.tables.push_back(options.guide_ring_table);
+  return DeclaredInputHash(SimulateStage(), installation, run);
 }
 
 std::string SimulateStageKey(const std::string& input_hash, TimeseriesFormat format) {

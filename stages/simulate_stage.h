@@ -17,6 +17,7 @@
 #include "core/spring_table.h"
 #include "dynamics/passage_simulation.h"
 #include "dynamics/table_coverage.h"
+#include "stages/stage_descriptor.h"
 #include "stages/timeseries_file.h"
 #include "dynamics/timeseries_table.h"
 
@@ -42,9 +43,12 @@ void CheckTablesFitInstallation(const Installation& installation, const Simulate
                                 const PassageTables& tables);
 
 
-// The installation values the stage reads, the table files' contents, the
-// options and the version: the input_hash of its tables and summary.json. The
-// time-series file format is not in it (the numbers are the same in each).
+// Reads the carrier, the path, the rings' places and the load case run, and
+// the three tables; writes the time series, summary.json, section_cycles.csv.
+const StageDescriptor& SimulateStage();
+// DeclaredInputHash of SimulateStage() for this load case, with the tables'
+// contents and the options: the input_hash of its tables and summary.json.
+// The time-series file format is not in it (the numbers are the same in each).
 std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options);
 // The key `simchair run` keeps the stage under (stage.json): the input hash,
 // with the time-series format when it is not csv (the stage's files differ).

@@ -35,6 +35,7 @@
 #include "stages/ring_stage.h"
 #include "stages/rubber_stage.h"
 #include "stages/fatigue_stage.h"
+#include "stages/stage_descriptor.h"
 #include "tests/pipeline/command_runner.h"
 #include "tests/support/golden_file.h"
 
@@ -60,6 +61,40 @@ std::map<std::string, std::string> StageHashes(const Installation& inst) {
   }
   h["fatigue"] = FatigueStageInputHash(inst, {});
   return h;
+}
+
+// Each stage's declaration (stages/stage_descriptor.h) with the inputs of
+// StageHashes' run of it.
+std::map<std::string, std::pair<const StageDescriptor*, StageInputs>> Declarations(const Installation& inst) {
+  std::map<std::string, std::pair<const StageDescriptor*, StageInputs>> d;
+  d["ring"] = {&RingStage(), {}};
+  d["rubber"] = {&RubberStage(), {}};
+  d["fit-liner"] = {&FitLinerStage(), {}};
+  d["combine"] = {&CombineStage(), {}};
+  for (const LoadCase& lc : inst.load_cases) {
+    StageInputs run;
+    run.load_case_id = lc.id;
+    d["simulate/lc" + std::to_string(lc.id)] = {&SimulateStage(), run};
+  }
+  d["fatigue"] = {&FatigueStage(), {}};
+  return d;
+}
+
+// Keys this test's runs read through the options rather than a declaration:
+// StageHashes runs each load case at rope.speed (`simchair run` at each of
+// rope.speeds, whose passages each hash their own speed).
+const std::map<std::string, std::string> kReadThroughOptions = {{"rope.speed", "simulate/"}};
+
+// The stages that declare `key`, in StageHashes' order.
+std::string DeclaredStages(const Installation& inst, const std::string& key) {
+  std::string stages;
+  for (const auto& [name, declaration] : Declarations(inst)) {
+    const auto through = kReadThroughOptions.find(key);
+    const bool via_options = through != kReadThroughOptions.end() && name.rfind(through->second, 0) == 0;
+    if (via_options || StageReadsKey(*declaration.first, inst, declaration.second, key))
+      stages += (stages.empty() ? "" : " ") + name;
+  }
+  return stages;
 }
 
 // Another valid value for a string key.
@@ -150,7 +185,9 @@ TEST(StageKeyMap, EveryKeyOfTheReferenceRerunsExactlyTheStagesDeclaredForIt) {
     std::ofstream(file) << t << "\n";
     return LoadInstallation(file);
   };
-  const std::map<std::string, std::string> base_hashes = StageHashes(load(base));
+  const Installation base_installation = load(base);
+  const std::map<std::string, std::string> base_hashes = StageHashes(base_installation);
+  ASSERT_EQ(Declarations(base_installation).size(), base_hashes.size());
   toml::table scratch = base;
   std::vector<Leaf> leaves;
   CollectLeaves(scratch, {}, "", &leaves);
@@ -169,6 +206,9 @@ TEST(StageKeyMap, EveryKeyOfTheReferenceRerunsExactlyTheStagesDeclaredForIt) {
         stages.clear();
         for (const auto& [stage, hash] : hashes)
           if (!base_hashes.count(stage) || base_hashes.at(stage) != hash) stages += (stages.empty() ? "" : " ") + stage;
+        // What reran is what the stages declare (stages/stage_descriptor.h).
+        EXPECT_EQ(stages, DeclaredStages(base_installation, leaf.key))
+            << leaf.key << ": the stages whose input hash changed are not those whose declaration reads it";
         if (stages.empty()) {
           const auto why = kReadByNoStage.find(leaf.key);
           stages = "none: " + (why != kReadByNoStage.end() ? why->second : std::string("NO REASON GIVEN"));

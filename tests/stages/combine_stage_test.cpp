@@ -246,12 +246,19 @@ TEST(CombineStage, InputHashFollowsWhatCombineReads) {
   const fs::path dir = FreshDirectory("hash");
   const Installation a = TestInstallation(dir);
   const CombineInputs inputs = CombineInputs::InDirectory(dir);
+  // The hash follows the file's text of the keys combine declares
+  // (stages/stage_descriptor.h): a hand-made installation gives it as a file would.
   Installation b = a;
   b.hold_down_ring.lever_m = 0.2;
+  b.canonical_sections["hold_down_ring.lever"] = "0.2";
   EXPECT_NE(CombineStageInputHash(a, inputs), CombineStageInputHash(b, inputs));
   Installation c = a;
   c.guide_ring.position_rad = 3.0 * kDeg;
+  c.canonical_sections["guide_ring.position_deg"] = "3.0";
   EXPECT_NE(CombineStageInputHash(a, inputs), CombineStageInputHash(c, inputs));
+  Installation d = a;
+  d.canonical_sections["guide_ring.contact_height"] = "-0.8";  // simulate's, not combine's
+  EXPECT_EQ(CombineStageInputHash(a, inputs), CombineStageInputHash(d, inputs));
   const std::string before = CombineStageInputHash(a, inputs);
   WriteInputs(a, dir);
   EXPECT_NE(CombineStageInputHash(a, inputs), before);

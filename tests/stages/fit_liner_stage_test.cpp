@@ -99,11 +99,15 @@ TEST(FitLinerStage, TensionOutsideTheSeriesIsFlagged) {
 
 TEST(FitLinerStage, InputHashFollowsTensionAndFiles) {
   const Installation a = BundledInstallation();
+  // The hash follows the file's text of the keys fit-liner declares
+  // (stages/stage_descriptor.h): a hand-made installation gives it as a file would.
   Installation b = a;
   b.rope.tension_N = 170e3;
+  b.canonical_sections["rope.tension"] = "170000.0";
   EXPECT_NE(FitLinerStageInputHash(a), FitLinerStageInputHash(b));
   Installation c = a;
   c.liner.torsion_stiffness_Nm_per_rad = 1.0;  // not read by the fit
+  c.canonical_sections["liner.torsion_stiffness"] = "1.0";
   EXPECT_EQ(FitLinerStageInputHash(a), FitLinerStageInputHash(c));
 }
 

@@ -1,0 +1,69 @@
+// What a stage reads and writes, declared once (docs/architecture.md
+// "Stages and the tables between them"): the installation keys it reads, the
+// files those keys name, the stages whose tables it consumes and the tables
+// it writes. Its input hash -- written into every table it makes, compared
+// by `simchair run` to decide whether to rerun it -- is computed from this
+// declaration and nothing else, so a key a stage reads cannot be left out of
+// its hash; tests/pipeline/stage_key_map_test.cpp changes every key of the
+// reference installation in turn and checks that exactly the stages that
+// declare it rerun.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/installation.h"
+#include "stages/table_contract.h"
+
+namespace simchair {
+
+// A key naming a file whose contents the stage reads (the pull test), with
+// where the installation resolved it.
+struct InputFileKey {
+  std::string key;  // "liner.pulltest"
+  std::function<std::filesystem::path(const Installation&)> path;
+};
+
+struct StageDescriptor {
+  std::string name;           // "rubber": its folder in a run and its command, `simchair rubber`
+  std::string model_version;  // changes when the stage's numerics change although no key did
+  // Installation paths it reads (Installation::CanonicalSection): a table
+  // ("guide_ring.steel"), a value ("rope.tension"); with the name another
+  // key gives in braces ("rubbers.{hold_down_ring.rubber}"); the load case
+  // being run ("load_cases[id]"); a field of every element
+  // ("load_cases[*].description").
+  std::vector<std::string> keys;
+  std::vector<InputFileKey> files;
+  std::vector<const StageDescriptor*> upstream;  // stages whose tables it reads
+  std::vector<const TableContract*> writes;
+};
+
+// What one run of a stage reads besides its declaration: the load case (for
+// "load_cases[id]"), the table files it was given, and its options in text.
+struct StageInputs {
+  std::optional<int> load_case_id;
+  std::vector<std::filesystem::path> tables;  // contents hashed; an absent one by its name
+  std::string options;
+};
+
+// The declared keys made concrete for this installation and run
+// ("rubbers.hold_down_rubber", "load_cases[5]", ...), in declaration order.
+std::vector<std::string> DeclaredKeys(const StageDescriptor& stage, const Installation& installation,
+                                      const StageInputs& inputs);
+
+// Whether changing the file's `key` (a leaf path, "grip.joint_c[0]") reruns
+// the stage: one of its concrete keys is the key or contains it, or an
+// upstream stage's does.
+bool StageReadsKey(const StageDescriptor& stage, const Installation& installation, const StageInputs& inputs,
+                   const std::string& key);
+
+// ContentHash (hex) of the stage's name and model version, the program
+// version, each upstream stage's hash, each concrete key with its canonical
+// text, each input file's and table's contents and the options.
+std::string DeclaredInputHash(const StageDescriptor& stage, const Installation& installation,
+                              const StageInputs& inputs);
+
+}  // namespace simchair
