@@ -133,31 +133,70 @@ void AddToEnvelope(EntrySwingEnvelope* envelope, const PassageSummary& summary, 
   }
 }
 
-std::string SummaryJson(const PassageSummary& summary) {
-  using nlohmann::json;
-  auto peak_json = [](const PeakValue& p) {
-    return json{{"value", p.value}, {"t_s", p.t_s}, {"phase", static_cast<int>(p.phase)},
-                {"phase_name", PhaseName(p.phase)}};
-  };
-  auto vector_json = [](const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); };
-  auto excursions_json = [](const std::vector<TableExcursion>& excursions) {
-    json list = json::array();
-    for (const TableExcursion& e : excursions) {
-      json item = {{"table", e.table},
-                   {"argument", e.argument},
-                   {"computed_range", json::array({e.x_min, e.x_max})},
-                   {"reached", e.reached},
-                   {"beyond_by", e.beyond_by},
-                   {"first_t_s", e.t_first_s},
-                   {"duration_s", e.duration_s}};
-      if (e.table == "hold_down_ring") {
-        item["insert_depth_reached_m"] = e.depth_reached_m;
-        item["insert_depth_computed_m"] = e.depth_computed_m;
-      }
-      list.push_back(item);
+namespace {
+
+using nlohmann::json;
+
+json PeakJson(const PeakValue& p) {
+  return json{{"value", p.value}, {"t_s", p.t_s}, {"phase", static_cast<int>(p.phase)},
+              {"phase_name", PhaseName(p.phase)}};
+}
+
+json VectorJson(const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); }
+
+json ExcursionsJson(const std::vector<TableExcursion>& excursions) {
+  json list = json::array();
+  for (const TableExcursion& e : excursions) {
+    json item = {{"table", e.table},
+                 {"argument", e.argument},
+                 {"computed_range", json::array({e.x_min, e.x_max})},
+                 {"reached", e.reached},
+                 {"beyond_by", e.beyond_by},
+                 {"first_t_s", e.t_first_s},
+                 {"duration_s", e.duration_s}};
+    if (e.table == "hold_down_ring") {
+      item["insert_depth_reached_m"] = e.depth_reached_m;
+      item["insert_depth_computed_m"] = e.depth_computed_m;
     }
-    return list;
+    list.push_back(item);
+  }
+  return list;
+}
+
+// The entry-swing envelope's block: its phases, entry states and peaks, each
+// peak with the phase that gave it.
+json EnvelopeJson(const EntrySwingEnvelope& e) {
+  auto envelope_peak_json = [&](const PeakValue& p) {
+    json value = PeakJson(p);
+    value["entry_swing_phase"] = p.entry_swing_phase;
+    value["entry_swing_phase_deg"] = 360.0 * p.entry_swing_phase / e.phases;
+    return value;
   };
+  json env;
+  env["phases"] = e.phases;
+  env["period_s"] = e.period_s;
+  env["phi_rest_rad"] = e.phi_rest_rad;
+  env["amplitude_rad"] = e.amplitude_rad;
+  json states = json::array();
+  for (std::size_t k = 0; k < e.q_entry.size(); ++k) {
+    states.push_back({{"phase_deg", 360.0 * static_cast<double>(k) / e.phases}, {"q_rad", VectorJson(e.q_entry[k])},
+                      {"q_dot_rad_s", VectorJson(e.q_dot_entry[k])}});
+  }
+  env["entry_states"] = states;
+  json peaks_env = json::object();
+  for (const PeakValue& p : e.peaks) peaks_env[p.name] = envelope_peak_json(p);
+  env["peaks"] = peaks_env;
+  env["phi_min_rad"] = envelope_peak_json(e.phi_min);
+  env["phi_max_rad"] = envelope_peak_json(e.phi_max);
+  env["peak_hold_down_moment_Nm"] = envelope_peak_json(e.hold_down_moment_peak);
+  env["peak_guide_ring_force_N"] = envelope_peak_json(e.guide_ring_force_peak);
+  env["tables_beyond_range"] = ExcursionsJson(e.table_excursions);
+  return env;
+}
+
+}  // namespace
+
+std::string SummaryJson(const PassageSummary& summary) {
   json j;
   j["producer"] = "simchair simulate";
   j["version"] = kVersion;
@@ -173,18 +212,18 @@ std::string SummaryJson(const PassageSummary& summary) {
   j["entry_exit"] = {{"switch", summary.entry_switch}, {"transition_length_m", summary.transition_length_m}};
   json jumps = json::array();
   for (const RateJump& r : summary.rate_jumps) {
-    jumps.push_back({{"t_s", r.t_s}, {"q_dot_before_rad_s", vector_json(r.q_dot_before)},
-                     {"q_dot_after_rad_s", vector_json(r.q_dot_after)}});
+    jumps.push_back({{"t_s", r.t_s}, {"q_dot_before_rad_s", VectorJson(r.q_dot_before)},
+                     {"q_dot_after_rad_s", VectorJson(r.q_dot_after)}});
   }
   j["entry_exit"]["rate_jumps"] = jumps;
   j["t_entry_s"] = summary.t_entry_s;
   j["t_exit_s"] = summary.t_exit_s;
   j["duration_s"] = summary.duration_s;
   json peaks = json::object();
-  for (const PeakValue& p : summary.peaks) peaks[p.name] = peak_json(p);
+  for (const PeakValue& p : summary.peaks) peaks[p.name] = PeakJson(p);
   j["peaks"] = peaks;
-  j["phi_min_rad"] = peak_json(summary.phi_min);
-  j["phi_max_rad"] = peak_json(summary.phi_max);
+  j["phi_min_rad"] = PeakJson(summary.phi_min);
+  j["phi_max_rad"] = PeakJson(summary.phi_max);
   json contacts = json::array();
   for (const ContactInterval& c : summary.contacts) {
     contacts.push_back({{"ring", c.ring == Ring::kHoldDown ? "hold_down" : "guide_ring"},
@@ -193,40 +232,12 @@ std::string SummaryJson(const PassageSummary& summary) {
   }
   j["ring_contacts"] = contacts;
   // Where the tables' linear extension, not a computed curve, gave the force.
-  j["tables_beyond_range"] = excursions_json(summary.table_excursions);
-  j["peak_hold_down_moment_Nm"] = peak_json(summary.hold_down_moment_peak);
-  j["peak_guide_ring_force_N"] = peak_json(summary.guide_ring_force_peak);
+  j["tables_beyond_range"] = ExcursionsJson(summary.table_excursions);
+  j["peak_hold_down_moment_Nm"] = PeakJson(summary.hold_down_moment_peak);
+  j["peak_guide_ring_force_N"] = PeakJson(summary.guide_ring_force_peak);
   j["checks"] = {{"max_abs_MC_x_over_max_abs_MC", summary.mc_pin_axis_ratio},
                  {"max_abs_MA_free_axes_over_max_abs_MA", summary.ma_free_axes_ratio}};
-  if (summary.envelope) {
-    const EntrySwingEnvelope& e = *summary.envelope;
-    auto envelope_peak_json = [&](const PeakValue& p) {
-      json value = peak_json(p);
-      value["entry_swing_phase"] = p.entry_swing_phase;
-      value["entry_swing_phase_deg"] = 360.0 * p.entry_swing_phase / e.phases;
-      return value;
-    };
-    json env;
-    env["phases"] = e.phases;
-    env["period_s"] = e.period_s;
-    env["phi_rest_rad"] = e.phi_rest_rad;
-    env["amplitude_rad"] = e.amplitude_rad;
-    json states = json::array();
-    for (std::size_t k = 0; k < e.q_entry.size(); ++k) {
-      states.push_back({{"phase_deg", 360.0 * static_cast<double>(k) / e.phases}, {"q_rad", vector_json(e.q_entry[k])},
-                        {"q_dot_rad_s", vector_json(e.q_dot_entry[k])}});
-    }
-    env["entry_states"] = states;
-    json peaks_env = json::object();
-    for (const PeakValue& p : e.peaks) peaks_env[p.name] = envelope_peak_json(p);
-    env["peaks"] = peaks_env;
-    env["phi_min_rad"] = envelope_peak_json(e.phi_min);
-    env["phi_max_rad"] = envelope_peak_json(e.phi_max);
-    env["peak_hold_down_moment_Nm"] = envelope_peak_json(e.hold_down_moment_peak);
-    env["peak_guide_ring_force_N"] = envelope_peak_json(e.guide_ring_force_peak);
-    env["tables_beyond_range"] = excursions_json(e.table_excursions);
-    j["entry_swing_envelope"] = env;
-  }
+  if (summary.envelope) j["entry_swing_envelope"] = EnvelopeJson(*summary.envelope);
   const IntegratorStatistics& st = summary.statistics;
   j["integrator"] = {{"method", "Boost.Odeint runge_kutta_dopri5, controlled, dense output"},
                      {"relative_tolerance", summary.relative_tolerance},

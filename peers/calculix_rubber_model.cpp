@@ -51,6 +51,9 @@ double CalculixNormalPenalty_Pa_per_m(const IndentationSetup& setup, const Calcu
              : 1000.0 * setup.problem.material.ShearModulus_Pa() / SmallestContactEdge_m(setup);
 }
 
+// Long function: the CalculiX deck, card by card in the order ccx reads it
+// (nodes, elements, sets, material, contact, steps); split, a reader would
+// follow one deck through ten functions.
 std::string CalculixIndentationInput(const IndentationSetup& setup, const CalculixRubberOptions& options) {
   RequireCircle(setup);
   if (options.increments < 1 || options.substeps < 1)

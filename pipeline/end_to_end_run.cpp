@@ -282,6 +282,29 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
 }
 
 namespace {
+// summary.csv: one row per passage, in job order, with the fatigue damage
+// when the fatigue stage ran; the rows for the report.
+std::vector<SummaryRow> WriteRunSummary(const std::vector<Job>& jobs, const std::vector<std::string>& input_hashes,
+                                        bool fatigue_ran, const fs::path& out, RunOutcome* outcome_out) {
+  RunOutcome& outcome = *outcome_out;
+  std::vector<SummaryRow> rows;
+  ContentHash summary_hash;
+  // The summary's hash is of its inputs (each passage's input hash), not of
+  // the summary.json files: those hold compute times, and two correct runs
+  // must give the same summary.csv byte for byte.
+  summary_hash.Add("simchair run summary");
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    rows.push_back(ReadSummaryRow(jobs[i].dir / "summary.json"));
+    summary_hash.Add(input_hashes[i]);
+  }
+  if (fatigue_ran) summary_hash.AddFile(out / "fatigue" / "passage_damage.csv");
+  outcome.summary_csv = out / "summary.csv";
+  SpringTable summary = SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex()));
+  if (fatigue_ran) AppendDamageColumn(out / "fatigue", &summary);
+  WriteSpringTable(outcome.summary_csv, summary, kSummarySignificantDigits);
+  return rows;
+}
+
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
                      const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format) {
   const auto start = std::chrono::steady_clock::now();
@@ -349,21 +372,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
     fs::remove_all(out / "fatigue");  // no stale damage table in the report or summary
   }
 
-  std::vector<SummaryRow> rows;
-  ContentHash summary_hash;
-  // The summary's hash is of its inputs (each passage's input hash), not of
-  // the summary.json files: those hold compute times, and two correct runs
-  // must give the same summary.csv byte for byte.
-  summary_hash.Add("simchair run summary");
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    rows.push_back(ReadSummaryRow(jobs[i].dir / "summary.json"));
-    summary_hash.Add(input_hashes[i]);
-  }
-  if (fatigue_ran) summary_hash.AddFile(out / "fatigue" / "passage_damage.csv");
-  outcome.summary_csv = out / "summary.csv";
-  SpringTable summary = SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex()));
-  if (fatigue_ran) AppendDamageColumn(out / "fatigue", &summary);
-  WriteSpringTable(outcome.summary_csv, summary, kSummarySignificantDigits);
+  const std::vector<SummaryRow> rows = WriteRunSummary(jobs, input_hashes, fatigue_ran, out, &outcome);
   if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, plotter);
 
   const std::size_t reused = static_cast<std::size_t>(

@@ -99,17 +99,12 @@ std::size_t WorstCase(const std::vector<SummaryRow>& rows) {
   return worst;
 }
 
-fs::path WriteReport(const Installation& installation, const fs::path& run_dir, const std::vector<SummaryRow>& rows,
-                     GnuplotSession& plotter) {
-  const fs::path report_dir = run_dir / "report";
-  fs::create_directories(report_dir);
-  const auto& names = SummaryPeakNames();
+namespace {
 
-  // One summary picture of the report's own: peak |M_C| against speed per load case.
-  std::ostringstream data;
-  std::vector<int> ids;
-  for (const SummaryRow& r : rows)
-    if (std::find(ids.begin(), ids.end(), r.load_case_id) == ids.end()) ids.push_back(r.load_case_id);
+// The report's own picture: peak |M_C| against speed per load case.
+void WritePeakMomentPlot(const std::vector<SummaryRow>& rows, const std::vector<int>& ids,
+                         const fs::path& report_dir, GnuplotSession& plotter) {
+  const auto& names = SummaryPeakNames();
   const std::size_t mc = static_cast<std::size_t>(std::find(names.begin(), names.end(), "MC_abs_Nm") - names.begin());
   std::string plot = "set title 'Peak joint moment |M_C| at C against rope speed'\nset xlabel 'rope speed v (m/s)'\n"
                      "set ylabel 'peak |M_C| (N m)'\nset key outside right\nset grid\n";
@@ -126,7 +121,10 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   plot += "\n";
   plotter.Render({{report_dir / "peak_joint_moment_vs_speed.svg", plot}});
 
-  const std::size_t worst = rows.empty() ? 0 : WorstCase(rows);
+}
+
+// The page's head: its title and style (the peak table scrolls in its box).
+std::string PageHead(const Installation& installation) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>simchair report: "
        << Escape(installation.name) << "</title>\n<style>\n"
@@ -147,6 +145,14 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   html << "<p>Dynamic loads on the rope grip of a fixed-grip chair passing around the bull wheel (after Luger, "
           "SIMCHAIR). simchair " << kVersion << ". SI units: N, N m, rad, s.</p>\n";
 
+  return html.str();
+}
+
+// The table of peak loads, one row per run, the worst case marked.
+std::string PeakTable(const std::vector<SummaryRow>& rows) {
+  const auto& names = SummaryPeakNames();
+  const std::size_t worst = rows.empty() ? 0 : WorstCase(rows);
+  std::ostringstream html;
   html << "<h2>Peak loads</h2>\n<p>Signed value of largest magnitude per run; time and phase in the passage below "
           "each value. Joint C: force and moment of body 1 (grip) on body 2 (hanger), body-1 axes. A-A: section "
           "forces of the grip. The worst case (largest |M_C|) is marked.</p>\n";
@@ -182,8 +188,12 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
     html << "</tr>\n";
   }
   html << "</tbody></table></div>\n";
-  // Where a spring table's linear extension, not a computed curve, gave a force.
-  std::ostringstream beyond_list;
+  return html.str();
+}
+
+// Where a spring table's linear extension, not a computed curve, gave a force.
+std::string BeyondTheTables(const std::vector<SummaryRow>& rows) {
+  std::ostringstream html, beyond_list;
   for (const SummaryRow& row : rows) {
     if (!row.AnyTableBeyond()) continue;
     beyond_list << "<li>LC " << row.load_case_id << ", " << HtmlNumber(row.speed_m_per_s) << " m/s:";
@@ -212,16 +222,13 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
             "table (for the rubber curves <code>model.max_depth_fraction</code>).</p>\n<ul>\n"
          << beyond_list.str() << "</ul>\n";
   }
-  html << Figures(report_dir);
-  if (fs::exists(run_dir / "fatigue" / "section.html"))  // the fatigue stage's damage table and histograms
-    html << ReadText(run_dir / "fatigue" / "section.html") << Figures(run_dir / "fatigue");
+  return html.str();
+}
 
-  html << "<h2>Characteristic curves</h2>\n";
-  html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << Figures(run_dir / "fit-liner");
-  html << "<h3>Guide-ring steel stiffness k1 (Fig. 12)</h3>\n" << Figures(run_dir / "ring");
-  html << "<h3>Rubber contact curves (Figs. 8, 13, 14)</h3>\n" << Figures(run_dir / "rubber");
-  html << "<h3>Effective ring characteristics (Figs. 9, 13)</h3>\n" << Figures(run_dir / "combine");
-
+// The passages' pictures at the speed closest to the nominal (the ones the run plotted).
+std::string TimeHistories(const Installation& installation, const fs::path& run_dir,
+                          const std::vector<SummaryRow>& rows, const std::vector<int>& ids) {
+  std::ostringstream html;
   const double nominal = installation.rope.speed_m_per_s;
   html << "<h2>Time histories at the nominal speed (Figs. 20-22)</h2>\n";
   for (const int id : ids) {
@@ -234,6 +241,33 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
          << HtmlNumber(best) << " m/s</h3>\n"
          << Figures(run_dir / "simulate" / SimulateRunName(id, best));
   }
+
+  return html.str();
+}
+
+}  // namespace
+
+fs::path WriteReport(const Installation& installation, const fs::path& run_dir, const std::vector<SummaryRow>& rows,
+                     GnuplotSession& plotter) {
+  const fs::path report_dir = run_dir / "report";
+  fs::create_directories(report_dir);
+  std::vector<int> ids;
+  for (const SummaryRow& r : rows)
+    if (std::find(ids.begin(), ids.end(), r.load_case_id) == ids.end()) ids.push_back(r.load_case_id);
+  WritePeakMomentPlot(rows, ids, report_dir, plotter);
+
+  std::ostringstream html;
+  html << PageHead(installation) << PeakTable(rows) << BeyondTheTables(rows);
+  html << Figures(report_dir);
+  if (fs::exists(run_dir / "fatigue" / "section.html"))  // the fatigue stage's damage table and histograms
+    html << ReadText(run_dir / "fatigue" / "section.html") << Figures(run_dir / "fatigue");
+
+  html << "<h2>Characteristic curves</h2>\n";
+  html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << Figures(run_dir / "fit-liner");
+  html << "<h3>Guide-ring steel stiffness k1 (Fig. 12)</h3>\n" << Figures(run_dir / "ring");
+  html << "<h3>Rubber contact curves (Figs. 8, 13, 14)</h3>\n" << Figures(run_dir / "rubber");
+  html << "<h3>Effective ring characteristics (Figs. 9, 13)</h3>\n" << Figures(run_dir / "combine");
+  html << TimeHistories(installation, run_dir, rows, ids);
 
   const std::string input = ReadText(installation.source);
   html << "<h2>Inputs</h2>\n<p>Installation file <code>" << Escape(installation.source.string())
