@@ -3,6 +3,8 @@
 //                 template <typename T> T operator()(const T* p, double phi, double tau) const; };
 // into a LinerMomentModel with Ceres automatic differentiation for the
 // residual and for the parameter gradient of the band.
+//
+// Internal to characteristics: the fit's Ceres cost functions use it.
 #pragma once
 
 #include <ceres/autodiff_cost_function.h>

@@ -7,6 +7,8 @@
 // A point X at p_AX_0 is at radius r = |(p_AX_0 - p_AO_0)_xy| from the axis,
 // at height z = p_AX_0.z (A is in the rope's plane), and e_r_0 is the
 // horizontal unit vector from the axis through it.
+//
+// Internal to dynamics: the path and the ring contacts use it.
 #pragma once
 
 #include <Eigen/Core>

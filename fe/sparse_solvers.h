@@ -4,6 +4,8 @@
 // (unsymmetric multifrontal LU) when Coulomb slip makes it unsymmetric. A
 // Cholesky failure (tangent not positive definite, e.g. far from equilibrium)
 // falls back to UMFPACK.
+//
+// Internal to fe: the linear and nonlinear solvers use it.
 #pragma once
 
 #include <Eigen/Core>

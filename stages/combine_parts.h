@@ -2,7 +2,9 @@
 // upstream tables read as curves -- the ring's k1 over the load position
 // (paper Fig. 12), the cushion at approach offset 0 and per offset (Fig. 13)
 // -- the series spring of the two over a depth grid (series_spring.h, Fig. 10)
-// and the stage's two pictures (Figs. 9 and 13). Internal to stages/.
+// and the stage's two pictures (Figs. 9 and 13).
+//
+// Internal to stages: the combine stage's own pieces.
 #pragma once
 
 #include <Eigen/Core>

@@ -10,6 +10,8 @@
 // CSV rounds a time series to 9 significant digits). A column name that is
 // not a MATLAB identifier is made one ('-' -> '_', a leading digit gets "v_")
 // and the original is kept in metadata.column_<variable>.
+//
+// Internal to stages: the time-series file formats (timeseries_file.h) use it.
 #pragma once
 
 #include <filesystem>

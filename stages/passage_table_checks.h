@@ -13,6 +13,8 @@
 //   pushes the arm back out), non-decreasing in depth and 0 at depth 0.
 // Together: a ring only pushes (issue 14), and its force starts from zero,
 // so the contact switch at depth 0 puts no step into the force.
+//
+// Internal to stages: the simulate stage checks the tables it reads with it.
 #pragma once
 
 #include <string>

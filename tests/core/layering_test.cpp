@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <string>
 #include <vector>
@@ -37,6 +38,47 @@ TEST(Layering, NoLayerIncludesAHigherOne) {
     }
   }
   EXPECT_GT(files, 20);
+}
+
+// A header whose comment says "Internal to <layer>" (Ceres's internal/, the
+// layer's own machinery) is included by no product file of another layer;
+// the layers above use the layer's other headers. Tests may include it.
+TEST(Layering, NoLayerIncludesAnotherLayersInternalHeader) {
+  const std::vector<std::string> layers = {"core",     "meshes", "fe",       "characteristics",
+                                           "dynamics", "stages", "pipeline", "peers"};
+  const std::regex marker(R"(^// Internal to ([a-z]+))");
+  std::map<std::string, std::string> internal;  // "fe/sparse_solvers.h" -> "fe"
+  for (const std::string& layer : layers)
+    for (const auto& entry : fs::directory_iterator(fs::path(SIMCHAIR_SOURCE_DIR) / layer)) {
+      if (entry.path().extension() != ".h") continue;
+      std::ifstream in(entry.path());
+      std::string line;
+      for (int n = 0; n < 30 && std::getline(in, line); ++n) {
+        std::smatch m;
+        if (std::regex_search(line, m, marker)) {
+          EXPECT_EQ(m[1].str(), layer) << entry.path().string() << ": marked internal to another layer";
+          internal[layer + "/" + entry.path().filename().string()] = layer;
+          break;
+        }
+      }
+    }
+  EXPECT_GE(internal.size(), 10u);
+  const std::regex include(R"re(#include\s+"([a-z_]+/[a-z0-9_]+\.h)")re");
+  for (const std::string& layer : layers)
+    for (const auto& entry : fs::recursive_directory_iterator(fs::path(SIMCHAIR_SOURCE_DIR) / layer)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".h" && ext != ".cpp") continue;
+      std::ifstream in(entry.path());
+      std::string line;
+      for (int number = 1; std::getline(in, line); ++number) {
+        std::smatch m;
+        if (!std::regex_search(line, m, include)) continue;
+        const auto it = internal.find(m[1].str());
+        if (it == internal.end()) continue;
+        EXPECT_EQ(it->second, layer) << entry.path().string() << ":" << number << ": includes " << it->first
+                                     << ", internal to " << it->second << "/";
+      }
+    }
 }
 
 }  // namespace
