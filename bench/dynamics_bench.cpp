@@ -17,19 +17,32 @@
 #include <thread>
 
 #include "stages/simulate_stage.h"
-#include "tests/dynamics/dynamics_test_support.h"
+#include "stages/table_contract.h"
 
 namespace {
 
 using namespace simchair;
 
 const Installation& Reference() {
-  static const Installation installation = LoadInstallation(testing::ReferenceInstallationFile());
+  static const Installation installation =
+      LoadInstallation(std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "data/reference/saloberkopf-like.toml");
   return installation;
 }
 
+// The reference run's tables, checked in under tests/dynamics/reference_tables
+// (the files the table contracts name).
+SimulateOptions WithReferenceTables(SimulateOptions options) {
+  const std::filesystem::path dir = std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "tests/dynamics/reference_tables";
+  options.liner_table = dir / LinerMomentContract().file;
+  options.hold_down_table = dir / HoldDownRingContract().file;
+  options.guide_ring_table = dir / GuideRingEffectiveOffsetsContract().file;
+  return options;
+}
+
+PassageTables ReferenceTables() { return ReadPassageTables(WithReferenceTables(SimulateOptions{})); }
+
 void BM_PassageLC6(benchmark::State& state) {
-  const PassageTables tables = testing::ReferenceTables();
+  const PassageTables tables = ReferenceTables();
   SimulateOptions options;
   options.load_case_id = 6;
   options.speed_m_per_s = 2.6;
@@ -51,7 +64,7 @@ BENCHMARK(BM_PassageLC6)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
 // timeseries.csv of one LC6 passage: the table, and its text at round-trip
 // and at kTimeseriesSignificantDigits.
 void BM_FormatTimeseries(benchmark::State& state) {
-  const PassageTables tables = testing::ReferenceTables();
+  const PassageTables tables = ReferenceTables();
   SimulateOptions options;
   options.load_case_id = 6;
   options.speed_m_per_s = 2.6;
@@ -83,7 +96,7 @@ void OnTwoThreads(const Run& run) {
 }
 
 void BM_AllLoadCasesSpeeds(benchmark::State& state) {
-  const PassageTables tables = testing::ReferenceTables();
+  const PassageTables tables = ReferenceTables();
   for (auto _ : state) {
     OnTwoThreads([&](int lc, double v) {
       SimulateOptions options;
@@ -103,7 +116,7 @@ void WrittenRuns(benchmark::State& state, bool plots) {
   const Log log(Log::Level::kQuiet);
   for (auto _ : state) {
     OnTwoThreads([&](int lc, double v) {
-      SimulateOptions options = testing::WithReferenceTables(SimulateOptions{});
+      SimulateOptions options = WithReferenceTables(SimulateOptions{});
       options.load_case_id = lc;
       options.speed_m_per_s = v;
       options.write_plots = plots;
