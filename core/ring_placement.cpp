@@ -9,15 +9,23 @@
 
 namespace simchair {
 
-Eigen::Vector3d HangerHeadPoint_1(const Installation& installation) {
-  const Eigen::Vector3d& p_AC_1 = installation.grip.p_AC_1;
+Eigen::Vector3d HangerHeadPoint_1(const GripParameters& grip, const HoldDownRingParameters& ring) {
+  const Eigen::Vector3d& p_AC_1 = grip.p_AC_1;
   const double distance_AC = p_AC_1.norm();
   if (!(distance_AC > 0.0)) throw InputError("grip.joint_c: the hanger pin C must not coincide with A");
-  return installation.hold_down_ring.lever_m / distance_AC * p_AC_1;
+  return ring.lever_m / distance_AC * p_AC_1;
+}
+
+Eigen::Vector3d HangerArmPoint_1(const GripParameters& grip, const GuideRingParameters& ring) {
+  return {grip.p_AC_1.x(), 0.0, ring.contact_height_m};
+}
+
+Eigen::Vector3d HangerHeadPoint_1(const Installation& installation) {
+  return HangerHeadPoint_1(installation.grip, installation.hold_down_ring);
 }
 
 Eigen::Vector3d HangerArmPoint_1(const Installation& installation) {
-  return {installation.grip.p_AC_1.x(), 0.0, installation.guide_ring.contact_height_m};
+  return HangerArmPoint_1(installation.grip, installation.guide_ring);
 }
 
 Eigen::Vector2d HoldDownInsertNormal_rz(double insert_normal_rad) {

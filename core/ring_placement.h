@@ -37,6 +37,8 @@ namespace simchair {
 // The hanger head's contact point H and the hanger arm's contact point P from
 // A, body-1 axes, with all angles zero (chair at rest): H on the line A-C at
 // `lever`, P on the arm taken vertical below C at `contact_height`.
+Eigen::Vector3d HangerHeadPoint_1(const GripParameters& grip, const HoldDownRingParameters& ring);
+Eigen::Vector3d HangerArmPoint_1(const GripParameters& grip, const GuideRingParameters& ring);
 Eigen::Vector3d HangerHeadPoint_1(const Installation& installation);
 Eigen::Vector3d HangerArmPoint_1(const Installation& installation);
 

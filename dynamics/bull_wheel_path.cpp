@@ -22,17 +22,17 @@ void RequireFinite(double value, const char* key, bool positive) {
 
 }  // namespace
 
-BullWheelPathParameters PathParametersFrom(const Installation& installation, double speed_m_per_s,
+BullWheelPathParameters PathParametersFrom(const BullWheelParameters& wheel, double speed_m_per_s,
                                            std::optional<double> lift_m) {
   BullWheelPathParameters p;
   p.speed_m_per_s = speed_m_per_s;
-  p.rope_radius_m = installation.bull_wheel.rope_radius_m;
-  p.wrap_angle_rad = installation.bull_wheel.wrap_angle_rad;
-  p.straight_before_m = installation.bull_wheel.straight_before_m;
-  p.straight_after_m = installation.bull_wheel.straight_after_m;
-  p.lift_m = lift_m.value_or(installation.bull_wheel.entry_lift_m);
-  p.ramp_length_m = installation.bull_wheel.entry_ramp_length_m;
-  p.transition_length_m = installation.bull_wheel.entry_transition_length_m;
+  p.rope_radius_m = wheel.rope_radius_m;
+  p.wrap_angle_rad = wheel.wrap_angle_rad;
+  p.straight_before_m = wheel.straight_before_m;
+  p.straight_after_m = wheel.straight_after_m;
+  p.lift_m = lift_m.value_or(wheel.entry_lift_m);
+  p.ramp_length_m = wheel.entry_ramp_length_m;
+  p.transition_length_m = wheel.entry_transition_length_m;
   return p;
 }
 

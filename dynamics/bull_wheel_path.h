@@ -34,7 +34,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 
 namespace simchair {
 
@@ -86,7 +86,7 @@ struct BullWheelPathParameters {
 };
 
 // From the installation's [bull_wheel]; `lift_m` overrides bull_wheel.entry.lift.
-BullWheelPathParameters PathParametersFrom(const Installation& installation, double speed_m_per_s,
+BullWheelPathParameters PathParametersFrom(const BullWheelParameters& wheel, double speed_m_per_s,
                                            std::optional<double> lift_m = std::nullopt);
 
 // Quintic smoothstep and its first two derivatives, u in [0, 1].

@@ -24,7 +24,7 @@
 #include <optional>
 #include <string>
 
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 #include "core/interpolation.h"
 #include "core/spring_table.h"
 #include "dynamics/cushion_force_table.h"
@@ -101,6 +101,7 @@ AppliedLoads EvaluateAppliedLoads(const CarrierForceModel& model, const Accompan
 Eigen::Vector3d GeneralizedAppliedForces(const AppliedLoads& loads, const CarrierKinematics& kinematics);
 
 // Geometry of the contact points (core HangerHeadPoint_1, HangerArmPoint_1).
-CarrierGeometry CarrierGeometryFrom(const Installation& installation, const Eigen::Vector3d& p_CG2_2);
+CarrierGeometry CarrierGeometryFrom(const GripParameters& grip, const HoldDownRingParameters& hold_down_ring,
+                                    const GuideRingParameters& guide_ring, const Eigen::Vector3d& p_CG2_2);
 
 }  // namespace simchair

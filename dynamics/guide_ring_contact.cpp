@@ -5,10 +5,10 @@
 
 namespace simchair {
 
-GuideRingCushion GuideRingCushionFrom(const Installation& installation, double tube_outer_radius_m) {
+GuideRingCushion GuideRingCushionFrom(const GuideRingParameters& ring, double tube_outer_radius_m) {
   GuideRingCushion c;
-  c.tube_rz = TubeCentre_rz(installation.guide_ring);
-  c.reach_m = CushionReach_m(installation.guide_ring, tube_outer_radius_m);
+  c.tube_rz = TubeCentre_rz(ring);
+  c.reach_m = CushionReach_m(ring, tube_outer_radius_m);
   return c;
 }
 

@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 #include "dynamics/bull_wheel_path.h"
 
 namespace simchair {
@@ -29,7 +29,7 @@ struct GuideRingCushion {
 };
 
 // tube_outer_radius_m from guide_ring.steel.ring_section (fe TubeOuterRadius_m).
-GuideRingCushion GuideRingCushionFrom(const Installation& installation, double tube_outer_radius_m);
+GuideRingCushion GuideRingCushionFrom(const GuideRingParameters& ring, double tube_outer_radius_m);
 
 struct GuideRingContact {
   double offset_m = 0.0;

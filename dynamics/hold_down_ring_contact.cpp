@@ -8,15 +8,14 @@
 
 namespace simchair {
 
-HoldDownInsert HoldDownInsertFrom(const Installation& installation) {
-  const HoldDownRingParameters& ring = installation.hold_down_ring;
+HoldDownInsert HoldDownInsertFrom(const HoldDownRingParameters& ring, const BullWheelParameters& wheel) {
   HoldDownInsert insert;
   insert.point_rz = InsertPoint_rz(ring);
   insert.normal_rad = ring.insert_normal_rad;
   insert.lead_in_rad = ring.lead_in_angle_rad;
   insert.clearance_m = ring.insert_thickness_m;
-  insert.rope_radius_m = installation.bull_wheel.rope_radius_m;
-  insert.entry_s_m = installation.bull_wheel.straight_before_m;
+  insert.rope_radius_m = wheel.rope_radius_m;
+  insert.entry_s_m = wheel.straight_before_m;
   return insert;
 }
 

@@ -27,7 +27,7 @@
 
 #include <Eigen/Core>
 
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 #include "core/spring_table.h"
 #include "dynamics/bull_wheel_path.h"
 #include "dynamics/spring_characteristic.h"
@@ -43,7 +43,7 @@ struct HoldDownInsert {
   double entry_s_m = 0.0;                               // s at the entry (straight_before)
 };
 
-HoldDownInsert HoldDownInsertFrom(const Installation& installation);
+HoldDownInsert HoldDownInsertFrom(const HoldDownRingParameters& ring, const BullWheelParameters& wheel);
 
 // The insert's retraction along its normal at wheel angle theta after entry.
 double LeadInRetraction_m(const HoldDownInsert& insert, double wheel_angle_rad);

@@ -55,7 +55,7 @@ CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase&
   model.mass.I_G1_1 = grip.I_G;
   model.mass.body2_mass_kg = body2.mass_kg;
   model.mass.I_G2_2 = body2.I_G;
-  model.geometry = CarrierGeometryFrom(installation, body2.p_OG);
+  model.geometry = CarrierGeometryFrom(installation.grip, installation.hold_down_ring, installation.guide_ring, body2.p_OG);
   model.geometry.p_AG1_1 = grip.p_OG;
 
   CarrierForceModel& f = model.forces;
@@ -68,12 +68,12 @@ CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase&
   f.restraints.rope_torsion_damping_Nms_per_rad = liner.rope_torsion_damping_Nms_per_rad;
   f.restraints.swing_damping_Nms_per_rad = liner.swing_damping_Nms_per_rad;
   if (tables.liner) f.liner.emplace(*tables.liner, "phi_rad", "M_Nm", tables.liner_name);
-  f.hold_down_insert = HoldDownInsertFrom(installation);
+  f.hold_down_insert = HoldDownInsertFrom(installation.hold_down_ring, installation.bull_wheel);
   if (options.hold_down_ring_on && tables.hold_down) {
     f.hold_down = HoldDownInsertCurve(*tables.hold_down, tables.hold_down_name, installation.hold_down_ring.lever_m);
   }
   f.guide_ring_cushion =
-      GuideRingCushionFrom(installation, CircularTubeDimensionsOf(installation.guide_ring.steel.ring_section,
+      GuideRingCushionFrom(installation.guide_ring, CircularTubeDimensionsOf(installation.guide_ring.steel.ring_section,
                                                                "guide_ring.steel.ring_section (the rubber cushion model)")
                                           .outer_radius_m);
   if (options.guide_ring_on && tables.guide_ring) f.guide_ring.emplace(*tables.guide_ring, tables.guide_ring_name);
@@ -157,7 +157,7 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
   CheckSpeed(options.speed_m_per_s);
   const LoadCase& load_case = installation.FindLoadCase(options.load_case_id);
   const CarrierModel model = BuildCarrierModel(installation, load_case, options, tables);
-  const BullWheelPath path(PathParametersFrom(installation, options.speed_m_per_s, options.lift_m));
+  const BullWheelPath path(PathParametersFrom(installation.bull_wheel, options.speed_m_per_s, options.lift_m));
   const double phi0 = options.phi0_rad.value_or(load_case.phi0_rad);
   const double beta0 = options.beta0_rad.value_or(0.0);
   const double chi0 = options.chi0_rad.value_or(StaticChi_rad(model.geometry, phi0, beta0));

@@ -13,14 +13,12 @@ SectionLoads LoadsOf(const SectionForces& f) {
 
 }  // namespace
 
-std::optional<std::vector<CriticalPoint>> SectionAaCriticalPoints(const Installation& installation) {
-  const GripSectionParameters& section = installation.grip.section_aa;
+std::optional<std::vector<CriticalPoint>> SectionAaCriticalPoints(const GripSectionParameters& section) {
   if (!section.described) return std::nullopt;
   return CriticalPoints(SectionPropertiesOf(section), section.K_t_normal, section.K_t_shear);
 }
 
-SectionStressHistory SectionStressesOver(const Installation& installation, const PassageResult& result) {
-  const GripSectionParameters& spec = installation.grip.section_aa;
+SectionStressHistory SectionStressesOver(const GripSectionParameters& spec, const PassageResult& result) {
   SectionStressHistory history;
   history.section = SectionPropertiesOf(spec);
   history.points = CriticalPoints(history.section, spec.K_t_normal, spec.K_t_shear);

@@ -16,7 +16,7 @@
 
 #include "characteristics/rainflow_count.h"
 #include "characteristics/section_stresses.h"
-#include "core/installation.h"
+#include "core/installation_parameters.h"
 #include "core/spring_table.h"
 #include "dynamics/passage_integrator.h"
 
@@ -32,9 +32,9 @@ struct SectionStressHistory {
 // The critical points of the installation's section; nullopt when
 // grip.section_aa gives the position only. InputError naming the file and key
 // for an unknown designation. Cheap: the stage checks it before simulating.
-std::optional<std::vector<CriticalPoint>> SectionAaCriticalPoints(const Installation& installation);
+std::optional<std::vector<CriticalPoint>> SectionAaCriticalPoints(const GripSectionParameters& section);
 
-SectionStressHistory SectionStressesOver(const Installation& installation, const PassageResult& result);
+SectionStressHistory SectionStressesOver(const GripSectionParameters& section, const PassageResult& result);
 
 // Columns sigma_AA_<point>_MPa, tau_AA_<point>_MPa in point order, then
 // vm_AA_max_MPa (the largest von Mises stress of the points), appended to the

@@ -24,7 +24,7 @@ Command RegisterCheckCommand(CLI::App& parent) {
             const Installation inst = LoadInstallation(*file);
             CheckStageInputs(inst);
             for (const std::string& warning : inst.warnings) log.Warning(warning);
-            const auto section_points = SectionAaCriticalPoints(inst);  // a bad designation fails here too
+            const auto section_points = SectionAaCriticalPoints(inst.grip.section_aa);  // a bad designation fails here too
             const double deg = 180.0 / std::numbers::pi;
             if (log.level() == Log::Level::kQuiet) return 0;
             std::printf("%s: valid installation \"%s\", %zu load cases\n", file->c_str(), inst.name.c_str(),

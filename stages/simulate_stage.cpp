@@ -198,7 +198,7 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   installation.FindLoadCase(options.load_case_id);
   const PassageTables tables = ReadPassageTables(options);
   CheckTablesFitInstallation(installation, options, tables);
-  SectionAaCriticalPoints(installation);  // a bad section is an InputError before the passage
+  SectionAaCriticalPoints(installation.grip.section_aa);  // a bad section is an InputError before the passage
   // A gnuplot of our own starts now, so that its start-up overlaps the passage.
   std::optional<GnuplotSession> own_plotter;
   if (options.write_plots && options.plotter == nullptr) own_plotter.emplace(log);
@@ -233,7 +233,7 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   SpringTable timeseries = TimeseriesTable(simulation.result, metadata);
   std::optional<SectionStressHistory> stresses;  // with a described section: stresses and their cycles
   if (installation.grip.section_aa.described) {
-    stresses = SectionStressesOver(installation, simulation.result);
+    stresses = SectionStressesOver(installation.grip.section_aa, simulation.result);
     AppendSectionStressColumns(*stresses, &timeseries);
   }
   SpringTable written = EveryNthRowAndEachColumnsPeak(timeseries, stride);

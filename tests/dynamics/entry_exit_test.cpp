@@ -224,7 +224,7 @@ TEST(EntryState, HoldsPhi0WhereTheChairReachesTheWheel) {
   ASSERT_EQ(first.t_s, 0.0);
   const CarrierModel model =
       BuildCarrierModel(p.installation, p.installation.FindLoadCase(5), p.options, p.tables);
-  BullWheelPathParameters path_parameters = PathParametersFrom(p.installation, 2.6);
+  BullWheelPathParameters path_parameters = PathParametersFrom(p.installation.bull_wheel, 2.6);
   path_parameters.straight_after_m = 0.0;
   path_parameters.wrap_angle_rad = Deg(30.0);
   IntegratorSettings settings;
@@ -307,7 +307,7 @@ TEST(EntrySwingEnvelope, HoldsEverySinglePassagesPeakAndStartsOnTheFreeSwing) {
   EXPECT_LT(e.period_s, 5.0);
   // Every phase's passage, run alone, peaks no higher than the envelope.
   const CarrierModel model = BuildCarrierModel(p.installation, p.installation.FindLoadCase(5), p.options, p.tables);
-  const BullWheelPath path(PathParametersFrom(p.installation, 2.6));
+  const BullWheelPath path(PathParametersFrom(p.installation.bull_wheel, 2.6));
   IntegratorSettings settings;
   settings.output_interval_s = 0.01;
   settings.relative_tolerance = p.installation.simulation.relative_tolerance;

@@ -102,7 +102,7 @@ class SimbodyPeer : public ::testing::Test {
 
     CarrierModel model = BuildCarrierModel(installation, installation.FindLoadCase(load_case), o, tables);
     if (perturb) perturb(&model);
-    const RopePathParameters path{PathParametersFrom(installation, kSpeed_m_per_s), wheel.entry_transition_length_m,
+    const RopePathParameters path{PathParametersFrom(installation.bull_wheel, kSpeed_m_per_s), wheel.entry_transition_length_m,
                                   sudden};
     SimbodyPassageSettings settings;
     settings.output_interval_s = kOutputInterval_s;
@@ -253,7 +253,7 @@ TEST_F(SimbodyPeer, FiniteTransitionConvergesToTheMomentumSwitch) {
   const CarrierModel model = BuildCarrierModel(*installation_, lc, o, tables);
   const Eigen::Vector3d q0(lc.phi0_rad, 0.0, StaticChi_rad(model.geometry, lc.phi0_rad, 0.0));
   auto run = [&](double L, SuddenSwitch sudden) {
-    const RopePathParameters path{PathParametersFrom(*installation_, kSpeed_m_per_s), L, sudden};
+    const RopePathParameters path{PathParametersFrom(installation_->bull_wheel, kSpeed_m_per_s), L, sudden};
     return SimulatePassageWithSimbody(model, path, q0, Eigen::Vector3d::Zero(), SimbodyPassageSettings{});
   };
   auto max_dq = [](const SimbodyPassage& a, const SimbodyPassage& b) {
