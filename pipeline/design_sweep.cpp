@@ -7,6 +7,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "stages/all_stages.h"
 #include "core/atomic_file.h"
 #include "core/content_hash.h"
 #include "core/error.h"
@@ -131,13 +132,16 @@ std::string SweepPointInstallation(const fs::path& base_file, const SweepGrid& g
       table->insert_or_assign(leaf, v);
     }
   }
-  // Relative paths of the base file, made absolute.
+  // Relative paths of the base file, made absolute: the keys the stages
+  // declare as naming input files (stages/all_stages.h).
   const fs::path base_dir = fs::absolute(base_file).parent_path();
-  if (toml::table* liner = root["liner"].as_table()) {
-    for (const char* key : {"pulltest", "pulltest_geometry"}) {
-      if (auto path = (*liner)[key].value<std::string>())
-        liner->insert_or_assign(key, (base_dir / *path).lexically_normal().string());
-    }
+  for (const std::string& key : InputFileKeys()) {
+    const std::size_t dot = key.rfind('.');
+    toml::table* section = root.at_path(key.substr(0, dot)).as_table();
+    if (section == nullptr) continue;
+    const std::string leaf = key.substr(dot + 1);
+    if (auto path = (*section)[leaf].value<std::string>())
+      section->insert_or_assign(leaf, (base_dir / *path).lexically_normal().string());
   }
   std::ostringstream os;
   os << "# simchair sweep point " << point_index << " of " << base_file.string() << "\n" << root << "\n";

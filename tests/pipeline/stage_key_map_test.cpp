@@ -35,6 +35,7 @@
 #include "stages/ring_stage.h"
 #include "stages/rubber_stage.h"
 #include "stages/fatigue_stage.h"
+#include "stages/all_stages.h"
 #include "stages/stage_descriptor.h"
 #include "tests/pipeline/command_runner.h"
 #include "tests/support/golden_file.h"
@@ -134,7 +135,8 @@ void CollectLeaves(toml::node& node, std::vector<std::string> path, const std::s
     return;
   }
   Leaf leaf{key, nullptr, path};
-  const bool is_path = key == "liner.pulltest" || key == "liner.pulltest_geometry";
+  const std::vector<std::string> files = InputFileKeys();
+  const bool is_path = std::find(files.begin(), files.end(), key) != files.end();
   leaf.change = [is_path](toml::node& n, bool down) {
     if (is_path) return false;
     if (auto* d = n.as_floating_point()) {

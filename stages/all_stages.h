@@ -1,0 +1,21 @@
+// Every stage's declaration (stages/stage_descriptor.h), in the order
+// `simchair run` runs them, and what follows from the list: the installation
+// keys that name input files (a sweep makes them absolute, the key-map test
+// leaves them alone).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "stages/stage_descriptor.h"
+
+namespace simchair {
+
+// ring, rubber, fit-liner, combine, simulate, fatigue.
+const std::vector<const StageDescriptor*>& AllStages();
+
+// The dotted keys whose value is a path to a file a stage reads
+// ("liner.pulltest", "liner.pulltest_geometry").
+std::vector<std::string> InputFileKeys();
+
+}  // namespace simchair
