@@ -102,6 +102,163 @@ void GnuplotSession::Stop() {
   pid_ = -1;
 }
 
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+// The files of one batch: each plot's script, and the SVG gnuplot draws into
+// before it is renamed into place (so that a failed plot leaves no file).
+struct BatchFiles {
+  std::vector<std::filesystem::path> temporaries, scripts;
+};
+
+// Writes each plot's script and returns the commands that load them; plot i
+// gets the number (*next_plot)++, which its marker reports back.
+std::string WriteBatchScripts(const std::vector<SvgPlot>& plots, long* next_plot, BatchFiles* files) {
+  const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  std::string commands;
+  for (const SvgPlot& p : plots) {
+    files->temporaries.push_back(p.svg_file.string() + suffix);
+    files->scripts.push_back(p.svg_file.string() + ".gp" + suffix);
+    const long n = (*next_plot)++;
+    // The plot's commands go through a file: gnuplot reads a pipe one byte
+    // per read(), a file buffered (a passage plot has ~200 kB of inline
+    // data). Every plot from gnuplot's defaults; an error ends the `load`,
+    // GPVAL_ERRNO says so, `reset errors` clears it for the next plot.
+    WriteFileAtomically(files->scripts.back(), "reset\nset terminal svg size " + p.size +
+                                                   " dynamic enhanced font 'Helvetica,12' background rgb 'white'\n"
+                                                   "set output " + Quoted(files->temporaries.back()) + "\n" +
+                                                   p.script + "\n");
+    commands += "load " + Quoted(files->scripts.back()) + "\nunset output\nprint sprintf('" + kMarker +
+                std::to_string(n) + " status %d', GPVAL_ERRNO)\nreset errors\n";
+  }
+  return commands;
+}
+
+// gnuplot's stderr during one batch, cut into lines as it arrives: a marker
+// ends its plot, any other line is a message of the plot being drawn.
+struct MessageLines {
+  long first = 0;            // the plot number of outcomes[0]
+  std::string partial_line;  // the text after the last '\n'
+  std::size_t current = 0;   // the plot being drawn: stderr text belongs to it
+};
+
+void TakeMessages(const char* text, std::size_t size, MessageLines* lines, std::vector<PlotOutcome>* outcomes) {
+  std::string& partial_line = lines->partial_line;
+  partial_line.append(text, size);
+  std::size_t begin = 0, end = 0;
+  while ((end = partial_line.find('\n', begin)) != std::string::npos) {
+    const std::string line = partial_line.substr(begin, end - begin);
+    begin = end + 1;
+    long plot = -1;
+    int status = -1;
+    if (ParseMarker(line, &plot, &status) && plot >= lines->first &&
+        plot - lines->first < static_cast<long>(outcomes->size())) {
+      lines->current = static_cast<std::size_t>(plot - lines->first);
+      (*outcomes)[lines->current].finished = true;
+      (*outcomes)[lines->current].status = status;
+      ++lines->current;
+    } else if (lines->current < outcomes->size() && !line.empty()) {
+      (*outcomes)[lines->current].messages += line + "\n";
+    }
+  }
+  partial_line.erase(0, begin);
+}
+
+// Sends as much of the commands as the socket takes now; false when gnuplot
+// closed its input (it has exited).
+bool SendCommands(int commands_fd, const std::string& commands, std::size_t* written_bytes,
+                  SteadyClock::time_point* last_progress) {
+  const ssize_t n = ::send(commands_fd, commands.data() + *written_bytes, commands.size() - *written_bytes,
+                           MSG_NOSIGNAL | MSG_DONTWAIT);
+  if (n > 0) {
+    *written_bytes += static_cast<std::size_t>(n);
+    *last_progress = SteadyClock::now();
+  } else if (n < 0 && errno != EAGAIN && errno != EINTR) {
+    return false;
+  }
+  return true;
+}
+
+// Reads what gnuplot wrote to stderr; false at its end (gnuplot has exited).
+bool ReadMessages(int messages_fd, MessageLines* lines, std::vector<PlotOutcome>* outcomes,
+                  SteadyClock::time_point* last_progress) {
+  char buffer[4096];
+  const ssize_t n = ::read(messages_fd, buffer, sizeof buffer);
+  if (n <= 0) return !(n == 0 || (errno != EINTR && errno != EAGAIN));
+  *last_progress = SteadyClock::now();
+  TakeMessages(buffer, static_cast<std::size_t>(n), lines, outcomes);
+  return true;
+}
+
+struct ExchangeEnd {
+  bool dead = false;       // gnuplot exited, hung or cannot be polled: Stop() it
+  bool timed_out = false;  // no progress for the timeout: SIGKILL first
+};
+
+// Writes the commands and reads gnuplot's stderr at the same time (a plot
+// with many warnings could otherwise fill the pipe while we still write),
+// until the last plot's marker arrives or gnuplot is dead.
+ExchangeEnd ExchangeWithGnuplot(int commands_fd, int messages_fd, const std::string& commands, double timeout_s,
+                                long first, std::vector<PlotOutcome>* outcomes) {
+  std::size_t written_bytes = 0;
+  MessageLines lines;
+  lines.first = first;
+  ExchangeEnd end;
+  auto last_progress = SteadyClock::now();
+  while (!outcomes->back().finished && !end.dead) {
+    pollfd fds[2] = {{messages_fd, POLLIN, 0}, {commands_fd, POLLOUT, 0}};
+    const nfds_t count = written_bytes < commands.size() ? 2 : 1;
+    const int ready = ::poll(fds, count, 1000);
+    if (ready < 0 && errno != EINTR) {
+      end.dead = true;  // not a timeout: gnuplot is not killed
+      break;
+    }
+    if (ready > 0 && count == 2 && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP)) &&
+        !SendCommands(commands_fd, commands, &written_bytes, &last_progress)) {
+      end.dead = true;
+    }
+    if (ready > 0 && (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) &&
+        !ReadMessages(messages_fd, &lines, outcomes, &last_progress)) {
+      end.dead = true;
+    }
+    if (std::chrono::duration<double>(SteadyClock::now() - last_progress).count() > timeout_s) {
+      end.timed_out = end.dead = true;
+    }
+  }
+  return end;
+}
+
+// Renames each drawn SVG into place, says why each other one is missing and
+// removes the batch's files: how many SVGs were written.
+int PlaceSvgs(const std::vector<SvgPlot>& plots, const std::vector<PlotOutcome>& outcomes, const BatchFiles& files,
+              bool timed_out, const Log& log) {
+  int svgs = 0;
+  std::error_code ec;
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    const PlotOutcome& outcome = outcomes[i];
+    const std::filesystem::path& svg = plots[i].svg_file;
+    if (outcome.finished && outcome.status == 0 && std::filesystem::exists(files.temporaries[i])) {
+      std::filesystem::rename(files.temporaries[i], svg, ec);
+      if (!ec) {
+        ++svgs;
+        continue;
+      }
+      log.Warning("could not write " + svg.string() + ": " + ec.message());
+    } else if (outcome.finished) {
+      log.Warning("gnuplot failed for " + svg.string() + ": " + outcome.messages);
+    } else {
+      log.Warning("gnuplot " + std::string(timed_out ? "did not answer within the timeout" : "exited") +
+                  " while drawing " + svg.string() + (outcome.messages.empty() ? "" : ": " + outcome.messages));
+    }
+    std::filesystem::remove(files.temporaries[i], ec);
+  }
+  for (const std::filesystem::path& script : files.scripts) std::filesystem::remove(script, ec);
+  return svgs;
+}
+
+}  // namespace
+
 int GnuplotSession::Render(const std::vector<SvgPlot>& plots) {
   if (plots.empty()) return 0;
   const std::lock_guard<std::mutex> lock(mutex_);
@@ -114,111 +271,18 @@ int GnuplotSession::Render(const std::vector<SvgPlot>& plots) {
     }
     return 0;
   }
-
-  const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  std::vector<std::filesystem::path> temporaries, scripts;
   // Plot numbers run on over the session's batches, so that a marker is
   // never mistaken for one of another batch; outcomes[n - first].
   const long first = next_plot_;
   std::vector<PlotOutcome> outcomes(plots.size());
-  std::string commands;
-  for (const SvgPlot& p : plots) {
-    temporaries.push_back(p.svg_file.string() + suffix);
-    scripts.push_back(p.svg_file.string() + ".gp" + suffix);
-    const long n = next_plot_++;
-    // The plot's commands go through a file: gnuplot reads a pipe one byte
-    // per read(), a file buffered (a passage plot has ~200 kB of inline
-    // data). Every plot from gnuplot's defaults; an error ends the `load`,
-    // GPVAL_ERRNO says so, `reset errors` clears it for the next plot.
-    WriteFileAtomically(scripts.back(), "reset\nset terminal svg size " + p.size +
-                                            " dynamic enhanced font 'Helvetica,12' background rgb 'white'\n"
-                                            "set output " + Quoted(temporaries.back()) + "\n" + p.script + "\n");
-    commands += "load " + Quoted(scripts.back()) + "\nunset output\nprint sprintf('" + kMarker +
-                std::to_string(n) + " status %d', GPVAL_ERRNO)\nreset errors\n";
-  }
-
-  // Write the commands and read gnuplot's stderr at the same time: a plot
-  // with many warnings could otherwise fill the pipe while we still write.
-  std::size_t written_bytes = 0;
-  std::string partial_line;
-  std::size_t current = 0;  // the plot being drawn: stderr text belongs to it
-  bool dead = false, timed_out = false;
-  auto last_progress = std::chrono::steady_clock::now();
-  while (!outcomes.back().finished && !dead) {
-    pollfd fds[2] = {{messages_fd_, POLLIN, 0}, {commands_fd_, POLLOUT, 0}};
-    const nfds_t count = written_bytes < commands.size() ? 2 : 1;
-    const int ready = ::poll(fds, count, 1000);
-    if (ready < 0 && errno != EINTR) {
-      dead = true;
-      break;
-    }
-    if (ready > 0 && count == 2 && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
-      const ssize_t n = ::send(commands_fd_, commands.data() + written_bytes, commands.size() - written_bytes,
-                               MSG_NOSIGNAL | MSG_DONTWAIT);
-      if (n > 0) {
-        written_bytes += static_cast<std::size_t>(n);
-        last_progress = std::chrono::steady_clock::now();
-      } else if (n < 0 && errno != EAGAIN && errno != EINTR) {
-        dead = true;  // gnuplot closed its input: it has exited
-      }
-    }
-    if (ready > 0 && (fds[0].revents & (POLLIN | POLLHUP | POLLERR))) {
-      char buffer[4096];
-      const ssize_t n = ::read(messages_fd_, buffer, sizeof buffer);
-      if (n <= 0) {
-        if (n == 0 || (errno != EINTR && errno != EAGAIN)) dead = true;
-      } else {
-        last_progress = std::chrono::steady_clock::now();
-        partial_line.append(buffer, static_cast<std::size_t>(n));
-        std::size_t begin = 0, end = 0;
-        while ((end = partial_line.find('\n', begin)) != std::string::npos) {
-          const std::string line = partial_line.substr(begin, end - begin);
-          begin = end + 1;
-          long plot = -1;
-          int status = -1;
-          if (ParseMarker(line, &plot, &status) && plot >= first && plot - first < static_cast<long>(outcomes.size())) {
-            current = static_cast<std::size_t>(plot - first);
-            outcomes[current].finished = true;
-            outcomes[current].status = status;
-            ++current;
-          } else if (current < outcomes.size() && !line.empty()) {
-            outcomes[current].messages += line + "\n";
-          }
-        }
-        partial_line.erase(0, begin);
-      }
-    }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_progress).count() > timeout_s_) {
-      timed_out = dead = true;
-    }
-  }
-  if (dead) {
-    if (timed_out) ::kill(pid_, SIGKILL);
+  BatchFiles files;
+  const std::string commands = WriteBatchScripts(plots, &next_plot_, &files);
+  const ExchangeEnd end = ExchangeWithGnuplot(commands_fd_, messages_fd_, commands, timeout_s_, first, &outcomes);
+  if (end.dead) {
+    if (end.timed_out) ::kill(pid_, SIGKILL);
     Stop();  // the next Render() starts a new gnuplot
   }
-
-  int svgs = 0;
-  std::error_code ec;
-  for (std::size_t i = 0; i < plots.size(); ++i) {
-    const PlotOutcome& outcome = outcomes[i];
-    const std::filesystem::path& svg = plots[i].svg_file;
-    if (outcome.finished && outcome.status == 0 && std::filesystem::exists(temporaries[i])) {
-      std::filesystem::rename(temporaries[i], svg, ec);
-      if (!ec) {
-        ++svgs;
-        continue;
-      }
-      log_.Warning("could not write " + svg.string() + ": " + ec.message());
-    } else if (outcome.finished) {
-      log_.Warning("gnuplot failed for " + svg.string() + ": " + outcome.messages);
-    } else {
-      log_.Warning("gnuplot " + std::string(timed_out ? "did not answer within the timeout" : "exited") +
-                   " while drawing " + svg.string() + (outcome.messages.empty() ? "" : ": " + outcome.messages));
-    }
-    std::filesystem::remove(temporaries[i], ec);
-  }
-  for (const std::filesystem::path& script : scripts) std::filesystem::remove(script, ec);
-  return svgs;
+  return PlaceSvgs(plots, outcomes, files, end.timed_out, log_);
 }
 
 bool RenderSvgPlot(const std::filesystem::path& svg_file, const std::string& script, const Log& log,
