@@ -7,6 +7,43 @@
 
 namespace simchair {
 
+namespace {
+
+// The step from x along the Newton correction dx: backtracking on the merit
+// function m = |R|^2 / 2 (Armijo; the Newton direction gives m'(0) = -|R|^2
+// for the exact Jacobian), else the full step if it is admissible even though
+// it does not reduce |R| (penalty contact can need it once when the active set
+// changes; the iteration limit bounds the damage). Sets *x_trial, *r_trial
+// (R there) and *alpha; false when not even the full step is admissible.
+bool BacktrackingStep(NonlinearSystem& system, const Eigen::VectorXd& x, const Eigen::VectorXd& dx, double norm,
+                      const NewtonOptions& options, Eigen::VectorXd* x_trial, Eigen::VectorXd* r_trial,
+                      double* alpha) {
+  *alpha = 1.0;
+  for (int ls = 0; ls <= options.max_line_search_steps; ++ls) {
+    *x_trial = x + *alpha * dx;
+    if (system.Evaluate(*x_trial, r_trial, nullptr)) {
+      const double n_trial = r_trial->norm();
+      if (std::isfinite(n_trial) && n_trial * n_trial <= (1.0 - 2.0 * options.armijo * *alpha) * norm * norm) {
+        return true;
+      }
+    }
+    *alpha *= 0.5;
+  }
+  *x_trial = x + dx;
+  if (!system.Evaluate(*x_trial, r_trial, nullptr) || !r_trial->allFinite()) return false;
+  *alpha = 1.0;
+  return true;
+}
+
+void LogNewtonIteration(const Log& log, int it, double norm, const Eigen::VectorXd& dx, double alpha) {
+  std::ostringstream s;
+  s << "    newton " << it << ": |R| = " << norm << "  |dx| = " << dx.lpNorm<Eigen::Infinity>() << "  (step "
+    << alpha << ")";
+  log.Verbose(s.str());
+}
+
+}  // namespace
+
 NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const NewtonOptions& options, const Log& log) {
   NewtonReport report;
   Eigen::VectorXd r, du, dx, r_trial, x_trial;
@@ -38,31 +75,10 @@ NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const Newt
     }
     dx = system.RecoverStep(r, du);
     const bool negligible_correction = dx.lpNorm<Eigen::Infinity>() <= options.increment_tolerance;
-    // Backtracking on the merit function m = |R|^2 / 2 (Armijo; the Newton
-    // direction gives m'(0) = -|R|^2 for the exact Jacobian).
     double alpha = 1.0;
-    bool accepted = false;
-    for (int ls = 0; ls <= options.max_line_search_steps; ++ls) {
-      x_trial = *x + alpha * dx;
-      if (system.Evaluate(x_trial, &r_trial, nullptr)) {
-        const double n_trial = r_trial.norm();
-        if (std::isfinite(n_trial) && n_trial * n_trial <= (1.0 - 2.0 * options.armijo * alpha) * norm * norm) {
-          accepted = true;
-          break;
-        }
-      }
-      alpha *= 0.5;
-    }
-    if (!accepted) {
-      // Take the full step if it is admissible even though it does not reduce
-      // |R| (penalty contact can need it once when the active set changes);
-      // the iteration limit bounds the damage.
-      x_trial = *x + dx;
-      if (!system.Evaluate(x_trial, &r_trial, nullptr) || !r_trial.allFinite()) {
-        report.failure = "the line search found no admissible step";
-        return report;
-      }
-      alpha = 1.0;
+    if (!BacktrackingStep(system, *x, dx, norm, options, &x_trial, &r_trial, &alpha)) {
+      report.failure = "the line search found no admissible step";
+      return report;
     }
     *x = x_trial;
     if (!system.Evaluate(*x, &r, &K)) {
@@ -72,12 +88,7 @@ NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const Newt
     norm = r.norm();
     report.iterations = it;
     report.residual_norms.push_back(norm);
-    if (options.verbose) {
-      std::ostringstream s;
-      s << "    newton " << it << ": |R| = " << norm << "  |dx| = " << dx.lpNorm<Eigen::Infinity>() << "  (step "
-        << alpha << ")";
-      log.Verbose(s.str());
-    }
+    if (options.verbose) LogNewtonIteration(log, it, norm, dx, alpha);
     if (negligible_correction && alpha == 1.0) {
       report.converged = true;
       return report;
