@@ -78,6 +78,134 @@ double ParseNumber(const Cell& cell, const std::string& column_name, const std::
 constexpr std::array<const char*, 6> kColumns = {"series",    "rope_tension_N", "F_pull_N",
                                                  "gamma_deg", "phi_deg",        "beta_deg"};
 
+
+// The position of each of kColumns in the header's cells.
+using ColumnIndices = std::array<int, kColumns.size()>;
+
+// A header without column kColumns[k]; a header in one cell that holds the
+// names with another separator is a file saved with the wrong delimiter
+// (Excel in a locale with a decimal comma writes ';').
+[[noreturn]] void ThrowMissingColumn(const std::vector<Cell>& cells, std::string_view trimmed, std::size_t k,
+                                     const std::string& file_name, int line_number) {
+  for (const char separator : {';', '\t', '|'}) {
+    if (cells.size() == 1 && trimmed.find(separator) != std::string_view::npos &&
+        trimmed.find("series") != std::string_view::npos) {
+      const std::string name = separator == ';' ? "semicolons (;)" : separator == '\t' ? "tabs" : "'|'";
+      throw InputError(file_name + ":" + std::to_string(line_number) + ": the header is separated by " + name +
+                       "; expected commas: series,rope_tension_N,F_pull_N,gamma_deg,phi_deg,beta_deg "
+                       "(numbers with a decimal point; save as \"CSV (comma delimited)\")");
+    }
+  }
+  throw InputError(file_name + ":" + std::to_string(line_number) + ": header lacks column '" + kColumns[k] +
+                   "'; expected series,rope_tension_N,F_pull_N,gamma_deg,phi_deg,beta_deg");
+}
+
+ColumnIndices HeaderColumnIndices(const std::vector<Cell>& cells, std::string_view trimmed,
+                                  const std::string& file_name, int line_number) {
+  ColumnIndices index;
+  index.fill(-1);
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    for (std::size_t k = 0; k < kColumns.size(); ++k) {
+      if (cells[c].text != kColumns[k]) continue;
+      if (index[k] >= 0) {
+        throw InputError(Where(file_name, line_number, cells[c].column) + ": column '" + kColumns[k] +
+                         "' appears twice in the header");
+      }
+      index[k] = static_cast<int>(c);
+    }
+  }
+  for (std::size_t k = 0; k < kColumns.size(); ++k) {
+    if (index[k] < 0) ThrowMissingColumn(cells, trimmed, k, file_name, line_number);
+  }
+  return index;
+}
+
+PullTestPoint ParsePullTestPoint(const std::vector<Cell>& cells, const ColumnIndices& index, std::size_t header_cells,
+                                 const std::string& file_name, int line_number) {
+  if (cells.size() != header_cells) {
+    throw InputError(file_name + ":" + std::to_string(line_number) + ": " + std::to_string(cells.size()) +
+                     " cells, the header has " + std::to_string(header_cells));
+  }
+  std::array<double, kColumns.size()> v;
+  for (std::size_t k = 0; k < kColumns.size(); ++k) {
+    v[k] = ParseNumber(cells[index[k]], kColumns[k], file_name, line_number);
+  }
+  const Cell& series_cell = cells[index[0]];
+  if (v[0] != std::floor(v[0]) || std::abs(v[0]) > 1e9) {
+    throw InputError(Where(file_name, line_number, series_cell.column) + ": series '" +
+                     std::string(series_cell.text) + "' is not an integer id");
+  }
+  if (v[1] <= 0.0) {
+    const Cell& cell = cells[index[1]];
+    throw InputError(Where(file_name, line_number, cell.column) + ": rope_tension_N '" + std::string(cell.text) +
+                     "' must be positive");
+  }
+  for (int k : {3, 4, 5}) {
+    if (std::abs(v[k]) >= 90.0) {
+      const Cell& cell = cells[index[k]];
+      throw InputError(Where(file_name, line_number, cell.column) + ": " + kColumns[k] + " '" +
+                       std::string(cell.text) + "' is outside (-90, 90) degrees");
+    }
+  }
+  PullTestPoint p;
+  p.series = static_cast<int>(v[0]);
+  p.rope_tension_N = v[1];
+  p.F_pull_N = v[2];
+  p.gamma_rad = v[3] * kDegree;
+  p.phi_rad = v[4] * kDegree;
+  p.beta_rad = v[5] * kDegree;
+  p.line = line_number;
+  return p;
+}
+
+// A row measured twice is most often a row pasted twice: fitted as it is (it
+// weighs double), but said.
+void WarnRepeatedRows(const std::string& file_name, PullTest* test) {
+  std::map<std::array<double, 6>, int> seen;
+  for (const PullTestPoint& p : test->points) {
+    const std::array<double, 6> key = {static_cast<double>(p.series), p.rope_tension_N, p.F_pull_N,
+                                       p.gamma_rad, p.phi_rad, p.beta_rad};
+    const auto [it, inserted] = seen.emplace(key, p.line);
+    if (!inserted)
+      test->warnings.push_back(file_name + ":" + std::to_string(p.line) + ": the same measurement as line " +
+                               std::to_string(it->second) +
+                               " (pasted twice?); both rows are fitted, so it weighs double");
+  }
+}
+
+// The smallest and largest phi of each series. One tension per series: a row
+// with a different value means a series lost its tension (or two series share
+// an id).
+std::map<int, std::pair<double, double>> PhiRangesOfSeries(const PullTest& test, const std::string& file_name) {
+  std::map<int, const PullTestPoint*> first_of_series;
+  std::map<int, std::pair<double, double>> phi_range;
+  for (const PullTestPoint& p : test.points) {
+    auto [it, inserted] = first_of_series.emplace(p.series, &p);
+    if (!inserted && it->second->rope_tension_N != p.rope_tension_N) {
+      throw InputError(file_name + ":" + std::to_string(p.line) + ": series " + std::to_string(p.series) +
+                       " has rope_tension_N " + std::to_string(p.rope_tension_N) + " but " +
+                       std::to_string(it->second->rope_tension_N) + " on line " +
+                       std::to_string(it->second->line) + "; expected one tension per series");
+    }
+    auto [r, fresh] = phi_range.emplace(p.series, std::make_pair(p.phi_rad, p.phi_rad));
+    if (!fresh) {
+      r->second.first = std::min(r->second.first, p.phi_rad);
+      r->second.second = std::max(r->second.second, p.phi_rad);
+    }
+  }
+  return phi_range;
+}
+
+void CheckPhiSpread(const std::map<int, std::pair<double, double>>& phi_range, const std::string& file_name) {
+  for (const auto& [series, range] : phi_range) {
+    if (range.second - range.first <= 1e-9) {
+      throw InputError(file_name + ": series " + std::to_string(series) + ": every phi_deg equals " +
+                       std::to_string(range.first / kDegree) +
+                       "; the moment curve needs measurements at different side swings");
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::pair<int, double>> PullTest::Series() const {
@@ -100,8 +228,7 @@ PullTest ParsePullTest(std::string_view text, const std::string& file_name, int 
   // A UTF-8 byte-order mark (Excel's "CSV UTF-8") is no part of the header.
   constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
   if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) text.remove_prefix(kByteOrderMark.size());
-  std::array<int, kColumns.size()> index;
-  index.fill(-1);
+  ColumnIndices index{};
   std::size_t header_cells = 0;
   bool have_header = false;
   int line_number = 0;
@@ -117,117 +244,21 @@ PullTest ParsePullTest(std::string_view text, const std::string& file_name, int 
     const std::vector<Cell> cells = SplitCsvLine(line);
     if (!have_header) {
       header_cells = cells.size();
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        for (std::size_t k = 0; k < kColumns.size(); ++k) {
-          if (cells[c].text != kColumns[k]) continue;
-          if (index[k] >= 0) {
-            throw InputError(Where(file_name, line_number, cells[c].column) + ": column '" +
-                             kColumns[k] + "' appears twice in the header");
-          }
-          index[k] = static_cast<int>(c);
-        }
-      }
-      for (std::size_t k = 0; k < kColumns.size(); ++k) {
-        if (index[k] < 0) {
-          // A header in one cell that holds the names with another separator
-          // is a file saved with the wrong delimiter (Excel in a locale with a
-          // decimal comma writes ';').
-          for (const char separator : {';', '\t', '|'}) {
-            if (cells.size() == 1 && trimmed.find(separator) != std::string_view::npos &&
-                trimmed.find("series") != std::string_view::npos) {
-              const std::string name = separator == ';' ? "semicolons (;)" : separator == '\t' ? "tabs" : "'|'";
-              throw InputError(file_name + ":" + std::to_string(line_number) + ": the header is separated by " + name +
-                               "; expected commas: series,rope_tension_N,F_pull_N,gamma_deg,phi_deg,beta_deg "
-                               "(numbers with a decimal point; save as \"CSV (comma delimited)\")");
-            }
-          }
-          throw InputError(file_name + ":" + std::to_string(line_number) + ": header lacks column '" +
-                           kColumns[k] +
-                           "'; expected series,rope_tension_N,F_pull_N,gamma_deg,phi_deg,beta_deg");
-        }
-      }
+      index = HeaderColumnIndices(cells, trimmed, file_name, line_number);
       have_header = true;
       continue;
     }
-    if (cells.size() != header_cells) {
-      throw InputError(file_name + ":" + std::to_string(line_number) + ": " +
-                       std::to_string(cells.size()) + " cells, the header has " +
-                       std::to_string(header_cells));
-    }
-    std::array<double, kColumns.size()> v;
-    for (std::size_t k = 0; k < kColumns.size(); ++k) {
-      v[k] = ParseNumber(cells[index[k]], kColumns[k], file_name, line_number);
-    }
-    const Cell& series_cell = cells[index[0]];
-    if (v[0] != std::floor(v[0]) || std::abs(v[0]) > 1e9) {
-      throw InputError(Where(file_name, line_number, series_cell.column) + ": series '" +
-                       std::string(series_cell.text) + "' is not an integer id");
-    }
-    if (v[1] <= 0.0) {
-      const Cell& cell = cells[index[1]];
-      throw InputError(Where(file_name, line_number, cell.column) + ": rope_tension_N '" +
-                       std::string(cell.text) + "' must be positive");
-    }
-    for (int k : {3, 4, 5}) {
-      if (std::abs(v[k]) >= 90.0) {
-        const Cell& cell = cells[index[k]];
-        throw InputError(Where(file_name, line_number, cell.column) + ": " + kColumns[k] + " '" +
-                         std::string(cell.text) + "' is outside (-90, 90) degrees");
-      }
-    }
-    PullTestPoint p;
-    p.series = static_cast<int>(v[0]);
-    p.rope_tension_N = v[1];
-    p.F_pull_N = v[2];
-    p.gamma_rad = v[3] * kDegree;
-    p.phi_rad = v[4] * kDegree;
-    p.beta_rad = v[5] * kDegree;
-    p.line = line_number;
-    test.points.push_back(p);
+    test.points.push_back(ParsePullTestPoint(cells, index, header_cells, file_name, line_number));
   }
   if (!have_header) throw InputError(file_name + ": no header line; expected " +
                                      "series,rope_tension_N,F_pull_N,gamma_deg,phi_deg,beta_deg");
-
-  // One tension per series: a row with a different value means a series lost
-  // its tension (or two series share an id).
-  // A row measured twice is most often a row pasted twice: fitted as it is
-  // (it weighs double), but said.
-  std::map<std::array<double, 6>, int> seen;
-  for (const PullTestPoint& p : test.points) {
-    const std::array<double, 6> key = {static_cast<double>(p.series), p.rope_tension_N, p.F_pull_N,
-                                       p.gamma_rad, p.phi_rad, p.beta_rad};
-    const auto [it, inserted] = seen.emplace(key, p.line);
-    if (!inserted)
-      test.warnings.push_back(file_name + ":" + std::to_string(p.line) + ": the same measurement as line " +
-                              std::to_string(it->second) + " (pasted twice?); both rows are fitted, so it weighs double");
-  }
-  std::map<int, const PullTestPoint*> first_of_series;
-  std::map<int, std::pair<double, double>> phi_range;
-  for (const PullTestPoint& p : test.points) {
-    auto [it, inserted] = first_of_series.emplace(p.series, &p);
-    if (!inserted && it->second->rope_tension_N != p.rope_tension_N) {
-      throw InputError(file_name + ":" + std::to_string(p.line) + ": series " + std::to_string(p.series) +
-                       " has rope_tension_N " + std::to_string(p.rope_tension_N) + " but " +
-                       std::to_string(it->second->rope_tension_N) + " on line " +
-                       std::to_string(it->second->line) + "; expected one tension per series");
-    }
-    auto [r, fresh] = phi_range.emplace(p.series, std::make_pair(p.phi_rad, p.phi_rad));
-    if (!fresh) {
-      r->second.first = std::min(r->second.first, p.phi_rad);
-      r->second.second = std::max(r->second.second, p.phi_rad);
-    }
-  }
+  WarnRepeatedRows(file_name, &test);
+  const std::map<int, std::pair<double, double>> phi_range = PhiRangesOfSeries(test, file_name);
   if (static_cast<int>(test.points.size()) < minimum_points) {
     throw InputError(file_name + ": too few points: " + std::to_string(test.points.size()) +
                      " measurements, at least " + std::to_string(minimum_points) + " are needed for the fit");
   }
-  for (const auto& [series, range] : phi_range) {
-    if (range.second - range.first <= 1e-9) {
-      throw InputError(file_name + ": series " + std::to_string(series) + ": every phi_deg equals " +
-                       std::to_string(range.first / kDegree) +
-                       "; the moment curve needs measurements at different side swings");
-    }
-  }
+  CheckPhiSpread(phi_range, file_name);
   return test;
 }
 
