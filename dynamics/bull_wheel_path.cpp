@@ -85,6 +85,91 @@ PathPiece PieceOf(double sigma, double arc_m) {
   return PathPiece::kStraightAfter;
 }
 
+
+// A's velocity and acceleration in W axes: what a transition needs, K0's
+// heading there being the chord's, not that of A's own piece.
+struct MotionInW {
+  Eigen::Vector3d v_A_W = Eigen::Vector3d::Zero(), a_A_W = Eigen::Vector3d::Zero();
+};
+
+// The intended lift l(s) on a ramp and its time derivatives (s' = v).
+void SetRampLift(const BullWheelPathParameters& p, bool up, double s_entry, double s_exit,
+                 AccompanyingFrameState* state) {
+  const double v = p.speed_m_per_s;
+  const double u = up ? (state->s_m - s_entry) / p.ramp_length_m : (s_exit - state->s_m) / p.ramp_length_m;
+  // The analytic continuation outside [0, 1] is the polynomial itself.
+  const double u2 = u * u;
+  const double h = u * u2 * (10.0 - 15.0 * u + 6.0 * u2);
+  const double dh = 30.0 * u2 * (1.0 - 2.0 * u + u2);
+  const double d2h = 60.0 * u * (1.0 - 3.0 * u + 2.0 * u2);
+  const double du_dt = (up ? v : -v) / p.ramp_length_m;
+  state->lift_m = p.lift_m * h;
+  state->lift_rate_m_per_s = p.lift_m * dh * du_dt;
+  state->lift_acceleration_m_per_s2 = p.lift_m * d2h * du_dt * du_dt;
+}
+
+// Phase 2 with K0's heading theta: polar kinematics of A = r e_r(theta),
+// theta' = Omega, in (e_r, e_theta, e_z). A's motion in W only for a
+// transition (zero otherwise).
+MotionInW SetStateOnWheel(const BullWheelPathParameters& p, LiftShape lift, double s_entry, double s_exit,
+                          bool transition, AccompanyingFrameState* state) {
+  const double v = p.speed_m_per_s;
+  const double R = p.rope_radius_m;
+  const double Omega = v / R;
+  state->theta_rad = (state->s_m - s_entry) / R;
+  if (lift == LiftShape::kRampUp || lift == LiftShape::kRampDown) {
+    SetRampLift(p, lift == LiftShape::kRampUp, s_entry, s_exit, state);
+  } else if (lift == LiftShape::kHold) {
+    state->lift_m = p.lift_m;
+  }
+  const double r = R + state->lift_m;
+  const double c = std::cos(state->theta_rad), s = std::sin(state->theta_rad);
+  state->p_WA_W = Eigen::Vector3d(r * c, r * s, 0.0);
+  state->v_A_0 = Eigen::Vector3d(state->lift_rate_m_per_s, r * Omega, 0.0);
+  state->a_A_0 = Eigen::Vector3d(state->lift_acceleration_m_per_s2 - r * Omega * Omega,
+                                 2.0 * state->lift_rate_m_per_s * Omega, 0.0);
+  state->w_0 = Eigen::Vector3d(0.0, 0.0, Omega);
+  MotionInW motion;
+  if (transition) {
+    motion.v_A_W << c * state->v_A_0.x() - s * state->v_A_0.y(), s * state->v_A_0.x() + c * state->v_A_0.y(), 0.0;
+    motion.a_A_W << c * state->a_A_0.x() - s * state->a_A_0.y(), s * state->a_A_0.x() + c * state->a_A_0.y(), 0.0;
+  }
+  return motion;
+}
+
+// Finite transition: K0's heading is that of the chord d = P(s + L/2) -
+// P(s - L/2) of the nominal rope path; with d_s = T_front - T_rear and
+// d_ss = K_front - K_rear (K = dT/ds) its angle a = atan2(d_y, d_x) has
+//   a' = v (d x d_s) / |d|^2,
+//   a'' = v^2 [(d x d_ss) |d|^2 - (d x d_s) 2 d . d_s] / |d|^4.
+// A's motion, known in W, is then expressed in K0's axes.
+void TurnToChordHeading(const BullWheelPathParameters& p, const PathSegment& segment, double s_entry,
+                        const MotionInW& motion, AccompanyingFrameState* state) {
+  const double v = p.speed_m_per_s;
+  const double R = p.rope_radius_m;
+  const double L = p.transition_length_m;
+  const double sigma = state->s_m - s_entry;
+  const RopePathPoint rear = RopePathAt(segment.chord_rear, sigma - 0.5 * L, R, p.wrap_angle_rad);
+  const RopePathPoint front = RopePathAt(segment.chord_front, sigma + 0.5 * L, R, p.wrap_angle_rad);
+  const Eigen::Vector2d d = front.p - rear.p, d_s = front.tangent - rear.tangent,
+                        d_ss = front.curvature - rear.curvature;
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
+  const double n = d.squaredNorm(), c1 = cross(d, d_s), c2 = cross(d, d_ss);
+  // y0 along d: x0 at -90 deg from it; unwrapped to within pi of A's own
+  // heading (theta on the wheel), so that the heading is continuous.
+  const double heading =
+      state->theta_rad + std::remainder(std::atan2(d.y(), d.x()) - 0.5 * M_PI - state->theta_rad, 2.0 * M_PI);
+  const double heading_rate = v * c1 / n;
+  const double heading_acceleration = v * v * (c2 * n - 2.0 * c1 * d.dot(d_s)) / (n * n);
+  state->theta_rad = heading;
+  state->w_0 = Eigen::Vector3d(0.0, 0.0, heading_rate);
+  state->alpha_0 = Eigen::Vector3d(0.0, 0.0, heading_acceleration);
+  // R_0_W = Rz(heading)^T.
+  const Eigen::Matrix3d R_W_0 = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  state->v_A_0 = R_W_0.transpose() * motion.v_A_W;
+  state->a_A_0 = R_W_0.transpose() * motion.a_A_W;
+}
+
 }  // namespace
 
 BullWheelPath::BullWheelPath(const BullWheelPathParameters& parameters) : parameters_(parameters) {
@@ -178,88 +263,31 @@ AccompanyingFrameState BullWheelPath::StateAt(const PathSegment& segment, double
   state.s_m = v * t;
   const double s_entry = p.straight_before_m;
   const double s_exit = s_entry + R * p.wrap_angle_rad;
-  const double L = p.transition_length_m;
-  const bool transition = L > 0.0;
+  const bool transition = p.transition_length_m > 0.0;
   // A in W and, for a sudden switch, K0 with the heading of A's own piece
   // (v_A_0, a_A_0 in K0 axes, exact polar kinematics on the wheel).
-  Eigen::Vector3d v_A_W = Eigen::Vector3d::Zero(), a_A_W = Eigen::Vector3d::Zero();
+  MotionInW motion;
   switch (segment.phase) {
     case PassagePhase::kStraightBefore:
       state.theta_rad = 0.0;
       state.p_WA_W = Eigen::Vector3d(R, state.s_m - s_entry, 0.0);
       state.v_A_0 = Eigen::Vector3d(0.0, v, 0.0);
-      v_A_W = state.v_A_0;
+      motion.v_A_W = state.v_A_0;
       break;
-    case PassagePhase::kBullWheel: {
-      const double Omega = v / R;
-      state.theta_rad = (state.s_m - s_entry) / R;
-      // Lift l(s) and its time derivatives (s' = v).
-      if (segment.lift == LiftShape::kRampUp || segment.lift == LiftShape::kRampDown) {
-        const bool up = segment.lift == LiftShape::kRampUp;
-        const double u = up ? (state.s_m - s_entry) / p.ramp_length_m : (s_exit - state.s_m) / p.ramp_length_m;
-        // The analytic continuation outside [0, 1] is the polynomial itself.
-        const double u2 = u * u;
-        const double h = u * u2 * (10.0 - 15.0 * u + 6.0 * u2);
-        const double dh = 30.0 * u2 * (1.0 - 2.0 * u + u2);
-        const double d2h = 60.0 * u * (1.0 - 3.0 * u + 2.0 * u2);
-        const double du_dt = (up ? v : -v) / p.ramp_length_m;
-        state.lift_m = p.lift_m * h;
-        state.lift_rate_m_per_s = p.lift_m * dh * du_dt;
-        state.lift_acceleration_m_per_s2 = p.lift_m * d2h * du_dt * du_dt;
-      } else if (segment.lift == LiftShape::kHold) {
-        state.lift_m = p.lift_m;
-      }
-      const double r = R + state.lift_m;
-      const double c = std::cos(state.theta_rad), s = std::sin(state.theta_rad);
-      state.p_WA_W = Eigen::Vector3d(r * c, r * s, 0.0);
-      // Polar kinematics of A = r e_r(theta), theta' = Omega, in (e_r, e_theta, e_z).
-      state.v_A_0 = Eigen::Vector3d(state.lift_rate_m_per_s, r * Omega, 0.0);
-      state.a_A_0 = Eigen::Vector3d(state.lift_acceleration_m_per_s2 - r * Omega * Omega,
-                                    2.0 * state.lift_rate_m_per_s * Omega, 0.0);
-      state.w_0 = Eigen::Vector3d(0.0, 0.0, Omega);
-      if (transition) {
-        v_A_W << c * state.v_A_0.x() - s * state.v_A_0.y(), s * state.v_A_0.x() + c * state.v_A_0.y(), 0.0;
-        a_A_W << c * state.a_A_0.x() - s * state.a_A_0.y(), s * state.a_A_0.x() + c * state.a_A_0.y(), 0.0;
-      }
+    case PassagePhase::kBullWheel:
+      motion = SetStateOnWheel(p, segment.lift, s_entry, s_exit, transition, &state);
       break;
-    }
     case PassagePhase::kStraightAfter: {
       state.theta_rad = p.wrap_angle_rad;
       const double c = std::cos(state.theta_rad), s = std::sin(state.theta_rad);
       const double along = state.s_m - s_exit;
       state.p_WA_W = Eigen::Vector3d(R * c - along * s, R * s + along * c, 0.0);
       state.v_A_0 = Eigen::Vector3d(0.0, v, 0.0);
-      v_A_W = Eigen::Vector3d(-v * s, v * c, 0.0);
+      motion.v_A_W = Eigen::Vector3d(-v * s, v * c, 0.0);
       break;
     }
   }
-  if (!transition) return state;
-
-  // Finite transition: K0's heading is that of the chord d = P(s + L/2) -
-  // P(s - L/2) of the nominal rope path; with d_s = T_front - T_rear and
-  // d_ss = K_front - K_rear (K = dT/ds) its angle a = atan2(d_y, d_x) has
-  //   a' = v (d x d_s) / |d|^2,
-  //   a'' = v^2 [(d x d_ss) |d|^2 - (d x d_s) 2 d . d_s] / |d|^4.
-  const double sigma = state.s_m - s_entry;
-  const RopePathPoint rear = RopePathAt(segment.chord_rear, sigma - 0.5 * L, R, p.wrap_angle_rad);
-  const RopePathPoint front = RopePathAt(segment.chord_front, sigma + 0.5 * L, R, p.wrap_angle_rad);
-  const Eigen::Vector2d d = front.p - rear.p, d_s = front.tangent - rear.tangent,
-                        d_ss = front.curvature - rear.curvature;
-  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
-  const double n = d.squaredNorm(), c1 = cross(d, d_s), c2 = cross(d, d_ss);
-  // y0 along d: x0 at -90 deg from it; unwrapped to within pi of A's own
-  // heading (theta on the wheel), so that the heading is continuous.
-  const double heading =
-      state.theta_rad + std::remainder(std::atan2(d.y(), d.x()) - 0.5 * M_PI - state.theta_rad, 2.0 * M_PI);
-  const double heading_rate = v * c1 / n;
-  const double heading_acceleration = v * v * (c2 * n - 2.0 * c1 * d.dot(d_s)) / (n * n);
-  state.theta_rad = heading;
-  state.w_0 = Eigen::Vector3d(0.0, 0.0, heading_rate);
-  state.alpha_0 = Eigen::Vector3d(0.0, 0.0, heading_acceleration);
-  // A's motion, known in W, in the axes of K0 (R_0_W = Rz(heading)^T).
-  const Eigen::Matrix3d R_W_0 = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  state.v_A_0 = R_W_0.transpose() * v_A_W;
-  state.a_A_0 = R_W_0.transpose() * a_A_W;
+  if (transition) TurnToChordHeading(p, segment, s_entry, motion, &state);
   return state;
 }
 
