@@ -1,17 +1,13 @@
 #include "core/spring_table.h"
 
 #include <algorithm>
-#include <bit>
 #include <charconv>
-#include <cstring>
 #include <cmath>
 #include <fstream>
-#include <cstdint>
 #include <iterator>
 #include <sstream>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "simchair/version.h"
 
@@ -39,6 +35,128 @@ std::string Where(const std::string& file, int line, int column) {
   os << file << ':' << line;
   if (column > 0) os << ':' << column;
   return os.str();
+}
+
+
+// A "# key: value" line before the header; a line without a colon is a free
+// comment such as "# simchair table".
+void ReadMetadataLine(const std::string& line, const std::string& file, int line_number, TableMetadata* metadata,
+                      long* declared_rows) {
+  const std::string body = Trim(std::string_view(line).substr(1));
+  const auto colon = body.find(':');
+  if (colon == std::string::npos) return;
+  const std::string key = Trim(std::string_view(body).substr(0, colon));
+  const std::string value = Trim(std::string_view(body).substr(colon + 1));
+  if (key == "producer") metadata->producer = value;
+  else if (key == "version") metadata->version = value;
+  else if (key == "input_hash") metadata->input_hash = value;
+  else if (key == "rows") {
+    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), *declared_rows);
+    if (error != std::errc() || end != value.data() + value.size() || *declared_rows < 0)
+      throw InputError(Where(file, line_number, 1) + ": '# rows: " + value + "', expected a row count");
+  } else metadata->entries.emplace_back(key, value);
+}
+
+std::vector<std::string> HeaderColumns(const std::vector<std::string>& cells, const std::string& file,
+                                       int line_number, TableLayout layout) {
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (cells[c].empty())
+      throw InputError(Where(file, line_number, static_cast<int>(c) + 1) + ": empty column name in the header");
+    // Dimensionless columns (a phase index) are allowed in free tables only.
+    if (layout != TableLayout::kFree && cells[c].find('_') == std::string::npos)
+      throw InputError(Where(file, line_number, static_cast<int>(c) + 1) + ": column name '" + cells[c] +
+                       "' carries no unit (expected name_unit, e.g. phi_rad, M_Nm)");
+  }
+  if (layout == TableLayout::kGrid && cells.size() < 3)
+    throw InputError(Where(file, line_number, 0) + ": a grid table needs two argument columns and at least one "
+                     "value column, got " + std::to_string(cells.size()) + " columns");
+  return cells;
+}
+
+std::vector<double> DataRow(const std::vector<std::string>& cells, const std::vector<std::string>& columns,
+                            const std::string& file, int line_number) {
+  if (cells.size() != columns.size())
+    throw InputError(Where(file, line_number, 0) + ": " + std::to_string(cells.size()) + " cells, expected " +
+                     std::to_string(columns.size()) + " (one per header column)");
+  std::vector<double> row(cells.size());
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const std::string& cell = cells[c];
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+    if (cell.empty() || error != std::errc() || end != cell.data() + cell.size())
+      throw InputError(Where(file, line_number, static_cast<int>(c) + 1) + ": column " + columns[c] + ": got '" +
+                       cell + "', expected a number");
+    if (!std::isfinite(value))
+      throw InputError(Where(file, line_number, static_cast<int>(c) + 1) + ": column " + columns[c] + ": got '" +
+                       cell + "', expected a finite number");
+    row[c] = value;
+  }
+  return row;
+}
+
+// The ordering of the last row against the one before, checked as the rows
+// are read so that the error names the offending line.
+void CheckRowOrder(const std::vector<std::vector<double>>& rows, const std::vector<std::string>& cells,
+                   const std::vector<std::string>& columns, TableLayout layout, const std::string& file,
+                   int line_number) {
+  const std::size_t n = rows.size();
+  if (n < 2) return;
+  const auto& prev = rows[n - 2];
+  const auto& cur = rows[n - 1];
+  if (layout == TableLayout::kCurve && !(cur[0] > prev[0]))
+    throw InputError(Where(file, line_number, 1) + ": column " + columns[0] + ": got " + cells[0] + " after " +
+                     std::to_string(prev[0]) + ", expected strictly increasing values");
+  if (layout == TableLayout::kGrid) {
+    if (cur[0] < prev[0])
+      throw InputError(Where(file, line_number, 1) + ": column " + columns[0] + ": got " + cells[0] + " after " +
+                       std::to_string(prev[0]) + ", expected non-decreasing values (grid blocks)");
+    if (cur[0] == prev[0] && !(cur[1] > prev[1]))
+      throw InputError(Where(file, line_number, 2) + ": column " + columns[1] + ": got " + cells[1] + " after " +
+                       std::to_string(prev[1]) + ", expected strictly increasing values within "
+                       "each block of equal " + columns[0]);
+  }
+}
+
+void CheckRequiredColumns(const std::vector<std::string>& columns, const std::vector<std::string>& required_columns,
+                          const std::string& file) {
+  for (const std::string& required : required_columns) {
+    bool found = false;
+    for (const auto& c : columns) found = found || c == required;
+    if (!found) {
+      std::string known;
+      for (const auto& c : columns) known += (known.empty() ? "" : ",") + c;
+      throw InputError(file + ": header (line of column names) lacks the column '" + required + "'; it has " + known);
+    }
+  }
+}
+
+// declared_rows: the "# rows:" line's count, -1 without one.
+void CheckRowCount(std::size_t rows, long declared_rows, Eigen::Index minimum_rows, const std::string& file) {
+  // A table cut short at a line boundary parses as a shorter table: the row
+  // count written with it says so.
+  if (declared_rows >= 0 && static_cast<long>(rows) != declared_rows)
+    throw InputError(file + ": " + std::to_string(rows) + " data rows, but its '# rows:' line says " +
+                     std::to_string(declared_rows) +
+                     (static_cast<long>(rows) < declared_rows ? "; the file was cut short (rewrite it with the "
+                                                                "command that produced it)"
+                                                              : "; rows were added by hand"));
+  if (static_cast<Eigen::Index>(rows) < minimum_rows)
+    throw InputError(file + ": " + std::to_string(rows) + " data rows, expected at least " +
+                     std::to_string(minimum_rows));
+}
+
+// Every block of equal first-column value must have the same second column.
+void CheckFullGrid(const SpringTable& table, const std::string& file) {
+  Eigen::Index block = 0;
+  while (block < table.values.rows() && table.values(block, 0) == table.values(0, 0)) ++block;
+  if (block < 2 || table.values.rows() % block != 0)
+    throw InputError(file + ": not a full grid: the first block of " + table.columns[0] + " has " +
+                     std::to_string(block) + " rows, the table " + std::to_string(table.values.rows()));
+  for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
+    if (table.values(r, 1) != table.values(r % block, 1) || table.values(r, 0) != table.values(r - r % block, 0))
+      throw InputError(file + ": not a full grid at data row " + std::to_string(r + 1) + ": every block of equal " +
+                       table.columns[0] + " needs the same " + table.columns[1] + " values");
+  }
 }
 
 }  // namespace
@@ -85,113 +203,25 @@ SpringTable ParseSpringTable(std::string_view text, const std::string& file, con
     if (Trim(line).empty()) continue;
     if (line[0] == '#') {
       if (have_header) throw InputError(Where(file, line_number, 1) + ": metadata line after the header row");
-      const std::string body = Trim(std::string_view(line).substr(1));
-      const auto colon = body.find(':');
-      if (colon == std::string::npos) continue;  // a free comment such as "# simchair table"
-      const std::string key = Trim(std::string_view(body).substr(0, colon));
-      const std::string value = Trim(std::string_view(body).substr(colon + 1));
-      if (key == "producer") table.metadata.producer = value;
-      else if (key == "version") table.metadata.version = value;
-      else if (key == "input_hash") table.metadata.input_hash = value;
-      else if (key == "rows") {
-        const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), declared_rows);
-        if (error != std::errc() || end != value.data() + value.size() || declared_rows < 0)
-          throw InputError(Where(file, line_number, 1) + ": '# rows: " + value + "', expected a row count");
-      } else table.metadata.entries.emplace_back(key, value);
+      ReadMetadataLine(line, file, line_number, &table.metadata, &declared_rows);
       continue;
     }
     const std::vector<std::string> cells = SplitCells(line);
     if (!have_header) {
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        if (cells[c].empty())
-          throw InputError(Where(file, line_number, static_cast<int>(c) + 1) + ": empty column name in the header");
-        // Dimensionless columns (a phase index) are allowed in free tables only.
-        if (options.layout != TableLayout::kFree && cells[c].find('_') == std::string::npos)
-          throw InputError(Where(file, line_number, static_cast<int>(c) + 1) + ": column name '" + cells[c] +
-                           "' carries no unit (expected name_unit, e.g. phi_rad, M_Nm)");
-      }
-      table.columns = cells;
+      table.columns = HeaderColumns(cells, file, line_number, options.layout);
       have_header = true;
-      if (options.layout == TableLayout::kGrid && table.columns.size() < 3)
-        throw InputError(Where(file, line_number, 0) + ": a grid table needs two argument columns and at least one "
-                         "value column, got " + std::to_string(table.columns.size()) + " columns");
       continue;
     }
-    if (cells.size() != table.columns.size())
-      throw InputError(Where(file, line_number, 0) + ": " + std::to_string(cells.size()) + " cells, expected " +
-                       std::to_string(table.columns.size()) + " (one per header column)");
-    std::vector<double> row(cells.size());
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      const std::string& cell = cells[c];
-      double value = 0.0;
-      const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
-      if (cell.empty() || error != std::errc() || end != cell.data() + cell.size())
-        throw InputError(Where(file, line_number, static_cast<int>(c) + 1) + ": column " + table.columns[c] +
-                         ": got '" + cell + "', expected a number");
-      if (!std::isfinite(value))
-        throw InputError(Where(file, line_number, static_cast<int>(c) + 1) + ": column " + table.columns[c] +
-                         ": got '" + cell + "', expected a finite number");
-      row[c] = value;
-    }
-    rows.push_back(std::move(row));
-    // Ordering checks on the fly so that the error names the offending line.
-    const std::size_t n = rows.size();
-    if (n >= 2) {
-      const auto& prev = rows[n - 2];
-      const auto& cur = rows[n - 1];
-      if (options.layout == TableLayout::kCurve && !(cur[0] > prev[0]))
-        throw InputError(Where(file, line_number, 1) + ": column " + table.columns[0] + ": got " + cells[0] +
-                         " after " + std::to_string(prev[0]) + ", expected strictly increasing values");
-      if (options.layout == TableLayout::kGrid) {
-        if (cur[0] < prev[0])
-          throw InputError(Where(file, line_number, 1) + ": column " + table.columns[0] + ": got " + cells[0] +
-                           " after " + std::to_string(prev[0]) + ", expected non-decreasing values (grid blocks)");
-        if (cur[0] == prev[0] && !(cur[1] > prev[1]))
-          throw InputError(Where(file, line_number, 2) + ": column " + table.columns[1] + ": got " + cells[1] +
-                           " after " + std::to_string(prev[1]) + ", expected strictly increasing values within "
-                           "each block of equal " + table.columns[0]);
-      }
-    }
+    rows.push_back(DataRow(cells, table.columns, file, line_number));
+    CheckRowOrder(rows, cells, table.columns, options.layout, file, line_number);
   }
   if (!have_header) throw InputError(file + ": no header row (expected comma-separated column names with units)");
-  for (const std::string& required : options.required_columns) {
-    bool found = false;
-    for (const auto& c : table.columns) found = found || c == required;
-    if (!found) {
-      std::string known;
-      for (const auto& c : table.columns) known += (known.empty() ? "" : ",") + c;
-      throw InputError(file + ": header (line of column names) lacks the column '" + required + "'; it has " + known);
-    }
-  }
-  // A table cut short at a line boundary parses as a shorter table: the row
-  // count written with it says so.
-  if (declared_rows >= 0 && static_cast<long>(rows.size()) != declared_rows)
-    throw InputError(file + ": " + std::to_string(rows.size()) + " data rows, but its '# rows:' line says " +
-                     std::to_string(declared_rows) +
-                     (static_cast<long>(rows.size()) < declared_rows ? "; the file was cut short (rewrite it with the "
-                                                                        "command that produced it)"
-                                                                      : "; rows were added by hand"));
-  if (static_cast<Eigen::Index>(rows.size()) < options.minimum_rows)
-    throw InputError(file + ": " + std::to_string(rows.size()) + " data rows, expected at least " +
-                     std::to_string(options.minimum_rows));
+  CheckRequiredColumns(table.columns, options.required_columns, file);
+  CheckRowCount(rows.size(), declared_rows, options.minimum_rows, file);
   table.values.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(table.columns.size()));
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (std::size_t c = 0; c < rows[r].size(); ++c) table.values(r, c) = rows[r][c];
-  if (options.layout == TableLayout::kGrid) {
-    // Every block of equal first-column value must have the same second column.
-    Eigen::Index block = 0;
-    while (block < table.values.rows() && table.values(block, 0) == table.values(0, 0)) ++block;
-    if (block < 2 || table.values.rows() % block != 0)
-      throw InputError(file + ": not a full grid: the first block of " + table.columns[0] + " has " +
-                       std::to_string(block) + " rows, the table " + std::to_string(table.values.rows()));
-    for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
-      if (table.values(r, 1) != table.values(r % block, 1) ||
-          table.values(r, 0) != table.values(r - r % block, 0))
-        throw InputError(file + ": not a full grid at data row " + std::to_string(r + 1) +
-                         ": every block of equal " + table.columns[0] + " needs the same " + table.columns[1] +
-                         " values");
-    }
-  }
+  if (options.layout == TableLayout::kGrid) CheckFullGrid(table, file);
   return table;
 }
 
@@ -200,166 +230,6 @@ SpringTable ReadSpringTable(const std::filesystem::path& file, const TableReadOp
   if (!in) throw InputError(file.string() + ": cannot open the table");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   return ParseSpringTable(text, file.string(), options);
-}
-
-namespace {
-
-// v (finite) at `digits` (1..12) significant digits, written like %.<digits>g
-// ("0.333333333", "-2.5e+07"): the digits are the integer nearest to
-// |v| 10^k, computed as one correctly rounded product with an exact power of
-// ten. |v| 10^k < 10^12 carries an error below 1.2e-4, so the digits are
-// %g's except within 1.2e-4 of a tie. Written by hand, digit pairs from a
-// table, straight into the caller's buffer (at least 24 chars): a 1 ms time
-// series is ~435 000 numbers, and to_chars with a precision is slower than
-// the shortest round trip. nullptr for what it does not cover (subnormals,
-// |v| 10^k outside 10^+-22): the caller falls back to to_chars.
-char* FormatSignificantDigits(char* out, double v, int digits) {
-  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  static constexpr char kDigitPairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-      "8081828384858687888990919293949596979899";
-  if (v == 0.0) {
-    *out++ = '0';
-    return out;
-  }
-  if (v < 0.0) {
-    *out++ = '-';
-    v = -v;
-  }
-  const int biased_exponent = static_cast<int>((std::bit_cast<std::uint64_t>(v) >> 52) & 0x7ff);
-  if (biased_exponent == 0) return nullptr;  // subnormal
-  // floor(log10(2) (biased_exponent - 1023)), may be one low; 78913 / 2^18
-  // is log10(2) to 6e-8, exact for these exponents (no libm call).
-  int e10 = ((biased_exponent - 1023) * 78913) >> 18;
-  auto scaled = [&](int e) {
-    const int k = digits - 1 - e;  // v 10^k has `digits` digits before the point
-    return k >= 0 ? v * kPow10[k] : v / kPow10[-k];
-  };
-  if (digits - 1 - e10 > 22 || digits - 1 - e10 < -22) return nullptr;
-  const double upper = kPow10[digits];
-  double x = scaled(e10);
-  if (x >= upper - 0.5) {
-    ++e10;
-    if (digits - 1 - e10 < -22) return nullptr;
-    x = scaled(e10);
-  }
-  // nearbyint for 0 <= x < 2^52 (round half to even), without a libm call.
-  constexpr double kTwoTo52 = 4503599627370496.0;
-  std::uint64_t n = static_cast<std::uint64_t>((x + kTwoTo52) - kTwoTo52);
-  if (n >= static_cast<std::uint64_t>(upper)) {  // rounded up to 10^digits
-    n /= 10;
-    ++e10;
-  }
-  int last = digits - 1;  // trailing zeros dropped, as %g does
-  while (last > 0 && n % 10 == 0) {
-    n /= 10;
-    --last;
-  }
-  char d[24];
-  for (int i = last; i > 0; i -= 2) {
-    const auto pair = static_cast<unsigned>(n % 100);
-    n /= 100;
-    d[i - 1] = kDigitPairs[2 * pair];
-    d[i] = kDigitPairs[2 * pair + 1];
-  }
-  if (last % 2 == 0) d[0] = static_cast<char>('0' + n);
-  const auto copy = [&out, &d](int from, int to) {  // d[from..to]
-    std::memcpy(out, d + from, static_cast<std::size_t>(to - from + 1));
-    out += to - from + 1;
-  };
-  if (e10 >= -4 && e10 < digits) {  // fixed notation, as %g (exponent -4 .. digits-1)
-    if (e10 < 0) {
-      *out++ = '0';
-      *out++ = '.';
-      for (int i = 0; i < -e10 - 1; ++i) *out++ = '0';
-      copy(0, last);
-    } else if (last > e10) {
-      copy(0, e10);
-      *out++ = '.';
-      copy(e10 + 1, last);
-    } else {
-      copy(0, last);
-      for (int i = last; i < e10; ++i) *out++ = '0';
-    }
-  } else {  // scientific: d.ddde+XX
-    *out++ = d[0];
-    if (last > 0) {
-      *out++ = '.';
-      copy(1, last);
-    }
-    *out++ = 'e';
-    *out++ = e10 < 0 ? '-' : '+';
-    const int a = e10 < 0 ? -e10 : e10;
-    if (a >= 100) *out++ = static_cast<char>('0' + a / 100);
-    *out++ = static_cast<char>('0' + (a / 10) % 10);
-    *out++ = static_cast<char>('0' + a % 10);
-  }
-  return out;
-}
-
-}  // namespace
-
-std::string FormatSpringTable(const SpringTable& table, int significant_digits) {
-  if (static_cast<Eigen::Index>(table.columns.size()) != table.values.cols())
-    throw std::logic_error("FormatSpringTable: column names do not match the value matrix");
-  if (significant_digits < 0 || significant_digits > 17)
-    throw std::logic_error("FormatSpringTable: significant_digits = " + std::to_string(significant_digits) +
-                           ", expected 1..17 or kRoundTripDigits");
-  std::string os;
-  os += "# simchair table\n";
-  os += "# producer: " + table.metadata.producer + "\n";
-  os += "# version: " + table.metadata.version + "\n";
-  os += "# input_hash: " + table.metadata.input_hash + "\n";
-  for (const auto& [key, value] : table.metadata.entries)
-    if (key != "rows") os += "# " + key + ": " + value + "\n";
-  os += "# rows: " + std::to_string(table.values.rows()) + "\n";
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    if (c) os += ',';
-    os += table.columns[c];
-  }
-  os += '\n';
-  // Formatted row by row into a small buffer that stays in cache and appended
-  // to one reserved string: a time series is several MB, and growth copies,
-  // an append per number or touching a worst-case-sized buffer (every fresh
-  // page is a fault) cost more than the formatting.
-  constexpr std::size_t kMaxValueChars = 24 + 1;  // "-1.2345678901234567e-308" and a separator
-  const std::size_t row_chars = static_cast<std::size_t>(table.values.cols()) * kMaxValueChars + 1;
-  const int typical = significant_digits == kRoundTripDigits ? 24 : significant_digits + 8;
-  os.reserve(os.size() + static_cast<std::size_t>(table.values.size()) * static_cast<std::size_t>(typical + 1));
-  std::vector<char> chunk(std::max<std::size_t>(row_chars, 1 << 16));
-  char* const chunk_end = chunk.data() + chunk.size();
-  char* p = chunk.data();
-  for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
-    if (static_cast<std::size_t>(chunk_end - p) < row_chars) {
-      os.append(chunk.data(), static_cast<std::size_t>(p - chunk.data()));
-      p = chunk.data();
-    }
-    for (Eigen::Index c = 0; c < table.values.cols(); ++c) {
-      const double v = table.values(r, c);
-      if (!std::isfinite(v))
-        throw std::logic_error("FormatSpringTable: non-finite value in column " + table.columns[c] + " row " +
-                               std::to_string(r + 1));
-      if (c) *p++ = ',';
-      char* end = nullptr;
-      if (significant_digits != kRoundTripDigits && significant_digits <= 12)
-        end = FormatSignificantDigits(p, v, significant_digits);
-      if (end == nullptr) {
-        end = significant_digits == kRoundTripDigits || significant_digits == 17
-                  ? std::to_chars(p, p + 24, v).ptr  // 17 digits always round-trip
-                  : std::to_chars(p, p + 24, v, std::chars_format::general, significant_digits).ptr;
-      }
-      p = end;
-    }
-    *p++ = '\n';
-  }
-  os.append(chunk.data(), static_cast<std::size_t>(p - chunk.data()));
-  return os;
-}
-
-void WriteSpringTable(const std::filesystem::path& file, const SpringTable& table, int significant_digits) {
-  WriteFileAtomically(file, FormatSpringTable(table, significant_digits));
 }
 
 }  // namespace simchair
