@@ -51,15 +51,7 @@ struct Finding {
 // length when listed: the list may only shrink (a listed function that grows,
 // or no longer needs its entry, fails the test too).
 const std::map<std::string, int>& WaitingToBeSplit() {
-  static const std::map<std::string, int> functions = {
-      {"core/gnuplot.cpp:GnuplotSession::Render", 118},
-      {"core/spring_table.cpp:ParseSpringTable", 123},
-      {"core/spring_table.cpp:FormatSignificantDigits", 85},
-      {"meshes/guide_ring_mesh.cpp:MakeGuideRingBeamMesh", 106},
-      {"fe/nonlinear_solver.cpp:SolveNewton", 84},
-      {"characteristics/pulltest_data.cpp:ParsePullTest", 136},
-      {"dynamics/bull_wheel_path.cpp:BullWheelPath::StateAt", 93},
-  };
+  static const std::map<std::string, int> functions = {};  // none since issue 16
   return functions;
 }
 
