@@ -11,9 +11,9 @@ HoldDownRingMoment HoldDownRingMomentFromInsert(const Eigen::VectorXd& depth_m, 
   const Eigen::Index n = depth_m.size();
   if (n < 2 || force_N.size() != n) throw InputError(name + ": the insert curve needs at least two rows");
   if (!(lever_m > 0.0) || !std::isfinite(lever_m)) {
-    throw InputError("hold_down_ring.lever = " + std::to_string(lever_m) + " m; expected a positive length");
+    throw InputError("lever = " + std::to_string(lever_m) + " m; expected a positive length");
   }
-  if (!std::isfinite(contact_angle_rad)) throw InputError("hold_down_ring: the derived contact angle is not finite");
+  if (!std::isfinite(contact_angle_rad)) throw InputError("the contact angle is not finite");
   double force_scale = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(depth_m(i)) || !std::isfinite(force_N(i))) {

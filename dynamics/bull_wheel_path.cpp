@@ -174,30 +174,30 @@ void TurnToChordHeading(const BullWheelPathParameters& p, const PathSegment& seg
 
 BullWheelPath::BullWheelPath(const BullWheelPathParameters& parameters) : parameters_(parameters) {
   const BullWheelPathParameters& p = parameters_;
-  RequireFinite(p.speed_m_per_s, "speed (m/s)", true);
-  RequireFinite(p.rope_radius_m, "bull_wheel.rope_radius (m)", true);
-  RequireFinite(p.wrap_angle_rad, "bull_wheel.wrap_angle (rad)", false);
-  RequireFinite(p.straight_before_m, "bull_wheel.straight_before (m)", false);
-  RequireFinite(p.straight_after_m, "bull_wheel.straight_after (m)", false);
-  if (!std::isfinite(p.lift_m)) throw InputError("lift (m) is not finite");
-  RequireFinite(p.ramp_length_m, "bull_wheel.entry.ramp_length (m)", false);
-  RequireFinite(p.transition_length_m, "bull_wheel.entry.transition_length (m)", false);
+  RequireFinite(p.speed_m_per_s, "path speed_m_per_s", true);
+  RequireFinite(p.rope_radius_m, "path rope_radius_m", true);
+  RequireFinite(p.wrap_angle_rad, "path wrap_angle_rad", false);
+  RequireFinite(p.straight_before_m, "path straight_before_m", false);
+  RequireFinite(p.straight_after_m, "path straight_after_m", false);
+  if (!std::isfinite(p.lift_m)) throw InputError("path lift_m is not finite");
+  RequireFinite(p.ramp_length_m, "path ramp_length_m", false);
+  RequireFinite(p.transition_length_m, "path transition_length_m", false);
   const double v = p.speed_m_per_s;
   const double arc_m = p.rope_radius_m * p.wrap_angle_rad;
   const bool lifted = p.lift_m != 0.0 && arc_m > 0.0;
   if (lifted && !(p.ramp_length_m > 0.0)) {
-    throw InputError("bull_wheel.entry.ramp_length = 0 m with a lift of " + std::to_string(p.lift_m) +
+    throw InputError("path ramp_length_m = 0 with a lift of " + std::to_string(p.lift_m) +
                      " m: expected a positive ramp length (the lift cannot jump)");
   }
   if (lifted && 2.0 * p.ramp_length_m > arc_m) {
     std::ostringstream message;
-    message << "bull_wheel.entry.ramp_length = " << p.ramp_length_m << " m: expected at most half the arc ("
+    message << "path ramp_length_m = " << p.ramp_length_m << " m: expected at most half the arc ("
             << 0.5 * arc_m << " m), the lift is built up after entry and taken off before exit";
     throw InputError(message.str());
   }
   if (p.transition_length_m > arc_m) {
     std::ostringstream message;
-    message << "bull_wheel.entry.transition_length = " << p.transition_length_m
+    message << "path transition_length_m = " << p.transition_length_m
             << " m: expected at most the arc on the wheel (" << arc_m << " m)";
     throw InputError(message.str());
   }

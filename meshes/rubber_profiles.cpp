@@ -74,8 +74,8 @@ void ValidateSimplePolygon(const std::vector<Eigen::Vector2d>& v, const std::str
 }
 
 RubberProfile RectangularInsertHalfProfile(double half_width_m, double thickness_m) {
-  RequirePositive(half_width_m, "hold_down_ring.insert_width / 2");
-  RequirePositive(thickness_m, "hold_down_ring.insert_thickness");
+  RequirePositive(half_width_m, "insert half width");
+  RequirePositive(thickness_m, "insert thickness");
   RubberProfile p;
   p.vertices_m = {{0.0, 0.0}, {half_width_m, 0.0}, {half_width_m, thickness_m}, {0.0, thickness_m}};
   p.edge_kinds = {ProfileEdgeKind::kBonded, ProfileEdgeKind::kFree, ProfileEdgeKind::kFree,
@@ -84,8 +84,8 @@ RubberProfile RectangularInsertHalfProfile(double half_width_m, double thickness
 }
 
 RubberProfile RectangularInsertProfile(double width_m, double thickness_m) {
-  RequirePositive(width_m, "hold_down_ring.insert_width");
-  RequirePositive(thickness_m, "hold_down_ring.insert_thickness");
+  RequirePositive(width_m, "insert width");
+  RequirePositive(thickness_m, "insert thickness");
   RubberProfile p;
   const double h = 0.5 * width_m;
   p.vertices_m = {{-h, 0.0}, {h, 0.0}, {h, thickness_m}, {-h, thickness_m}};
@@ -125,8 +125,8 @@ RubberProfile AnnularSectorProfile(double inner_radius_m, double thickness_m, do
 
 RubberProfile AnnularSectorProfile(double inner_radius_m, double thickness_m, double from_rad, double to_rad,
                                    const std::function<double(const Eigen::Vector2d&)>& chord_m) {
-  RequirePositive(inner_radius_m, "guide_ring tube outer radius");
-  RequirePositive(thickness_m, "guide_ring.cushion.thickness");
+  RequirePositive(inner_radius_m, "tube outer radius");
+  RequirePositive(thickness_m, "cushion thickness");
   if (!(to_rad > from_rad) || to_rad - from_rad > 2.0 * M_PI - 1e-9)
     throw InputError("annular sector: expected from < to < from + 2 pi");
   const double ro = inner_radius_m + thickness_m;

@@ -123,7 +123,7 @@ TEST(RubberProfiles, ZeroThicknessIsAnInputError) {
   try {
     RectangularInsertProfile(0.06, 0.0);
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("insert_thickness"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("insert thickness = 0"), std::string::npos) << e.what();
   }
 }
 
