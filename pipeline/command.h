@@ -26,6 +26,7 @@ Command RegisterSimulateCommand(CLI::App& parent);
 Command RegisterRunCommand(CLI::App& parent);
 Command RegisterCompareCommand(CLI::App& parent);
 Command RegisterRainflowCommand(CLI::App& parent);
+Command RegisterStagesCommand(CLI::App& parent);
 void RegisterSweepCommands(CLI::App& parent, std::vector<Command>& commands);
 
 // Shared help text for the installation-file positional argument.

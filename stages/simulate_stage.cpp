@@ -118,7 +118,10 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
        << (options.entry_swing_phases ? std::to_string(*options.entry_swing_phases) : std::string("default"))
        << "; output interval " << options.output_interval_s
        << (options.full_timeseries ? "; timeseries: every sample" : "; timeseries: every 10 ms")
-       << (options.accept_table_mismatch ? "; tables accepted as they are" : "; tables checked");
+       << (options.accept_table_mismatch ? "; tables accepted as they are" : "; tables checked")
+       // The pictures are part of the stage's output: `simchair run` draws them
+       // at the speed closest to rope.speed, so a new nominal speed redraws.
+       << (options.write_plots ? "; plots" : "; no plots");
   StageInputs run;
   run.load_case_id = options.load_case_id;
   run.options = text.str();

@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
   std::vector<Command> commands = {
       RegisterCheckCommand(app),   RegisterRingCommand(app),     RegisterRubberCommand(app),
       RegisterFitLinerCommand(app), RegisterCombineCommand(app), RegisterSimulateCommand(app),
-      RegisterRunCommand(app),     RegisterCompareCommand(app), RegisterRainflowCommand(app)};
+      RegisterRunCommand(app),     RegisterCompareCommand(app), RegisterRainflowCommand(app),
+      RegisterStagesCommand(app)};
   RegisterSweepCommands(app, commands);
 
   try {

@@ -206,6 +206,26 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
   }
 }
 
+// The passages' pictures are drawn at the speed closest to rope.speed: a new
+// nominal speed reruns the passages whose pictures come or go (their input
+// hash holds whether they draw), so the report shows the new speed's.
+TEST_F(EndToEnd, ANewNominalSpeedRedrawsThePassages) {
+  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(fs::exists(root_ / "out" / "simulate" / "lc6_v2.60" / "displacements.svg"));
+  ASSERT_FALSE(fs::exists(root_ / "out" / "simulate" / "lc6_v2.20" / "displacements.svg"));
+  const fs::path dir = root_ / "nominal22";
+  fs::create_directories(dir);
+  fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
+  const fs::path file = WriteCoarseInstallation(dir, {{"\nspeed = 2.6 ", "\nspeed = 2.2 "}});
+  const auto result = RunSimchair("run " + file.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(StagesRun(result.output), (std::set<std::string>{"simulate", "fatigue"})) << result.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "simulate" / "lc6_v2.20" / "displacements.svg"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "simulate" / "lc6_v2.60" / "displacements.svg"));
+  EXPECT_THAT(ReadTextFile(dir / "out" / "report" / "index.html"),
+              HasSubstr("<figcaption>lc6_v2.20/displacements.svg</figcaption>"));
+}
+
 TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
   ASSERT_EQ(first_.exit_code, 0) << first_.output;
   const fs::path dir = root_ / "speeds22";

@@ -1,0 +1,52 @@
+// `simchair stages FILE [--key KEY]`: the stages' declarations as an
+// engineer reads them, and the stages a key's change reruns -- the same
+// answer StageKeyMap checks against the hashes.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/pipeline/command_runner.h"
+
+namespace simchair::stages_command_test {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using testing::RunSimchair;
+
+const std::string kReference = std::string(SIMCHAIR_SOURCE_DIR) + "/data/reference/saloberkopf-like.toml";
+
+TEST(StagesCommand, ListsWhatEachStageReadsAndWrites) {
+  const auto r = RunSimchair("stages " + kReference);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, AllOf(HasSubstr("ring (`simchair ring`)\n  reads guide_ring.steel\n"),
+                              HasSubstr("rubbers.{hold_down_ring.rubber}"), HasSubstr("rubbers.hold_down_rubber"),
+                              HasSubstr("  after ring rubber"),
+                              HasSubstr("  writes hold_down_ring.csv: phi_rad M_Nm depth_m force_N\n"),
+                              HasSubstr("guide_ring.position_deg [absent: default]"),
+                              HasSubstr("(for load case 1:"), HasSubstr("load_cases[0].payload")));
+}
+
+TEST(StagesCommand, NamesTheStagesAKeyReruns) {
+  auto r = RunSimchair("stages " + kReference + " --key hold_down_ring.insert_radius");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, "hold_down_ring.insert_radius -> combine simulate\n");
+  r = RunSimchair("stages " + kReference + " --key 'guide_ring.steel.ring_section'");
+  EXPECT_EQ(r.output, "guide_ring.steel.ring_section -> ring rubber combine simulate\n");
+  r = RunSimchair("stages " + kReference + " --key 'load_cases[2].description'");
+  EXPECT_EQ(r.output, "load_cases[2].description -> fatigue\n");
+  r = RunSimchair("stages " + kReference + " --key rope.diameter");
+  EXPECT_EQ(r.output, "rope.diameter: read by no stage\n");
+  r = RunSimchair("stages " + kReference + " --key rope.speed");
+  EXPECT_THAT(r.output, HasSubstr("chooses the passages `simchair run` draws"));
+}
+
+TEST(StagesCommand, AMissingFileIsAnError) {
+  const auto r = RunSimchair("stages /no/such/file.toml");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("/no/such/file.toml"));
+}
+
+}  // namespace
+}  // namespace simchair::stages_command_test
