@@ -13,9 +13,6 @@
 namespace simchair {
 namespace {
 
-// The modelled range (core/installation.h); the warning band is the caller's.
-void CheckSpeed(double speed) { CheckRopeSpeed(speed, "--speed"); }
-
 // The samples a passage keeps are bounded (kMaximumTimeseriesRows): a clear
 // error before integrating instead of an allocation failure or hours of output.
 void CheckTimeseriesRows(double duration_s, double output_interval_s, int load_case_id, double speed_m_per_s) {
@@ -154,7 +151,8 @@ EntrySwingEnvelope EntrySwingEnvelopeOf(const Installation& installation, const 
 PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
                                   const PassageTables& tables) {
   const auto start = std::chrono::steady_clock::now();
-  CheckSpeed(options.speed_m_per_s);
+  // The modelled range (core/installation.h); the warning band is the caller's.
+  CheckRopeSpeed(options.speed_m_per_s, "passage speed");
   const LoadCase& load_case = installation.FindLoadCase(options.load_case_id);
   const CarrierModel model = BuildCarrierModel(installation, load_case, options, tables);
   const BullWheelPath path(PathParametersFrom(installation.bull_wheel, options.speed_m_per_s, options.lift_m));

@@ -15,18 +15,18 @@
 namespace simchair {
 namespace {
 
-// simulate runs per load case: its keys are shown for the file's first.
+// A stage run per load case (simulate) is shown for the file's first.
 StageInputs InputsFor(const StageDescriptor& stage, const Installation& installation) {
   StageInputs inputs;
-  if (stage.name == "simulate" && !installation.load_cases.empty())
+  if (RunsPerLoadCase(stage) && !installation.load_cases.empty())
     inputs.load_case_id = installation.load_cases.front().id;
   return inputs;
 }
 
-// Whether a change of `key` reruns the stage in some run of FILE (simulate:
-// in the passages of some load case).
+// Whether a change of `key` reruns the stage in some run of FILE (a stage
+// run per load case: in the runs of some load case).
 bool ReadsKey(const StageDescriptor& stage, const Installation& installation, const std::string& key) {
-  if (stage.name != "simulate") return StageReadsKey(stage, installation, InputsFor(stage, installation), key);
+  if (!RunsPerLoadCase(stage)) return StageReadsKey(stage, installation, {}, key);
   for (const LoadCase& lc : installation.load_cases) {
     StageInputs run;
     run.load_case_id = lc.id;

@@ -282,11 +282,10 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
 }
 
 namespace {
-// summary.csv: one row per passage, in job order, with the fatigue damage
-// when the fatigue stage ran; the rows for the report.
+// out/summary.csv: one row per passage, in job order, with the fatigue
+// damage when the fatigue stage ran; the rows for the report.
 std::vector<SummaryRow> WriteRunSummary(const std::vector<Job>& jobs, const std::vector<std::string>& input_hashes,
-                                        bool fatigue_ran, const fs::path& out, RunOutcome* outcome_out) {
-  RunOutcome& outcome = *outcome_out;
+                                        bool fatigue_ran, const fs::path& out) {
   std::vector<SummaryRow> rows;
   ContentHash summary_hash;
   // The summary's hash is of its inputs (each passage's input hash), not of
@@ -297,11 +296,10 @@ std::vector<SummaryRow> WriteRunSummary(const std::vector<Job>& jobs, const std:
     rows.push_back(ReadSummaryRow(jobs[i].dir / "summary.json"));
     summary_hash.Add(input_hashes[i]);
   }
-  if (fatigue_ran) summary_hash.AddFile(out / "fatigue" / "passage_damage.csv");
-  outcome.summary_csv = out / "summary.csv";
+  if (fatigue_ran) summary_hash.AddFile(PassageDamageContract().InRun(out));
   SpringTable summary = SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex()));
   if (fatigue_ran) AppendDamageColumn(out / "fatigue", &summary);
-  WriteSpringTable(outcome.summary_csv, summary, kSummarySignificantDigits);
+  WriteSpringTable(out / "summary.csv", summary, kSummarySignificantDigits);
   return rows;
 }
 
@@ -372,7 +370,8 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
     fs::remove_all(out / "fatigue");  // no stale damage table in the report or summary
   }
 
-  const std::vector<SummaryRow> rows = WriteRunSummary(jobs, input_hashes, fatigue_ran, out, &outcome);
+  const std::vector<SummaryRow> rows = WriteRunSummary(jobs, input_hashes, fatigue_ran, out);
+  outcome.summary_csv = out / "summary.csv";
   if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, plotter);
 
   const std::size_t reused = static_cast<std::size_t>(

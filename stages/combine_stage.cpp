@@ -5,25 +5,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <utility>
 #include <vector>
-#include <numbers>
-#include <sstream>
 
 #include "characteristics/hold_down_ring_moment.h"
 #include "characteristics/series_spring.h"
-#include "core/content_hash.h"
-#include "core/table_provenance.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
-#include "core/interpolation.h"
 #include "core/spring_table.h"
+#include "core/table_provenance.h"
 #include "stages/combine_parts.h"
 #include "stages/ring_stage.h"
 #include "stages/rubber_stage.h"
 #include "stages/table_contract.h"
-#include "simchair/version.h"
 
 namespace simchair {
 namespace {
@@ -125,8 +119,13 @@ GuideRingTables GuideRingEffectiveTables(const Installation& installation, const
 
 // hold_down_ring.csv: the insert's force-depth curve and, at the nominal
 // contact angle, the moment about +y0 (hold_down_ring_moment.h).
-SpringTable HoldDownRingTable(const Installation& installation, const CombineInputs& inputs,
-                              const SpringTable& insert_table, const std::string& hash, HoldDownRingMoment* moment_out) {
+struct HoldDownRingTables {
+  SpringTable table;
+  HoldDownRingMoment moment;
+};
+
+HoldDownRingTables HoldDownRingTable(const Installation& installation, const CombineInputs& inputs,
+                                     const SpringTable& insert_table, const std::string& hash) {
   const HoldDownRingParameters& hd = installation.hold_down_ring;
   Eigen::VectorXd insert_force = insert_table.Column("force_N");
   const double force_scale = insert_force.cwiseAbs().maxCoeff();
@@ -155,8 +154,7 @@ SpringTable HoldDownRingTable(const Installation& installation, const CombineInp
                                       "penetration the curve continues with its end slope");
   AddProvenance(HoldDownTableProvenance(installation), &hold_down.metadata);
 
-  *moment_out = moment;
-  return hold_down;
+  return {hold_down, moment};
 }
 
 }  // namespace
@@ -206,13 +204,13 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
   const SpringTable& grid = guide.grid;
   const SpringTable& offsets = guide.offsets;
   const double position_deg = guide.position_deg;
-  HoldDownRingMoment moment;
-  const SpringTable hold_down = HoldDownRingTable(installation, inputs, insert_table, hash, &moment);
+  const HoldDownRingTables hold_down_ring = HoldDownRingTable(installation, inputs, insert_table, hash);
+  const SpringTable& hold_down = hold_down_ring.table;
+  const HoldDownRingMoment& moment = hold_down_ring.moment;
   const HoldDownRingParameters& hd = installation.hold_down_ring;
   for (const SpringTable* t : std::initializer_list<const SpringTable*>{&effective, &grid, &offsets, &hold_down}) {
     if (!t->values.allFinite()) throw SolverError("combine: a result is not finite");
   }
-  const std::string& guide_script = guide.script;
   const std::string hold_down_script = HoldDownScript(moment, hd.lever_m, hd.contact_angle_rad);
 
   const std::pair<const TableContract*, const SpringTable*> written[] = {
@@ -222,7 +220,7 @@ void RunCombineStage(const Installation& installation, const CombineInputs& inpu
       {&HoldDownRingContract(), &hold_down}};
   for (const auto& [contract, table] : written) contract->CheckWritten(*table);
   for (const auto& [contract, table] : written) WriteSpringTable(out_dir / contract->file, *table);
-  RenderSvgPlots({{out_dir / "guide_ring_effective.svg", guide_script},
+  RenderSvgPlots({{out_dir / "guide_ring_effective.svg", guide.script},
                   {out_dir / "hold_down_ring.svg", hold_down_script, "1000,450"}},
                  log);
 

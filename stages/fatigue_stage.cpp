@@ -10,7 +10,6 @@
 #include "characteristics/fatigue_damage.h"
 #include "core/atomic_file.h"
 #include "core/gnuplot.h"
-#include "core/content_hash.h"
 #include "core/error.h"
 #include "simchair/version.h"
 #include "stages/table_contract.h"
@@ -133,13 +132,12 @@ struct SpectrumAssessment {
   std::vector<std::string> points;
   double passages_per_year = 0.0;
   std::vector<double> damage_per_year;  // per point
-  std::size_t g = 0;                    // the governing point
+  std::size_t governing = 0;            // the point of the largest damage per year
   double total_per_year = 0.0, years = 0.0, life_damage = 0.0, equivalent_Pa = 0.0;
 };
 
 SpectrumAssessment AssessSpectrum(const FatigueParameters& f, const std::vector<PassageCyclesFile>& sources) {
-  SpectrumAssessment a{CurveOf(f), PartialFactors{f.load_factor, f.partial_factor}, {}, {}, {}, 0.0, {}, 0, 0.0,
-                       0.0, 0.0, 0.0};
+  SpectrumAssessment a{.curve = CurveOf(f), .factors = PartialFactors{f.load_factor, f.partial_factor}};
   for (const PassageCyclesFile& source : sources) {
     a.passages.push_back(ReadCycles(source));
     PassageCycles& p = a.passages.back();
@@ -165,9 +163,9 @@ SpectrumAssessment AssessSpectrum(const FatigueParameters& f, const std::vector<
   for (std::size_t k = 0; k < f.spectrum.size(); ++k)
     for (std::size_t p = 0; p < a.points.size(); ++p)
       a.damage_per_year[p] += a.passages_per_year * f.spectrum[k].share * a.entry_passage[k]->damage[p];
-  a.g = static_cast<std::size_t>(std::max_element(a.damage_per_year.begin(), a.damage_per_year.end()) -
+  a.governing = static_cast<std::size_t>(std::max_element(a.damage_per_year.begin(), a.damage_per_year.end()) -
                                  a.damage_per_year.begin());
-  a.total_per_year = a.damage_per_year[a.g];
+  a.total_per_year = a.damage_per_year[a.governing];
   a.years = a.total_per_year > 0.0 ? 1.0 / a.total_per_year : std::numeric_limits<double>::infinity();
   a.life_damage = a.total_per_year * f.design_life_years;
   a.equivalent_Pa = EquivalentRangeAt2e6(a.life_damage, a.curve, a.factors);
@@ -181,9 +179,9 @@ struct EntryDamage {
 
 EntryDamage EntryDamageAt(const SpectrumAssessment& a, const FatigueSpectrumEntry& e, std::size_t k) {
   const PassageCycles& p = *a.entry_passage[k];
-  EntryDamage d{p.damage[a.g], 0.0, 0.0, 0.0};
+  EntryDamage d{p.damage[a.governing], 0.0, 0.0, 0.0};
   d.per_year = a.passages_per_year * e.share * d.per_passage;
-  for (const RainflowCycle& c : p.cycles[a.g]) d.max_range = std::max(d.max_range, c.range);
+  for (const RainflowCycle& c : p.cycles[a.governing]) d.max_range = std::max(d.max_range, c.range);
   d.fraction = a.total_per_year > 0.0 ? d.per_year / a.total_per_year : 0.0;
   return d;
 }
@@ -194,7 +192,7 @@ SpringTable DamageTable(const FatigueParameters& f, const SpectrumAssessment& a,
   damage.metadata = NewTableMetadata("simchair run (fatigue)", input_hash);
   damage.metadata.entries.push_back({"curve", CurveText(f)});
   damage.metadata.entries.push_back({"partial_factors", "gamma_Ff = " + G(f.load_factor) + ", gamma_Mf = " + G(f.partial_factor)});
-  damage.metadata.entries.push_back({"governing_point", a.points[a.g] + " (sigma_AA_" + a.points[a.g] + "_MPa)"});
+  damage.metadata.entries.push_back({"governing_point", a.points[a.governing] + " (sigma_AA_" + a.points[a.governing] + "_MPa)"});
   damage.metadata.entries.push_back({"total_damage_per_year", G(a.total_per_year, 6)});
   damage.metadata.entries.push_back({"years_to_damage_1", std::isfinite(a.years) ? G(a.years, 6) : "never (no damaging cycle)"});
   damage.columns = {"load_case_id", "speed_m_per_s", "share", "passages_per_year", "damage_per_passage",
@@ -220,7 +218,7 @@ SpringTable PassageDamageTable(const SpectrumAssessment& a, const TableMetadata&
     const Eigen::Index r = static_cast<Eigen::Index>(i);
     per_passage.values(r, 0) = a.passages[i].source.load_case_id;
     per_passage.values(r, 1) = a.passages[i].source.speed_m_per_s;
-    per_passage.values(r, 2) = a.passages[i].damage[a.g];
+    per_passage.values(r, 2) = a.passages[i].damage[a.governing];
     for (std::size_t p = 0; p < a.points.size(); ++p)
       per_passage.values(r, static_cast<Eigen::Index>(3 + p)) = a.passages[i].damage[p];
   }
@@ -236,7 +234,7 @@ nlohmann::json FatigueJson(const FatigueParameters& f, const SpectrumAssessment&
   j["load_factor_gamma_Ff"] = f.load_factor;
   j["partial_factor_gamma_Mf"] = f.partial_factor;
   j["passages_per_year"] = a.passages_per_year;
-  j["governing_point"] = a.points[a.g];
+  j["governing_point"] = a.points[a.governing];
   nlohmann::json per_point = nlohmann::json::object();
   for (std::size_t p = 0; p < a.points.size(); ++p) per_point[a.points[p]] = a.damage_per_year[p];
   j["damage_per_year_by_point"] = per_point;
@@ -251,7 +249,7 @@ nlohmann::json FatigueJson(const FatigueParameters& f, const SpectrumAssessment&
 // Histograms: per load case of the spectrum, the governing point's cycles per speed.
 std::vector<SvgPlot> RainflowPlots(const FatigueParameters& f, const SpectrumAssessment& a, const fs::path& out_dir) {
   constexpr std::size_t kBins = 30;
-  const std::size_t g = a.g;
+  const std::size_t g = a.governing;
   const double cutoff_MPa = a.curve.cutoff_range_Pa() / (a.factors.load * a.factors.strength) / kMPa;
   std::vector<int> ids;
   for (const FatigueSpectrumEntry& e : f.spectrum)
@@ -313,7 +311,7 @@ std::string SectionHtml(const Installation& installation, const SpectrumAssessme
        << "E1049-85), damage by Miner's rule on " << Escape(CurveText(f)) << "; gamma_Ff = " << G(f.load_factor)
        << ", gamma_Mf = " << G(f.partial_factor) << "; " << G(f.passages_per_hour) << " passages/h x "
        << G(f.hours_per_year) << " h/a = " << G(a.passages_per_year) << " passages a year. Governing point: <b>"
-       << Escape(a.points[a.g]) << "</b>.</p>\n";
+       << Escape(a.points[a.governing]) << "</b>.</p>\n";
   html << "<table id=\"damage\"><thead><tr><th>load case</th><th>description</th><th>speed (m/s)</th><th>share</th>"
           "<th>passages/a</th><th>damage per passage</th><th>damage per year</th><th>% of damage</th>"
           "<th>years to D = 1 (alone)</th><th>max range (MPa)</th></tr></thead><tbody>\n"
@@ -342,7 +340,7 @@ void RunFatigueStage(const Installation& installation, const std::vector<Passage
   const std::vector<SvgPlot> plots = RainflowPlots(f, a, out_dir);
   if (!plots.empty()) plotter.Render(plots);
   WriteFileAtomically(out_dir / "section.html", SectionHtml(installation, a));
-  log.Info("fatigue: damage per year " + G(a.total_per_year) + " at point " + a.points[a.g] + ", " +
+  log.Info("fatigue: damage per year " + G(a.total_per_year) + " at point " + a.points[a.governing] + ", " +
            (std::isfinite(a.years) ? G(a.years) + " years to D = 1" : std::string("no damaging cycle")));
 }
 

@@ -15,7 +15,6 @@
 #include "characteristics/liner_moment_fit.h"
 #include "characteristics/pulltest_data.h"
 #include "core/atomic_file.h"
-#include "core/content_hash.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/spring_table.h"

@@ -8,12 +8,10 @@
 #include <numbers>
 #include <sstream>
 
-#include "core/content_hash.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/vtk_writer.h"
 #include "stages/table_contract.h"
-#include "simchair/version.h"
 
 namespace simchair {
 namespace {

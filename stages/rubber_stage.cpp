@@ -6,7 +6,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "core/content_hash.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/spring_table.h"
@@ -14,11 +13,9 @@
 #include "meshes/beam_section.h"
 #include "stages/parallel_for.h"
 #include "stages/table_contract.h"
-#include "simchair/version.h"
 
 namespace simchair {
 namespace {
-
 
 void RequirePositive(double v, const std::string& key, const std::string& what) {
   if (!(v > 0.0) || !std::isfinite(v)) {

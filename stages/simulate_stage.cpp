@@ -18,7 +18,6 @@
 #include "core/table_provenance.h"
 #include "dynamics/section_stress_history.h"
 #include "stages/table_contract.h"
-#include "simchair/version.h"
 
 namespace simchair {
 
@@ -104,19 +103,19 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
   installation.FindLoadCase(options.load_case_id);  // InputError naming the load cases there are
   std::ostringstream text;
   text.precision(17);
-  text << "speed " << options.speed_m_per_s << "; hold-down " << (options.hold_down_ring_on ? "on" : "off")
+  text << "speed_m_per_s " << options.speed_m_per_s << "; hold-down " << (options.hold_down_ring_on ? "on" : "off")
        << "; guide ring " << (options.guide_ring_on ? "on" : "off");
   const std::pair<const char*, const std::optional<double>*> overrides[] = {
-      {"lift", &options.lift_m},        {"phi0", &options.phi0_rad},
-      {"beta0", &options.beta0_rad},    {"chi0", &options.chi0_rad},
-      {"rtol", &options.relative_tolerance}, {"atol", &options.absolute_tolerance}};
+      {"lift_m", &options.lift_m},         {"phi0_rad", &options.phi0_rad},
+      {"beta0_rad", &options.beta0_rad},   {"chi0_rad", &options.chi0_rad},
+      {"relative_tolerance", &options.relative_tolerance}, {"absolute_tolerance", &options.absolute_tolerance}};
   for (const auto& [name, value] : overrides) {
     text << "; " << name << " ";
     if (*value) text << **value; else text << "default";
   }
   text << "; entry swing phases "
        << (options.entry_swing_phases ? std::to_string(*options.entry_swing_phases) : std::string("default"))
-       << "; output interval " << options.output_interval_s
+       << "; output_interval_s " << options.output_interval_s
        << (options.full_timeseries ? "; timeseries: every sample" : "; timeseries: every 10 ms")
        << (options.accept_table_mismatch ? "; tables accepted as they are" : "; tables checked")
        // The pictures are part of the stage's output: `simchair run` draws them

@@ -50,6 +50,12 @@ bool Contains(const std::string& declared, const std::string& key) {
 
 }  // namespace
 
+bool RunsPerLoadCase(const StageDescriptor& stage) {
+  for (const std::string& key : stage.keys)
+    if (key.find("[id]") != std::string::npos) return true;
+  return false;
+}
+
 std::vector<std::string> DeclaredKeys(const StageDescriptor& stage, const Installation& installation,
                                       const StageInputs& inputs) {
   std::vector<std::string> keys;

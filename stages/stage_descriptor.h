@@ -49,6 +49,10 @@ struct StageInputs {
   std::string options;
 };
 
+// Whether the stage runs once per load case (a key declared with "[id]"):
+// its inputs then name the load case.
+bool RunsPerLoadCase(const StageDescriptor& stage);
+
 // The declared keys made concrete for this installation and run
 // ("rubbers.hold_down_rubber", "load_cases[5]", ...), in declaration order.
 std::vector<std::string> DeclaredKeys(const StageDescriptor& stage, const Installation& installation,

@@ -68,16 +68,17 @@ std::map<std::string, std::string> StageHashes(const Installation& inst) {
 // StageHashes' run of it.
 std::map<std::string, std::pair<const StageDescriptor*, StageInputs>> Declarations(const Installation& inst) {
   std::map<std::string, std::pair<const StageDescriptor*, StageInputs>> d;
-  d["ring"] = {&RingStage(), {}};
-  d["rubber"] = {&RubberStage(), {}};
-  d["fit-liner"] = {&FitLinerStage(), {}};
-  d["combine"] = {&CombineStage(), {}};
-  for (const LoadCase& lc : inst.load_cases) {
-    StageInputs run;
-    run.load_case_id = lc.id;
-    d["simulate/lc" + std::to_string(lc.id)] = {&SimulateStage(), run};
+  for (const StageDescriptor* stage : AllStages()) {
+    if (!RunsPerLoadCase(*stage)) {
+      d[stage->name] = {stage, {}};
+      continue;
+    }
+    for (const LoadCase& lc : inst.load_cases) {
+      StageInputs run;
+      run.load_case_id = lc.id;
+      d[stage->name + "/lc" + std::to_string(lc.id)] = {stage, run};
+    }
   }
-  d["fatigue"] = {&FatigueStage(), {}};
   return d;
 }
 
