@@ -17,6 +17,7 @@
 
 #include "core/installation.h"
 #include "core/log.h"
+#include "pipeline/run_directory.h"  // kRunIncompleteFile, CheckRunFinished
 
 namespace simchair {
 
@@ -52,11 +53,6 @@ struct RunOutcome {
 // summary.csv and report/ removed until every stage has succeeded; a failed
 // run leaves the marker with its error and the stages that did finish.
 RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& options, const Log& log);
-
-inline constexpr const char* kRunIncompleteFile = "run-incomplete.txt";
-
-// InputError unless `dir` holds a finished run: a summary.csv and no marker.
-void CheckRunFinished(const std::filesystem::path& dir);
 
 // The directory name of one simulate run, e.g. "lc6_v2.60".
 std::string SimulateRunName(int load_case_id, double speed_m_per_s);
