@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -16,8 +17,11 @@ void WriteFileAtomically(const std::filesystem::path& file, std::string_view con
     std::filesystem::create_directories(file.parent_path(), ec);
     if (ec) throw InputError(file.parent_path().string() + ": cannot create directory: " + ec.message());
   }
-  const std::filesystem::path temporary =
-      file.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  // PID and a number of this process's own: two threads writing files of
+  // the same name never share a temporary.
+  static std::atomic<long> next_temporary{0};
+  const std::filesystem::path temporary = file.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())) +
+                                          "." + std::to_string(next_temporary++);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(temporary.string() + ": cannot open for writing");

@@ -80,8 +80,16 @@ void ReadRope(TableReader r, const std::string& file_name, Installation* inst) {
       inst->warnings.push_back(std::move(warning));
   };
   check_speed("speed", inst->rope.speed_m_per_s);
-  for (std::size_t i = 0; i < inst->rope.speeds_m_per_s.size(); ++i)
-    check_speed("speeds[" + std::to_string(i) + "]", inst->rope.speeds_m_per_s[i]);
+  const std::vector<double>& speeds = inst->rope.speeds_m_per_s;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    check_speed("speeds[" + std::to_string(i) + "]", speeds[i]);
+    // Each speed is one passage folder (simulate/lcN_vV/): twice would be two
+    // passages writing one folder.
+    for (std::size_t j = 0; j < i; ++j)
+      if (speeds[j] == speeds[i])
+        r.Fail("speeds[" + std::to_string(i) + "]", "got " + Format(speeds[i]) + " m/s, also speeds[" +
+                                                        std::to_string(j) + "]; expected each speed once");
+  }
   r.Finish();
 }
 

@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -70,7 +72,11 @@ StageOutcome RunStage(const std::string& stage, const fs::path& dir, const std::
   }
   const auto start = std::chrono::steady_clock::now();
   log.Progress(stage, "running");
-  const fs::path temporary = dir.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  // PID and a number of this process's own: two stages of one run never share
+  // a temporary directory, whatever their names.
+  static std::atomic<long> next_temporary{0};
+  const fs::path temporary = dir.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())) + "." +
+                             std::to_string(next_temporary++);
   fs::remove_all(temporary);
   fs::create_directories(temporary);
   try {
@@ -99,8 +105,16 @@ StageOutcome RunStage(const std::string& stage, const fs::path& dir, const std::
 }  // namespace
 
 std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
+  // Two decimals where they give the speed back exactly (every speed of the
+  // reference: "lc6_v2.60"), else as many as it takes, so that two distinct
+  // speeds never share a folder (2.601 and 2.604 were both "lc6_v2.60").
   char name[64];
-  std::snprintf(name, sizeof(name), "lc%d_v%.2f", load_case_id, speed_m_per_s);
+  for (int decimals = 2; decimals <= 17; ++decimals) {
+    char speed[40];
+    std::snprintf(speed, sizeof(speed), "%.*f", decimals, speed_m_per_s);
+    std::snprintf(name, sizeof(name), "lc%d_v%s", load_case_id, speed);
+    if (std::strtod(speed, nullptr) == speed_m_per_s) break;
+  }
   return name;
 }
 
@@ -178,6 +192,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   const bool own_speeds = !options.speeds_m_per_s.empty();
   const std::vector<double> speeds = own_speeds ? options.speeds_m_per_s : installation.rope.speeds_m_per_s;
   if (speeds.empty()) throw InputError(installation.source.string() + ": no rope speeds to simulate");
+  CheckEachPassageOnce(ids, speeds);
   for (const std::string& warning : installation.warnings) log.Warning(warning);
   for (const double v : speeds)
     if (own_speeds)

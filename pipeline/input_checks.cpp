@@ -1,5 +1,9 @@
 #include "pipeline/input_checks.h"
 
+#include <charconv>
+#include <string>
+
+#include "core/error.h"
 #include "meshes/beam_section.h"
 
 namespace simchair {
@@ -14,6 +18,21 @@ void CheckStageInputs(const Installation& installation) {
   BeamSectionFromDesignation(steel.foot_section, nu, file + "guide_ring.steel.foot_section");
   // The rubber cushion is modelled around a round tube.
   CircularTubeDimensionsOf(steel.ring_section, file + "guide_ring.steel.ring_section (the rubber cushion model)");
+}
+
+void CheckEachPassageOnce(const std::vector<int>& load_case_ids, const std::vector<double>& speeds_m_per_s) {
+  for (std::size_t i = 0; i < load_case_ids.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (load_case_ids[i] == load_case_ids[j])
+        throw InputError("--load-cases: load case " + std::to_string(load_case_ids[i]) +
+                         " is given twice; expected each load case once");
+  for (std::size_t i = 0; i < speeds_m_per_s.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (speeds_m_per_s[i] == speeds_m_per_s[j]) {
+        char shortest[40];
+        const auto end = std::to_chars(shortest, shortest + sizeof(shortest), speeds_m_per_s[i]).ptr;
+        throw InputError("--speeds: " + std::string(shortest, end) + " m/s is given twice; expected each speed once");
+      }
 }
 
 }  // namespace simchair

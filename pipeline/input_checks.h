@@ -3,11 +3,18 @@
 // any stage: the guide ring's section designations (meshes/beam_section).
 #pragma once
 
+#include <vector>
+
 #include "core/installation.h"
 
 namespace simchair {
 
 // InputError naming the file, the key, the value and the accepted forms.
 void CheckStageInputs(const Installation& installation);
+
+// InputError when a load case id or a speed of a run's choice comes twice:
+// each (load case, speed) is one passage folder, simulate/lcN_vV/, and two
+// passages must never write one folder.
+void CheckEachPassageOnce(const std::vector<int>& load_case_ids, const std::vector<double>& speeds_m_per_s);
 
 }  // namespace simchair

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "core/spring_table.h"
 #include "pipeline/peak_summary.h"
 #include "stages/stage_stamp.h"
 #include "tests/pipeline/coarse_installation.h"
@@ -238,6 +239,37 @@ TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
   EXPECT_FALSE(fs::exists(dir / "out" / "fatigue"));
   EXPECT_THAT(ReadTextFile(dir / "out" / "summary.csv"), Not(HasSubstr("damage_per_passage")));
   EXPECT_THAT(ReadTextFile(dir / "out" / "report" / "index.html"), Not(HasSubstr("<table id=\"damage\">")));
+}
+
+// Issue 25 item 1: 2.601 and 2.604 m/s on two threads both wrote
+// simulate/lc6_v2.60/ ("cannot rename temporary file into place", or a
+// stage.json listing files that were not there). Now two folders, each
+// stage.json listing exactly what is there, and a rerun reuses both.
+TEST_F(EndToEnd, TwoCloseSpeedsOnTwoThreadsGetTwoFolders) {
+  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  const fs::path out = root_ / "close_speeds" / "out";
+  fs::create_directories(out.parent_path());
+  fs::copy(root_ / "out", out, fs::copy_options::recursive);
+  const std::string command = "run " + file_.string() + " --out " + out.string() +
+                              " --load-cases 6 --speeds 2.601 2.604 --jobs 2";
+  const auto result = RunSimchair(command);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(StagesRun(result.output), std::set<std::string>{"simulate"}) << result.output;
+  for (const char* name : {"lc6_v2.601", "lc6_v2.604"}) {
+    const fs::path dir = out / "simulate" / name;
+    const auto stamp = ReadStageStamp(dir);
+    ASSERT_TRUE(stamp.has_value()) << dir;
+    EXPECT_EQ(stamp->files, FilesIn(dir)) << dir << ": the stamp lists other files than are there";
+    EXPECT_TRUE(fs::is_regular_file(dir / "summary.json")) << dir;
+  }
+  const SpringTable summary = ReadSpringTable(
+      out / "summary.csv", {.required_columns = {"speed_m_per_s"}, .layout = TableLayout::kFree, .minimum_rows = 1});
+  ASSERT_EQ(summary.values.rows(), 2);
+  EXPECT_EQ(summary.Column("speed_m_per_s")(0), 2.601);
+  EXPECT_EQ(summary.Column("speed_m_per_s")(1), 2.604);
+  const auto again = RunSimchair(command);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("nothing changed: every stage reused"));
 }
 
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -87,6 +89,43 @@ TEST_F(RunDirectory, BadChoicesAreRefusedBeforeAnyStage) {
   r = RunSimchair(Concat("run ", file, " --out ", out, " --speeds 1e308"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Issue 25 item 1: `--speeds 2.6 2.6`, `--load-cases 6 6` or `rope.speeds =
+// [2.6, 2.6]` ran two passages into one folder on two threads; now refused
+// before any stage (and by `check` for the file).
+TEST_F(RunDirectory, APassageChosenTwiceIsRefusedBeforeAnyStage) {
+  const fs::path file = Design("design");
+  const fs::path out = root_ / "out";
+  auto r = RunSimchair(Concat("run ", file, " --out ", out, " --load-cases 6 --speeds 2.6 2.6 --jobs 2"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--speeds: 2.6 m/s is given twice; expected each speed once"));
+  EXPECT_FALSE(fs::exists(out)) << "a stage ran";
+  r = RunSimchair(Concat("run ", file, " --out ", out, " --load-cases 6 6"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--load-cases: load case 6 is given twice; expected each load case once"));
+  EXPECT_FALSE(fs::exists(out)) << "a stage ran";
+  const fs::path twice = Design("twice", {{"speeds = [2.2, 2.6]", "speeds = [2.6, 2.6]"}});
+  for (const std::string& command : {Concat("check ", twice), Concat("run ", twice, " --out ", out)}) {
+    r = RunSimchair(command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr(twice.string() + ": rope.speeds[1]: got 2.6 m/s, also speeds[0]; expected each "
+                                                     "speed once"));
+  }
+  EXPECT_FALSE(fs::exists(out)) << "a stage ran";
+}
+
+// Issue 25 item 1: 2.601 and 2.604 m/s were both simulate/lc6_v2.60/. Every
+// two distinct speeds get two folders; the reference's keep two decimals.
+TEST(SimulateRunName, DistinctSpeedsGetDistinctFolders) {
+  EXPECT_EQ(SimulateRunName(6, 2.6), "lc6_v2.60");
+  EXPECT_EQ(SimulateRunName(1, 1.4), "lc1_v1.40");
+  EXPECT_EQ(SimulateRunName(3, 12.0), "lc3_v12.00");
+  EXPECT_EQ(SimulateRunName(6, 2.601), "lc6_v2.601");
+  EXPECT_EQ(SimulateRunName(6, 2.604), "lc6_v2.604");
+  const double next = std::nextafter(2.6, 3.0);
+  EXPECT_NE(SimulateRunName(6, next), SimulateRunName(6, 2.6));
+  EXPECT_EQ(std::strtod(SimulateRunName(6, next).substr(5).c_str(), nullptr), next);
 }
 
 // `ring_section = "CHS 114.3x-5"` passed `check` and failed only in `ring`.
