@@ -148,11 +148,25 @@ EntrySwingEnvelope EntrySwingEnvelopeOf(const Installation& installation, const 
 
 }  // namespace
 
+void CheckPassageInputs(const Installation& installation, const PassageOptions& options) {
+  // The modelled range (core/installation.h); the warning band is the caller's.
+  CheckRopeSpeed(options.speed_m_per_s, "passage speed");
+  const LoadCase& load_case = installation.FindLoadCase(options.load_case_id);
+  const BullWheelPath path(PathParametersFrom(installation.bull_wheel, options.speed_m_per_s, options.lift_m));
+  InitialStateInstant_s(installation, path);
+  const int phases = options.entry_swing_phases.value_or(installation.simulation.entry_swing_phases);
+  if (phases < 0 || phases > SimulationControls::kMaxEntrySwingPhases) {
+    throw InputError("entry swing phases = " + std::to_string(phases) + ": expected 0 (off) .. " +
+                     std::to_string(SimulationControls::kMaxEntrySwingPhases));
+  }
+  CheckTimeseriesRows(path.duration_s(), PassageIntegratorSettings(installation, options).output_interval_s,
+                      load_case.id, options.speed_m_per_s);
+}
+
 PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
                                   const PassageTables& tables) {
   const auto start = std::chrono::steady_clock::now();
-  // The modelled range (core/installation.h); the warning band is the caller's.
-  CheckRopeSpeed(options.speed_m_per_s, "passage speed");
+  CheckPassageInputs(installation, options);
   const LoadCase& load_case = installation.FindLoadCase(options.load_case_id);
   const CarrierModel model = BuildCarrierModel(installation, load_case, options, tables);
   const BullWheelPath path(PathParametersFrom(installation.bull_wheel, options.speed_m_per_s, options.lift_m));
@@ -165,12 +179,7 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
                                : SuddenSwitch::kMomentum;
   const double t_initial = InitialStateInstant_s(installation, path);
   const int phases = options.entry_swing_phases.value_or(installation.simulation.entry_swing_phases);
-  if (phases < 0 || phases > SimulationControls::kMaxEntrySwingPhases) {
-    throw InputError("entry swing phases = " + std::to_string(phases) + ": expected 0 (off) .. " +
-                     std::to_string(SimulationControls::kMaxEntrySwingPhases));
-  }
   const Eigen::Vector3d q0(phi0, beta0, chi0);
-  CheckTimeseriesRows(path.duration_s(), settings.output_interval_s, load_case.id, options.speed_m_per_s);
 
   PassageSimulation simulation;
   simulation.result = IntegratePassage(model, path, PassageStart{t_initial, q0, Eigen::Vector3d::Zero()}, settings);

@@ -56,8 +56,14 @@ IntegratorSettings PassageIntegratorSettings(const Installation& installation, c
 CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
                                const PassageOptions& options, const PassageTables& tables);
 
-// InputError for a speed outside the modelled range, an unknown load case, a
-// time series past kMaximumTimeseriesRows or an initial state the path cannot hold.
+// The checks of a passage that need no table, made by SimulatePassage before
+// it integrates and by `simchair check` and `simchair run` before any stage:
+// InputError for a speed outside the modelled range, an unknown load case, an
+// initial state the path cannot hold, entry-swing phases out of range or a
+// time series past kMaximumTimeseriesRows.
+void CheckPassageInputs(const Installation& installation, const PassageOptions& options);
+
+// InputError as CheckPassageInputs, or for a table the model cannot use.
 PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
                                   const PassageTables& tables);
 

@@ -23,6 +23,9 @@ Command RegisterCheckCommand(CLI::App& parent) {
   return {app, [file](const Log& log) {
             const Installation inst = LoadInstallation(*file);
             CheckStageInputs(inst);
+            std::vector<int> ids;
+            for (const LoadCase& lc : inst.load_cases) ids.push_back(lc.id);
+            CheckPassages(inst, ids, inst.rope.speeds_m_per_s);  // what `run` checks before its stages
             for (const std::string& warning : inst.warnings) log.Warning(warning);
             const auto section_points = SectionAaCriticalPoints(inst.grip.section_aa);  // a bad designation fails here too
             const double deg = 180.0 / std::numbers::pi;

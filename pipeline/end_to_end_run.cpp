@@ -198,21 +198,23 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
     if (own_speeds)
       if (const std::string warning = CheckRopeSpeed(v, "--speeds"); !warning.empty()) log.Warning(warning);
   CheckStageInputs(installation);
+  CheckPassages(installation, ids, speeds);
   const TimeseriesFormat timeseries_format = ParseTimeseriesFormat(options.timeseries_format);
 
   const fs::path& out = options.out_dir;
   fs::create_directories(out);
   const RunDirectoryLock lock(out, log);
   RemoveLeftovers(out, log);
-  // From here until the summary is written, the directory holds no summary or
-  // report that could pass for this run's, and the marker says so.
+  // From here until the summary is written, the marker says that the summary
+  // and report there (an earlier run's, if any) are stale; they stay
+  // readable until this run replaces them (a failed run must not lose them).
   const fs::path marker = out / kRunIncompleteFile;
   WriteFileAtomically(marker, "run started " + Now() + " (pid " + std::to_string(static_cast<long>(::getpid())) +
                                   ") for " + installation.source.string() +
                                   "\nsummary.csv and report/ are written when every stage has succeeded; while "
-                                  "this file exists they are absent and `simchair compare` refuses the directory\n");
-  fs::remove(out / "summary.csv");
-  fs::remove_all(out / "report");
+                                  "this file exists, those there are STALE (of an earlier run, if any) and "
+                                  "`simchair compare` refuses the directory\n");
+  MarkReportStale(out / "report" / "index.html");
   try {
     RunOutcome outcome = RunStages(installation, options, log, ids, speeds, timeseries_format);
     fs::remove(marker);

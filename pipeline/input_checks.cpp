@@ -3,7 +3,9 @@
 #include <charconv>
 #include <string>
 
+#include "characteristics/pulltest_data.h"
 #include "core/error.h"
+#include "dynamics/passage_simulation.h"
 #include "meshes/beam_section.h"
 
 namespace simchair {
@@ -18,6 +20,20 @@ void CheckStageInputs(const Installation& installation) {
   BeamSectionFromDesignation(steel.foot_section, nu, file + "guide_ring.steel.foot_section");
   // The rubber cushion is modelled around a round tube.
   CircularTubeDimensionsOf(steel.ring_section, file + "guide_ring.steel.ring_section (the rubber cushion model)");
+  // The fit-liner stage's inputs, read as it reads them (12 points at least).
+  ReadPullTest(installation.liner.pulltest, 12);
+  ReadPullTestGeometry(installation.liner.pulltest_geometry);
+}
+
+void CheckPassages(const Installation& installation, const std::vector<int>& load_case_ids,
+                   const std::vector<double>& speeds_m_per_s) {
+  for (const int id : load_case_ids)
+    for (const double v : speeds_m_per_s) {
+      PassageOptions options;
+      options.load_case_id = id;
+      options.speed_m_per_s = v;
+      CheckPassageInputs(installation, options);
+    }
 }
 
 void CheckEachPassageOnce(const std::vector<int>& load_case_ids, const std::vector<double>& speeds_m_per_s) {

@@ -1,6 +1,10 @@
 // Checks of an installation that the file's reader (core) cannot make because
 // they need a later layer's parser, made by `check` and before `run` starts
-// any stage: the guide ring's section designations (meshes/beam_section).
+// any stage: the guide ring's section designations (meshes/beam_section), the
+// pull-test files (characteristics/pulltest_data), each passage's path,
+// initial state and time-series length (dynamics/passage_simulation). Every
+// check that needs no computed table is here, so that a run never fails on
+// one after its stages have started.
 #pragma once
 
 #include <vector>
@@ -11,6 +15,11 @@ namespace simchair {
 
 // InputError naming the file, the key, the value and the accepted forms.
 void CheckStageInputs(const Installation& installation);
+
+// CheckPassageInputs (dynamics/passage_simulation.h) of every load case at
+// every speed.
+void CheckPassages(const Installation& installation, const std::vector<int>& load_case_ids,
+                   const std::vector<double>& speeds_m_per_s);
 
 // InputError when a load case id or a speed of a run's choice comes twice:
 // each (load case, speed) is one passage folder, simulate/lcN_vV/, and two

@@ -278,4 +278,17 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   return index;
 }
 
+void MarkReportStale(const fs::path& index_html) {
+  std::error_code ec;
+  if (!fs::is_regular_file(index_html, ec)) return;
+  std::string html = ReadText(index_html);
+  const std::string banner = "<p id=\"stale\" style=\"background:#fdd;padding:0.5em\"><b>Stale:</b> a later "
+                             "<code>simchair run</code> into this directory has not finished (see "
+                             "<code>../run-incomplete.txt</code>); this report is of an earlier run.</p>\n";
+  const std::size_t body = html.find("<body>");
+  if (body == std::string::npos || html.find("<p id=\"stale\"") != std::string::npos) return;
+  html.insert(body + 6 + (html.compare(body + 6, 1, "\n") == 0 ? 1 : 0), banner);
+  WriteFileAtomically(index_html, html);
+}
+
 }  // namespace simchair

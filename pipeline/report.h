@@ -21,6 +21,12 @@ namespace simchair {
 std::filesystem::path WriteReport(const Installation& installation, const std::filesystem::path& run_dir,
                                   const std::vector<SummaryRow>& rows, GnuplotSession& plotter);
 
+// Marks a report of an earlier run stale, for the time a new run into its
+// directory is under way (and after it, if it fails): a banner at the top of
+// the page naming DIR/run-incomplete.txt; the rest of the page stays as it
+// was. Nothing if there is no report; the next report replaces it whole.
+void MarkReportStale(const std::filesystem::path& index_html);
+
 // Index of the worst row by that measure.
 std::size_t WorstCase(const std::vector<SummaryRow>& rows);
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -38,6 +39,8 @@ using testing::RunSimchair;
 const std::pair<std::string, std::string> kBowTie = {
     "model = { element_size = 0.0125,",
     "model = { profile = [[0.0, 0.0], [0.03, 0.025], [0.03, 0.0], [0.0, 0.025]], element_size = 0.0125,"};
+
+std::string SourcePathOf(const std::string& relative) { return testing::SourcePath(relative); }
 
 class RunDirectory : public ::testing::Test {
  protected:
@@ -89,6 +92,48 @@ TEST_F(RunDirectory, BadChoicesAreRefusedBeforeAnyStage) {
   r = RunSimchair(Concat("run ", file, " --out ", out, " --speeds 1e308"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// Issue 25 item 3: a straight too short for the entry transition, a
+// straight_after past the 200 000-sample limit and a pull-test CSV with
+// semicolons passed `check`, and `run` failed on them only after its stages
+// had started and the previous summary and report were deleted. Now `check`
+// refuses each, and `run` refuses it before any stage, the previous results
+// untouched.
+TEST_F(RunDirectory, ChecksThatNeedNoTableComeBeforeAnyStage) {
+  const std::string reference_csv = SourcePathOf("data/reference/pulltest/liner-pulltest.csv");
+  std::string semicolons = testing::ReadTextFile(reference_csv);
+  std::replace(semicolons.begin(), semicolons.end(), ',', ';');
+  const fs::path semicolon_csv = root_ / "semicolons.csv";
+  std::ofstream(semicolon_csv) << semicolons;
+  struct Case {
+    std::string name;
+    std::pair<std::string, std::string> edit;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"short_straight", {"straight_before = 5.0 ", "straight_before = 0.01 "},
+       "bull_wheel.straight_before = 0.01 m: expected at least half the entry transition"},
+      {"long_straight", {"straight_after = 12.0 ", "straight_after = 5000 "},
+       "time-series rows, more than the 200000 simchair keeps"},
+      {"semicolons", {reference_csv, semicolon_csv.string()}, semicolon_csv.string()},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path file = Design(c.name, {c.edit});
+    auto r = RunSimchair(Concat("check ", file));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(c.message));
+    const fs::path out = FinishedRun(c.name + "_out");
+    const std::string summary = testing::ReadTextFile(out / "summary.csv");
+    r = RunSimchair(Concat("run ", file, " --out ", out));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(c.message));
+    EXPECT_FALSE(fs::exists(out / "ring")) << "a stage ran";
+    EXPECT_FALSE(fs::exists(out / kRunIncompleteFile));
+    EXPECT_EQ(testing::ReadTextFile(out / "summary.csv"), summary);
+    EXPECT_EQ(testing::ReadTextFile(out / "report" / "index.html"), "<html>old design</html>\n");
+  }
 }
 
 // Issue 25 item 1: `--speeds 2.6 2.6`, `--load-cases 6 6` or `rope.speeds =
@@ -146,11 +191,14 @@ TEST_F(RunDirectory, CheckRefusesABadSectionDesignation) {
 }
 
 // A copy of a finished run rerun with a design that fails: the old summary
-// and report are gone, the marker names the error, compare refuses it;
-// leftovers of an interrupted run are removed and said.
-TEST_F(RunDirectory, AFailedRunLeavesNoSummaryAndCompareRefusesIt) {
+// and report are kept, marked stale (issue 25 item 3: they were deleted), the
+// marker names the error, compare refuses it; leftovers of an interrupted run
+// are removed and said.
+TEST_F(RunDirectory, AFailedRunKeepsThePreviousSummaryMarkedStaleAndCompareRefusesIt) {
   const fs::path good = FinishedRun("good");
   const fs::path copy = FinishedRun("copy");
+  std::ofstream(copy / "report" / "index.html") << "<html><head></head><body>\n<h1>old design</h1></body></html>\n";
+  const std::string summary = testing::ReadTextFile(copy / "summary.csv");
   fs::create_directories(copy / "rubber.tmp.999999" / "deep");
   std::ofstream(copy / "rubber.tmp.999999" / "deep" / "x.vtu") << "partial";
   fs::create_directories(copy / "simulate" / "lc6_v2.60.tmp.999999");
@@ -162,8 +210,10 @@ TEST_F(RunDirectory, AFailedRunLeavesNoSummaryAndCompareRefusesIt) {
                                                ", left by an interrupted run"))));
   EXPECT_FALSE(fs::exists(copy / "rubber.tmp.999999"));
   EXPECT_FALSE(fs::exists(copy / "simulate" / "lc6_v2.60.tmp.999999"));
-  EXPECT_FALSE(fs::exists(copy / "summary.csv"));
-  EXPECT_FALSE(fs::exists(copy / "report"));
+  EXPECT_EQ(testing::ReadTextFile(copy / "summary.csv"), summary) << "the previous summary is kept as it was";
+  const std::string report = testing::ReadTextFile(copy / "report" / "index.html");
+  EXPECT_THAT(report, AllOf(HasSubstr("<h1>old design</h1>"), HasSubstr("<b>Stale:</b>"),
+                            HasSubstr("../run-incomplete.txt")));
   EXPECT_TRUE(fs::exists(copy / "ring" / "guide_ring_k1.csv")) << "the stage that finished is kept";
   std::ifstream in(copy / kRunIncompleteFile);
   std::stringstream marker;
