@@ -13,17 +13,14 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/user_files.h"
 
 namespace simchair {
 namespace {
 
 
 std::string ReadWholeFile(const std::filesystem::path& file, const char* what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot open the " + what);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return ReadUserFile(file, std::string("the ") + what, kMaxCsvFileBytes);
 }
 
 std::string_view Trim(std::string_view s) {

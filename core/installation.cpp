@@ -16,6 +16,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.h"
+#include "core/user_files.h"
 #include "core/installation_sections.h"
 #include "core/ring_placement.h"
 
@@ -109,9 +110,7 @@ Installation ParseInstallation(std::string_view toml_text, const std::filesystem
 }
 
 Installation LoadInstallation(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot open the installation file");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string text = ReadUserFile(file, "an installation file (TOML)", kMaxTomlFileBytes);
   return ParseInstallation(text, std::filesystem::absolute(file).lexically_normal());
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/user_files.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -226,10 +227,7 @@ SpringTable ParseSpringTable(std::string_view text, const std::string& file, con
 }
 
 SpringTable ReadSpringTable(const std::filesystem::path& file, const TableReadOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot open the table");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  return ParseSpringTable(text, file.string(), options);
+  return ParseSpringTable(ReadUserFile(file, "a simchair table (CSV)", kMaxTableFileBytes), file.string(), options);
 }
 
 }  // namespace simchair

@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/content_hash.h"
 #include "core/error.h"
+#include "core/user_files.h"
 #include "core/installation.h"
 #include "core/spring_table.h"
 #include "pipeline/end_to_end_run.h"
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 toml::table ParseToml(const fs::path& file) {
   try {
-    return toml::parse_file(file.string());
+    return toml::parse(ReadUserFile(file, "a sweep grid (TOML)", kMaxTomlFileBytes), file.string());
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << file.string() << ":" << e.source().begin.line << ":" << e.source().begin.column
@@ -198,6 +199,7 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
   ContentHash hash;
   hash.AddFile(base_file);
   const std::map<std::size_t, std::string> point_texts = ShardPointTexts(base_file, grid, shard);
+  PrepareOutputDirectory(out_dir, "--out");
   for (const auto& [i, text] : point_texts) {
     const fs::path point_dir = out_dir / "points" / ("point-" + std::to_string(i));
     const fs::path point_file = point_dir / "installation.toml";

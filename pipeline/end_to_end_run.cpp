@@ -24,6 +24,7 @@
 #include "core/content_hash.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/user_files.h"
 #include "dynamics/section_stress_history.h"
 #include "stages/simulate_stage.h"
 #include "stages/ring_stage.h"
@@ -202,7 +203,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   const TimeseriesFormat timeseries_format = ParseTimeseriesFormat(options.timeseries_format);
 
   const fs::path& out = options.out_dir;
-  fs::create_directories(out);
+  PrepareOutputDirectory(out, "--out");
   const RunDirectoryLock lock(out, log);
   RemoveLeftovers(out, log);
   // From here until the summary is written, the marker says that the summary

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -80,6 +81,12 @@ int main(int argc, char** argv) {
       return command.run(log);
     } catch (const InputError& e) {
       std::cerr << "simchair " << command.app->get_name() << ": error: " << e.what() << "\n";
+      return 2;
+    } catch (const std::filesystem::filesystem_error& e) {
+      // A path the user named (an --out that is a file, a directory without
+      // write permission): bad input, said plainly.
+      std::cerr << "simchair " << command.app->get_name() << ": error: " << e.path1().string() << ": "
+                << e.code().message() << "\n";
       return 2;
     } catch (const SolverError& e) {
       std::cerr << "simchair " << command.app->get_name() << ": solver failed: " << e.what()

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -133,6 +134,49 @@ TEST_F(RunDirectory, ChecksThatNeedNoTableComeBeforeAnyStage) {
     EXPECT_FALSE(fs::exists(out / kRunIncompleteFile));
     EXPECT_EQ(testing::ReadTextFile(out / "summary.csv"), summary);
     EXPECT_EQ(testing::ReadTextFile(out / "report" / "index.html"), "<html>old design</html>\n");
+  }
+}
+
+// Issue 25 item 7: `--out` naming a file, `run /tmp` and `check /dev/urandom`
+// were internal errors (exit 4, "filesystem error", "basic_filebuf::underflow",
+// 100 s and bad_alloc); a missing grid was "TOML syntax error :0:0". Now each
+// is bad input, exit 2, at once, naming the path and what was expected.
+TEST_F(RunDirectory, PathsTheUserGotWrongArePlainErrors) {
+  const fs::path file = Design("design");
+  const fs::path not_a_dir = root_ / "results.txt";
+  std::ofstream(not_a_dir) << "keep me\n";
+  auto r = RunSimchair(Concat("run ", file, " --out ", not_a_dir));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(Concat("--out ", not_a_dir.string(), ": a file, expected a directory")));
+  EXPECT_EQ(testing::ReadTextFile(not_a_dir), "keep me\n");
+  r = RunSimchair(Concat("run ", root_, " --out ", root_ / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(Concat(root_.string(), ": a directory, expected an installation file (TOML)")));
+  EXPECT_FALSE(fs::exists(root_ / "out"));
+  const auto start = std::chrono::steady_clock::now();
+  r = RunSimchair("check /dev/urandom");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("/dev/urandom: a character device, expected an installation file (TOML)"));
+  const fs::path huge = root_ / "huge.toml";
+  std::ofstream(huge).close();
+  fs::resize_file(huge, std::uintmax_t{17} << 20);  // sparse: no 17 MB written
+  r = RunSimchair(Concat("check ", huge));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(Concat(huge.string(), ": 17825792 bytes, expected an installation file (TOML) of "
+                                                        "at most 16777216 bytes")));
+  r = RunSimchair(Concat("sweep ", file, " --grid ", root_ / "nope.toml", " --out ", root_ / "sweep"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, AllOf(HasSubstr((root_ / "nope.toml").string() + ": no such file; expected a sweep grid"),
+                              Not(HasSubstr("syntax error"))));
+  if (::geteuid() != 0) {  // root writes into a mode-0555 directory
+    const fs::path read_only = root_ / "read_only";
+    fs::create_directories(read_only);
+    fs::permissions(read_only, fs::perms::owner_read | fs::perms::owner_exec);
+    r = RunSimchair(Concat("run ", file, " --out ", read_only));
+    fs::permissions(read_only, fs::perms::owner_all);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("the directory is not writable"));
   }
 }
 
