@@ -5,6 +5,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <tuple>
 #include <toml++/toml.h>
 
 #include "stages/all_stages.h"
@@ -186,6 +187,45 @@ std::map<std::size_t, std::string> ShardPointTexts(const fs::path& base_file, co
 
 void CheckSweepGrid(const fs::path& base_file, const SweepGrid& grid) { ShardPointTexts(base_file, grid, ShardSpec{}); }
 
+namespace {
+
+// The grid's content: keys, values by their bits, load cases.
+std::string GridHash(const SweepGrid& grid) {
+  ContentHash hash;
+  hash.Add("simchair sweep grid");
+  for (std::size_t k = 0; k < grid.keys.size(); ++k) {
+    hash.Add(grid.keys[k]);
+    for (const double v : grid.values[k]) hash.Add(v);
+  }
+  hash.Add("load_cases");
+  for (const int id : grid.load_case_ids) hash.Add(static_cast<double>(id));
+  return hash.Hex();
+}
+
+// InputError unless shard `b` is of the same base installation and grid as
+// shard `a`, naming both files and both values.
+void CheckSameSweep(const SpringTable& a, const fs::path& a_file, const SpringTable& b, const fs::path& b_file) {
+  for (const auto& [hash_key, name_key, what] :
+       {std::tuple{"base_installation_hash", "base_installation", "base installations"},
+        std::tuple{"grid_hash", "grid", "grids"}}) {
+    for (const auto& [table, file] : {std::pair{&a, &a_file}, std::pair{&b, &b_file}})
+      if (table->metadata.Find(hash_key) == nullptr)
+        throw InputError(file->string() + ": no " + hash_key + " (a shard of an older simchair?); rerun it with "
+                         "`simchair sweep ... --shard K/N`");
+    const std::string& hash_a = *a.metadata.Find(hash_key);
+    const std::string& hash_b = *b.metadata.Find(hash_key);
+    if (hash_a == hash_b) continue;
+    const std::string* name_a = a.metadata.Find(name_key);
+    const std::string* name_b = b.metadata.Find(name_key);
+    throw InputError(b_file.parent_path().string() + ": shards of two sweeps, of different " + what + ": " +
+                     a_file.filename().string() + " is of " + (name_a ? *name_a : "?") + " (" + hash_key + " " +
+                     hash_a + "), " + b_file.filename().string() + " of " + (name_b ? *name_b : "?") + " (" + hash_b +
+                     "); nothing merged (rerun the shards of one design into a directory of their own)");
+  }
+}
+
+}  // namespace
+
 fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardSpec& shard, const fs::path& out_dir,
                   int jobs, const Log& log) {
   const std::size_t points = grid.PointCount();
@@ -229,6 +269,12 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
   table.metadata = NewTableMetadata("simchair sweep", hash.Hex());
   table.metadata.entries.push_back({"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)});
   table.metadata.entries.push_back({"points", std::to_string(points)});
+  // What sweep-merge holds every shard to (issue 25 item 2: shards of two
+  // designs were merged): the base installation and the grid, by content.
+  table.metadata.entries.push_back({"base_installation", fs::absolute(base_file).lexically_normal().string()});
+  table.metadata.entries.push_back({"base_installation_hash", hash.Hex()});
+  table.metadata.entries.push_back({"grid", grid.file.empty() ? "(built in code)" : fs::absolute(grid.file).string()});
+  table.metadata.entries.push_back({"grid_hash", GridHash(grid)});
   const fs::path file = shard.count == 1 ? out_dir / "sweep.csv"
                                          : out_dir / ("shard-" + std::to_string(shard.index) + "-of-" +
                                                       std::to_string(shard.count) + ".csv");
@@ -268,6 +314,7 @@ fs::path MergeSweepShards(const fs::path& out_dir) {
   for (const auto& [k, file] : shards) {
     tables.push_back(ReadSpringTable(file, options));
     hash.Add(tables.back().metadata.input_hash);
+    CheckSameSweep(tables.front(), shards.begin()->second, tables.back(), file);
     if (tables.back().columns != tables.front().columns)
       throw InputError(file.string() + ": columns differ from " + shards.begin()->second.string());
   }
@@ -281,6 +328,8 @@ fs::path MergeSweepShards(const fs::path& out_dir) {
   for (std::size_t r = 0; r < rows.size(); ++r) merged.values.row(r) = rows[r].transpose();
   merged.metadata = NewTableMetadata("simchair sweep-merge", hash.Hex());
   merged.metadata.entries.push_back({"shards", std::to_string(count)});
+  for (const char* key : {"base_installation", "base_installation_hash", "grid", "grid_hash"})
+    merged.metadata.entries.push_back({key, *tables.front().metadata.Find(key)});
   const fs::path file = out_dir / "sweep.csv";
   WriteSpringTable(file, merged);
   return file;
