@@ -33,4 +33,8 @@ void RegisterSweepCommands(CLI::App& parent, std::vector<Command>& commands);
 inline constexpr const char* kInstallationFileHelp =
     "installation file (TOML, SI units; schema: docs/installation-schema.md)";
 
+inline constexpr const char* kAllowTensionExtrapolationHelp =
+    "fit the liner although rope.tension lies more than 25 % outside the pull test's tensions (the table and the "
+    "report say that the fit is extrapolated)";
+
 }  // namespace simchair

@@ -20,9 +20,11 @@ Command RegisterCheckCommand(CLI::App& parent) {
       "check", "validate an installation file and print each load case's mass and static pose");
   auto file = std::make_shared<std::string>();
   app->add_option("FILE", *file, kInstallationFileHelp)->required();
-  return {app, [file](const Log& log) {
+  auto allow_extrapolation = std::make_shared<bool>(false);
+  app->add_flag("--allow-tension-extrapolation", *allow_extrapolation, kAllowTensionExtrapolationHelp);
+  return {app, [file, allow_extrapolation](const Log& log) {
             const Installation inst = LoadInstallation(*file);
-            CheckStageInputs(inst);
+            CheckStageInputs(inst, {.allow_tension_extrapolation = *allow_extrapolation});
             std::vector<int> ids;
             for (const LoadCase& lc : inst.load_cases) ids.push_back(lc.id);
             CheckPassages(inst, ids, inst.rope.speeds_m_per_s);  // what `run` checks before its stages

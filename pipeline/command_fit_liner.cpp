@@ -24,9 +24,12 @@ Command RegisterFitLinerCommand(CLI::App& parent) {
   auto out = std::make_shared<std::string>();
   app->add_option("FILE", *file, kInstallationFileHelp)->required();
   app->add_option("--out", *out, "output directory (created if needed)")->required();
-  return {app, [file, out](const Log& log) {
+  auto options = std::make_shared<FitLinerOptions>();
+  app->add_flag("--allow-tension-extrapolation", options->allow_far_tension_extrapolation,
+                kAllowTensionExtrapolationHelp);
+  return {app, [file, out, options](const Log& log) {
             const Installation installation = LoadInstallation(*file);
-            RunFitLinerStage(installation, *out, log);
+            RunFitLinerStage(installation, *out, log, *options);
             return 0;
           }};
 }

@@ -27,6 +27,8 @@ Command RegisterRunCommand(CLI::App& parent) {
   // (CLI11's PositiveNumber named a 309-digit upper bound).
   app->add_option("--speeds", args->options.speeds_m_per_s,
                   "rope speeds to simulate, m/s, 0.2 .. 12 (default: rope.speeds)");
+  app->add_flag("--allow-tension-extrapolation", args->options.allow_tension_extrapolation,
+                kAllowTensionExtrapolationHelp);
   app->add_option("--load-cases", args->options.load_case_ids, "load case ids to simulate (default: all)");
   app->add_flag("--full-timeseries", args->options.full_timeseries,
                 "write every sample to each timeseries.csv (default: one row per 10 ms plus each column's peak)");

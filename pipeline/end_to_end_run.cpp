@@ -198,7 +198,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   for (const double v : speeds)
     if (own_speeds)
       if (const std::string warning = CheckRopeSpeed(v, "--speeds"); !warning.empty()) log.Warning(warning);
-  CheckStageInputs(installation);
+  CheckStageInputs(installation, {.allow_tension_extrapolation = options.allow_tension_extrapolation});
   CheckPassages(installation, ids, speeds);
   const TimeseriesFormat timeseries_format = ParseTimeseriesFormat(options.timeseries_format);
 
@@ -266,9 +266,9 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
                                     }));
   outcome.stages.push_back(RunStage("rubber", out / "rubber", RubberStageInputHash(installation), context,
                                     [&](const fs::path& dir) { RunRubberStage(installation, dir, log, options.jobs); }));
-  outcome.stages.push_back(RunStage("fit-liner", out / "fit-liner", FitLinerStageInputHash(installation),
-                                    context,
-                                    [&](const fs::path& dir) { RunFitLinerStage(installation, dir, log); }));
+  const FitLinerOptions fit_liner{.allow_far_tension_extrapolation = options.allow_tension_extrapolation};
+  outcome.stages.push_back(RunStage("fit-liner", out / "fit-liner", FitLinerStageInputHash(installation), context,
+                                    [&](const fs::path& dir) { RunFitLinerStage(installation, dir, log, fit_liner); }));
   CombineInputs combine_inputs;
   combine_inputs.ring_k1 = GuideRingK1Contract().InRun(out);
   combine_inputs.hold_down_insert = HoldDownInsertContract().InRun(out);

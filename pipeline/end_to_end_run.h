@@ -30,6 +30,7 @@ struct RunOptions {
   bool write_report = true;
   bool full_timeseries = false;       // every sample in timeseries.csv (default: every 10 ms and the peaks)
   std::string timeseries_format = "csv";  // csv | csv.gz | mat (stages/timeseries_file.h)
+  bool allow_tension_extrapolation = false;  // fit the liner far outside the pull test's tensions
   // Optional content-addressed store of stage results shared between runs
   // (a sweep's points): CACHE/<stage>/<input hash>/.
   std::filesystem::path stage_cache_dir;

@@ -7,10 +7,11 @@
 #include "core/error.h"
 #include "dynamics/passage_simulation.h"
 #include "meshes/beam_section.h"
+#include "stages/fit_liner_stage.h"
 
 namespace simchair {
 
-void CheckStageInputs(const Installation& installation) {
+void CheckStageInputs(const Installation& installation, const StageInputChecks& checks) {
   const GuideRingSteelParameters& steel = installation.guide_ring.steel;
   const std::string file = installation.source.string() + ": ";
   // Poisson's ratio enters only the tube's shear coefficient; a bad material
@@ -23,6 +24,7 @@ void CheckStageInputs(const Installation& installation) {
   // The fit-liner stage's inputs, read as it reads them (12 points at least).
   ReadPullTest(installation.liner.pulltest, 12);
   ReadPullTestGeometry(installation.liner.pulltest_geometry);
+  CheckLinerTensionRange(installation, checks.allow_tension_extrapolation);
 }
 
 void CheckPassages(const Installation& installation, const std::vector<int>& load_case_ids,

@@ -13,8 +13,14 @@
 
 namespace simchair {
 
+struct StageInputChecks {
+  // --allow-tension-extrapolation: a liner fit far outside the pull test's
+  // tensions (stages/fit_liner_stage.h).
+  bool allow_tension_extrapolation = false;
+};
+
 // InputError naming the file, the key, the value and the accepted forms.
-void CheckStageInputs(const Installation& installation);
+void CheckStageInputs(const Installation& installation, const StageInputChecks& checks = {});
 
 // CheckPassageInputs (dynamics/passage_simulation.h) of every load case at
 // every speed.

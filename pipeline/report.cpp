@@ -245,6 +245,19 @@ std::string TimeHistories(const Installation& installation, const fs::path& run_
   return html.str();
 }
 
+// A fit used outside the pull test's tensions is said where its curve is
+// shown (fit-liner writes tension_extrapolated into liner_moment.csv).
+std::string TensionExtrapolationNote(const fs::path& run_dir) {
+  const fs::path table = run_dir / "fit-liner" / "liner_moment.csv";
+  std::error_code ec;
+  if (!fs::is_regular_file(table, ec)) return "";
+  const std::string text = ReadText(table);
+  if (text.find("\n# tension_extrapolated:") == std::string::npos) return "";
+  return "<p id=\"tension-extrapolated\"><b>Extrapolated:</b> <code>rope.tension</code> lies outside the pull "
+         "test's tensions; the liner curve is the fit extrapolated in tension (its band says how far to trust "
+         "it).</p>\n";
+}
+
 }  // namespace
 
 fs::path WriteReport(const Installation& installation, const fs::path& run_dir, const std::vector<SummaryRow>& rows,
@@ -263,7 +276,8 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
     html << ReadText(run_dir / "fatigue" / "section.html") << Figures(run_dir / "fatigue");
 
   html << "<h2>Characteristic curves</h2>\n";
-  html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << Figures(run_dir / "fit-liner");
+  html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << TensionExtrapolationNote(run_dir)
+       << Figures(run_dir / "fit-liner");
   html << "<h3>Guide-ring steel stiffness k1 (Fig. 12)</h3>\n" << Figures(run_dir / "ring");
   html << "<h3>Rubber contact curves (Figs. 8, 13, 14)</h3>\n" << Figures(run_dir / "rubber");
   html << "<h3>Effective ring characteristics (Figs. 9, 13)</h3>\n" << Figures(run_dir / "combine");

@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/spring_table.h"
+#include "stages/passage_table_checks.h"
 #include "stages/table_contract.h"
 #include "simchair/version.h"
 
@@ -178,13 +179,54 @@ std::string FitLinerStageInputHash(const Installation& installation) {
   return DeclaredInputHash(FitLinerStage(), installation, {});
 }
 
-void RunFitLinerStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log) {
+void CheckLinerTensionRange(const Installation& installation, bool allow_far_extrapolation) {
+  const PullTest test = ReadPullTest(installation.liner.pulltest, 12);
+  double lo = 0.0, hi = 0.0;
+  for (const auto& [series, tension_N] : test.Series()) {
+    lo = lo == 0.0 ? tension_N : std::min(lo, tension_N);
+    hi = std::max(hi, tension_N);
+  }
+  const double tension = installation.rope.tension_N;
+  if (allow_far_extrapolation || (tension >= lo / kFarTensionExtrapolationFactor &&
+                                  tension <= hi * kFarTensionExtrapolationFactor))
+    return;
+  std::ostringstream message;
+  message << installation.source.string() << ": rope.tension = " << tension << " N lies far outside the tensions of "
+          << "the pull test " << test.file_name << " (" << lo << " .. " << hi << " N): its fit would be extrapolated "
+          << "to " << tension / (tension > hi ? hi : lo) << " times the nearest measured tension; expected a pull test "
+          << "at the installation's tension (within " << lo / kFarTensionExtrapolationFactor << " .. "
+          << hi * kFarTensionExtrapolationFactor << " N), or --allow-tension-extrapolation to fit anyway";
+  throw InputError(message.str());
+}
+
+namespace {
+
+// InputError unless the fitted table is a righting moment: with F_pull's sign
+// flipped the fit gave M(5 deg) = +1484 N m, a moment that tips the chair over.
+void CheckFitOpposesTheSwing(const SpringTable& table, const LinerMomentFit& fit, double tension,
+                             const std::string& pulltest_file) {
+  try {
+    CheckLinerTable(table, LinerMomentContract().file);
+  } catch (const InputError& e) {
+    char moment[64];
+    std::snprintf(moment, sizeof moment, "%+.4g", fit.Moment(5.0 * kDegree, tension));
+    throw InputError(pulltest_file + ": the liner moment fitted to this pull test does not oppose the swing (M(5 deg) "
+                     "= " + moment + " N m; expected M < 0 for phi > 0, a righting moment): is the sign of F_pull_N "
+                     "flipped? (paper Eq. 2, docs/conventions.md) Nothing written. [" + e.what() + "]");
+  }
+}
+
+}  // namespace
+
+void RunFitLinerStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log,
+                      const FitLinerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::string hash = FitLinerStageInputHash(installation);
   const double tension = installation.rope.tension_N;
   if (!(tension > 0.0)) {
     throw InputError("rope.tension = " + std::to_string(tension) + " N; expected a positive rope tension");
   }
+  CheckLinerTensionRange(installation, options.allow_far_tension_extrapolation);
   const PullTest test = ReadPullTest(installation.liner.pulltest, 12);
   for (const std::string& warning : test.warnings) log.Warning("fit-liner: " + warning);
   const PullTestGeometry geometry = ReadPullTestGeometry(installation.liner.pulltest_geometry);
@@ -210,6 +252,7 @@ void RunFitLinerStage(const Installation& installation, const std::filesystem::p
     table.values.row(i) << phi, v.M_Nm, v.lo_Nm, v.hi_Nm;
   }
   if (!table.values.allFinite()) throw SolverError("fit-liner: the fitted curve is not finite");
+  CheckFitOpposesTheSwing(table, fit, tension, test.file_name);
   table.metadata = NewTableMetadata("simchair fit-liner", hash);
   auto& m = table.metadata.entries;
   m.emplace_back("quantity", "righting moment of the liner on the grip about +y0 (paper Eq. 2, Fig. 6); "

@@ -25,8 +25,29 @@ namespace simchair {
 const StageDescriptor& FitLinerStage();
 std::string FitLinerStageInputHash(const Installation& installation);  // DeclaredInputHash of FitLinerStage()
 
-// InputError for bad data (file, line, column, value), SolverError (nothing
-// written) when the fit does not converge.
-void RunFitLinerStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log);
+struct FitLinerOptions {
+  // Fit although rope.tension lies far outside the pull test's tensions
+  // (--allow-tension-extrapolation); the table and the report say so.
+  bool allow_far_tension_extrapolation = false;
+};
+
+// How far beyond the pull test's tensions a fit may be used without
+// --allow-tension-extrapolation: rope.tension within [min / 1.25, 1.25 max]
+// of the series' tensions (within the range itself nothing is said; between
+// it and this factor, a warning and the table's tension_extrapolated entry).
+inline constexpr double kFarTensionExtrapolationFactor = 1.25;
+
+// InputError naming the pull-test file, its tensions and rope.tension when
+// the fit would be extrapolated far in tension (above), unless allowed.
+// Needs no fit: `check` and `run` make it before any stage.
+void CheckLinerTensionRange(const Installation& installation, bool allow_far_extrapolation);
+
+// InputError for bad data (file, line, column, value), for a tension far
+// outside the pull test's (CheckLinerTensionRange) and for a fitted curve
+// that is no righting moment (M > 0 for phi > 0: a pull test whose F_pull
+// sign is flipped), naming the pull-test file; SolverError (nothing written)
+// when the fit does not converge.
+void RunFitLinerStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log,
+                      const FitLinerOptions& options = {});
 
 }  // namespace simchair

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "characteristics/solver_log.h"
 #include "core/error.h"
 #include "core/process_tuning.h"
 #include "pipeline/command.h"
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   const Log log(quiet ? Log::Level::kQuiet : verbose ? Log::Level::kVerbose : Log::Level::kNormal);
+  SetSolverLogVerbose(verbose);  // Ceres' own log only with -v
   for (const Command& command : commands) {
     if (!command.app->parsed()) continue;
     ReportInterrupts(command.app->get_name());

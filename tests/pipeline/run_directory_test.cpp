@@ -180,6 +180,47 @@ TEST_F(RunDirectory, PathsTheUserGotWrongArePlainErrors) {
   }
 }
 
+// Issue 25 item 8: F_pull with its sign flipped: fit-liner exited 0 with
+// M(5 deg) = +1484 N m after ~60 lines of Ceres log; a pull test far from
+// rope.tension only warned. Now both are refused naming the pull-test file,
+// the far tension already by `check`; Ceres' log only with -v.
+TEST_F(RunDirectory, APullTestThatCannotBeRightIsRefused) {
+  std::ifstream in(SourcePathOf("data/reference/pulltest/liner-pulltest.csv"));
+  const fs::path flipped = root_ / "flipped.csv";
+  std::ofstream out(flipped);
+  std::string line;
+  std::getline(in, line);
+  out << line << "\n";
+  while (std::getline(in, line)) {  // series,rope_tension_N,F_pull_N,...: negate the third
+    const std::size_t a = line.find(',', line.find(',') + 1) + 1;
+    out << line.substr(0, a) << (line[a] == '-' ? line.substr(a + 1) : "-" + line.substr(a)) << "\n";
+  }
+  out.close();
+  const fs::path file =
+      Design("flipped", {{SourcePathOf("data/reference/pulltest/liner-pulltest.csv"), flipped.string()}});
+  auto r = RunSimchair(Concat("fit-liner ", file, " --out ", root_ / "fit"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, AllOf(HasSubstr(flipped.string() + ": the liner moment fitted to this pull test does not "
+                                                           "oppose the swing (M(5 deg) = +"),
+                              Not(HasSubstr("Residuals")), Not(HasSubstr("InitGoogleLogging"))));
+  EXPECT_LT(r.output.size(), 1000u) << r.output;
+  EXPECT_FALSE(fs::exists(root_ / "fit" / "liner_moment.csv"));
+  r = RunSimchair(Concat("-v fit-liner ", file, " --out ", root_ / "fit"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("Residuals")) << "-v shows Ceres' log";
+
+  const fs::path far = Design("far", {{"tension = 180.0e3", "tension = 1.0e6"}});
+  r = RunSimchair(Concat("check ", far));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, AllOf(HasSubstr("rope.tension = 1e+06 N lies far outside the tensions of the pull test"),
+                              HasSubstr("(120000 .. 180000 N)"), HasSubstr("--allow-tension-extrapolation")));
+  r = RunSimchair(Concat("run ", far, " --out ", root_ / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(root_ / "out")) << "a stage ran";
+  r = RunSimchair(Concat("check ", far, " --allow-tension-extrapolation"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
 // Issue 25 item 1: `--speeds 2.6 2.6`, `--load-cases 6 6` or `rope.speeds =
 // [2.6, 2.6]` ran two passages into one folder on two threads; now refused
 // before any stage (and by `check` for the file).

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -133,6 +135,80 @@ TEST(FitLinerStage, BadDataWritesNothing) {
   }
   EXPECT_FALSE(fs::exists(out / "liner_moment.csv"));
   EXPECT_FALSE(fs::exists(out / "liner_fit.json"));
+  fs::remove_all(dir);
+}
+
+// The bundled pull test with every F_pull_N negated (a pull test whose sign
+// convention was flipped), written to `file`.
+void WriteFlippedPullTest(const fs::path& file) {
+  std::ifstream in(kPullTestDir / "liner-pulltest.csv");
+  std::ofstream out(file);
+  std::string line;
+  std::getline(in, line);
+  out << line << "\n";  // series,rope_tension_N,F_pull_N,...
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() > 2) cells[2] = cells[2][0] == '-' ? cells[2].substr(1) : "-" + cells[2];
+    for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
+    out << "\n";
+  }
+}
+
+// Issue 25 item 8: F_pull with its sign flipped gave exit 0 and M(5 deg) =
+// +1484 N m, a moment that tips the chair over; now refused, naming the
+// pull-test file, and nothing written.
+TEST(FitLinerStage, AFitThatDoesNotOpposeTheSwingIsRefused) {
+  const fs::path dir = FreshDirectory("flipped");
+  fs::create_directories(dir);
+  const fs::path flipped = dir / "flipped.csv";
+  WriteFlippedPullTest(flipped);
+  Installation installation = BundledInstallation();
+  installation.liner.pulltest = flipped;
+  const fs::path out = dir / "out";
+  try {
+    RunFitLinerStage(installation, out, Log(Log::Level::kQuiet));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(flipped.string() + ": the liner moment fitted to this pull test does not oppose the swing "
+                                           "(M(5 deg) = +"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("is the sign of F_pull_N flipped?"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(out / "liner_moment.csv"));
+  fs::remove_all(dir);
+}
+
+// Issue 25 item 8: a pull test at 120 .. 180 kN used at 1 MN (the issue's
+// was 20-30 kN used at 180 kN: M(5 deg) = -1.79e5 N m) only warned. Now
+// refused beyond 1.25 x the range unless allowed; allowed, the table says so.
+TEST(FitLinerStage, AFitFarOutsideThePullTestsTensionsNeedsTheFlag) {
+  Installation installation = BundledInstallation();
+  installation.rope.tension_N = 1.0e6;
+  const fs::path dir = FreshDirectory("far");
+  try {
+    RunFitLinerStage(installation, dir, Log(Log::Level::kQuiet));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("rope.tension = 1e+06 N lies far outside the tensions of the pull test " +
+                        installation.liner.pulltest.string() + " (120000 .. 180000 N)"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("--allow-tension-extrapolation"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(dir / "liner_moment.csv"));
+  installation.rope.tension_N = 1.25 * 180e3;  // the edge: a warning only
+  RunFitLinerStage(installation, dir, Log(Log::Level::kQuiet));
+  installation.rope.tension_N = 0.9 * 120e3 / 1.25 * 1.0;  // under min / 1.25
+  EXPECT_THROW(RunFitLinerStage(installation, dir, Log(Log::Level::kQuiet)), InputError);
+  installation.rope.tension_N = 300e3;
+  RunFitLinerStage(installation, dir, Log(Log::Level::kQuiet), {.allow_far_tension_extrapolation = true});
+  const SpringTable table = ReadSpringTable(dir / "liner_moment.csv", {});
+  EXPECT_NE(table.metadata.Find("tension_extrapolated"), nullptr);
   fs::remove_all(dir);
 }
 
