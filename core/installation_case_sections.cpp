@@ -150,9 +150,10 @@ std::vector<FatigueSpectrumEntry> ReadFatigueSpectrum(TableReader& r, const Inst
       ids += (ids.empty() ? "" : ", ") + std::to_string(lc.id);
     }
     if (!known) e.Fail("load_case", "got " + std::to_string(entry.load_case_id) + ", expected a load case id (" + ids + ")");
-    // Not checked against rope.speeds here: a sweep or `run --speeds` may
-    // simulate other speeds; `simchair run` skips the fatigue stage with a
-    // warning naming the entry when its passage was not simulated.
+    // Checked against rope.speeds by `check` and `run` (pipeline/input_checks.h),
+    // not here: a sweep's grid may set rope.speeds, and `simchair run`
+    // skips the fatigue stage with a warning naming the entry when its
+    // passage was not simulated.
     entry.speed_m_per_s = e.Number("speed", Sign::kPositive);
     entry.share = e.Number("share", Sign::kNonNegative);
     if (entry.share > 1.0) e.Fail("share", "got " + Format(entry.share) + ", expected a share of passages 0..1");

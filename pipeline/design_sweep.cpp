@@ -252,6 +252,8 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
     options.load_case_ids = grid.load_case_ids;
     options.write_report = false;
     options.stage_cache_dir = out_dir / "cache";
+    options.speeds_set_by_sweep_grid =
+        std::find(grid.keys.begin(), grid.keys.end(), "rope.speeds") != grid.keys.end();
     const RunOutcome outcome = RunEndToEnd(inst, options, log);
     const std::vector<double> point = grid.Point(i);
     for (const SummaryRow& row : ReadSummaryTable(outcome.summary_csv)) {

@@ -198,7 +198,8 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   for (const double v : speeds)
     if (own_speeds)
       if (const std::string warning = CheckRopeSpeed(v, "--speeds"); !warning.empty()) log.Warning(warning);
-  CheckStageInputs(installation, {.allow_tension_extrapolation = options.allow_tension_extrapolation});
+  CheckStageInputs(installation, {.allow_tension_extrapolation = options.allow_tension_extrapolation,
+                                   .spectrum_speeds_in_rope_speeds = !options.speeds_set_by_sweep_grid});
   CheckPassages(installation, ids, speeds);
   const TimeseriesFormat timeseries_format = ParseTimeseriesFormat(options.timeseries_format);
 

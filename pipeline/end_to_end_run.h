@@ -31,6 +31,9 @@ struct RunOptions {
   bool full_timeseries = false;       // every sample in timeseries.csv (default: every 10 ms and the peaks)
   std::string timeseries_format = "csv";  // csv | csv.gz | mat (stages/timeseries_file.h)
   bool allow_tension_extrapolation = false;  // fit the liner far outside the pull test's tensions
+  // A sweep point whose grid sets rope.speeds: a [fatigue] spectrum speed
+  // may be none of them (the fatigue stage is then skipped, with a warning).
+  bool speeds_set_by_sweep_grid = false;
   // Optional content-addressed store of stage results shared between runs
   // (a sweep's points): CACHE/<stage>/<input hash>/.
   std::filesystem::path stage_cache_dir;

@@ -1,6 +1,9 @@
 #include "pipeline/input_checks.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include "characteristics/pulltest_data.h"
@@ -10,6 +13,27 @@
 #include "stages/fit_liner_stage.h"
 
 namespace simchair {
+
+namespace {
+
+// InputError naming the first spectrum entry whose speed is none of rope.speeds.
+void CheckSpectrumSpeeds(const Installation& installation) {
+  const std::vector<double>& speeds = installation.rope.speeds_m_per_s;
+  for (std::size_t i = 0; i < installation.fatigue.spectrum.size(); ++i) {
+    const FatigueSpectrumEntry& e = installation.fatigue.spectrum[i];
+    if (std::any_of(speeds.begin(), speeds.end(),
+                    [&](double v) { return std::abs(v - e.speed_m_per_s) <= 1e-9 * e.speed_m_per_s; }))
+      continue;
+    std::ostringstream message;
+    message << installation.source.string() << ": fatigue.spectrum[" << i << "] (load case " << e.load_case_id
+            << "): speed = " << e.speed_m_per_s << " m/s is none of rope.speeds (";
+    for (std::size_t k = 0; k < speeds.size(); ++k) message << (k ? ", " : "") << speeds[k];
+    message << " m/s); expected one of them, the speed of a passage the run simulates";
+    throw InputError(message.str());
+  }
+}
+
+}  // namespace
 
 void CheckStageInputs(const Installation& installation, const StageInputChecks& checks) {
   const GuideRingSteelParameters& steel = installation.guide_ring.steel;
@@ -25,6 +49,7 @@ void CheckStageInputs(const Installation& installation, const StageInputChecks& 
   ReadPullTest(installation.liner.pulltest, 12);
   ReadPullTestGeometry(installation.liner.pulltest_geometry);
   CheckLinerTensionRange(installation, checks.allow_tension_extrapolation);
+  if (installation.fatigue.present && checks.spectrum_speeds_in_rope_speeds) CheckSpectrumSpeeds(installation);
 }
 
 void CheckPassages(const Installation& installation, const std::vector<int>& load_case_ids,

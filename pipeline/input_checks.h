@@ -17,6 +17,10 @@ struct StageInputChecks {
   // --allow-tension-extrapolation: a liner fit far outside the pull test's
   // tensions (stages/fit_liner_stage.h).
   bool allow_tension_extrapolation = false;
+  // Every [fatigue] spectrum entry's speed one of rope.speeds (a typo,
+  // speed = 2.65, made the fatigue section vanish); off for a sweep's
+  // points when its grid sets rope.speeds.
+  bool spectrum_speeds_in_rope_speeds = true;
 };
 
 // InputError naming the file, the key, the value and the accepted forms.

@@ -180,6 +180,23 @@ TEST_F(RunDirectory, PathsTheUserGotWrongArePlainErrors) {
   }
 }
 
+// Issue 25 item 5: a spectrum entry with `speed = 2.65` (a typo) passed
+// `check`, and `run` exited 0 with the fatigue section gone. Now an error of
+// both, naming the entry and the speeds there are, before any stage.
+TEST_F(RunDirectory, ASpectrumSpeedThatIsNoneOfRopeSpeedsIsRefused) {
+  const fs::path file = Design("typo", {{"{ load_case = 4, speed = 2.6,", "{ load_case = 4, speed = 2.65,"}});
+  const std::string message = file.string() + ": fatigue.spectrum[2] (load case 4): speed = 2.65 m/s is none of "
+                                              "rope.speeds (2.2, 2.6 m/s)";
+  auto r = RunSimchair(Concat("check ", file));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(message));
+  const fs::path out = root_ / "out";
+  r = RunSimchair(Concat("run ", file, " --out ", out));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(message));
+  EXPECT_FALSE(fs::exists(out)) << "a stage ran";
+}
+
 // Issue 25 item 8: F_pull with its sign flipped: fit-liner exited 0 with
 // M(5 deg) = +1484 N m after ~60 lines of Ceres log; a pull test far from
 // rope.tension only warned. Now both are refused naming the pull-test file,
