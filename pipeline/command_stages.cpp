@@ -3,9 +3,12 @@
 // (stages/stage_descriptor.h): the installation keys (as declared, and as
 // they are in FILE), the files, the upstream stages, the tables with their
 // columns. With --key: the stages a change of that key reruns.
+#include <algorithm>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 #include "core/installation.h"
@@ -33,6 +36,77 @@ bool ReadsKey(const StageDescriptor& stage, const Installation& installation, co
     if (StageReadsKey(stage, installation, run, key)) return true;
   }
   return false;
+}
+
+// Whether the stage's own declaration (keys, files) reads `key`, as
+// StageReadsKey without the upstream stages.
+bool DeclarationReads(const StageDescriptor& stage, const Installation& installation, const std::string& key) {
+  auto contains = [&](const std::string& declared) {
+    return key.compare(0, declared.size(), declared) == 0 &&
+           (key.size() == declared.size() || key[declared.size()] == '.' || key[declared.size()] == '[');
+  };
+  std::vector<StageInputs> runs(1);
+  if (RunsPerLoadCase(stage)) {
+    runs.clear();
+    for (const LoadCase& lc : installation.load_cases) runs.push_back(StageInputs{lc.id, {}, ""});
+  }
+  for (const StageInputs& run : runs)
+    for (const std::string& declared : DeclaredKeys(stage, installation, run))
+      if (contains(declared)) return true;
+  return std::any_of(stage.files.begin(), stage.files.end(), [&](const InputFileKey& f) { return contains(f.key); });
+}
+
+// Every stage a change of `key` reruns, in run order: those that read it and
+// every stage downstream of one (AllStages() is in data-flow order).
+std::vector<const StageDescriptor*> StagesRerunBy(const Installation& installation, const std::string& key) {
+  std::vector<const StageDescriptor*> rerun;
+  for (const StageDescriptor* stage : AllStages()) {
+    bool reruns = ReadsKey(*stage, installation, key);
+    for (const StageDescriptor* up : StagesReadFrom(*stage))
+      reruns = reruns || std::find(rerun.begin(), rerun.end(), up) != rerun.end();
+    if (reruns) rerun.push_back(stage);
+  }
+  return rerun;
+}
+
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      diagonal = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
+    }
+  }
+  return row[b.size()];
+}
+
+// InputError unless `key` is a key of FILE or one a stage declares (absent,
+// with its default); naming the nearest of those.
+void CheckKnownKey(const Installation& installation, const std::string& key,
+                   const std::map<std::string, std::string>& run_keys) {
+  std::set<std::string> known;
+  for (const auto& [path, text] : installation.canonical_sections) known.insert(path);
+  for (const StageDescriptor* stage : AllStages()) {
+    std::vector<StageInputs> runs(1);
+    if (RunsPerLoadCase(*stage)) {
+      runs.clear();
+      for (const LoadCase& lc : installation.load_cases) runs.push_back(StageInputs{lc.id, {}, ""});
+    }
+    for (const StageInputs& run : runs)
+      for (const std::string& declared : DeclaredKeys(*stage, installation, run)) known.insert(declared);
+  }
+  for (const auto& [run_key, what] : run_keys) known.insert(run_key);
+  if (known.count(key)) return;
+  std::string nearest;
+  std::size_t best = std::string::npos;
+  for (const std::string& candidate : known)
+    if (const std::size_t d = EditDistance(candidate, key); d < best) best = d, nearest = candidate;
+  throw InputError(installation.source.string() + ": --key " + key + ": not a key of the file nor one a stage "
+                   "reads; did you mean '" + nearest + "'?");
 }
 
 std::string Describe(const StageDescriptor& stage, const Installation& installation) {
@@ -86,14 +160,18 @@ Command RegisterStagesCommand(CLI::App& parent) {
               for (const StageDescriptor* stage : AllStages()) std::cout << Describe(*stage, installation);
               return 0;
             }
-            std::string stages;
-            for (const StageDescriptor* stage : AllStages())
-              if (ReadsKey(*stage, installation, args->key)) stages += (stages.empty() ? "" : " ") + stage->name;
             // Keys `simchair run` reads to choose its passages, not a stage.
             static const std::map<std::string, std::string> kRunKeys = {
                 {"rope.speeds", "chooses the passages `simchair run` runs (each hashes its own speed)"},
                 {"rope.speed", "chooses the passages `simchair run` draws, the speed of rope.speeds closest to it "
                                "(those passages rerun)"}};
+            CheckKnownKey(installation, args->key, kRunKeys);
+            std::string stages, readers;
+            for (const StageDescriptor* stage : StagesRerunBy(installation, args->key)) {
+              stages += (stages.empty() ? "" : " ") + stage->name;
+              if (DeclarationReads(*stage, installation, args->key))
+                readers += (readers.empty() ? "" : " ") + stage->name;
+            }
             const std::string base = args->key.substr(0, args->key.find('['));
             if (const auto run = kRunKeys.find(base); stages.empty() && run != kRunKeys.end()) {
               std::cout << args->key << ": " << run->second << "\n";
@@ -101,6 +179,9 @@ Command RegisterStagesCommand(CLI::App& parent) {
               std::cout << args->key << ": read by no stage\n";
             } else {
               std::cout << args->key << " -> " << stages << "\n";
+              if (readers != stages)
+                std::cout << "  (read by " << readers << "; the others rerun because a stage whose tables they "
+                          << "read does)\n";
             }
             return 0;
           }};

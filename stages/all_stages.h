@@ -14,6 +14,12 @@ namespace simchair {
 // ring, rubber, fit-liner, combine, simulate, fatigue.
 const std::vector<const StageDescriptor*>& AllStages();
 
+// The stages whose tables `stage` reads: its declared upstream, and the
+// producers of the tables it hashes by content instead (simulate reads
+// fit-liner's and combine's, fatigue every passage's of simulate). A change
+// that reruns one of them reruns `stage`.
+std::vector<const StageDescriptor*> StagesReadFrom(const StageDescriptor& stage);
+
 // The dotted keys whose value is a path to a file a stage reads
 // ("liner.pulltest", "liner.pulltest_geometry").
 std::vector<std::string> InputFileKeys();
