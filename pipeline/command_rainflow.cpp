@@ -1,8 +1,9 @@
 // `simchair rainflow FILE --column NAME [--out F]`: rainflow cycles (ASTM
 // E1049-85 5.4.4, residue as half cycles) of one column of any simchair table
-// (timeseries.csv, a sweep's or a user's table in the same format). Writes a
-// table range_<NAME>, mean_<NAME>, count_cycles (the column's unit carried in
-// its name), equal cycles merged, ranges descending; to stdout without --out.
+// (timeseries.csv, .csv.gz or .mat, a sweep's or a user's table in the same
+// format). Writes a table range_<NAME>, mean_<NAME>, count_cycles (the
+// column's unit carried in its name), equal cycles merged, ranges descending;
+// to stdout without --out.
 #include <cstdlib>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "core/error.h"
 #include "core/spring_table.h"
 #include "pipeline/command.h"
+#include "stages/timeseries_file.h"
 #include "simchair/version.h"
 
 namespace simchair {
@@ -21,7 +23,9 @@ Command RegisterRainflowCommand(CLI::App& parent) {
     std::string file, column, out;
   };
   auto args = std::make_shared<Args>();
-  app->add_option("FILE", args->file, "a simchair table (CSV, '# key: value' metadata, unit-carrying header)")
+  app->add_option("FILE", args->file,
+                  "a simchair table (CSV, '# key: value' metadata, unit-carrying header), or a time series "
+                  "as --timeseries-format csv.gz or mat writes it")
       ->required();
   app->add_option("--column", args->column, "the column to count, e.g. sigma_AA_xp_MPa (its unit is kept)")
       ->required();
@@ -31,7 +35,7 @@ Command RegisterRainflowCommand(CLI::App& parent) {
             read.layout = TableLayout::kFree;
             read.minimum_rows = 1;
             read.required_columns = {args->column};
-            const SpringTable table = ReadSpringTable(args->file, read);
+            const SpringTable table = ReadTableFile(args->file, read);  // CSV, CSV.gz or MAT
             const Eigen::VectorXd column = table.Column(args->column);
             const std::vector<RainflowCycle> cycles = MergeEqualCycles(RainflowCount(
                 std::span<const double>(column.data(), static_cast<std::size_t>(column.size())),

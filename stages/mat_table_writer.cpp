@@ -53,7 +53,58 @@ void WriteCharStruct(mat_t* mat, const fs::path& file, const std::string& name,
   if (status != 0) throw InputError(file.string() + ": cannot write the MAT struct " + name);
 }
 
+// `simchair run` writes its passages on threads: matio makes no promise of
+// thread safety (Debian's HDF5 under it is built thread-safe), so one file
+// at a time; a file takes milliseconds.
+std::mutex& MatioMutex() {
+  static std::mutex matio;
+  return matio;
+}
+
+struct MatVarFree {
+  void operator()(matvar_t* v) const { Mat_VarFree(v); }
+};
+using MatVar = std::unique_ptr<matvar_t, MatVarFree>;
+
+// The text of a char field of a struct variable ("" when absent).
+std::string CharField(matvar_t* s, const std::string& field) {
+  matvar_t* f = s == nullptr ? nullptr : Mat_VarGetStructFieldByName(s, field.c_str(), 0);
+  if (f == nullptr || f->class_type != MAT_C_CHAR || f->data == nullptr) return "";
+  return std::string(static_cast<const char*>(f->data), f->nbytes);
+}
+
 }  // namespace
+
+SpringTable ReadMatTable(const fs::path& file) {
+  const std::lock_guard<std::mutex> lock(MatioMutex());
+  const std::unique_ptr<mat_t, MatFileCloser> mat(Mat_Open(file.c_str(), MAT_ACC_RDONLY));
+  if (!mat) throw InputError(file.string() + ": not a MAT file matio can read (expected `--timeseries-format mat`)");
+  std::vector<std::string> names;
+  while (const MatVar info{Mat_VarReadNextInfo(mat.get())})
+    if (info->class_type == MAT_C_DOUBLE && info->rank == 2 && info->dims[1] == 1 && info->name != nullptr)
+      names.emplace_back(info->name);
+  const MatVar metadata{Mat_VarRead(mat.get(), "metadata")};
+  SpringTable table;
+  table.metadata.input_hash = CharField(metadata.get(), "input_hash");
+  std::vector<std::vector<double>> columns;
+  for (const std::string& name : names) {
+    const MatVar v{Mat_VarRead(mat.get(), name.c_str())};
+    if (!v || v->data == nullptr) throw InputError(file.string() + ": cannot read the MAT variable " + name);
+    const double* data = static_cast<const double*>(v->data);
+    columns.emplace_back(data, data + v->dims[0]);
+    if (columns.back().size() != columns.front().size())
+      throw InputError(file.string() + ": the MAT variable " + name + " has " + std::to_string(v->dims[0]) +
+                       " rows, " + names.front() + " " + std::to_string(columns.front().size()));
+    const std::string original = CharField(metadata.get(), MatVariableName("column_" + name));
+    table.columns.push_back(original.empty() ? name : original);
+  }
+  if (columns.empty()) throw InputError(file.string() + ": no double column vector in the MAT file");
+  table.values.resize(static_cast<Eigen::Index>(columns.front().size()), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    for (std::size_t r = 0; r < columns[c].size(); ++r)
+      table.values(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = columns[c][r];
+  return table;
+}
 
 std::string MatVariableName(const std::string& column_name) {
   std::string name;
@@ -75,11 +126,7 @@ void WriteMatTable(const fs::path& file, const SpringTable& table) {
       {"producer", table.metadata.producer}, {"version", table.metadata.version},
       {"input_hash", table.metadata.input_hash}, {"rows", std::to_string(table.values.rows())}};
   for (const auto& [key, value] : table.metadata.entries) metadata.emplace_back(MatVariableName(key), value);
-  // `simchair run` writes its passages on threads: matio makes no promise of
-  // thread safety (Debian's HDF5 under it is built thread-safe), so one file
-  // at a time; a file takes milliseconds.
-  static std::mutex matio;
-  const std::lock_guard<std::mutex> lock(matio);
+  const std::lock_guard<std::mutex> lock(MatioMutex());
   try {
     const std::unique_ptr<mat_t, MatFileCloser> mat(
         Mat_CreateVer(temporary.c_str(), "MATLAB 7.3 MAT-file, written by simchair", MAT_FT_MAT73));

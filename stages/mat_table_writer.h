@@ -24,6 +24,12 @@ namespace simchair {
 // complete. InputError naming the file when it cannot be written.
 void WriteMatTable(const std::filesystem::path& file, const SpringTable& table);
 
+// The table a MAT file of WriteMatTable holds: every double column vector,
+// named as the column was (metadata.column_<variable>), with the metadata's
+// input_hash; structs and other variables are skipped. InputError naming the
+// file when matio cannot read it or the columns differ in length.
+SpringTable ReadMatTable(const std::filesystem::path& file);
+
 // The MATLAB variable name of a column (identity for simchair's own names).
 std::string MatVariableName(const std::string& column_name);
 

@@ -3,6 +3,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/gzip.h"
+#include "core/user_files.h"
 #include "stages/mat_table_writer.h"
 
 namespace simchair {
@@ -36,6 +37,19 @@ std::filesystem::path WriteTimeseriesFile(const std::filesystem::path& dir, cons
     case TimeseriesFormat::kMat: WriteMatTable(file, table); break;
   }
   return file;
+}
+
+SpringTable ReadTableFile(const std::filesystem::path& file, const TableReadOptions& options) {
+  const std::string what = "a simchair table (CSV, CSV.gz or MAT)";
+  const std::string content = ReadUserFile(file, what, kMaxTableFileBytes);
+  if (IsGzip(content))
+    return ParseSpringTable(GzipDecompress(content, file.string(), kMaxTableFileBytes), file.string(), options);
+  if (content.rfind("MATLAB", 0) == 0) {
+    // Through the CSV form, so that every check of the CSV reader applies.
+    const SpringTable table = ReadMatTable(file);
+    return ParseSpringTable(FormatSpringTable(table), file.string(), options);
+  }
+  return ParseSpringTable(content, file.string(), options);
 }
 
 }  // namespace simchair

@@ -26,4 +26,10 @@ std::string TimeseriesFileName(TimeseriesFormat format);    // "timeseries.csv",
 std::filesystem::path WriteTimeseriesFile(const std::filesystem::path& dir, const SpringTable& table,
                                           TimeseriesFormat format, int significant_digits);
 
+// Reads a table in any of the three formats, told apart by content (gzip's
+// magic bytes, MAT's "MATLAB" header), else CSV: the checks of
+// core/spring_table.h (columns, layout, rows) hold for each. InputError
+// naming the file.
+SpringTable ReadTableFile(const std::filesystem::path& file, const TableReadOptions& options);
+
 }  // namespace simchair

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "core/spring_table.h"
+#include "stages/timeseries_file.h"
 #include "tests/pipeline/command_runner.h"
 
 namespace simchair::rainflow_command_test {
@@ -54,6 +55,30 @@ TEST_F(RainflowCommand, AstmExampleWithTheUnitInTheHeader) {
   const auto printed = RunSimchair("rainflow " + (dir_ / "history.csv").string() + " --column sigma_MPa");
   EXPECT_EQ(printed.exit_code, 0);
   EXPECT_THAT(printed.output, HasSubstr("range_sigma_MPa,mean_sigma_MPa,count_cycles\n9,0.5,0.5\n"));
+}
+
+// Issue 25 item 4: on timeseries.csv.gz the "column" name was raw gzip
+// bytes; on timeseries.mat, "1 cells, expected 2". simchair's own formats
+// now give the cycles the CSV gives; a cut-short gzip file is a plain error.
+TEST_F(RainflowCommand, ReadsItsOwnTimeseriesFormats) {
+  TableReadOptions read;
+  read.layout = TableLayout::kFree;
+  const SpringTable history = ReadSpringTable(dir_ / "history.csv", read);
+  const auto expected = RunSimchair("rainflow " + (dir_ / "history.csv").string() + " --column sigma_MPa");
+  ASSERT_EQ(expected.exit_code, 0) << expected.output;
+  for (const TimeseriesFormat format : {TimeseriesFormat::kCsvGz, TimeseriesFormat::kMat}) {
+    const fs::path dir = dir_ / TimeseriesFormatName(format);
+    const fs::path file = WriteTimeseriesFile(dir, history, format, 6);
+    const auto r = RunSimchair("rainflow " + file.string() + " --column sigma_MPa");
+    EXPECT_EQ(r.exit_code, 0) << file << "\n" << r.output;
+    const auto cycles = [](const std::string& out) { return out.substr(out.find("range_sigma_MPa")); };
+    EXPECT_EQ(cycles(r.output), cycles(expected.output)) << file;
+  }
+  const std::string gz = testing::ReadTextFile(dir_ / "csv.gz" / "timeseries.csv.gz");
+  std::ofstream(dir_ / "cut.csv.gz") << gz.substr(0, gz.size() / 2);
+  const auto cut = RunSimchair("rainflow " + (dir_ / "cut.csv.gz").string() + " --column sigma_MPa");
+  EXPECT_EQ(cut.exit_code, 2) << cut.output;
+  EXPECT_THAT(cut.output, HasSubstr((dir_ / "cut.csv.gz").string() + ": not a complete gzip stream"));
 }
 
 TEST_F(RainflowCommand, MissingOrNonNumericColumnIsAClearError) {
