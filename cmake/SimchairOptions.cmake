@@ -23,6 +23,14 @@ option(SIMCHAIR_LAYER_PCH "Precompile the common headers of the layer libraries"
 
 add_library(simchair_warnings INTERFACE)
 target_compile_options(simchair_warnings INTERFACE -Wall -Wextra)
+# CI's Release build (.ci/run) turns every warning of our code into an error,
+# so that a new warning fails CI instead of piling up (issue 25: four went
+# unnoticed). Off by default: a newer compiler's new warning must not stop a
+# user's build.
+option(SIMCHAIR_WERROR "Treat warnings in simchair's own code as errors (CI)" OFF)
+if(SIMCHAIR_WERROR)
+  target_compile_options(simchair_warnings INTERFACE -Werror)
+endif()
 
 if(SIMCHAIR_FUZZ)
   # Coverage instrumentation for the libraries the fuzzers drive.

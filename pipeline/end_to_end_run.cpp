@@ -160,7 +160,7 @@ std::vector<Job> SimulateJobs(const Installation& installation, const RunOptions
 
 // Whether the run simulated every load case and speed of the fatigue
 // spectrum; a warning naming the first one it left out if not.
-bool SpectrumSimulated(const Installation& installation, const std::vector<Job>& jobs,
+bool SpectrumSimulated(const Installation& installation, const std::vector<Job>& jobs, const std::vector<int>& ids,
                        const std::vector<double>& speeds, const Log& log) {
   for (const FatigueSpectrumEntry& e : installation.fatigue.spectrum) {
     const bool simulated = std::any_of(jobs.begin(), jobs.end(), [&](const Job& job) {
@@ -170,9 +170,17 @@ bool SpectrumSimulated(const Installation& installation, const std::vector<Job>&
     if (!simulated) {
       std::ostringstream message;
       message << installation.fatigue.where << ": stage skipped: the spectrum's load case " << e.load_case_id
-              << " at " << e.speed_m_per_s << " m/s was not simulated in this run (speeds";
-      for (const double v : speeds) message << ' ' << v;
-      message << " m/s)";
+              << " at " << e.speed_m_per_s << " m/s was not simulated in this run (";
+      // Say what left it out: the load case (--load-cases), else the speed.
+      if (std::find(ids.begin(), ids.end(), e.load_case_id) == ids.end()) {
+        message << "load cases";
+        for (const int id : ids) message << ' ' << id;
+      } else {
+        message << "speeds";
+        for (const double v : speeds) message << ' ' << v;
+        message << " m/s";
+      }
+      message << ")";
       log.Warning(message.str());
       return false;
     }
@@ -182,6 +190,15 @@ bool SpectrumSimulated(const Installation& installation, const std::vector<Job>&
 
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
                      const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format);
+
+// A table of the run directory that a stage refuses is most likely one edited
+// by hand: its stage is reused (its stamp is current) and every rerun would
+// fail on it again. The way out, for an error that names a file there.
+std::string EditedTableHint(const std::string& message, const fs::path& out) {
+  if (message.find(out.string() + "/") == std::string::npos) return "";
+  return "\n(a table under " + out.string() + " edited by hand is reused as it is: `simchair run --force` "
+         "recomputes every stage, or delete that stage's folder)";
+}
 }  // namespace
 
 RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& options, const Log& log) {
@@ -217,11 +234,18 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
                                   "this file exists, those there are STALE (of an earlier run, if any) and "
                                   "`simchair compare` refuses the directory\n");
   MarkReportStale(out / "report" / "index.html");
+  SetMarkerForInterruptions(marker);
   try {
     RunOutcome outcome = RunStages(installation, options, log, ids, speeds, timeseries_format);
+    SetMarkerForInterruptions({});
     fs::remove(marker);
     return outcome;
+  } catch (const InputError& e) {
+    SetMarkerForInterruptions({});
+    std::ofstream(marker, std::ios::app) << "failed: " << e.what() << "\n";
+    throw InputError(std::string(e.what()) + EditedTableHint(e.what(), out));
   } catch (const std::exception& e) {
+    SetMarkerForInterruptions({});
     std::ofstream(marker, std::ios::app) << "failed: " << e.what() << "\n";
     throw;
   }
@@ -306,7 +330,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   std::vector<PassageCyclesFile> cycle_files;
   for (const Job& job : jobs)
     cycle_files.push_back({job.options.load_case_id, job.options.speed_m_per_s, job.dir / SectionCyclesContract().file});
-  const bool fatigue_ran = installation.fatigue.present && SpectrumSimulated(installation, jobs, speeds, log);
+  const bool fatigue_ran = installation.fatigue.present && SpectrumSimulated(installation, jobs, ids, speeds, log);
   if (fatigue_ran) {
     outcome.stages.push_back(RunStage("fatigue", out / "fatigue", FatigueStageInputHash(installation, cycle_files),
                                       context, [&](const fs::path& dir) {

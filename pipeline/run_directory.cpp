@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <vector>
@@ -47,6 +48,31 @@ RunDirectoryLock::RunDirectoryLock(const fs::path& dir, const Log& log) {
 }
 
 RunDirectoryLock::~RunDirectoryLock() { ::close(fd_); }
+
+namespace {
+char marker_for_interruptions[4096] = "";
+}  // namespace
+
+void SetMarkerForInterruptions(const fs::path& marker) {
+  const std::string path = marker.string();
+  if (path.size() >= sizeof(marker_for_interruptions)) return;  // a note is only lost
+  std::memcpy(marker_for_interruptions, path.c_str(), path.size() + 1);
+}
+
+void AppendInterruptionToMarker(int signal_number) {
+  if (marker_for_interruptions[0] == '\0') return;
+  const int fd = ::open(marker_for_interruptions, O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) return;
+  char number[3] = {static_cast<char>('0' + signal_number / 10 % 10), static_cast<char>('0' + signal_number % 10), 0};
+  const char* digits = signal_number < 10 ? number + 1 : number;
+  const char* parts[] = {"interrupted by signal ", digits,
+                         " (Ctrl-C, kill or hangup); the stage that was running wrote nothing\n"};
+  for (const char* part : parts) {
+    const ssize_t written = ::write(fd, part, std::strlen(part));
+    (void)written;
+  }
+  ::close(fd);
+}
 
 void RemoveLeftovers(const fs::path& out, const Log& log) {
   for (const fs::path& dir : {out, out / "simulate"}) {

@@ -33,6 +33,14 @@ class RunDirectoryLock {
   int fd_ = -1;
 };
 
+// The marker a signal should note "interrupted" in (empty: none): a run sets
+// it while it is under way. AppendInterruptionToMarker is for the
+// executable's signal handler: async-signal-safe (open, write, close on a
+// path kept in a fixed buffer: the one piece of process state here, as a
+// handler cannot be handed arguments).
+void SetMarkerForInterruptions(const std::filesystem::path& marker);
+void AppendInterruptionToMarker(int signal_number);
+
 // Removes the temporary stage directories ("rubber.tmp.PID.N") of a run that
 // was killed or interrupted: nothing else writes there while we hold the lock.
 void RemoveLeftovers(const std::filesystem::path& out, const Log& log);

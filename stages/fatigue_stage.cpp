@@ -137,7 +137,14 @@ struct SpectrumAssessment {
 };
 
 SpectrumAssessment AssessSpectrum(const FatigueParameters& f, const std::vector<PassageCyclesFile>& sources) {
-  SpectrumAssessment a{.curve = CurveOf(f), .factors = PartialFactors{f.load_factor, f.partial_factor}};
+  // Every member without a default of its own named (-Wmissing-field-initializers).
+  SpectrumAssessment a{.curve = CurveOf(f),
+                       .factors = PartialFactors{f.load_factor, f.partial_factor},
+                       .passages = {},
+                       .entry_passage = {},
+                       .points = {},
+                       .passages_per_year = 0.0,
+                       .damage_per_year = {}};
   for (const PassageCyclesFile& source : sources) {
     a.passages.push_back(ReadCycles(source));
     PassageCycles& p = a.passages.back();

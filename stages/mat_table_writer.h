@@ -7,7 +7,8 @@
 // char field per variable ("rad", "N*m"; core/column_unit.h); a struct
 // `metadata` with the table's producer, version, input_hash and further
 // "# key: value" entries as char fields. Values are the full doubles (the
-// CSV rounds a time series to 9 significant digits). A column name that is
+// CSV rounds a time series to 6 significant digits, metadata
+// significant_digits; the MAT file's metadata has no such entry). A column name that is
 // not a MATLAB identifier is made one ('-' -> '_', a leading digit gets "v_")
 // and the original is kept in metadata.column_<variable>.
 //

@@ -1,5 +1,7 @@
 #include "stages/timeseries_file.h"
 
+#include <vector>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/gzip.h"
@@ -34,7 +36,14 @@ std::filesystem::path WriteTimeseriesFile(const std::filesystem::path& dir, cons
     case TimeseriesFormat::kCsvGz:
       WriteFileAtomically(file, GzipCompress(FormatSpringTable(table, significant_digits)));
       break;
-    case TimeseriesFormat::kMat: WriteMatTable(file, table); break;
+    case TimeseriesFormat::kMat: {
+      // The MAT file holds the full doubles: no significant_digits entry
+      // (it said 6 of the CSV's rounding although nothing was rounded).
+      SpringTable full = table;
+      std::erase_if(full.metadata.entries, [](const auto& entry) { return entry.first == "significant_digits"; });
+      WriteMatTable(file, full);
+      break;
+    }
   }
   return file;
 }

@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/process_tuning.h"
 #include "pipeline/command.h"
+#include "pipeline/run_directory.h"
 #include "simchair/version.h"
 
 namespace {
@@ -31,6 +32,7 @@ char interrupted_message[256] = "simchair: interrupted\n";
 void OnInterrupt(int signal_number) {
   const ssize_t written = ::write(STDERR_FILENO, interrupted_message, std::strlen(interrupted_message));
   (void)written;
+  simchair::AppendInterruptionToMarker(signal_number);  // a run's run-incomplete.txt says so
   ::_exit(128 + signal_number);
 }
 

@@ -236,6 +236,11 @@ TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("fatigue: stage skipped: the spectrum's load case 1 at 2.6 m/s was not "
                                        "simulated in this run (speeds 2.2 m/s)"));
+  // Issue 25 item 10: with --load-cases 6 the warning spoke of speeds.
+  const auto lc6 = RunSimchair("run " + file_.string() + " --out " + (dir / "out").string() + " --load-cases 6");
+  ASSERT_EQ(lc6.exit_code, 0) << lc6.output;
+  EXPECT_THAT(lc6.output, HasSubstr("fatigue: stage skipped: the spectrum's load case 1 at 2.6 m/s was not "
+                                    "simulated in this run (load cases 6)"));
   EXPECT_FALSE(fs::exists(dir / "out" / "fatigue"));
   EXPECT_THAT(ReadTextFile(dir / "out" / "summary.csv"), Not(HasSubstr("damage_per_passage")));
   EXPECT_THAT(ReadTextFile(dir / "out" / "report" / "index.html"), Not(HasSubstr("<table id=\"damage\">")));
@@ -270,6 +275,31 @@ TEST_F(EndToEnd, TwoCloseSpeedsOnTwoThreadsGetTwoFolders) {
   const auto again = RunSimchair(command);
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_THAT(again.output, HasSubstr("nothing changed: every stage reused"));
+}
+
+// Issue 25 item 10: a stage table edited by hand made every rerun fail (its
+// stage is reused) without a word of --force; now the error says it, and
+// --force recomputes the table.
+TEST_F(EndToEnd, AHandEditedTableNamesTheWayOut) {
+  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  const fs::path out = root_ / "edited" / "out";
+  fs::create_directories(out.parent_path());
+  fs::copy(root_ / "out", out, fs::copy_options::recursive);
+  const fs::path liner = out / "fit-liner" / "liner_moment.csv";
+  std::string text = ReadTextFile(liner);
+  const std::size_t header = text.find("phi_rad,M_Nm");
+  ASSERT_NE(header, std::string::npos);
+  const std::size_t row = text.find('\n', header) + 1, comma = text.find(',', row);
+  text.replace(comma + 1, text.find(',', comma + 1) - comma - 1, "-1e6");  // phi < 0 pushing the chair over
+  std::ofstream(liner) << text;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const auto failed = RunSimchair("run " + file_.string() + " --out " + out.string());
+    EXPECT_EQ(failed.exit_code, 2) << failed.output;
+    EXPECT_THAT(failed.output, HasSubstr("edited by hand is reused as it is: `simchair run --force` recomputes"));
+  }
+  const auto forced = RunSimchair("run " + file_.string() + " --out " + out.string() + " --force");
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_EQ(ReadTextFile(liner), ReadTextFile(root_ / "out" / "fit-liner" / "liner_moment.csv"));
 }
 
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {

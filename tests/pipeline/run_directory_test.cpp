@@ -392,6 +392,8 @@ TEST_F(RunDirectory, AnInterruptedRunSaysSoAndTheNextRunCleansUp) {
                                  log.string(), "')"));
   EXPECT_THAT(r.output, AllOf(HasSubstr("exit 130"), HasSubstr("simchair run: interrupted")));
   EXPECT_TRUE(fs::exists(out / kRunIncompleteFile));
+  // Issue 25 item 10: the marker did not say "interrupted".
+  EXPECT_THAT(testing::ReadTextFile(out / kRunIncompleteFile), HasSubstr("interrupted by signal 2 (Ctrl-C"));
   EXPECT_FALSE(fs::exists(out / "summary.csv"));
   // Whatever it left is removed by the next run (here one that fails fast).
   fs::create_directories(out / "rubber.tmp.999998");

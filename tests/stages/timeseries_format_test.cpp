@@ -136,6 +136,9 @@ TEST_F(TimeseriesFormatTest, MatReadByH5pyEqualsTheCsv) {
   EXPECT_EQ(mat.metadata.at("metadata.input_hash"), csv.metadata.at("input_hash"));
   EXPECT_EQ(mat.metadata.at("metadata.load_case"), "6");
   EXPECT_EQ(mat.metadata.at("metadata.rows"), csv.metadata.at("rows"));
+  // Issue 25 item 10: the MAT metadata said significant_digits 6 of full doubles.
+  EXPECT_EQ(csv.metadata.count("significant_digits"), 1u);
+  EXPECT_EQ(mat.metadata.count("metadata.significant_digits"), 0u);
   // Every csv column is one MAT variable, with the unit of its name.
   std::vector<std::string> a = mat.names, b = csv.names;
   std::sort(a.begin(), a.end());
