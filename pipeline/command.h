@@ -5,7 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <exception>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/log.h"
@@ -32,6 +34,25 @@ void RegisterSweepCommands(CLI::App& parent, std::vector<Command>& commands);
 // Shared help text for the installation-file positional argument.
 inline constexpr const char* kInstallationFileHelp =
     "installation file (TOML, SI units; schema: docs/installation-schema.md)";
+
+// --jobs: 0 (all cores) or 1 .. 1024 threads, with a message of ours (CLI11's
+// NonNegativeNumber named a 309-digit upper bound; `sweep --jobs -3` was
+// accepted).
+inline CLI::Validator ThreadCount() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::size_t used = 0;
+        long value = -1;
+        try {
+          value = std::stol(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == text.size() && value >= 0 && value <= 1024) return "";
+        return "got '" + text + "', expected 0 (all cores) or a thread count 1 .. 1024";
+      },
+      "THREADS 0..1024");
+}
 
 inline constexpr const char* kAllowTensionExtrapolationHelp =
     "fit the liner although rope.tension lies more than 25 % outside the pull test's tensions (the table and the "

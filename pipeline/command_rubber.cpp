@@ -24,7 +24,7 @@ Command RegisterRubberCommand(CLI::App& parent) {
                   "guide_ring_cushion.csv (offset_m, depth_m, F_h_N, F_v_N, F_res_N, alpha_deg), .vtu/.pvd, .svg")
       ->required();
   app->add_option("--jobs", *jobs, "threads for the insert and the cushion offsets (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(ThreadCount());
   return {app, [file, out, jobs](const Log& log) {
             const Installation inst = LoadInstallation(*file);
             RunRubberStage(inst, *out, log, *jobs);

@@ -22,7 +22,7 @@ Command RegisterRunCommand(CLI::App& parent) {
   app->add_option("--out", args->out, "output directory; each stage writes DIR/<stage>/")->required();
   app->add_flag("--force", args->options.force, "rerun every stage even if its inputs are unchanged");
   app->add_option("--jobs", args->options.jobs, "threads for the rubber models and the simulate runs (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(ThreadCount());
   // Checked by RunEndToEnd against the modelled range, with a message of ours
   // (CLI11's PositiveNumber named a 309-digit upper bound).
   app->add_option("--speeds", args->options.speeds_m_per_s,

@@ -26,18 +26,6 @@ StageInputs InputsFor(const StageDescriptor& stage, const Installation& installa
   return inputs;
 }
 
-// Whether a change of `key` reruns the stage in some run of FILE (a stage
-// run per load case: in the runs of some load case).
-bool ReadsKey(const StageDescriptor& stage, const Installation& installation, const std::string& key) {
-  if (!RunsPerLoadCase(stage)) return StageReadsKey(stage, installation, {}, key);
-  for (const LoadCase& lc : installation.load_cases) {
-    StageInputs run;
-    run.load_case_id = lc.id;
-    if (StageReadsKey(stage, installation, run, key)) return true;
-  }
-  return false;
-}
-
 // Whether the stage's own declaration (keys, files) reads `key`, as
 // StageReadsKey without the upstream stages.
 bool DeclarationReads(const StageDescriptor& stage, const Installation& installation, const std::string& key) {
@@ -54,19 +42,6 @@ bool DeclarationReads(const StageDescriptor& stage, const Installation& installa
     for (const std::string& declared : DeclaredKeys(stage, installation, run))
       if (contains(declared)) return true;
   return std::any_of(stage.files.begin(), stage.files.end(), [&](const InputFileKey& f) { return contains(f.key); });
-}
-
-// Every stage a change of `key` reruns, in run order: those that read it and
-// every stage downstream of one (AllStages() is in data-flow order).
-std::vector<const StageDescriptor*> StagesRerunBy(const Installation& installation, const std::string& key) {
-  std::vector<const StageDescriptor*> rerun;
-  for (const StageDescriptor* stage : AllStages()) {
-    bool reruns = ReadsKey(*stage, installation, key);
-    for (const StageDescriptor* up : StagesReadFrom(*stage))
-      reruns = reruns || std::find(rerun.begin(), rerun.end(), up) != rerun.end();
-    if (reruns) rerun.push_back(stage);
-  }
-  return rerun;
 }
 
 std::size_t EditDistance(const std::string& a, const std::string& b) {
@@ -167,7 +142,7 @@ Command RegisterStagesCommand(CLI::App& parent) {
                                "(those passages rerun)"}};
             CheckKnownKey(installation, args->key, kRunKeys);
             std::string stages, readers;
-            for (const StageDescriptor* stage : StagesRerunBy(installation, args->key)) {
+            for (const StageDescriptor* stage : StagesRerunByKey(installation, args->key)) {
               stages += (stages.empty() ? "" : " ") + stage->name;
               if (DeclarationReads(*stage, installation, args->key))
                 readers += (readers.empty() ? "" : " ") + stage->name;

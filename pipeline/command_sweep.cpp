@@ -5,9 +5,11 @@
 #include <iostream>
 
 #include "core/error.h"
+#include "core/installation.h"
 #include "pipeline/command.h"
 #include "pipeline/design_sweep.h"
 #include "pipeline/slurm_sweep_scripts.h"
+#include "pipeline/sweep_size.h"
 
 namespace simchair {
 
@@ -18,7 +20,7 @@ void RegisterSweepCommands(CLI::App& parent, std::vector<Command>& commands) {
   struct SweepArgs {
     std::string file, grid, out, shard;
     int jobs = 0;
-    bool slurm = false, submit = false;
+    bool slurm = false, submit = false, allow_large_grid = false;
     SlurmSweepOptions slurm_options;
   };
   auto args = std::make_shared<SweepArgs>();
@@ -27,7 +29,10 @@ void RegisterSweepCommands(CLI::App& parent, std::vector<Command>& commands) {
       ->required();
   sweep->add_option("--out", args->out, "sweep directory (shard tables, points/, shared cache/)")->required();
   sweep->add_option("--shard", args->shard, "run shard K of N (points i with i mod N = K - 1), e.g. 3/8");
-  sweep->add_option("--jobs", args->jobs, "threads for the simulate runs of a point (default: all cores)");
+  sweep->add_option("--jobs", args->jobs, "threads for the simulate runs of a point (default: all cores)")
+      ->check(ThreadCount());
+  sweep->add_flag("--allow-large-grid", args->allow_large_grid,
+                  "run (or write the Slurm scripts for) a grid of more than 10000 points");
   CLI::Option* slurm = sweep->add_flag(
       "--slurm", args->slurm,
       "write DIR/slurm/sweep-array.sh (a job array, one shard per task) and DIR/slurm/sweep-merge.sh instead of "
@@ -48,9 +53,13 @@ void RegisterSweepCommands(CLI::App& parent, std::vector<Command>& commands) {
       ->needs(slurm);
   commands.push_back({sweep, [args](const Log& log) {
                         const SweepGrid grid = LoadSweepGrid(args->grid);
+                        const ShardSpec shard = ParseShard(args->shard.empty() ? "1/1" : args->shard);
+                        // Its size first: a whole grid (or its Slurm scripts) past the limit is
+                        // refused; a --shard is what the scripts run, already agreed to.
+                        if (args->shard.empty() || args->slurm) CheckSweepSize(grid, args->allow_large_grid);
+                        log.Info(SizeOfSweep(LoadInstallation(args->file), grid, shard).Describe());
                         if (!args->slurm) {
-                          RunSweep(args->file, grid, ParseShard(args->shard.empty() ? "1/1" : args->shard), args->out,
-                                   args->jobs, log);
+                          RunSweep(args->file, grid, shard, args->out, args->jobs, log);
                           return 0;
                         }
                         if (!args->shard.empty())

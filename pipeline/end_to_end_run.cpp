@@ -56,6 +56,24 @@ struct StageContext {
   const Log& log;
 };
 
+// `to` with the files of `from`, as hard links (a sweep's 20 points held 20
+// copies of the 5.8 MB rubber stage), copied only across file systems. A
+// stage's files are never written in place -- a rerun writes a new
+// temporary directory and renames it over the old -- so sharing them is safe.
+void LinkOrCopyTree(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const fs::directory_entry& entry : fs::recursive_directory_iterator(from)) {
+    const fs::path target = to / fs::relative(entry.path(), from);
+    if (entry.is_directory()) {
+      fs::create_directories(target);
+      continue;
+    }
+    std::error_code ec;
+    fs::create_hard_link(entry.path(), target, ec);
+    if (ec) fs::copy_file(entry.path(), target, fs::copy_options::overwrite_existing);
+  }
+}
+
 StageOutcome RunStage(const std::string& stage, const fs::path& dir, const std::string& input_hash,
                       const StageContext& context, const std::function<void(const fs::path&)>& body) {
   const Log& log = context.log;
@@ -67,7 +85,7 @@ StageOutcome RunStage(const std::string& stage, const fs::path& dir, const std::
   if (!context.force && !cached.empty() && StageIsCurrent(cached, input_hash)) {
     fs::remove_all(dir);
     fs::create_directories(dir.parent_path());
-    fs::copy(cached, dir, fs::copy_options::recursive);
+    LinkOrCopyTree(cached, dir);
     log.Verbose("stage " + stage + ": reused from the shared cache " + cached.string());
     return {stage, true, 0.0};
   }
@@ -95,7 +113,11 @@ StageOutcome RunStage(const std::string& stage, const fs::path& dir, const std::
     std::error_code ec;  // a cache that cannot be written only costs time later
     fs::remove_all(cached, ec);
     fs::create_directories(cached.parent_path(), ec);
-    fs::copy(dir, cached, fs::copy_options::recursive, ec);
+    try {
+      LinkOrCopyTree(dir, cached);
+    } catch (const fs::filesystem_error&) {
+      fs::remove_all(cached, ec);
+    }
   }
   char line[160];
   std::snprintf(line, sizeof(line), "stage %s: ran in %.2f s", stage.c_str(), stamp.elapsed_s);

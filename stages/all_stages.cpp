@@ -34,6 +34,28 @@ std::vector<const StageDescriptor*> StagesReadFrom(const StageDescriptor& stage)
   return stages;
 }
 
+bool StageReadsKeyInSomeRun(const StageDescriptor& stage, const Installation& installation, const std::string& key) {
+  if (!RunsPerLoadCase(stage)) return StageReadsKey(stage, installation, {}, key);
+  for (const LoadCase& lc : installation.load_cases) {
+    StageInputs run;
+    run.load_case_id = lc.id;
+    if (StageReadsKey(stage, installation, run, key)) return true;
+  }
+  return false;
+}
+
+// AllStages() is in data-flow order: a stage's producers come before it.
+std::vector<const StageDescriptor*> StagesRerunByKey(const Installation& installation, const std::string& key) {
+  std::vector<const StageDescriptor*> rerun;
+  for (const StageDescriptor* stage : AllStages()) {
+    bool reruns = StageReadsKeyInSomeRun(*stage, installation, key);
+    for (const StageDescriptor* up : StagesReadFrom(*stage))
+      reruns = reruns || std::find(rerun.begin(), rerun.end(), up) != rerun.end();
+    if (reruns) rerun.push_back(stage);
+  }
+  return rerun;
+}
+
 std::vector<std::string> InputFileKeys() {
   std::vector<std::string> keys;
   for (const StageDescriptor* stage : AllStages())

@@ -20,6 +20,14 @@ const std::vector<const StageDescriptor*>& AllStages();
 // that reruns one of them reruns `stage`.
 std::vector<const StageDescriptor*> StagesReadFrom(const StageDescriptor& stage);
 
+// Whether a change of `key` reruns the stage in some run of the installation
+// (a stage run per load case: in the run of some load case).
+bool StageReadsKeyInSomeRun(const StageDescriptor& stage, const Installation& installation, const std::string& key);
+
+// Every stage a change of `key` reruns, in run order: those that read it and
+// every stage downstream of one (`simchair stages --key`, a sweep's size).
+std::vector<const StageDescriptor*> StagesRerunByKey(const Installation& installation, const std::string& key);
+
 // The dotted keys whose value is a path to a file a stage reads
 // ("liner.pulltest", "liner.pulltest_geometry").
 std::vector<std::string> InputFileKeys();

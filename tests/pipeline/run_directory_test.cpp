@@ -426,6 +426,43 @@ TEST_F(RunDirectory, RubberProgressOnATerminalOnly) {
                                   Not(HasSubstr("\033[K"))));
 }
 
+// Issue 25 item 9: a 10^6-point grid started silently (`--slurm` still
+// checking after 60 s); `sweep --jobs -3` was accepted and `run --jobs -1`
+// printed a 300-digit range. Now a sweep says its size first, refuses more
+// than 10000 points without --allow-large-grid, and --jobs says its range.
+TEST_F(RunDirectory, ASweepSaysItsSizeAndRefusesAnAbsurdGrid) {
+  const fs::path file = Design("design");
+  const fs::path grid = root_ / "grid.toml", out = root_ / "sweep";
+  std::ostringstream feet, speeds;
+  for (int f = 3; f <= 103; ++f) feet << (f > 3 ? ", " : "") << f;
+  for (int v = 0; v < 100; ++v) speeds << (v ? ", " : "") << 1.0 + 0.01 * v;
+  std::ofstream(grid) << "[grid]\n\"guide_ring.steel.feet\" = [" << feet.str() << "]\n\"rope.speeds\" = ["
+                      << speeds.str() << "]\n";
+  for (const char* extra : {"", " --slurm"}) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = RunSimchair(Concat("sweep ", file, " --grid ", grid, " --out ", out, extra));
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_THAT(r.output, AllOf(HasSubstr(grid.string() + ": 10100 points (101 guide_ring.steel.feet x 100 "
+                                                          "rope.speeds), more than the 10000"),
+                                HasSubstr("--allow-large-grid")));
+    EXPECT_FALSE(fs::exists(out / "points"));
+  }
+  std::ofstream(grid) << "[grid]\n\"guide_ring.steel.feet\" = [12, 16]\n";
+  auto r = RunSimchair(Concat("sweep ", file, " --grid ", grid, " --out ", out, " --slurm --shards 2"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("sweep: 2 points, 12 passages each; distinct stage runs over the grid: ring 2 "
+                                  "rubber 1 fit-liner 1 combine 2 simulate 2 fatigue 2; estimate "));
+  r = RunSimchair(Concat("sweep ", file, " --grid ", grid, " --out ", out, " --jobs -3"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("got '-3', expected 0 (all cores) or a thread count 1 .. 1024"));
+  r = RunSimchair(Concat("run ", file, " --out ", root_ / "out", " --jobs -1"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("got '-1', expected 0 (all cores) or a thread count 1 .. 1024"));
+  EXPECT_LT(r.output.size(), 400u) << r.output;
+  EXPECT_FALSE(fs::exists(root_ / "out"));
+}
+
 // An unknown grid key was reported against points/point-0/installation.toml,
 // and that file was left behind.
 TEST_F(RunDirectory, SweepNamesAnUnknownGridKeyAgainstTheGridFile) {

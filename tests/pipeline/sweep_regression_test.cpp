@@ -49,6 +49,13 @@ TEST(Sweep, MergedShardsEqualTheUnshardedSweep) {
   // The grid values reached the points: the speed column equals the run's speed.
   EXPECT_EQ(a.Column("rope.speeds"), a.Column("speed_m_per_s"));
   EXPECT_EQ(a.Column("guide_ring.steel.feet"), (Eigen::VectorXd(4) << 12, 12, 16, 16).finished());
+  // Issue 25 item 9: every point copied the rubber stage (20 points: 187 MB).
+  // The four points and the cache share one file, as hard links.
+  const auto rubber = [&](const std::string& point) {
+    return root / "whole" / "points" / point / "run" / "rubber" / "hold_down_insert.csv";
+  };
+  EXPECT_TRUE(fs::equivalent(rubber("point-0"), rubber("point-3")));
+  EXPECT_EQ(fs::hard_link_count(rubber("point-0")), 5u);
   // A missing shard is named.
   fs::remove(root / "sharded" / "shard-2-of-3.csv");
   const auto incomplete = RunSimchair("sweep-merge " + (root / "sharded").string());
