@@ -12,6 +12,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 #include <toml++/toml.h>
 
@@ -84,6 +85,33 @@ std::string CheckRopeSpeed(double speed_m_per_s, const std::string& what) {
 std::string Installation::CanonicalSection(const std::string& dotted_path) const {
   const auto it = canonical_sections.find(dotted_path);
   return it == canonical_sections.end() ? std::string() : it->second;
+}
+
+std::string Installation::CanonicalSectionExcept(const std::string& dotted_path,
+                                                 const std::vector<std::string>& leaves) const {
+  std::string text = CanonicalSection(dotted_path);
+  for (const std::string& leaf : leaves) {
+    const std::string value = CanonicalSection(dotted_path + "." + leaf);
+    if (value.empty()) continue;
+    // toml++ writes a table's own values one per line, "key = value".
+    const std::string line = leaf + " = " + value;
+    std::size_t at = 0;
+    while ((at = text.find(line, at)) != std::string::npos) {
+      const bool starts = at == 0 || text[at - 1] == '\n';
+      const std::size_t end = at + line.size();
+      if (starts && (end == text.size() || text[end] == '\n')) break;
+      ++at;
+    }
+    if (at == std::string::npos)
+      throw std::logic_error("CanonicalSectionExcept: " + dotted_path + "." + leaf + " is not a value of the table");
+    const std::size_t end = at + line.size();
+    if (end < text.size()) {
+      text.erase(at, end - at + 1);  // the line and its newline
+    } else {
+      text.erase(at > 0 ? at - 1 : at);  // the last line and the newline before it
+    }
+  }
+  return text;
 }
 
 const LoadCase& Installation::FindLoadCase(int id) const {

@@ -42,6 +42,11 @@ struct Installation {
   // do not change it. A path absent from the file gives "".
   std::map<std::string, std::string> canonical_sections;
   std::string CanonicalSection(const std::string& dotted_path) const;
+  // The same for a table without some of its own value keys (a stage that
+  // reads a rubber's elastic constants but not its loss_factor): exactly the
+  // text the table would have without them, so that leaving such a key out of
+  // the file or out of the stage's reading gives the same hash.
+  std::string CanonicalSectionExcept(const std::string& dotted_path, const std::vector<std::string>& leaves) const;
 
   const LoadCase& FindLoadCase(int id) const;  // throws InputError naming the ids there are
 };

@@ -123,6 +123,11 @@ struct RubberMaterial {
   double c10_Pa = 0.0;
   double c01_Pa = 0.0;                      // zero for neo-Hookean
   double bulk_modulus_Pa = 0.0;
+  // Dimensionless loss factor eta of the rubber's hysteresis (key loss_factor,
+  // default 0): not used by the elastic FE of `simchair rubber`; simulate makes
+  // the ring contact dissipative with it (dynamics/ring_contact_damping.h).
+  double loss_factor = 0.0;
+  static constexpr double kMaximumLossFactor = 1.0;
   double ShearModulus_Pa() const { return 2.0 * (c10_Pa + c01_Pa); }
 };
 
@@ -185,6 +190,10 @@ struct GuideRingSteelParameters {
 
 struct GuideRingParameters {
   double contact_height_m = 0.0;            // z below A of the hanger arm's contact point (body 2, chair at rest)
+  // Wheel angle after entry over which the ring eases from clear (its centre
+  // line retracted towards the axis by the cushion's reach, tube + cushion +
+  // arm) to its full radius; 0 = there from the entry instant (as before).
+  double lead_in_angle_rad = 0.0;
   double arm_radius_m = 0.0;
   double friction = 0.0;
   double position_rad = 0.0;                // load position from a foot (default: mid-segment)

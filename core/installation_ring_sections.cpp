@@ -32,6 +32,10 @@ RubberMaterial ReadRubber(TableReader reader, const std::string& name) {
     rubber.c01_Pa = reader.Number("c01", Sign::kNonNegative);
   }
   rubber.bulk_modulus_Pa = reader.Number("bulk_modulus", Sign::kPositive);
+  rubber.loss_factor = reader.NumberOr("loss_factor", 0.0, Sign::kNonNegative);
+  if (rubber.loss_factor > RubberMaterial::kMaximumLossFactor)
+    reader.Fail("loss_factor", "got " + Format(rubber.loss_factor) +
+                                   ", expected a dimensionless loss factor 0 .. 1 (0.05 .. 0.2 for such compounds)");
   if (rubber.bulk_modulus_Pa < kMinimumBulkToShearModulus * rubber.ShearModulus_Pa())
     reader.Fail("bulk_modulus", "got " + Format(rubber.bulk_modulus_Pa) +
                                     " Pa, expected a nearly incompressible rubber: at least 10 x the shear "
@@ -106,6 +110,16 @@ RubberMaterial RubberNamed(TableReader& r, const std::string& key, const Install
   return it->second;
 }
 
+// A ring's lead_in_angle_deg: 0 .. half the wrap angle of wheel angle after the entry.
+double ReadLeadInAngle_rad(TableReader& r, const Installation& inst) {
+  const double lead_in_deg = r.NumberOr("lead_in_angle_deg", 0.0, Sign::kNonNegative);
+  const double wrap_deg = inst.bull_wheel.wrap_angle_rad / kDegree;
+  if (lead_in_deg > 0.5 * wrap_deg)
+    r.Fail("lead_in_angle_deg", "got " + Format(lead_in_deg) + " deg, expected 0 .. half the wrap angle (" +
+                                    Format(0.5 * wrap_deg) + " deg) of wheel angle after the entry");
+  return lead_in_deg * kDegree;
+}
+
 // [hold_down_ring], placed on the wheel; its nominal contact angle derived (core/ring_placement.h).
 void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation* inst) {
   HoldDownRingParameters& h = inst->hold_down_ring;
@@ -117,12 +131,7 @@ void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation*
   const double normal_deg = r.Number("insert_normal_deg");
   CheckAngle(r, "insert_normal_deg", normal_deg, -90.0, 90.0);
   h.insert_normal_rad = normal_deg * kDegree;
-  const double lead_in_deg = r.NumberOr("lead_in_angle_deg", 0.0, Sign::kNonNegative);
-  const double wrap_deg = inst->bull_wheel.wrap_angle_rad / kDegree;
-  if (lead_in_deg > 0.5 * wrap_deg)
-    r.Fail("lead_in_angle_deg", "got " + Format(lead_in_deg) + " deg, expected 0 .. half the wrap angle (" +
-                                    Format(0.5 * wrap_deg) + " deg) of wheel angle after the entry");
-  h.lead_in_angle_rad = lead_in_deg * kDegree;
+  h.lead_in_angle_rad = ReadLeadInAngle_rad(r, *inst);
   h.head_radius_m = r.Number("head_radius", Sign::kPositive);
   h.insert_thickness_m = r.Number("insert_thickness", Sign::kPositive);
   h.insert_width_m = r.Number("insert_width", Sign::kPositive);
@@ -144,6 +153,7 @@ void ReadGuideRing(TableReader r, Installation* inst) {
   g.contact_height_m = r.Number("contact_height", Sign::kNegative);
   RefuseContactAngle(r, "guide_ring.steel.radius and guide_ring.steel.height (m from the wheel axis, m from the "
                         "rope's plane)");
+  g.lead_in_angle_rad = ReadLeadInAngle_rad(r, *inst);
   g.arm_radius_m = r.Number("arm_radius", Sign::kPositive);
   g.friction = r.Number("friction", Sign::kNonNegative);
   g.rubber = RubberNamed(r, "rubber", *inst);

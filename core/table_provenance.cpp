@@ -49,7 +49,8 @@ TableProvenance HoldDownTableProvenance(const Installation& installation) {
   const HoldDownRingParameters& hd = installation.hold_down_ring;
   ContentHash hash;
   hash.Add(installation.CanonicalSection("hold_down_ring.model"));
-  hash.Add(installation.CanonicalSection("rubbers." + hd.rubber.name));
+  // The FE is elastic: the rubber's loss factor acts in simulate, not in the curve.
+  hash.Add(installation.CanonicalSectionExcept("rubbers." + hd.rubber.name, {"loss_factor"}));
   return {{"hold_down_ring.head_radius_m", Exact(hd.head_radius_m)},
           {"hold_down_ring.insert_thickness_m", Exact(hd.insert_thickness_m)},
           {"hold_down_ring.insert_width_m", Exact(hd.insert_width_m)},
@@ -66,8 +67,8 @@ TableProvenance GuideRingTableProvenance(const Installation& installation) {
   // in simulate). steel.radius is both: it sizes the ring for k1.
   const GuideRingParameters& g = installation.guide_ring;
   ContentHash hash;
-  for (const std::string& s : {std::string("guide_ring.cushion"), std::string("rubbers." + g.rubber.name)})
-    hash.Add(s).Add(installation.CanonicalSection(s));
+  hash.Add("guide_ring.cushion").Add(installation.CanonicalSection("guide_ring.cushion"));
+  hash.Add("rubbers." + g.rubber.name).Add(installation.CanonicalSectionExcept("rubbers." + g.rubber.name, {"loss_factor"}));
   const GuideRingSteelParameters& st = g.steel;
   hash.Add(static_cast<double>(st.feet)).Add(st.foot_length_m).Add(st.ring_section).Add(st.foot_section);
   hash.Add(st.youngs_modulus_Pa).Add(st.shear_modulus_Pa).Add(static_cast<double>(st.load_points));

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/ring_placement.h"
+#include "dynamics/ring_contact_damping.h"
 
 namespace simchair {
 
@@ -30,6 +31,10 @@ void AddRingLoads(const CarrierForceModel& model, const AccompanyingFrameState& 
     loads->hold_down_depth_m = c.depth_m;
     if (contact.hold_down) {
       loads->hold_down_force_N = model.hold_down->Value(c.depth_m);
+      if (model.hold_down_damping_s_per_m != 0.0) {
+        const double rate = HoldDownDepthRate_m_per_s(model.hold_down_insert, c, kinematics.H.v_0, frame);
+        loads->hold_down_force_N = HuntCrossleyForce_N(loads->hold_down_force_N, model.hold_down_damping_s_per_m, rate);
+      }
       loads->F_H_0 = loads->hold_down_force_N * c.normal_0;
       loads->hold_down_moment_Nm = kinematics.H.p_0.cross(loads->F_H_0).dot(y0);
     }
@@ -39,7 +44,14 @@ void AddRingLoads(const CarrierForceModel& model, const AccompanyingFrameState& 
     loads->guide_ring_depth_m = c.depth_m;
     loads->guide_ring_offset_m = c.offset_m;
     if (contact.guide_ring) {
-      const CushionForceTable::Force F = model.guide_ring->At(c.offset_m, c.depth_m);
+      CushionForceTable::Force F = model.guide_ring->At(c.offset_m, c.depth_m);
+      if (model.guide_ring_damping_s_per_m != 0.0) {
+        // The factor of F_h scales F_v too: the cushion's force keeps its direction.
+        const double rate = GuideRingDepthRate_m_per_s(model.guide_ring_cushion, c, kinematics.P.v_0, frame);
+        const double factor = HuntCrossleyForce_N(1.0, model.guide_ring_damping_s_per_m, rate);
+        F.F_h_N *= factor;
+        F.F_v_N *= factor;
+      }
       loads->guide_ring_F_h_N = F.F_h_N;
       loads->guide_ring_F_v_N = F.F_v_N;
       loads->F_P_0 = F.F_h_N * c.e_r_0 + F.F_v_N * z0;

@@ -15,7 +15,9 @@
 //   force-depth curve (hold_down_ring_contact.h); the cushion pushes P with
 //   (F_h, F_v) of the effective table over offset and depth
 //   (guide_ring_contact.h, cushion_force_table.h). A ring only pushes: its
-//   force is zero when clear and starts from zero at first touch.
+//   force is zero when clear and starts from zero at first touch. With a
+//   rubber loss factor the force is Hunt-Crossley's F_el(d) max(0, 1 + c d')
+//   (ring_contact_damping.h), the cushion's (F_h, F_v) scaled alike.
 // - H is on the line A-C at `lever` from A; P on the hanger arm taken vertical
 //   below C at contact_height (core HangerHeadPoint_1, HangerArmPoint_1).
 #pragma once
@@ -56,6 +58,10 @@ struct CarrierForceModel {
   HoldDownInsert hold_down_insert;                   // where the insert is (fixed to the wheel)
   std::optional<CushionForceTable> guide_ring;       // (F_h, F_v)(offset, depth) on the arm; none = ring off
   GuideRingCushion guide_ring_cushion;               // where the cushion is (fixed to the wheel)
+  // Hunt-Crossley c of each ring's rubber (ring_contact_damping.h), s/m: the
+  // ring force is F_el(d) max(0, 1 + c d'); 0 = elastic (as before issue 27).
+  double hold_down_damping_s_per_m = 0.0;
+  double guide_ring_damping_s_per_m = 0.0;
 };
 
 // Which rings are in contact on the current piece of integration (frozen over a
@@ -85,7 +91,7 @@ struct AppliedLoads {
   double torsion_moment_Nm = 0.0;     // spring + damper about z1
   double hold_down_moment_Nm = 0.0;   // of F_H about A's y0 axis (the old table's moment)
   double hold_down_depth_m = 0.0;     // signed (negative: clear of the insert)
-  double hold_down_force_N = 0.0;     // along the insert's normal
+  double hold_down_force_N = 0.0;     // along the insert's normal (with the rubber's damping)
   double guide_ring_depth_m = 0.0;    // signed (negative: clear of the cushion)
   double guide_ring_offset_m = 0.0;   // height of P over the tube centre
   double guide_ring_F_h_N = 0.0;

@@ -20,16 +20,21 @@
 
 #include "core/installation_parameters.h"
 #include "dynamics/bull_wheel_path.h"
+#include "dynamics/ring_lead_in.h"
 
 namespace simchair {
 
 struct GuideRingCushion {
-  Eigen::Vector2d tube_rz = Eigen::Vector2d::Zero();  // the tube's centre line (r, z)
+  Eigen::Vector2d tube_rz = Eigen::Vector2d::Zero();  // the tube's centre line (r, z), full position
   double reach_m = 0.0;                               // cushion outer radius + arm radius
+  // Lead-in (ring_lead_in.h): the centre line's radius retracted towards the
+  // axis by the reach at the entry instant, easing out to tube_rz.
+  RingLeadIn lead_in = {};
 };
 
 // tube_outer_radius_m from guide_ring.steel.ring_section (fe TubeOuterRadius_m).
-GuideRingCushion GuideRingCushionFrom(const GuideRingParameters& ring, double tube_outer_radius_m);
+GuideRingCushion GuideRingCushionFrom(const GuideRingParameters& ring, double tube_outer_radius_m,
+                                      const BullWheelParameters& wheel, double speed_m_per_s);
 
 struct GuideRingContact {
   double offset_m = 0.0;
@@ -39,5 +44,11 @@ struct GuideRingContact {
 
 GuideRingContact GuideRingCushionContact(const GuideRingCushion& cushion, const Eigen::Vector3d& p_AP_0,
                                          const AccompanyingFrameState& frame);
+
+// d' = -o o' / sqrt(reach^2 - o^2) - r' - retraction', o' = z'_P, r' = e_r . v_P
+// (v_P the arm point's inertial velocity, K0 axes; the cushion is a torus
+// about the wheel axis). 0 where the arm passes over or under the tube.
+double GuideRingDepthRate_m_per_s(const GuideRingCushion& cushion, const GuideRingContact& contact,
+                                  const Eigen::Vector3d& v_P_0, const AccompanyingFrameState& frame);
 
 }  // namespace simchair

@@ -19,6 +19,15 @@ HoldDownInsert HoldDownInsertFrom(const HoldDownRingParameters& ring, const Bull
   return insert;
 }
 
+RingLeadIn LeadInOf(const HoldDownInsert& insert) {
+  return {insert.lead_in_rad, insert.clearance_m, insert.rope_radius_m, insert.entry_s_m, insert.speed_m_per_s};
+}
+
+double HoldDownDepthRate_m_per_s(const HoldDownInsert& insert, const HoldDownContact& contact,
+                                 const Eigen::Vector3d& v_H_0, const AccompanyingFrameState& frame) {
+  return -contact.normal_0.dot(v_H_0) - RetractionAt(LeadInOf(insert), frame.s_m).rate_m_per_s;
+}
+
 double LeadInRetraction_m(const HoldDownInsert& insert, double wheel_angle_rad) {
   if (!(insert.lead_in_rad > 0.0)) return 0.0;
   const double u = std::clamp(wheel_angle_rad / insert.lead_in_rad, 0.0, 1.0);

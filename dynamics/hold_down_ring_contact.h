@@ -30,6 +30,7 @@
 #include "core/installation_parameters.h"
 #include "core/spring_table.h"
 #include "dynamics/bull_wheel_path.h"
+#include "dynamics/ring_lead_in.h"
 #include "dynamics/spring_characteristic.h"
 
 namespace simchair {
@@ -41,12 +42,14 @@ struct HoldDownInsert {
   double clearance_m = 0.0;                             // retraction at the entry instant with a lead-in
   double rope_radius_m = 0.0;                           // R: wheel angle = (s - s_entry) / R
   double entry_s_m = 0.0;                               // s at the entry (straight_before)
+  double speed_m_per_s = 0.0;                           // s', for the lead-in's rate
 };
 
 HoldDownInsert HoldDownInsertFrom(const HoldDownRingParameters& ring, const BullWheelParameters& wheel);
 
 // The insert's retraction along its normal at wheel angle theta after entry.
 double LeadInRetraction_m(const HoldDownInsert& insert, double wheel_angle_rad);
+RingLeadIn LeadInOf(const HoldDownInsert& insert);
 
 struct HoldDownContact {
   double depth_m = 0.0;                              // signed: negative clear of the insert
@@ -55,6 +58,11 @@ struct HoldDownContact {
 
 HoldDownContact HoldDownInsertContact(const HoldDownInsert& insert, const Eigen::Vector3d& p_AH_0,
                                       const AccompanyingFrameState& frame);
+
+// d' = -n_0 . v_H - retraction' (v_H the head's inertial velocity, K0 axes:
+// the insert is a cone about the wheel axis, so only r' = e_r . v_H and z' count).
+double HoldDownDepthRate_m_per_s(const HoldDownInsert& insert, const HoldDownContact& contact,
+                                 const Eigen::Vector3d& v_H_0, const AccompanyingFrameState& frame);
 
 // The insert's force-depth curve from hold_down_ring.csv (combine: columns
 // depth_m, force_N beside the nominal-state phi_rad, M_Nm), depth increasing.

@@ -222,6 +222,9 @@ void PassageRun::Forward(double t_start, State x) {
 void PassageRun::ForwardSegment(const PathSegment& segment, double t_begin, State* x) {
   const double t_end = segment.t_end_s;
   EventValues g_old = EvaluateEvents(model_, path_, segment, *x, t_begin);
+  if (settings_.refuse_contact_inside_ring_at_entry && segment.phase == PassagePhase::kBullWheel &&
+      t_begin == path_.t_entry_s())
+    CheckNoContactStartsInsideARing(model_, g_old, t_begin);
   ContactState contact = ContactFromEvents(g_old);
   if (contact.hold_down) Open(Ring::kHoldDown, t_begin);
   if (contact.guide_ring) Open(Ring::kGuideRing, t_begin);

@@ -62,7 +62,17 @@ struct IntegratorSettings {
   double initial_step_s = 1e-4;
   long max_steps = 2'000'000;
   SuddenSwitch sudden_switch = SuddenSwitch::kMomentum;
+  // A carrier already inside a ring at the entry (where the rings begin to
+  // act) deeper than kEntryOverlapTolerance_m: InputError instead of a step
+  // force from the overlap (passage_segment_ode.h). Off for hand-built models
+  // (the Lagrange reference starts inside a ring on purpose); every passage
+  // of an installation (SimulatePassage) has it on.
+  bool refuse_contact_inside_ring_at_entry = false;
 };
+
+// The deepest overlap at the entry a passage accepts (the step force of 0.1 mm
+// of the reference's insert curve is ~0.3 kN, of its cushion ~0.1 kN).
+inline constexpr double kEntryOverlapTolerance_m = 1e-4;
 
 struct IntegratorStatistics {
   long accepted_steps = 0;

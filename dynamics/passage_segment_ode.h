@@ -71,6 +71,13 @@ EventValues EvaluateEvents(const CarrierModel& model, const BullWheelPath& path,
 
 inline ContactState ContactFromEvents(const EventValues& g) { return {g.hold_down > 0.0, g.guide_ring > 0.0}; }
 
+// At the entry (the first instant on the wheel, where the rings begin to
+// act): InputError when the carrier is already inside a ring (g >
+// kEntryOverlapTolerance_m), naming
+// the ring, the overlap in mm and whether a lead-in would clear it; a contact
+// must begin at depth zero, not with a step force of the overlap.
+void CheckNoContactStartsInsideARing(const CarrierModel& model, const EventValues& g, double t);
+
 // The motion must stay inside the tables it uses (unless their policy extends them).
 void CheckTablesCover(const CarrierModel& model, const BullWheelPath& path, const PathSegment& segment,
                       const ContactState& contact, const State& x, double t);

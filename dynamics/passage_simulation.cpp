@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/mass_properties.h"
+#include "dynamics/ring_contact_damping.h"
 #include "dynamics/timeseries_table.h"
 #include "meshes/beam_section.h"
 
@@ -26,6 +27,23 @@ void CheckTimeseriesRows(double duration_s, double output_interval_s, int load_c
             << duration_s / static_cast<double>(kMaximumTimeseriesRows - 1) << " s";
     throw InputError(message.str());
   }
+}
+
+// An input error of one passage (a carrier that enters inside a ring) named
+// by its load case, speed and, in an envelope, entry-swing phase.
+template <typename Run>
+PassageResult NamedPassage(const std::string& name, const Run& run) {
+  try {
+    return run();
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
+}
+
+std::string PassageName(int load_case_id, double speed_m_per_s) {
+  std::ostringstream name;
+  name << "LC" << load_case_id << " at " << speed_m_per_s << " m/s";
+  return name.str();
 }
 
 }  // namespace
@@ -66,13 +84,17 @@ CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase&
   f.restraints.swing_damping_Nms_per_rad = liner.swing_damping_Nms_per_rad;
   if (tables.liner) f.liner.emplace(*tables.liner, "phi_rad", "M_Nm", tables.liner_name);
   f.hold_down_insert = HoldDownInsertFrom(installation.hold_down_ring, installation.bull_wheel);
+  f.hold_down_insert.speed_m_per_s = options.speed_m_per_s;
+  f.hold_down_damping_s_per_m = HuntCrossleyDamping_s_per_m(installation.hold_down_ring.rubber.loss_factor);
+  f.guide_ring_damping_s_per_m = HuntCrossleyDamping_s_per_m(installation.guide_ring.rubber.loss_factor);
   if (options.hold_down_ring_on && tables.hold_down) {
     f.hold_down = HoldDownInsertCurve(*tables.hold_down, tables.hold_down_name, installation.hold_down_ring.lever_m);
   }
   f.guide_ring_cushion =
       GuideRingCushionFrom(installation.guide_ring, CircularTubeDimensionsOf(installation.guide_ring.steel.ring_section,
                                                                "guide_ring.steel.ring_section (the rubber cushion model)")
-                                          .outer_radius_m);
+                                          .outer_radius_m,
+                           installation.bull_wheel, options.speed_m_per_s);
   if (options.guide_ring_on && tables.guide_ring) f.guide_ring.emplace(*tables.guide_ring, tables.guide_ring_name);
   return model;
 }
@@ -133,11 +155,17 @@ EntrySwingEnvelope EntrySwingEnvelopeOf(const Installation& installation, const 
   for (int k = 1; k < phases; ++k) {
     // From the arrival on: the approach of phase k is the same free swing
     // whose loads phase 0's phase 1 already holds (no ring, no liner).
-    const PassageResult result =
-        IntegratePassage(model, path, PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false},
-                         envelope_settings);
+    std::ostringstream name;
+    name << PassageName(load_case.id, summary->speed_m_per_s) << ", entry-swing phase " << k << " of " << phases
+         << " (" << 360.0 * k / phases << " deg, phi = " << swing.q[k](0) * 180.0 / M_PI << " deg at the arrival)";
+    const PassageResult result = NamedPassage(name.str(), [&] {
+      return IntegratePassage(model, path,
+                              PassageStart{t_initial, swing.q[k], swing.q_dot[k], /*integrate_before=*/false},
+                              envelope_settings);
+    });
     PassageSummary phase_summary = Summarize(result);
     phase_summary.table_excursions = TableExcursions(model, result, envelope_settings.output_interval_s);
+    MarkTablesLeft(&phase_summary);
     AddToEnvelope(&envelope, phase_summary, k);
     summary->statistics.accepted_steps += result.statistics.accepted_steps;
     summary->statistics.rhs_evaluations += result.statistics.rhs_evaluations;
@@ -160,6 +188,7 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
   const double beta0 = options.beta0_rad.value_or(0.0);
   const double chi0 = options.chi0_rad.value_or(StaticChi_rad(model.geometry, phi0, beta0));
   IntegratorSettings settings = PassageIntegratorSettings(installation, options);
+  settings.refuse_contact_inside_ring_at_entry = options.refuse_contact_inside_ring_at_entry;
   settings.sudden_switch = installation.bull_wheel.entry_switch == BullWheelParameters::Switch::kPaper
                                ? SuddenSwitch::kPaper
                                : SuddenSwitch::kMomentum;
@@ -173,10 +202,13 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
   CheckTimeseriesRows(path.duration_s(), settings.output_interval_s, load_case.id, options.speed_m_per_s);
 
   PassageSimulation simulation;
-  simulation.result = IntegratePassage(model, path, PassageStart{t_initial, q0, Eigen::Vector3d::Zero()}, settings);
+  simulation.result = NamedPassage(PassageName(load_case.id, options.speed_m_per_s), [&] {
+    return IntegratePassage(model, path, PassageStart{t_initial, q0, Eigen::Vector3d::Zero()}, settings);
+  });
   simulation.summary = Summarize(simulation.result);
   PassageSummary& summary = simulation.summary;
   summary.table_excursions = TableExcursions(model, simulation.result, settings.output_interval_s);
+  MarkTablesLeft(&summary);
   summary.load_case_id = load_case.id;
   summary.speed_m_per_s = options.speed_m_per_s;
   summary.q0 = q0;

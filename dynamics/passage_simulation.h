@@ -31,6 +31,11 @@ struct PassageOptions {
   std::optional<int> entry_swing_phases;                // default: [simulation] entry_swing_phases
   double output_interval_s = 0.0;                       // 0: [simulation] output_interval, else 1 ms
   std::optional<double> relative_tolerance, absolute_tolerance;  // default: [simulation], else the study's
+  // A carrier that enters the wheel inside a ring without a lead-in is an
+  // InputError (issue 27). false only for studies of the paper's model, which
+  // lets such a ring push with the step force of the overlap (its "artificial"
+  // entry peak, paper "Results", LC5).
+  bool refuse_contact_inside_ring_at_entry = true;
 };
 
 // The spring tables of one passage, already read (the rings' only when

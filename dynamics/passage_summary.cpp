@@ -133,13 +133,31 @@ void AddToEnvelope(EntrySwingEnvelope* envelope, const PassageSummary& summary, 
   }
 }
 
+void MarkTablesLeft(PassageSummary* summary) {
+  const auto mark = [&](PeakValue* p) {
+    p->tables_left.clear();
+    for (const TableExcursion& e : summary->table_excursions)
+      if (e.t_first_s <= p->t_s) p->tables_left.push_back(e.table);
+  };
+  for (PeakValue& p : summary->peaks) mark(&p);
+  for (PeakValue* p : {&summary->phi_min, &summary->phi_max, &summary->hold_down_moment_peak,
+                       &summary->guide_ring_force_peak})
+    mark(p);
+}
+
+bool WithinCurves(const PassageSummary& summary) {
+  return summary.table_excursions.empty() && (!summary.envelope || summary.envelope->table_excursions.empty());
+}
+
 namespace {
 
 using nlohmann::json;
 
 json PeakJson(const PeakValue& p) {
-  return json{{"value", p.value}, {"t_s", p.t_s}, {"phase", static_cast<int>(p.phase)},
-              {"phase_name", PhaseName(p.phase)}};
+  json j{{"value", p.value}, {"t_s", p.t_s}, {"phase", static_cast<int>(p.phase)}, {"phase_name", PhaseName(p.phase)},
+         {"within_curves", p.WithinCurves()}};
+  if (!p.WithinCurves()) j["tables_left"] = p.tables_left;
+  return j;
 }
 
 json VectorJson(const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); }
@@ -190,6 +208,7 @@ json EnvelopeJson(const EntrySwingEnvelope& e) {
   env["phi_max_rad"] = envelope_peak_json(e.phi_max);
   env["peak_hold_down_moment_Nm"] = envelope_peak_json(e.hold_down_moment_peak);
   env["peak_guide_ring_force_N"] = envelope_peak_json(e.guide_ring_force_peak);
+  env["within_curves"] = e.table_excursions.empty();
   env["tables_beyond_range"] = ExcursionsJson(e.table_excursions);
   return env;
 }
@@ -219,6 +238,9 @@ std::string SummaryJson(const PassageSummary& summary) {
   j["t_entry_s"] = summary.t_entry_s;
   j["t_exit_s"] = summary.t_exit_s;
   j["duration_s"] = summary.duration_s;
+  // Validity (issue 27): true when every peak below (and the envelope's) came
+  // from computed curves only; else tables_beyond_range says what was left.
+  j["within_curves"] = WithinCurves(summary);
   json peaks = json::object();
   for (const PeakValue& p : summary.peaks) peaks[p.name] = PeakJson(p);
   j["peaks"] = peaks;

@@ -22,6 +22,12 @@ struct PeakValue {
   double t_s = 0.0;
   PassagePhase phase = PassagePhase::kStraightBefore;
   int entry_swing_phase = 0;  // in an envelope: the entry phase k (of N) whose passage gave it
+  // Validity (issue 27): the tables whose computed range the passage had left
+  // by the peak's instant (table_coverage.h; their extension, not a computed
+  // curve, acted before it and moved the motion that led to the peak). Empty:
+  // the peak came from computed curves only.
+  std::vector<std::string> tables_left = {};
+  bool WithinCurves() const { return tables_left.empty(); }
 };
 
 // The worst case over the entry swing: N passages whose entry states lie on
@@ -73,6 +79,14 @@ struct PassageSummary {
 // The peaks of every load column of the timeseries (timeseries_table.h), over
 // the samples and the event instants of the result.
 PassageSummary Summarize(const PassageResult& result);
+
+// Marks each peak of the summary with the tables its passage had left by the
+// peak's instant (PeakValue::tables_left), from summary->table_excursions.
+void MarkTablesLeft(PassageSummary* summary);
+
+// Whether every peak of the passage (of the envelope, when there is one)
+// came from computed curves only: no table excursion at all.
+bool WithinCurves(const PassageSummary& summary);
 
 // Takes phase k's peaks (and its table excursions) into the envelope: each
 // peak the larger in magnitude, with the phase that gave it.

@@ -8,7 +8,7 @@
 # headers do not compile as C++20 (ambiguous reversed operator== on its index
 # types). Its imported targets put the headers on the -isystem path, so their
 # own warnings do not count against our build.
-add_library(simchair_peers_simbody STATIC simbody/simbody_carrier_engine.cpp)
+add_library(simchair_peers_simbody STATIC simbody/simbody_carrier_engine.cpp simbody/simbody_hunt_crossley_impact.cpp)
 # Hidden visibility: the out-of-line copies of Simbody's inline functions that
 # this translation unit emits must not be exported from the test programs,
 # where they would stand in for the library's own (ELF interposition); one

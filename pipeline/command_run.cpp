@@ -39,7 +39,15 @@ Command RegisterRunCommand(CLI::App& parent) {
             const RunOutcome outcome = RunEndToEnd(inst, args->options, log);
             log.Info("summary: " + outcome.summary_csv.string());
             if (!outcome.report_html.empty()) log.Info("report: " + outcome.report_html.string());
-            return 0;
+            if (outcome.passages_beyond_curves.empty()) return 0;
+            // Results written, but not every peak is the model's (README "Exit status").
+            std::string list;
+            for (const std::string& p : outcome.passages_beyond_curves) list += "\n  " + p;
+            log.Warning(std::to_string(outcome.passages_beyond_curves.size()) +
+                        " passage(s) left a table's computed range (its linear extension acted; summary.csv "
+                        "within_curves = 0, the report marks the rows); exit status " +
+                        std::to_string(kExitBeyondCurves) + ":" + list);
+            return kExitBeyondCurves;
           }};
 }
 

@@ -40,13 +40,18 @@ std::string Describe(const StageDescriptor& stage, const Installation& installat
   out << stage.name << " (`simchair " << (stage.name == "fatigue" ? "run`, its fatigue stage" : stage.name + "`")
       << ")\n  reads";
   for (const std::string& key : stage.keys) out << " " << key;
+  if (!stage.not_read.empty()) {
+    out << "\n  not";
+    for (const std::string& key : stage.not_read) out << " " << key;
+  }
   out << "\n";
   const StageInputs inputs = InputsFor(stage, installation);
   if (inputs.load_case_id) out << "  (for load case " << *inputs.load_case_id << ":";
   else out << "  (in " << installation.source.filename().string() << ":";
   for (const std::string& key : DeclaredKeys(stage, installation, inputs)) {
     out << " " << key;
-    if (installation.CanonicalSection(key).empty()) out << " [absent: default]";
+    const std::string path = key.back() == '?' ? key.substr(0, key.size() - 1) : key;
+    if (installation.CanonicalSection(path).empty()) out << " [absent: default]";
   }
   out << ")\n";
   if (!stage.files.empty()) {

@@ -57,7 +57,16 @@ struct Change {
   std::size_t peak = 0;
   double a = 0.0, b = 0.0;
   double relative = 0.0;  // |B - A| / |A|; infinity for a peak that appeared or vanished
+  bool within_a = true, within_b = true;  // the peak from computed curves only (summary.csv P_within_curves)
+  bool Within() const { return within_a && within_b; }
 };
+
+// Which run's peak rests on a table's extension: "A", "B", "A B" or "".
+std::string BeyondMark(const Change& c) {
+  std::string mark = c.within_a ? "" : "A";
+  if (!c.within_b) mark += mark.empty() ? "B" : " B";
+  return mark;
+}
 
 std::string RunList(const std::vector<SummaryRow>& rows) {
   std::string out;
@@ -90,7 +99,8 @@ std::string CompareRuns(const fs::path& run_a, const fs::path& run_b) {
       const double relative = va != 0.0 ? std::abs(vb - va) / std::abs(va)
                               : vb != 0.0 ? std::numeric_limits<double>::infinity()
                                           : 0.0;
-      changes.push_back({ra.load_case_id, ra.speed_m_per_s, p, va, vb, relative});
+      changes.push_back({ra.load_case_id, ra.speed_m_per_s, p, va, vb, relative, ra.peaks[p].within_curves,
+                         match->peaks[p].within_curves});
     }
   }
   for (const SummaryRow& rb : b)
@@ -99,9 +109,13 @@ std::string CompareRuns(const fs::path& run_a, const fs::path& run_b) {
     throw InputError("no load case and speed appear in both " + (run_a / "summary.csv").string() + " and " +
                      (run_b / "summary.csv").string());
 
-  // Largest changes first; within equal changes, the summary's order.
-  std::stable_sort(changes.begin(), changes.end(),
-                   [](const Change& x, const Change& y) { return x.relative > y.relative; });
+  // Peaks from computed curves only first, those resting on a table's
+  // extension (in A or B) ranked apart after them; largest changes first in
+  // each; within equal changes, the summary's order.
+  std::stable_sort(changes.begin(), changes.end(), [](const Change& x, const Change& y) {
+    if (x.Within() != y.Within()) return x.Within();
+    return x.relative > y.relative;
+  });
   std::string out;
   char line[320];
   std::snprintf(line, sizeof(line), "A = %s\nB = %s\n", run_a.c_str(), run_b.c_str());
@@ -114,17 +128,23 @@ std::string CompareRuns(const fs::path& run_a, const fs::path& run_b) {
   std::snprintf(line, sizeof(line), "%zu peaks compared over %zu runs, %zu changed, largest change first:\n",
                 changes.size(), changes.size() / names.size(), changes.size() - unchanged);
   out += line;
-  std::snprintf(line, sizeof(line), "%-4s %8s  %-16s %14s %14s %14s %9s\n", "LC", "v_m/s", "peak", "A", "B", "B - A",
-                "change");
+  std::snprintf(line, sizeof(line), "%-4s %8s  %-16s %14s %14s %14s %9s  %s\n", "LC", "v_m/s", "peak", "A", "B",
+                "B - A", "change", "beyond_curves");
   out += line;
+  bool apart = false;
   for (const Change& c : changes) {
     if (c.relative == 0.0) continue;
+    if (!c.Within() && !apart) {
+      apart = true;
+      out += "ranked apart: peaks resting on a table's linear extension in A or B (beyond_curves; not results of the "
+             "model, see each run's summary.csv T_beyond_*):\n";
+    }
     char change[32];
     if (c.a != 0.0) std::snprintf(change, sizeof(change), "%+8.2f%%", 100.0 * (c.b - c.a) / std::abs(c.a));
     else std::snprintf(change, sizeof(change), "%9s", "new");
-    std::snprintf(line, sizeof(line), "%-4d %8.2f  %-16s %14.6g %14.6g %+14.6g %9s\n", c.load_case_id,
+    std::snprintf(line, sizeof(line), "%-4d %8.2f  %-16s %14.6g %14.6g %+14.6g %9s", c.load_case_id,
                   c.speed_m_per_s, names[c.peak].c_str(), c.a, c.b, c.b - c.a, change);
-    out += line;
+    out += line + (c.Within() ? std::string() : "  " + BeyondMark(c)) + "\n";
   }
   if (unchanged > 0) {
     std::snprintf(line, sizeof(line), "%zu peaks unchanged (identical values, not listed)\n", unchanged);

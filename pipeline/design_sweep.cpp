@@ -194,7 +194,17 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
   for (const std::string& key : grid.keys) table.columns.push_back(key);
   table.columns.push_back("load_case_id");
   table.columns.push_back("speed_m_per_s");
+  // Validity (issue 27): whether the row's peaks came from computed curves
+  // only, each peak's own flag, and which table the passage left, how far and
+  // how long (summary.csv's columns of the same names).
+  table.columns.push_back("within_curves");
   for (const std::string& name : SummaryPeakNames()) table.columns.push_back(name);
+  for (const std::string& name : SummaryPeakNames()) table.columns.push_back(name + "_within_curves");
+  for (const std::string& t : SummaryTableNames()) {
+    table.columns.push_back(t + (t == "liner" ? "_beyond_rad" : "_beyond_m"));
+    table.columns.push_back(t + "_beyond_time_s");
+  }
+  std::size_t rows_beyond = 0;
   ContentHash hash;
   hash.AddFile(base_file);
   const std::map<std::size_t, std::string> point_texts = ShardPointTexts(base_file, grid, shard);
@@ -217,7 +227,11 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
       values.insert(values.end(), point.begin(), point.end());
       values.push_back(row.load_case_id);
       values.push_back(row.speed_m_per_s);
+      values.push_back(row.WithinCurves() ? 1.0 : 0.0);
       for (const PeakEntry& p : row.peaks) values.push_back(p.value);
+      for (const PeakEntry& p : row.peaks) values.push_back(p.within_curves ? 1.0 : 0.0);
+      for (const TableBeyond& b : row.beyond) values.insert(values.end(), {b.beyond_by, b.duration_s});
+      if (!row.WithinCurves()) ++rows_beyond;
       rows.push_back(std::move(values));
     }
   }
@@ -227,11 +241,18 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
   table.metadata = NewTableMetadata("simchair sweep", hash.Hex());
   table.metadata.entries.push_back({"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)});
   table.metadata.entries.push_back({"points", std::to_string(points)});
+  table.metadata.entries.push_back(
+      {"within_curves", "1 = every peak of the row from computed curves only; 0 = the passage left a table (T_beyond_*: "
+                        "how far, T_beyond_time_s: how long its linear extension acted); a point's best row is only "
+                        "a result when within_curves = 1"});
   const fs::path file = shard.count == 1 ? out_dir / "sweep.csv"
                                          : out_dir / ("shard-" + std::to_string(shard.index) + "-of-" +
                                                       std::to_string(shard.count) + ".csv");
   WriteSpringTable(file, table);
   log.Info("sweep: " + std::to_string(rows.size()) + " rows written to " + file.string());
+  if (rows_beyond > 0)
+    log.Warning("sweep: " + std::to_string(rows_beyond) + " of " + std::to_string(rows.size()) +
+                " rows rest on a table's linear extension (within_curves = 0): not results of the model");
   return file;
 }
 

@@ -372,6 +372,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
 
   const std::vector<SummaryRow> rows = WriteRunSummary(jobs, input_hashes, fatigue_ran, out);
   outcome.summary_csv = out / "summary.csv";
+  outcome.passages_beyond_curves = PassagesBeyondCurves(rows);
   if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, plotter);
 
   const std::size_t reused = static_cast<std::size_t>(

@@ -44,7 +44,15 @@ struct RunOutcome {
   std::vector<StageOutcome> stages;
   std::filesystem::path summary_csv;
   std::filesystem::path report_html;
+  // Validity (issue 27): the passages (summary rows) that left a table's
+  // computed range, "LC6 at 2.8 m/s: hold_down_ring"; empty: every peak of
+  // the run came from computed curves only.
+  std::vector<std::string> passages_beyond_curves;
 };
+
+// `simchair run`'s exit status when the run succeeded and wrote every result
+// but some passage left its computed curves (README "Exit status").
+inline constexpr int kExitBeyondCurves = 5;
 
 // Checks every choice (load cases, speeds, sections) before any stage, then
 // takes the directory's lock (waiting for another run there), removes what an

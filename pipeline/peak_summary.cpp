@@ -1,6 +1,7 @@
 #include "pipeline/peak_summary.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -46,7 +47,7 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
   auto entry = [&](const nlohmann::json& p, const std::string& key) {
     try {
       return PeakEntry{p.at("value").get<double>(), p.at("t_s").get<double>(), p.at("phase").get<int>(),
-                       p.value("entry_swing_phase_deg", 0.0)};
+                       p.value("entry_swing_phase_deg", 0.0), p.value("within_curves", true)};
     } catch (const nlohmann::json::exception& e) {
       throw InputError(summary_json.string() + ": key " + key + ": " + e.what());
     }
@@ -91,7 +92,7 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
       const std::string key = name == "hold_down_M_Nm" ? "peak_hold_down_moment_Nm" : "peak_guide_ring_force_N";
       PeakEntry peak = entry(j.value(key, nlohmann::json::object()), key);
       // A ring never touched has no peak: phase 0, "no contact" (was 0 at 0 s "before").
-      if (peak.value == 0.0) peak = {0.0, 0.0, kNoContactPhase};
+      if (peak.value == 0.0) peak = {0.0, 0.0, kNoContactPhase, 0.0, true};
       row.peaks.push_back(peak);
     } else {
       const nlohmann::json peaks = j.value("peaks", nlohmann::json::object());
@@ -115,12 +116,17 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
   table.metadata.entries.push_back(
       {"entry_swing_phases", "0 = the single passage from the load case's entry state; N = each peak the largest over "
                              "N passages entering at N phases of the free swing (P_entry_phase_deg: which)"});
-  table.columns = {"load_case_id", "speed_m_per_s", "entry_swing_phases"};
+  table.metadata.entries.push_back(
+      {"within_curves", "1 = every peak of the row from computed curves only; 0 = the passage left a table (its linear "
+                        "extension acted: T_beyond_* say which, how far, how long), P_within_curves = 0 for each peak "
+                        "reached after it left"});
+  table.columns = {"load_case_id", "speed_m_per_s", "entry_swing_phases", "within_curves"};
   for (const std::string& name : SummaryPeakNames()) {
     table.columns.push_back(name);
     table.columns.push_back(name + "_t_s");
     table.columns.push_back(name + "_phase");
     table.columns.push_back(name + "_entry_phase_deg");
+    table.columns.push_back(name + "_within_curves");
   }
   table.metadata.entries.push_back(
       {"beyond", "T_beyond_*: how far past table T's computed range the motion went (rad of phi, m of depth or offset), "
@@ -137,11 +143,14 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
     table.values(r, 0) = rows[r].load_case_id;
     table.values(r, 1) = rows[r].speed_m_per_s;
     table.values(r, 2) = rows[r].entry_swing_phases;
+    table.values(r, 3) = rows[r].WithinCurves() ? 1.0 : 0.0;
     for (std::size_t p = 0; p < rows[r].peaks.size(); ++p) {
-      table.values(r, 3 + 4 * p) = rows[r].peaks[p].value;
-      table.values(r, 4 + 4 * p) = rows[r].peaks[p].t_s;
-      table.values(r, 5 + 4 * p) = rows[r].peaks[p].phase;
-      table.values(r, 6 + 4 * p) = rows[r].peaks[p].entry_phase_deg;
+      const Eigen::Index c = 4 + 5 * static_cast<Eigen::Index>(p);
+      table.values(r, c) = rows[r].peaks[p].value;
+      table.values(r, c + 1) = rows[r].peaks[p].t_s;
+      table.values(r, c + 2) = rows[r].peaks[p].phase;
+      table.values(r, c + 3) = rows[r].peaks[p].entry_phase_deg;
+      table.values(r, c + 4) = rows[r].peaks[p].within_curves ? 1.0 : 0.0;
     }
     for (std::size_t t = 0; t < rows[r].beyond.size(); ++t) {
       table.values(r, first_beyond + 2 * static_cast<Eigen::Index>(t)) = rows[r].beyond[t].beyond_by;
@@ -152,6 +161,20 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
     table.values(r, after_beyond + 1) = rows[r].hold_down_insert_depth_computed_m;
   }
   return table;
+}
+
+std::vector<std::string> PassagesBeyondCurves(const std::vector<SummaryRow>& rows) {
+  std::vector<std::string> passages;
+  for (const SummaryRow& row : rows) {
+    if (row.WithinCurves()) continue;
+    char name[64];
+    std::snprintf(name, sizeof(name), "LC%d at %.2f m/s:", row.load_case_id, row.speed_m_per_s);
+    std::string tables;
+    for (std::size_t t = 0; t < row.beyond.size(); ++t)
+      if (row.beyond[t].beyond_by > 0.0) tables += " " + SummaryTableNames()[t];
+    passages.push_back(name + tables);
+  }
+  return passages;
 }
 
 std::vector<SummaryRow> ReadSummaryTable(const std::filesystem::path& summary_csv) {
@@ -170,10 +193,13 @@ std::vector<SummaryRow> ReadSummaryTable(const std::filesystem::path& summary_cs
     const bool has_envelope = std::find(table.columns.begin(), table.columns.end(), "entry_swing_phases") !=
                               table.columns.end();
     if (has_envelope) row.entry_swing_phases = static_cast<int>(table.values(r, table.ColumnIndex("entry_swing_phases")));
+    // Tables written before issue 27's validity columns have none (read as within).
+    const bool has_validity = table.HasColumn(SummaryPeakNames().front() + "_within_curves");
     for (const std::string& name : SummaryPeakNames()) {
       row.peaks.push_back({table.values(r, table.ColumnIndex(name)), table.values(r, table.ColumnIndex(name + "_t_s")),
                            static_cast<int>(table.values(r, table.ColumnIndex(name + "_phase"))),
-                           has_envelope ? table.values(r, table.ColumnIndex(name + "_entry_phase_deg")) : 0.0});
+                           has_envelope ? table.values(r, table.ColumnIndex(name + "_entry_phase_deg")) : 0.0,
+                           !has_validity || table.values(r, table.ColumnIndex(name + "_within_curves")) != 0.0});
     }
     // Tables written before the coverage columns have none.
     const auto& names = SummaryTableNames();

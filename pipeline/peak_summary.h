@@ -7,8 +7,11 @@
 // and P_phase (1 = straight before, 2 = on the wheel, 3 = straight after,
 // 0 = no contact: a ring that was never touched),
 // P_entry_phase_deg (the entry-swing phase whose passage gave it; 0 for a
-// single passage); entry_swing_phases says which: 0 = the single passage from
-// the load case's entry state, N = the envelope over N entry-swing phases.
+// single passage), P_within_curves (1: from computed curves only; 0: its
+// passage had left a table by the peak's instant); entry_swing_phases says
+// which: 0 = the single passage from the load case's entry state, N = the
+// envelope over N entry-swing phases; within_curves (1: every peak of the row
+// from computed curves only, 0: the row rests on a table's extension).
 // Then, per table T in SummaryTableNames(), T_beyond_<unit> and
 // T_beyond_time_s (how far past its computed range the motion went and how
 // long the table's linear extension acted; 0 = never), and the hold-down
@@ -40,6 +43,7 @@ struct PeakEntry {
   double t_s = 0.0;
   int phase = 0;
   double entry_phase_deg = 0.0;
+  bool within_curves = true;  // false: its passage had left a table by then (which: the row's T_beyond_*)
 };
 
 // How far and for how long a run's motion went past each table's computed
@@ -59,12 +63,16 @@ struct SummaryRow {
   std::vector<TableBeyond> beyond = std::vector<TableBeyond>(4);  // in SummaryTableNames() order
   double hold_down_insert_depth_reached_m = 0.0, hold_down_insert_depth_computed_m = 0.0;  // when beyond
   bool AnyTableBeyond() const;
+  bool WithinCurves() const { return !AnyTableBeyond(); }  // every peak from computed curves only
 };
 
 // Reads one simulate run's summary.json (InputError naming the file and key).
 SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json);
 
 SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadata& metadata);
+
+// "LC6 at 2.80 m/s: hold_down_ring" for each row that left a table (issue 27).
+std::vector<std::string> PassagesBeyondCurves(const std::vector<SummaryRow>& rows);
 std::vector<SummaryRow> ReadSummaryTable(const std::filesystem::path& summary_csv);
 
 }  // namespace simchair

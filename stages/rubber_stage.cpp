@@ -202,7 +202,9 @@ const StageDescriptor& RubberStage() {
        "guide_ring.cushion", "guide_ring.steel.ring_section", "rubbers.{guide_ring.rubber}"},
       {},
       {},
-      {&HoldDownInsertContract(), &GuideRingCushionContract()}};
+      {&HoldDownInsertContract(), &GuideRingCushionContract()},
+      // The FE is elastic: the rubbers' loss factor acts in simulate.
+      {"rubbers.{hold_down_ring.rubber}.loss_factor", "rubbers.{guide_ring.rubber}.loss_factor"}};
   return stage;
 }
 

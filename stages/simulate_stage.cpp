@@ -90,6 +90,8 @@ const StageDescriptor& SimulateStage() {
        "liner.rope_torsion_damping", "liner.swing_damping", "grip", "hanger_chair", "seats", "hold_down_ring.lever",
        "hold_down_ring.insert_radius", "hold_down_ring.insert_height", "hold_down_ring.insert_normal_deg",
        "hold_down_ring.lead_in_angle_deg", "hold_down_ring.insert_thickness", "guide_ring.contact_height",
+       "guide_ring.lead_in_angle_deg?", "rubbers.{hold_down_ring.rubber}.loss_factor?",
+       "rubbers.{guide_ring.rubber}.loss_factor?",
        "guide_ring.arm_radius", "guide_ring.cushion.thickness", "guide_ring.steel.radius", "guide_ring.steel.height",
        "guide_ring.steel.ring_section", "load_cases[id].id", "load_cases[id].total_mass", "load_cases[id].phi0_deg",
        "load_cases[id].payload", "simulation"},
@@ -105,6 +107,7 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
   text.precision(17);
   text << "speed_m_per_s " << options.speed_m_per_s << "; hold-down " << (options.hold_down_ring_on ? "on" : "off")
        << "; guide ring " << (options.guide_ring_on ? "on" : "off");
+  if (!options.refuse_contact_inside_ring_at_entry) text << "; contact inside a ring at the entry allowed";
   const std::pair<const char*, const std::optional<double>*> overrides[] = {
       {"lift_m", &options.lift_m},         {"phi0_rad", &options.phi0_rad},
       {"beta0_rad", &options.beta0_rad},   {"chi0_rad", &options.chi0_rad},

@@ -48,6 +48,28 @@ bool Contains(const std::string& declared, const std::string& key) {
   return key.size() == declared.size() || key[declared.size()] == '.' || key[declared.size()] == '[';
 }
 
+// A declared key without its optional marker.
+std::string KeyPath(const std::string& declared) {
+  return !declared.empty() && declared.back() == '?' ? declared.substr(0, declared.size() - 1) : declared;
+}
+
+std::vector<std::string> NotRead(const StageDescriptor& stage, const Installation& installation,
+                                 const StageInputs& inputs) {
+  std::vector<std::string> keys;
+  for (const std::string& key : stage.not_read) Expand(key, installation, inputs, &keys);
+  return keys;
+}
+
+// The canonical text of a declared key without the leaves the stage does not read.
+std::string DeclaredText(const std::string& key, const std::vector<std::string>& not_read,
+                         const Installation& installation) {
+  std::vector<std::string> leaves;
+  for (const std::string& n : not_read)
+    if (n.size() > key.size() + 1 && Contains(key, n) && n.find('.', key.size() + 1) == std::string::npos)
+      leaves.push_back(n.substr(key.size() + 1));
+  return leaves.empty() ? installation.CanonicalSection(key) : installation.CanonicalSectionExcept(key, leaves);
+}
+
 }  // namespace
 
 bool RunsPerLoadCase(const StageDescriptor& stage) {
@@ -65,8 +87,10 @@ std::vector<std::string> DeclaredKeys(const StageDescriptor& stage, const Instal
 
 bool StageReadsKey(const StageDescriptor& stage, const Installation& installation, const StageInputs& inputs,
                    const std::string& key) {
+  for (const std::string& n : NotRead(stage, installation, inputs))
+    if (Contains(n, key)) return false;
   for (const std::string& declared : DeclaredKeys(stage, installation, inputs))
-    if (Contains(declared, key)) return true;
+    if (Contains(KeyPath(declared), key)) return true;
   for (const InputFileKey& file : stage.files)
     if (Contains(file.key, key)) return true;
   for (const StageDescriptor* up : stage.upstream)
@@ -79,8 +103,13 @@ std::string DeclaredInputHash(const StageDescriptor& stage, const Installation& 
   ContentHash hash;
   hash.Add("simchair " + stage.name).Add(stage.model_version).Add(kVersion);
   for (const StageDescriptor* up : stage.upstream) hash.Add(DeclaredInputHash(*up, installation, StageInputs{}));
-  for (const std::string& key : DeclaredKeys(stage, installation, inputs))
-    hash.Add(key).Add(installation.CanonicalSection(key));
+  const std::vector<std::string> not_read = NotRead(stage, installation, inputs);
+  for (const std::string& declared : DeclaredKeys(stage, installation, inputs)) {
+    const std::string key = KeyPath(declared);
+    const std::string text = DeclaredText(key, not_read, installation);
+    if (key != declared && text.empty()) continue;  // optional and not given
+    hash.Add(key).Add(text);
+  }
   for (const InputFileKey& file : stage.files) hash.Add(file.key).AddFile(file.path(installation));
   for (const fs::path& table : inputs.tables) {
     if (fs::exists(table)) hash.AddFile(table);

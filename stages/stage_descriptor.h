@@ -34,11 +34,17 @@ struct StageDescriptor {
   // ("guide_ring.steel"), a value ("rope.tension"); with the name another
   // key gives in braces ("rubbers.{hold_down_ring.rubber}"); the load case
   // being run ("load_cases[id]"); a field of every element
-  // ("load_cases[*].description").
+  // ("load_cases[*].description"). A key ending in "?" is optional: added
+  // after runs were made, with a default; while the file does not give it,
+  // it adds nothing to the hash, so those runs' hashes stay what they were.
   std::vector<std::string> keys;
   std::vector<InputFileKey> files;
   std::vector<const StageDescriptor*> upstream;  // stages whose tables it reads
   std::vector<const TableContract*> writes;
+  // Value keys inside a declared table that the stage does not read (the
+  // rubber FE reads a rubber's elastic constants, not its loss_factor), in
+  // the keys' notation: left out of its hash and of StageReadsKey.
+  std::vector<std::string> not_read = {};
 };
 
 // What one run of a stage reads besides its declaration: the load case (for

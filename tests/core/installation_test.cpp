@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 #include <regex>
+#include <tuple>
 
 #include "core/error.h"
 
@@ -303,3 +304,61 @@ TEST(InstallationErrors, LoadCaseLookupNamesTheIds) {
 
 }  // namespace
 }  // namespace simchair::installation_test
+
+namespace simchair::installation_issue27_test {
+namespace {
+
+const std::filesystem::path kFile =
+    std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "data/reference/saloberkopf-like.toml";
+
+std::string Text() {
+  std::ifstream in(kFile);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string With(std::string text, const std::string& after, const std::string& line) {
+  const auto at = text.find(after);
+  EXPECT_NE(at, std::string::npos) << after;
+  return text.insert(at + after.size(), line);
+}
+
+// Issue 27's keys: a rubber's loss factor (not read by the rubber FE: its
+// section's hash text without it is the text of a file that does not give it),
+// the guide ring's lead-in, and their bounds.
+TEST(InstallationIssue27, LossFactorAndGuideRingLeadInAreReadAndBounded) {
+  // Remove the reference's own values first, so that "absent" is the baseline.
+  std::string base = Text();
+  for (const char* key : {"loss_factor = ", "lead_in_angle_deg = "}) {
+    for (std::size_t at = base.find(std::string("\n") + key); at != std::string::npos;
+         at = base.find(std::string("\n") + key))
+      base.erase(at + 1, base.find('\n', at + 1) - at);
+  }
+  const Installation plain = ParseInstallation(base, kFile);
+  EXPECT_EQ(plain.hold_down_ring.rubber.loss_factor, 0.0);
+  EXPECT_EQ(plain.guide_ring.lead_in_angle_rad, 0.0);
+  const std::string damped_text = With(base, "[rubbers.hold_down_rubber]\n", "loss_factor = 0.12\n");
+  const Installation damped = ParseInstallation(damped_text, kFile);
+  EXPECT_DOUBLE_EQ(damped.hold_down_ring.rubber.loss_factor, 0.12);
+  EXPECT_EQ(damped.CanonicalSectionExcept("rubbers.hold_down_rubber", {"loss_factor"}),
+            plain.CanonicalSection("rubbers.hold_down_rubber"));
+  EXPECT_NE(damped.CanonicalSection("rubbers.hold_down_rubber"), plain.CanonicalSection("rubbers.hold_down_rubber"));
+  EXPECT_EQ(plain.CanonicalSectionExcept("rubbers.hold_down_rubber", {"loss_factor"}),
+            plain.CanonicalSection("rubbers.hold_down_rubber"));
+  const Installation led = ParseInstallation(With(base, "[guide_ring]\n", "lead_in_angle_deg = 12.5\n"), kFile);
+  EXPECT_NEAR(led.guide_ring.lead_in_angle_rad, 12.5 * M_PI / 180.0, 1e-15);
+  for (const auto& [after, line, key] :
+       {std::tuple<std::string, std::string, std::string>{"[rubbers.guide_ring_rubber]\n", "loss_factor = 1.5\n",
+                                                          "rubbers.guide_ring_rubber.loss_factor"},
+        {"[rubbers.guide_ring_rubber]\n", "loss_factor = -0.1\n", "rubbers.guide_ring_rubber.loss_factor"},
+        {"[guide_ring]\n", "lead_in_angle_deg = 120.0\n", "guide_ring.lead_in_angle_deg"}}) {
+    try {
+      ParseInstallation(With(base, after, line), kFile);
+      ADD_FAILURE() << "expected an InputError for " << line;
+    } catch (const InputError& e) {
+      EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr(key)) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace simchair::installation_issue27_test

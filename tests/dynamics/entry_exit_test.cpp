@@ -236,8 +236,10 @@ TEST(EntryState, HoldsPhi0WhereTheChairReachesTheWheel) {
     EXPECT_NEAR(s.q(0), p.installation.FindLoadCase(5).phi0_rad, 1e-6);
     EXPECT_LT(s.q_dot.norm(), 1e-6);
   }
-  // "start": phi0 at t = 0 instead.
+  // "start": phi0 at t = 0 instead. The chair then swings on the straight and
+  // arrives 0.1 mm inside the insert: the ring needs its lead-in (issue 27).
   p.installation.simulation.initial_state = SimulationControls::InitialState::kStart;
+  p.installation.hold_down_ring.lead_in_angle_rad = Deg(10.0);
   const PassageSimulation start = p.Run();
   EXPECT_EQ(start.summary.t_initial_s, 0.0);
   EXPECT_NEAR(start.result.samples.front().q(0), p.installation.FindLoadCase(5).phi0_rad, 1e-15);
@@ -273,6 +275,7 @@ TEST(EntryState, ResultsOnAndAfterTheWheelDoNotDependOnStraightBefore) {
     ReferencePassage p;
     p.installation.bull_wheel.straight_before_m = straight;
     p.installation.simulation.initial_state = SimulationControls::InitialState::kStart;
+    p.installation.hold_down_ring.lead_in_angle_rad = Deg(10.0);  // it may arrive inside the insert (issue 27)
     start_final.push_back(p.Run().result.final_state);
   }
   EXPECT_GT((start_final[0] - start_final[1]).norm(), 1e-3);
@@ -293,6 +296,9 @@ TEST(EntryState, NeedsHalfTheTransitionOfStraightBefore) {
 TEST(EntrySwingEnvelope, HoldsEverySinglePassagesPeakAndStartsOnTheFreeSwing) {
   ReferencePassage p;
   p.options.entry_swing_phases = 4;
+  // Phase 180 deg arrives at -8.5 deg, 1 mm inside the insert at the entry:
+  // with the insert's lead-in it is caught as the insert rises (issue 27).
+  p.installation.hold_down_ring.lead_in_angle_rad = Deg(10.0);
   const PassageSimulation sim = p.Run();
   ASSERT_TRUE(sim.summary.envelope.has_value());
   const EntrySwingEnvelope& e = *sim.summary.envelope;

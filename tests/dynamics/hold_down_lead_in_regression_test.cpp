@@ -23,6 +23,7 @@ using testing::Deg;
 
 PassageSimulation RunLc5(const Installation& installation, const PassageTables& tables) {
   SimulateOptions o;
+  o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
   o.load_case_id = 5;
   o.speed_m_per_s = 2.6;
   o.output_interval_s = 1e-3;

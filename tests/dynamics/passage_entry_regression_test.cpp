@@ -54,6 +54,7 @@ class EntryAndExit : public ::testing::Test {
   static PassageSimulation Run(const Installation& inst, int load_case, double speed, bool rings = true,
                                int phases = 0) {
     SimulateOptions o;
+    o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
     o.load_case_id = load_case;
     o.speed_m_per_s = speed;
     o.output_interval_s = 1e-3;
@@ -146,6 +147,7 @@ TEST_F(EntryAndExit, TheRingCurvesCoverTheMotionOfAllThirtyPassages) {
   for (const LoadCase& lc : inst.load_cases) {
     for (double v : inst.rope.speeds_m_per_s) {
       SimulateOptions o;
+      o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
       o.load_case_id = lc.id;
       o.speed_m_per_s = v;
       o.output_interval_s = 1e-3;

@@ -39,6 +39,7 @@ class PaperFindings : public ::testing::Test {
   }
   static PassageSimulation Run(int load_case, double speed) {
     SimulateOptions o;
+    o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
     o.load_case_id = load_case;
     o.speed_m_per_s = speed;
     o.output_interval_s = 1e-3;
@@ -160,6 +161,7 @@ TEST_F(PaperFindings, LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry
   PlaceHoldDownInsertAt(&installation, testing::Deg(-4.5));
   const PassageTables& tables = *tables_;
   SimulateOptions o;
+  o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
   o.load_case_id = 5;
   o.speed_m_per_s = 2.6;
   o.output_interval_s = 1e-3;
@@ -207,6 +209,7 @@ TEST_F(PaperFindings, NoHoldDownAngleGivesLoadCase5ItsEntryPeakAndLeavesLoadCase
     PlaceHoldDownInsertAt(&installation, testing::Deg(angle_deg));
     const PassageTables& tables = *tables_;
     SimulateOptions o;
+    o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
     o.speed_m_per_s = 2.6;
     o.output_interval_s = 1e-3;
     o.load_case_id = 5;

@@ -68,3 +68,39 @@ TEST(CheckCommand, HelpListsEveryCommand) {
 
 }  // namespace
 }  // namespace simchair::check_command_test
+
+namespace simchair::check_command_issue27_test {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::RunSimchair;
+using testing::SourcePath;
+
+// Issue 27: with the entry-swing envelope, load case 4's other turning point
+// (+10.5 deg) reaches the guide ring's 9 deg; check says so, and whether the
+// ring's lead-in starts it clear.
+TEST(CheckCommand, WarnsWhenAnEntrySwingReachesARingsContactAngle) {
+  const auto dir = std::filesystem::temp_directory_path() / "simchair_check_issue27_test";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(SourcePath("data/reference/saloberkopf-like.toml"));
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  text.replace(text.find("\"pulltest/liner"), 15, testing::Concat("\"", SourcePath("data/reference/pulltest/liner")));
+  text.replace(text.find("\"pulltest/pulltest-geometry"), 27,
+               testing::Concat("\"", SourcePath("data/reference/pulltest/pulltest-geometry")));
+  text.replace(text.find("entry_swing_phases = 0"), 22, "entry_swing_phases = 16");
+  std::ofstream(dir / "envelope.toml") << text;
+  const auto result = RunSimchair("check " + (dir / "envelope.toml").string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("load case 4: its entry swing reaches phi = +10.5"));
+  EXPECT_THAT(result.output, HasSubstr("past the guide ring's contact angle +8.6"));  // 9 deg nominal, 8.6 before the lift
+  EXPECT_THAT(result.output, HasSubstr("load case 5: its entry swing reaches phi = -8.48"));
+  EXPECT_THAT(result.output, HasSubstr("at the entry (A not yet lifted)"));
+  // Table 1's phi0 alone (no envelope) reaches neither ring.
+  const auto single = RunSimchair("check " + SourcePath("data/reference/saloberkopf-like.toml"));
+  EXPECT_EQ(single.exit_code, 0);
+  EXPECT_EQ(single.output.find("its entry swing reaches"), std::string::npos) << single.output;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace simchair::check_command_issue27_test

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "pipeline/end_to_end_run.h"
 #include "pipeline/peak_summary.h"
 #include "stages/stage_stamp.h"
 #include "tests/pipeline/coarse_installation.h"
@@ -29,6 +30,11 @@ using ::testing::Not;
 using testing::ReadTextFile;
 using testing::RunSimchair;
 using testing::WriteCoarseInstallation;
+
+// A run that wrote every result: exit 0, or 5 when a passage left a table's
+// computed range (issue 27). The coarse insert curve ends at 40 % of the
+// insert (10 mm), and LC6 at 2.6 m/s presses past it: these runs exit 5.
+bool WroteItsResults(int exit_code) { return exit_code == 0 || exit_code == kExitBeyondCurves; }
 
 // Stages that ran (not reused) according to the run's log lines "stage X: ran".
 std::set<std::string> StagesRun(const std::string& output) {
@@ -55,7 +61,7 @@ fs::path EndToEnd::root_, EndToEnd::file_;
 testing::CommandResult EndToEnd::first_;
 
 TEST_F(EndToEnd, EveryStageWritesItsFiles) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const fs::path out = root_ / "out";
   for (const char* f : {"ring/guide_ring_k1.csv", "rubber/hold_down_insert.csv", "rubber/guide_ring_cushion.csv",
                         "fit-liner/liner_moment.csv", "fit-liner/liner_fit.json", "combine/guide_ring_effective.csv",
@@ -78,7 +84,7 @@ TEST_F(EndToEnd, EveryStageWritesItsFiles) {
 }
 
 TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const std::vector<SummaryRow> rows = ReadSummaryTable(root_ / "out" / "summary.csv");
   ASSERT_EQ(rows.size(), 12u);
   for (const SummaryRow& row : rows) {
@@ -130,7 +136,7 @@ TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
 }
 
 TEST_F(EndToEnd, ReportTableEqualsSummaryCsv) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const std::vector<SummaryRow> rows = ReadSummaryTable(root_ / "out" / "summary.csv");
   const std::string html = ReadTextFile(root_ / "out" / "report" / "index.html");
   EXPECT_THAT(html, Not(HasSubstr("http://")));  // self-contained
@@ -162,15 +168,15 @@ TEST_F(EndToEnd, ReportTableEqualsSummaryCsv) {
 }
 
 TEST_F(EndToEnd, RerunWithNothingChangedReusesEverything) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const auto again = RunSimchair("run " + file_.string() + " --out " + (root_ / "out").string());
-  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(WroteItsResults(again.exit_code)) << again.output;
   EXPECT_THAT(again.output, HasSubstr("every stage reused"));
   EXPECT_TRUE(StagesRun(again.output).empty()) << again.output;
 }
 
 TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   struct Case {
     std::string from, to;
     std::set<std::string> expected;
@@ -201,7 +207,7 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
     // Same content as the first design except the edit, but another file: the
     // stages must not depend on the file's path.
     const auto result = RunSimchair("run " + file.string() + " --out " + (dir / "out").string());
-    ASSERT_EQ(result.exit_code, 0) << result.output;
+    ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
     EXPECT_EQ(StagesRun(result.output), c.expected) << c.from << " -> " << c.to << "\n" << result.output;
   }
 }
@@ -210,7 +216,7 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
 // nominal speed reruns the passages whose pictures come or go (their input
 // hash holds whether they draw), so the report shows the new speed's.
 TEST_F(EndToEnd, ANewNominalSpeedRedrawsThePassages) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   ASSERT_TRUE(fs::exists(root_ / "out" / "simulate" / "lc6_v2.60" / "displacements.svg"));
   ASSERT_FALSE(fs::exists(root_ / "out" / "simulate" / "lc6_v2.20" / "displacements.svg"));
   const fs::path dir = root_ / "nominal22";
@@ -218,7 +224,7 @@ TEST_F(EndToEnd, ANewNominalSpeedRedrawsThePassages) {
   fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
   const fs::path file = WriteCoarseInstallation(dir, {{"\nspeed = 2.6 ", "\nspeed = 2.2 "}});
   const auto result = RunSimchair("run " + file.string() + " --out " + (dir / "out").string());
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
   EXPECT_EQ(StagesRun(result.output), (std::set<std::string>{"simulate", "fatigue"})) << result.output;
   EXPECT_TRUE(fs::exists(dir / "out" / "simulate" / "lc6_v2.20" / "displacements.svg"));
   EXPECT_FALSE(fs::exists(dir / "out" / "simulate" / "lc6_v2.60" / "displacements.svg"));
@@ -227,12 +233,12 @@ TEST_F(EndToEnd, ANewNominalSpeedRedrawsThePassages) {
 }
 
 TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const fs::path dir = root_ / "speeds22";
   fs::create_directories(dir);
   fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
   const auto result = RunSimchair("run " + file_.string() + " --out " + (dir / "out").string() + " --speeds 2.2");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
   EXPECT_THAT(result.output, HasSubstr("fatigue: stage skipped: the spectrum's load case 1 at 2.6 m/s was not "
                                        "simulated in this run (speeds 2.2 m/s)"));
   EXPECT_FALSE(fs::exists(dir / "out" / "fatigue"));
@@ -241,22 +247,21 @@ TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
 }
 
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   // Both designs over 4 entry-swing phases: from Table 1's phi0 at entry no
   // load case reaches the guide ring at these speeds, the worst entry phase does.
   const std::pair<std::string, std::string> envelope = {"entry_swing_phases = 0", "entry_swing_phases = 4"};
   const fs::path base = root_ / "feet12";
   fs::create_directories(base);
   fs::copy(root_ / "out", base / "out", fs::copy_options::recursive);
-  ASSERT_EQ(RunSimchair("run " + WriteCoarseInstallation(base, {envelope}).string() + " --out " +
-                        (base / "out").string())
-                .exit_code,
-            0);
+  const auto feet12 = RunSimchair("run " + WriteCoarseInstallation(base, {envelope}).string() + " --out " +
+                                  (base / "out").string());
+  ASSERT_TRUE(WroteItsResults(feet12.exit_code)) << feet12.output;
   const fs::path dir = root_ / "feet16";
   fs::create_directories(dir);
   fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
   const fs::path file = WriteCoarseInstallation(dir, {{"feet = 12", "feet = 16"}, envelope});
-  ASSERT_EQ(RunSimchair("run " + file.string() + " --out " + (dir / "out").string()).exit_code, 0);
+  ASSERT_TRUE(WroteItsResults(RunSimchair("run " + file.string() + " --out " + (dir / "out").string()).exit_code));
   const auto compare = RunSimchair("compare " + (base / "out").string() + " " + (dir / "out").string());
   EXPECT_EQ(compare.exit_code, 0) << compare.output;
   EXPECT_THAT(compare.output, HasSubstr("guide_ring_F_N"));
@@ -276,10 +281,10 @@ TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
 }
 
 TEST_F(EndToEnd, ForceRerunsAllAndJobsDoNotChangeResults) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const fs::path serial = root_ / "serial";
   const auto result = RunSimchair("run " + file_.string() + " --out " + serial.string() + " --jobs 1 --force");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
   EXPECT_EQ(StagesRun(result.output),
             (std::set<std::string>{"ring", "rubber", "fit-liner", "combine", "simulate", "fatigue"}));
   const auto a = ReadSummaryTable(root_ / "out" / "summary.csv");
@@ -294,7 +299,7 @@ TEST_F(EndToEnd, ForceRerunsAllAndJobsDoNotChangeResults) {
 }
 
 TEST_F(EndToEnd, ReportOpensInHeadlessChromium) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   if (std::system("command -v chromium >/dev/null 2>&1") != 0) GTEST_FAIL() << "chromium is not installed";
   const fs::path index = root_ / "out" / "report" / "index.html";
   const fs::path profile = root_ / "chromium-profile";

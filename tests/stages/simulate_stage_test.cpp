@@ -326,8 +326,10 @@ TEST_F(SimulateStageTest, CommandLine) {
   EXPECT_NEAR(j["initial_state"]["t_s"].get<double>(), (5.0 - 0.15) / 1.4, 1e-12);
   EXPECT_EQ(j["entry_exit"]["switch"], "transition");
   EXPECT_FALSE(j.contains("entry_swing_envelope"));
-  // The entry-swing envelope from the command line.
-  EXPECT_EQ(RunCommand(base + " --load-case 5 --speed 1.4 --dt-out 0.01 --entry-swing-phases 3 --no-plot --out " +
+  // The entry-swing envelope from the command line (load case 1: LC5 rests at
+  // -7.75 deg on the straight, and its 120 deg phase would enter inside an
+  // insert without a lead-in and be refused; issue 27).
+  EXPECT_EQ(RunCommand(base + " --load-case 1 --speed 1.4 --dt-out 0.01 --entry-swing-phases 3 --no-plot --out " +
                            (dir_ / "run/envelope").string(),
                        &output),
             0)
