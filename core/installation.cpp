@@ -103,7 +103,7 @@ std::string Installation::CanonicalSectionExcept(const std::string& dotted_path,
       ++at;
     }
     if (at == std::string::npos)
-      throw std::logic_error("CanonicalSectionExcept: " + dotted_path + "." + leaf + " is not a value of the table");
+      throw std::logic_error("CanonicalSectionExcept: " + dotted_path + "." + leaf + " is not a value of the table (or named twice)");
     const std::size_t end = at + line.size();
     if (end < text.size()) {
       text.erase(at, end - at + 1);  // the line and its newline

@@ -1,5 +1,6 @@
 #include "stages/stage_descriptor.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/content_hash.h"
@@ -65,7 +66,8 @@ std::string DeclaredText(const std::string& key, const std::vector<std::string>&
                          const Installation& installation) {
   std::vector<std::string> leaves;
   for (const std::string& n : not_read)
-    if (n.size() > key.size() + 1 && Contains(key, n) && n.find('.', key.size() + 1) == std::string::npos)
+    if (n.size() > key.size() + 1 && Contains(key, n) && n.find('.', key.size() + 1) == std::string::npos &&
+        std::find(leaves.begin(), leaves.end(), n.substr(key.size() + 1)) == leaves.end())  // two rings, one rubber
       leaves.push_back(n.substr(key.size() + 1));
   return leaves.empty() ? installation.CanonicalSection(key) : installation.CanonicalSectionExcept(key, leaves);
 }
