@@ -55,7 +55,9 @@ TEST(Installation, ReferenceParsesIntoSiValues) {
   EXPECT_NEAR(inst.hold_down_ring.contact_angle_rad, -6.5 * std::numbers::pi / 180.0, 1e-5);
   EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_radius_m, 2.498556);
   EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_normal_rad, 30.944 * std::numbers::pi / 180.0);
-  EXPECT_EQ(inst.hold_down_ring.lead_in_angle_rad, 0.0);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.lead_in_angle_rad, 5.0 * std::numbers::pi / 180.0);  // issue 27
+  EXPECT_DOUBLE_EQ(inst.guide_ring.lead_in_angle_rad, 10.0 * std::numbers::pi / 180.0);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.rubber.loss_factor, 0.05);
   EXPECT_DOUBLE_EQ(inst.guide_ring.steel.height_m, -0.904563);
   EXPECT_DOUBLE_EQ(inst.guide_ring.steel.youngs_modulus_Pa, 210.0e9);
   EXPECT_EQ(inst.guide_ring.steel.feet, 12);
@@ -180,9 +182,9 @@ TEST(InstallationErrors, RingPlacementKeys) {
               AllOf(HasSubstr("guide_ring.contact_angle_deg"), HasSubstr("guide_ring.steel.radius")));
   EXPECT_THAT(ErrorOf(Edited("insert_normal_deg = 30.944", "insert_normal_deg = 135")),
               AllOf(HasSubstr("hold_down_ring.insert_normal_deg"), HasSubstr("got 135"), HasSubstr("[-90, 90]")));
-  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 0.0", "lead_in_angle_deg = -5")),
+  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 5.0", "lead_in_angle_deg = -5")),
               AllOf(HasSubstr("hold_down_ring.lead_in_angle_deg"), HasSubstr("got -5"), HasSubstr(">= 0")));
-  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 0.0", "lead_in_angle_deg = 100")),
+  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 5.0", "lead_in_angle_deg = 100")),
               AllOf(HasSubstr("hold_down_ring.lead_in_angle_deg"), HasSubstr("got 100 deg"), HasSubstr("90 deg")));
   EXPECT_THAT(ErrorOf(Edited("height = -0.904563", "")),
               AllOf(HasSubstr("guide_ring.steel.height"), HasSubstr("missing key")));
@@ -193,7 +195,7 @@ TEST(InstallationErrors, RingPlacementKeys) {
   EXPECT_THAT(ErrorOf(Edited("insert_radius = 2.498556", "insert_radius = 3.5")),
               AllOf(HasSubstr("hold_down_ring.insert_radius"), HasSubstr("does not reach the ring")));
   // The lead-in is optional (default 0).
-  const Installation no_key = ParseInstallation(Edited("lead_in_angle_deg = 0.0", ""), kReference);
+  const Installation no_key = ParseInstallation(Edited("lead_in_angle_deg = 5.0", ""), kReference);
   EXPECT_EQ(no_key.hold_down_ring.lead_in_angle_rad, 0.0);
 }
 

@@ -34,7 +34,8 @@ PassageSimulation RunLc5(const Installation& installation, const PassageTables& 
 // it would retract by does not enter (bit for bit, every sample).
 TEST(HoldDownLeadIn, ZeroIsTheRingInPlaceFromTheEntryInstantExactly) {
   Installation inst = LoadInstallation(testing::ReferenceInstallationFile());
-  ASSERT_EQ(inst.hold_down_ring.lead_in_angle_rad, 0.0);
+  inst.hold_down_ring.lead_in_angle_rad = 0.0;  // the reference has 5 deg since issue 27
+  inst.hold_down_ring.rubber.loss_factor = 0.0;
   PlaceHoldDownInsertAt(&inst, Deg(-5.0));  // LC5 pressed into the ring at entry
   const PassageTables tables = testing::ReferenceTables();
   const PassageSimulation a = RunLc5(inst, tables);
@@ -82,7 +83,8 @@ Lc5Figures Figures(const PassageSimulation& p) {
 }
 
 TEST(HoldDownLeadIn, LoadCase5sEntryPeakFallsWithALongEnoughLeadInAndTheLoadMovesLater) {
-  const Installation reference = LoadInstallation(testing::ReferenceInstallationFile());
+  Installation reference = LoadInstallation(testing::ReferenceInstallationFile());
+  reference.hold_down_ring.rubber.loss_factor = 0.0;  // the elastic insert of this study (issue 27 added damping)
   const PassageTables tables = testing::ReferenceTables();
   std::printf("| insert placed for | lead-in deg | first contact after entry s | peak abs(M_C) first 0.2 s N m | "
               "peak abs(M_C) N m | at s after entry | peak insert force N | deepest insert depth mm |\n");

@@ -31,6 +31,12 @@ class PaperFindings : public ::testing::Test {
     installation_->bull_wheel.entry_transition_length_m = 0.0;
     installation_->bull_wheel.entry_switch = BullWheelParameters::Switch::kPaper;
     installation_->simulation.initial_state = SimulationControls::InitialState::kStart;
+    // The paper's rings: in place from the entry instant, elastic (issue 27
+    // gave the reference lead-ins and a rubber loss factor).
+    installation_->hold_down_ring.lead_in_angle_rad = 0.0;
+    installation_->guide_ring.lead_in_angle_rad = 0.0;
+    installation_->hold_down_ring.rubber.loss_factor = 0.0;
+    installation_->guide_ring.rubber.loss_factor = 0.0;
     tables_ = new PassageTables(testing::ReferenceTables());
   }
   static void TearDownTestSuite() {

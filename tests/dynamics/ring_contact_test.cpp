@@ -151,7 +151,9 @@ TEST(RingPlacement, DerivedContactAnglesOfTheReference) {
   const SimulateOptions options;
   const LoadCase& lc = inst.FindLoadCase(6);
   const CarrierModel model = BuildCarrierModel(inst, lc, options, testing::SyntheticTables(inst));
-  const AccompanyingFrameState f = ArcFrame(1.3, 2.406);
+  // 1.3 rad after the entry: past both rings' lead-ins.
+  const AccompanyingFrameState f =
+      ArcFrame(1.3, 2.406, inst.bull_wheel.straight_before_m + 1.3 * inst.bull_wheel.rope_radius_m);
   EXPECT_NEAR(HoldDownDepth_m(model.forces, f, CarrierConfigurationAt(model.geometry, Eigen::Vector3d(phi_hd, 0, 0)).p_AH_0),
               0.0, 1e-12);
   EXPECT_NEAR(GuideRingDepth_m(model.forces, f, CarrierConfigurationAt(model.geometry, Eigen::Vector3d(phi_gr, 0, 0)).p_AP_0),

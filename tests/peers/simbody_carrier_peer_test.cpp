@@ -70,6 +70,14 @@ class SimbodyPeer : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     installation_ = new Installation(LoadInstallation(SourceDir() / "data/reference/saloberkopf-like.toml"));
+    // The peer's force element is the elastic ring law with the hold-down
+    // lead-in; the rubbers' Hunt-Crossley damping has its own Simbody peer
+    // (hunt_crossley_simbody_peer_test.cpp, HuntCrossleyForce itself), and
+    // the guide ring's lead-in is the hold-down one's function on its radius
+    // (ring_lead_in_test.cpp). Issue 27 gave the reference both.
+    installation_->hold_down_ring.rubber.loss_factor = 0.0;
+    installation_->guide_ring.rubber.loss_factor = 0.0;
+    installation_->guide_ring.lead_in_angle_rad = 0.0;
     tables_ = new PassageTables(ReferenceTables());
   }
   static void TearDownTestSuite() {

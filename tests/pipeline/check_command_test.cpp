@@ -32,7 +32,7 @@ TEST(CheckCommand, PrintsTheRingPlacesAndTheDerivedContactAngles) {
   const auto result = RunSimchair("check " + SourcePath("data/reference/saloberkopf-like.toml"));
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, AllOf(HasSubstr("hold-down ring: insert at r = 2.498556 m, z = -0.154381 m"),
-                                   HasSubstr("normal 30.944 deg"), HasSubstr("lead-in 0 deg"),
+                                   HasSubstr("normal 30.944 deg"), HasSubstr("lead-in 5 deg"),
                                    HasSubstr("contact angle -6.5000 deg (derived, nominal state)")));
   EXPECT_THAT(result.output, AllOf(HasSubstr("guide ring: tube centre line at r = 2.242328 m, z = -0.904563 m"),
                                    HasSubstr("contact angle 9.0000 deg (derived, nominal state)")));
