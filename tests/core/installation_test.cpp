@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 #include <regex>
+#include <tuple>
 
 #include "core/error.h"
 
@@ -54,7 +55,9 @@ TEST(Installation, ReferenceParsesIntoSiValues) {
   EXPECT_NEAR(inst.hold_down_ring.contact_angle_rad, -6.5 * std::numbers::pi / 180.0, 1e-5);
   EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_radius_m, 2.498556);
   EXPECT_DOUBLE_EQ(inst.hold_down_ring.insert_normal_rad, 30.944 * std::numbers::pi / 180.0);
-  EXPECT_EQ(inst.hold_down_ring.lead_in_angle_rad, 0.0);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.lead_in_angle_rad, 5.0 * std::numbers::pi / 180.0);  // issue 27
+  EXPECT_DOUBLE_EQ(inst.guide_ring.lead_in_angle_rad, 10.0 * std::numbers::pi / 180.0);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.rubber.loss_factor, 0.05);
   EXPECT_DOUBLE_EQ(inst.guide_ring.steel.height_m, -0.904563);
   EXPECT_DOUBLE_EQ(inst.guide_ring.steel.youngs_modulus_Pa, 210.0e9);
   EXPECT_EQ(inst.guide_ring.steel.feet, 12);
@@ -179,9 +182,9 @@ TEST(InstallationErrors, RingPlacementKeys) {
               AllOf(HasSubstr("guide_ring.contact_angle_deg"), HasSubstr("guide_ring.steel.radius")));
   EXPECT_THAT(ErrorOf(Edited("insert_normal_deg = 30.944", "insert_normal_deg = 135")),
               AllOf(HasSubstr("hold_down_ring.insert_normal_deg"), HasSubstr("got 135"), HasSubstr("[-90, 90]")));
-  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 0.0", "lead_in_angle_deg = -5")),
+  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 5.0", "lead_in_angle_deg = -5")),
               AllOf(HasSubstr("hold_down_ring.lead_in_angle_deg"), HasSubstr("got -5"), HasSubstr(">= 0")));
-  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 0.0", "lead_in_angle_deg = 100")),
+  EXPECT_THAT(ErrorOf(Edited("lead_in_angle_deg = 5.0", "lead_in_angle_deg = 100")),
               AllOf(HasSubstr("hold_down_ring.lead_in_angle_deg"), HasSubstr("got 100 deg"), HasSubstr("90 deg")));
   EXPECT_THAT(ErrorOf(Edited("height = -0.904563", "")),
               AllOf(HasSubstr("guide_ring.steel.height"), HasSubstr("missing key")));
@@ -192,7 +195,7 @@ TEST(InstallationErrors, RingPlacementKeys) {
   EXPECT_THAT(ErrorOf(Edited("insert_radius = 2.498556", "insert_radius = 3.5")),
               AllOf(HasSubstr("hold_down_ring.insert_radius"), HasSubstr("does not reach the ring")));
   // The lead-in is optional (default 0).
-  const Installation no_key = ParseInstallation(Edited("lead_in_angle_deg = 0.0", ""), kReference);
+  const Installation no_key = ParseInstallation(Edited("lead_in_angle_deg = 5.0", ""), kReference);
   EXPECT_EQ(no_key.hold_down_ring.lead_in_angle_rad, 0.0);
 }
 
@@ -303,3 +306,61 @@ TEST(InstallationErrors, LoadCaseLookupNamesTheIds) {
 
 }  // namespace
 }  // namespace simchair::installation_test
+
+namespace simchair::installation_issue27_test {
+namespace {
+
+const std::filesystem::path kFile =
+    std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "data/reference/saloberkopf-like.toml";
+
+std::string Text() {
+  std::ifstream in(kFile);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string With(std::string text, const std::string& after, const std::string& line) {
+  const auto at = text.find(after);
+  EXPECT_NE(at, std::string::npos) << after;
+  return text.insert(at + after.size(), line);
+}
+
+// Issue 27's keys: a rubber's loss factor (not read by the rubber FE: its
+// section's hash text without it is the text of a file that does not give it),
+// the guide ring's lead-in, and their bounds.
+TEST(InstallationIssue27, LossFactorAndGuideRingLeadInAreReadAndBounded) {
+  // Remove the reference's own values first, so that "absent" is the baseline.
+  std::string base = Text();
+  for (const char* key : {"loss_factor = ", "lead_in_angle_deg = "}) {
+    for (std::size_t at = base.find(std::string("\n") + key); at != std::string::npos;
+         at = base.find(std::string("\n") + key))
+      base.erase(at + 1, base.find('\n', at + 1) - at);
+  }
+  const Installation plain = ParseInstallation(base, kFile);
+  EXPECT_EQ(plain.hold_down_ring.rubber.loss_factor, 0.0);
+  EXPECT_EQ(plain.guide_ring.lead_in_angle_rad, 0.0);
+  const std::string damped_text = With(base, "[rubbers.hold_down_rubber]\n", "loss_factor = 0.12\n");
+  const Installation damped = ParseInstallation(damped_text, kFile);
+  EXPECT_DOUBLE_EQ(damped.hold_down_ring.rubber.loss_factor, 0.12);
+  EXPECT_EQ(damped.CanonicalSectionExcept("rubbers.hold_down_rubber", {"loss_factor"}),
+            plain.CanonicalSection("rubbers.hold_down_rubber"));
+  EXPECT_NE(damped.CanonicalSection("rubbers.hold_down_rubber"), plain.CanonicalSection("rubbers.hold_down_rubber"));
+  EXPECT_EQ(plain.CanonicalSectionExcept("rubbers.hold_down_rubber", {"loss_factor"}),
+            plain.CanonicalSection("rubbers.hold_down_rubber"));
+  const Installation led = ParseInstallation(With(base, "[guide_ring]\n", "lead_in_angle_deg = 12.5\n"), kFile);
+  EXPECT_NEAR(led.guide_ring.lead_in_angle_rad, 12.5 * M_PI / 180.0, 1e-15);
+  for (const auto& [after, line, key] :
+       {std::tuple<std::string, std::string, std::string>{"[rubbers.guide_ring_rubber]\n", "loss_factor = 1.5\n",
+                                                          "rubbers.guide_ring_rubber.loss_factor"},
+        {"[rubbers.guide_ring_rubber]\n", "loss_factor = -0.1\n", "rubbers.guide_ring_rubber.loss_factor"},
+        {"[guide_ring]\n", "lead_in_angle_deg = 120.0\n", "guide_ring.lead_in_angle_deg"}}) {
+    try {
+      ParseInstallation(With(base, after, line), kFile);
+      ADD_FAILURE() << "expected an InputError for " << line;
+    } catch (const InputError& e) {
+      EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr(key)) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace simchair::installation_issue27_test

@@ -31,6 +31,12 @@ class PaperFindings : public ::testing::Test {
     installation_->bull_wheel.entry_transition_length_m = 0.0;
     installation_->bull_wheel.entry_switch = BullWheelParameters::Switch::kPaper;
     installation_->simulation.initial_state = SimulationControls::InitialState::kStart;
+    // The paper's rings: in place from the entry instant, elastic (issue 27
+    // gave the reference lead-ins and a rubber loss factor).
+    installation_->hold_down_ring.lead_in_angle_rad = 0.0;
+    installation_->guide_ring.lead_in_angle_rad = 0.0;
+    installation_->hold_down_ring.rubber.loss_factor = 0.0;
+    installation_->guide_ring.rubber.loss_factor = 0.0;
     tables_ = new PassageTables(testing::ReferenceTables());
   }
   static void TearDownTestSuite() {
@@ -39,6 +45,7 @@ class PaperFindings : public ::testing::Test {
   }
   static PassageSimulation Run(int load_case, double speed) {
     SimulateOptions o;
+    o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
     o.load_case_id = load_case;
     o.speed_m_per_s = speed;
     o.output_interval_s = 1e-3;
@@ -160,6 +167,7 @@ TEST_F(PaperFindings, LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry
   PlaceHoldDownInsertAt(&installation, testing::Deg(-4.5));
   const PassageTables& tables = *tables_;
   SimulateOptions o;
+  o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
   o.load_case_id = 5;
   o.speed_m_per_s = 2.6;
   o.output_interval_s = 1e-3;
@@ -207,6 +215,7 @@ TEST_F(PaperFindings, NoHoldDownAngleGivesLoadCase5ItsEntryPeakAndLeavesLoadCase
     PlaceHoldDownInsertAt(&installation, testing::Deg(angle_deg));
     const PassageTables& tables = *tables_;
     SimulateOptions o;
+    o.refuse_contact_inside_ring_at_entry = false;  // the paper's model: rings in place at entry, whatever the swing
     o.speed_m_per_s = 2.6;
     o.output_interval_s = 1e-3;
     o.load_case_id = 5;

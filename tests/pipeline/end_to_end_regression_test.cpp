@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "core/spring_table.h"
+#include "pipeline/end_to_end_run.h"
 #include "pipeline/peak_summary.h"
 #include "stages/stage_stamp.h"
 #include "tests/pipeline/coarse_installation.h"
@@ -30,6 +31,11 @@ using ::testing::Not;
 using testing::ReadTextFile;
 using testing::RunSimchair;
 using testing::WriteCoarseInstallation;
+
+// A run that wrote every result: exit 0, or 5 when a passage left a table's
+// computed range (issue 27). The coarse insert curve ends at 40 % of the
+// insert (10 mm), and LC6 at 2.6 m/s presses past it: these runs exit 5.
+bool WroteItsResults(int exit_code) { return exit_code == 0 || exit_code == kExitBeyondCurves; }
 
 // Stages that ran (not reused) according to the run's log lines "stage X: ran".
 std::set<std::string> StagesRun(const std::string& output) {
@@ -56,7 +62,7 @@ fs::path EndToEnd::root_, EndToEnd::file_;
 testing::CommandResult EndToEnd::first_;
 
 TEST_F(EndToEnd, EveryStageWritesItsFiles) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const fs::path out = root_ / "out";
   for (const char* f : {"ring/guide_ring_k1.csv", "rubber/hold_down_insert.csv", "rubber/guide_ring_cushion.csv",
                         "fit-liner/liner_moment.csv", "fit-liner/liner_fit.json", "combine/guide_ring_effective.csv",
@@ -79,7 +85,7 @@ TEST_F(EndToEnd, EveryStageWritesItsFiles) {
 }
 
 TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const std::vector<SummaryRow> rows = ReadSummaryTable(root_ / "out" / "summary.csv");
   ASSERT_EQ(rows.size(), 12u);
   for (const SummaryRow& row : rows) {
@@ -131,7 +137,7 @@ TEST_F(EndToEnd, SummaryCsvEqualsEachSummaryJson) {
 }
 
 TEST_F(EndToEnd, ReportTableEqualsSummaryCsv) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const std::vector<SummaryRow> rows = ReadSummaryTable(root_ / "out" / "summary.csv");
   const std::string html = ReadTextFile(root_ / "out" / "report" / "index.html");
   EXPECT_THAT(html, Not(HasSubstr("http://")));  // self-contained
@@ -163,15 +169,15 @@ TEST_F(EndToEnd, ReportTableEqualsSummaryCsv) {
 }
 
 TEST_F(EndToEnd, RerunWithNothingChangedReusesEverything) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const auto again = RunSimchair("run " + file_.string() + " --out " + (root_ / "out").string());
-  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(WroteItsResults(again.exit_code)) << again.output;
   EXPECT_THAT(again.output, HasSubstr("every stage reused"));
   EXPECT_TRUE(StagesRun(again.output).empty()) << again.output;
 }
 
 TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   struct Case {
     std::string from, to;
     std::set<std::string> expected;
@@ -202,7 +208,7 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
     // Same content as the first design except the edit, but another file: the
     // stages must not depend on the file's path.
     const auto result = RunSimchair("run " + file.string() + " --out " + (dir / "out").string());
-    ASSERT_EQ(result.exit_code, 0) << result.output;
+    ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
     EXPECT_EQ(StagesRun(result.output), c.expected) << c.from << " -> " << c.to << "\n" << result.output;
   }
 }
@@ -211,7 +217,7 @@ TEST_F(EndToEnd, ChangesRerunExactlyTheStagesDownstream) {
 // nominal speed reruns the passages whose pictures come or go (their input
 // hash holds whether they draw), so the report shows the new speed's.
 TEST_F(EndToEnd, ANewNominalSpeedRedrawsThePassages) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   ASSERT_TRUE(fs::exists(root_ / "out" / "simulate" / "lc6_v2.60" / "displacements.svg"));
   ASSERT_FALSE(fs::exists(root_ / "out" / "simulate" / "lc6_v2.20" / "displacements.svg"));
   const fs::path dir = root_ / "nominal22";
@@ -219,7 +225,7 @@ TEST_F(EndToEnd, ANewNominalSpeedRedrawsThePassages) {
   fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
   const fs::path file = WriteCoarseInstallation(dir, {{"\nspeed = 2.6 ", "\nspeed = 2.2 "}});
   const auto result = RunSimchair("run " + file.string() + " --out " + (dir / "out").string());
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
   EXPECT_EQ(StagesRun(result.output), (std::set<std::string>{"simulate", "fatigue"})) << result.output;
   EXPECT_TRUE(fs::exists(dir / "out" / "simulate" / "lc6_v2.20" / "displacements.svg"));
   EXPECT_FALSE(fs::exists(dir / "out" / "simulate" / "lc6_v2.60" / "displacements.svg"));
@@ -228,17 +234,17 @@ TEST_F(EndToEnd, ANewNominalSpeedRedrawsThePassages) {
 }
 
 TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const fs::path dir = root_ / "speeds22";
   fs::create_directories(dir);
   fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
   const auto result = RunSimchair("run " + file_.string() + " --out " + (dir / "out").string() + " --speeds 2.2");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
   EXPECT_THAT(result.output, HasSubstr("fatigue: stage skipped: the spectrum's load case 1 at 2.6 m/s was not "
                                        "simulated in this run (speeds 2.2 m/s)"));
   // Issue 25 item 10: with --load-cases 6 the warning spoke of speeds.
   const auto lc6 = RunSimchair("run " + file_.string() + " --out " + (dir / "out").string() + " --load-cases 6");
-  ASSERT_EQ(lc6.exit_code, 0) << lc6.output;
+  ASSERT_TRUE(WroteItsResults(lc6.exit_code)) << lc6.output;
   EXPECT_THAT(lc6.output, HasSubstr("fatigue: stage skipped: the spectrum's load case 1 at 2.6 m/s was not "
                                     "simulated in this run (load cases 6)"));
   EXPECT_FALSE(fs::exists(dir / "out" / "fatigue"));
@@ -251,14 +257,14 @@ TEST_F(EndToEnd, ARunWithoutTheSpectrumsSpeedSkipsTheFatigueStage) {
 // stage.json listing files that were not there). Now two folders, each
 // stage.json listing exactly what is there, and a rerun reuses both.
 TEST_F(EndToEnd, TwoCloseSpeedsOnTwoThreadsGetTwoFolders) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const fs::path out = root_ / "close_speeds" / "out";
   fs::create_directories(out.parent_path());
   fs::copy(root_ / "out", out, fs::copy_options::recursive);
   const std::string command = "run " + file_.string() + " --out " + out.string() +
                               " --load-cases 6 --speeds 2.601 2.604 --jobs 2";
   const auto result = RunSimchair(command);
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
   EXPECT_EQ(StagesRun(result.output), std::set<std::string>{"simulate"}) << result.output;
   for (const char* name : {"lc6_v2.601", "lc6_v2.604"}) {
     const fs::path dir = out / "simulate" / name;
@@ -273,7 +279,7 @@ TEST_F(EndToEnd, TwoCloseSpeedsOnTwoThreadsGetTwoFolders) {
   EXPECT_EQ(summary.Column("speed_m_per_s")(0), 2.601);
   EXPECT_EQ(summary.Column("speed_m_per_s")(1), 2.604);
   const auto again = RunSimchair(command);
-  ASSERT_EQ(again.exit_code, 0) << again.output;
+  ASSERT_TRUE(WroteItsResults(again.exit_code)) << again.output;
   EXPECT_THAT(again.output, HasSubstr("nothing changed: every stage reused"));
 }
 
@@ -281,7 +287,7 @@ TEST_F(EndToEnd, TwoCloseSpeedsOnTwoThreadsGetTwoFolders) {
 // stage is reused) without a word of --force; now the error says it, and
 // --force recomputes the table.
 TEST_F(EndToEnd, AHandEditedTableNamesTheWayOut) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const fs::path out = root_ / "edited" / "out";
   fs::create_directories(out.parent_path());
   fs::copy(root_ / "out", out, fs::copy_options::recursive);
@@ -298,27 +304,26 @@ TEST_F(EndToEnd, AHandEditedTableNamesTheWayOut) {
     EXPECT_THAT(failed.output, HasSubstr("edited by hand is reused as it is: `simchair run --force` recomputes"));
   }
   const auto forced = RunSimchair("run " + file_.string() + " --out " + out.string() + " --force");
-  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  ASSERT_TRUE(WroteItsResults(forced.exit_code)) << forced.output;
   EXPECT_EQ(ReadTextFile(liner), ReadTextFile(root_ / "out" / "fit-liner" / "liner_moment.csv"));
 }
 
 TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   // Both designs over 4 entry-swing phases: from Table 1's phi0 at entry no
   // load case reaches the guide ring at these speeds, the worst entry phase does.
   const std::pair<std::string, std::string> envelope = {"entry_swing_phases = 0", "entry_swing_phases = 4"};
   const fs::path base = root_ / "feet12";
   fs::create_directories(base);
   fs::copy(root_ / "out", base / "out", fs::copy_options::recursive);
-  ASSERT_EQ(RunSimchair("run " + WriteCoarseInstallation(base, {envelope}).string() + " --out " +
-                        (base / "out").string())
-                .exit_code,
-            0);
+  const auto feet12 = RunSimchair("run " + WriteCoarseInstallation(base, {envelope}).string() + " --out " +
+                                  (base / "out").string());
+  ASSERT_TRUE(WroteItsResults(feet12.exit_code)) << feet12.output;
   const fs::path dir = root_ / "feet16";
   fs::create_directories(dir);
   fs::copy(root_ / "out", dir / "out", fs::copy_options::recursive);
   const fs::path file = WriteCoarseInstallation(dir, {{"feet = 12", "feet = 16"}, envelope});
-  ASSERT_EQ(RunSimchair("run " + file.string() + " --out " + (dir / "out").string()).exit_code, 0);
+  ASSERT_TRUE(WroteItsResults(RunSimchair("run " + file.string() + " --out " + (dir / "out").string()).exit_code));
   const auto compare = RunSimchair("compare " + (base / "out").string() + " " + (dir / "out").string());
   EXPECT_EQ(compare.exit_code, 0) << compare.output;
   EXPECT_THAT(compare.output, HasSubstr("guide_ring_F_N"));
@@ -338,10 +343,10 @@ TEST_F(EndToEnd, RedesignTo16FeetShowsInCompare) {
 }
 
 TEST_F(EndToEnd, ForceRerunsAllAndJobsDoNotChangeResults) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   const fs::path serial = root_ / "serial";
   const auto result = RunSimchair("run " + file_.string() + " --out " + serial.string() + " --jobs 1 --force");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  ASSERT_TRUE(WroteItsResults(result.exit_code)) << result.output;
   EXPECT_EQ(StagesRun(result.output),
             (std::set<std::string>{"ring", "rubber", "fit-liner", "combine", "simulate", "fatigue"}));
   const auto a = ReadSummaryTable(root_ / "out" / "summary.csv");
@@ -356,7 +361,7 @@ TEST_F(EndToEnd, ForceRerunsAllAndJobsDoNotChangeResults) {
 }
 
 TEST_F(EndToEnd, ReportOpensInHeadlessChromium) {
-  ASSERT_EQ(first_.exit_code, 0) << first_.output;
+  ASSERT_TRUE(WroteItsResults(first_.exit_code)) << first_.output;
   if (std::system("command -v chromium >/dev/null 2>&1") != 0) GTEST_FAIL() << "chromium is not installed";
   const fs::path index = root_ / "out" / "report" / "index.html";
   const fs::path profile = root_ / "chromium-profile";
