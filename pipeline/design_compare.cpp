@@ -1,136 +1,19 @@
 #include "pipeline/design_compare.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
-
-#include "core/error.h"
-#include "pipeline/end_to_end_run.h"
-#include "pipeline/peak_summary.h"
-#include "stages/stage_stamp.h"
+#include "pipeline/compare_report.h"
+#include "pipeline/run_comparison.h"
 
 namespace simchair {
-namespace {
 
-namespace fs = std::filesystem;
-
-bool SameRun(const SummaryRow& a, const SummaryRow& b) {
-  return a.load_case_id == b.load_case_id && std::abs(a.speed_m_per_s - b.speed_m_per_s) <= 1e-9;
-}
-
-// What each stage reads (docs/architecture.md), for "what input changed".
-const char* StageInputs(const std::string& stage) {
-  if (stage == "ring") return "[guide_ring.steel]";
-  if (stage == "rubber") return "[hold_down_ring], [guide_ring], [rubbers.*]";
-  if (stage == "fit-liner") return "[liner], rope.tension, the pull-test files";
-  if (stage == "combine") return "the ring and rubber tables, guide_ring.position_deg, hold_down_ring.lever";
-  return "the carrier, bull wheel, load cases, [simulation] and the tables";
-}
-
-// The stages whose input hashes differ between the two run directories.
-std::string ChangedInputs(const fs::path& run_a, const fs::path& run_b) {
-  std::string out;
-  for (const char* stage : {"ring", "rubber", "fit-liner", "combine"}) {
-    const auto a = ReadStageStamp(run_a / stage), b = ReadStageStamp(run_b / stage);
-    if (!a || !b || a->input_hash != b->input_hash)
-      out += std::string("  ") + stage + ": " + StageInputs(stage) + "\n";
+std::string CompareRuns(const std::filesystem::path& run_a, const std::filesystem::path& run_b,
+                        const CompareOptions& options, const Log& log) {
+  const RunComparison comparison = CompareRunDirectories(run_a, run_b, options.common_only);
+  std::string text = ComparisonText(comparison);
+  if (!options.report_dir.empty()) {
+    const std::filesystem::path index = WriteCompareReport(comparison, options.report_dir, log);
+    text += "report: " + index.string() + "\n";
   }
-  int simulate_changed = 0, simulate_both = 0;
-  std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(run_a / "simulate", ec)) {
-    const auto a = ReadStageStamp(entry.path());
-    const auto b = ReadStageStamp(run_b / "simulate" / entry.path().filename());
-    if (!a || !b) continue;
-    ++simulate_both;
-    if (a->input_hash != b->input_hash) ++simulate_changed;
-  }
-  if (simulate_changed > 0)
-    out += "  simulate: " + std::to_string(simulate_changed) + " of " + std::to_string(simulate_both) +
-           " passages (" + StageInputs("simulate") + ")\n";
-  return out.empty() ? "  none: every stage read the same inputs\n" : out;
-}
-
-struct Change {
-  int load_case_id = 0;
-  double speed_m_per_s = 0.0;
-  std::size_t peak = 0;
-  double a = 0.0, b = 0.0;
-  double relative = 0.0;  // |B - A| / |A|; infinity for a peak that appeared or vanished
-};
-
-std::string RunList(const std::vector<SummaryRow>& rows) {
-  std::string out;
-  char item[64];
-  for (const SummaryRow& r : rows) {
-    std::snprintf(item, sizeof(item), "%sLC%d at %.2f m/s", out.empty() ? "" : ", ", r.load_case_id, r.speed_m_per_s);
-    out += item;
-  }
-  return out;
-}
-
-}  // namespace
-
-std::string CompareRuns(const fs::path& run_a, const fs::path& run_b) {
-  CheckRunFinished(run_a);
-  CheckRunFinished(run_b);
-  const std::vector<SummaryRow> a = ReadSummaryTable(run_a / "summary.csv");
-  const std::vector<SummaryRow> b = ReadSummaryTable(run_b / "summary.csv");
-  const auto& names = SummaryPeakNames();
-  std::vector<Change> changes;
-  std::vector<SummaryRow> only_a, only_b;
-  for (const SummaryRow& ra : a) {
-    const auto match = std::find_if(b.begin(), b.end(), [&](const SummaryRow& rb) { return SameRun(ra, rb); });
-    if (match == b.end()) {
-      only_a.push_back(ra);
-      continue;
-    }
-    for (std::size_t p = 0; p < names.size(); ++p) {
-      const double va = ra.peaks[p].value, vb = match->peaks[p].value;
-      const double relative = va != 0.0 ? std::abs(vb - va) / std::abs(va)
-                              : vb != 0.0 ? std::numeric_limits<double>::infinity()
-                                          : 0.0;
-      changes.push_back({ra.load_case_id, ra.speed_m_per_s, p, va, vb, relative});
-    }
-  }
-  for (const SummaryRow& rb : b)
-    if (std::none_of(a.begin(), a.end(), [&](const SummaryRow& ra) { return SameRun(ra, rb); })) only_b.push_back(rb);
-  if (changes.empty())
-    throw InputError("no load case and speed appear in both " + (run_a / "summary.csv").string() + " and " +
-                     (run_b / "summary.csv").string());
-
-  // Largest changes first; within equal changes, the summary's order.
-  std::stable_sort(changes.begin(), changes.end(),
-                   [](const Change& x, const Change& y) { return x.relative > y.relative; });
-  std::string out;
-  char line[320];
-  std::snprintf(line, sizeof(line), "A = %s\nB = %s\n", run_a.c_str(), run_b.c_str());
-  out += line;
-  out += "inputs that differ (stages whose input hash changed):\n" + ChangedInputs(run_a, run_b);
-  if (!only_a.empty()) out += "only in A (not compared): " + RunList(only_a) + "\n";
-  if (!only_b.empty()) out += "only in B (not compared): " + RunList(only_b) + "\n";
-  const std::size_t unchanged = static_cast<std::size_t>(
-      std::count_if(changes.begin(), changes.end(), [](const Change& c) { return c.relative == 0.0; }));
-  std::snprintf(line, sizeof(line), "%zu peaks compared over %zu runs, %zu changed, largest change first:\n",
-                changes.size(), changes.size() / names.size(), changes.size() - unchanged);
-  out += line;
-  std::snprintf(line, sizeof(line), "%-4s %8s  %-16s %14s %14s %14s %9s\n", "LC", "v_m/s", "peak", "A", "B", "B - A",
-                "change");
-  out += line;
-  for (const Change& c : changes) {
-    if (c.relative == 0.0) continue;
-    char change[32];
-    if (c.a != 0.0) std::snprintf(change, sizeof(change), "%+8.2f%%", 100.0 * (c.b - c.a) / std::abs(c.a));
-    else std::snprintf(change, sizeof(change), "%9s", "new");
-    std::snprintf(line, sizeof(line), "%-4d %8.2f  %-16s %14.6g %14.6g %+14.6g %9s\n", c.load_case_id,
-                  c.speed_m_per_s, names[c.peak].c_str(), c.a, c.b, c.b - c.a, change);
-    out += line;
-  }
-  if (unchanged > 0) {
-    std::snprintf(line, sizeof(line), "%zu peaks unchanged (identical values, not listed)\n", unchanged);
-    out += line;
-  }
-  return out;
+  return text;
 }
 
 }  // namespace simchair

@@ -1,14 +1,24 @@
-// `simchair compare DIR_A DIR_B`: how each peak load on the grip moved from
-// design A to design B (absolute and per cent), matched by load case and speed.
+// `simchair compare DIR_A DIR_B [--out DIR] [--common-only]`: which design is
+// better and why (issue 29; pipeline/run_comparison.h has the facts, their
+// matching and ordering; pipeline/compare_report.h the report).
 #pragma once
 
 #include <filesystem>
 #include <string>
 
+#include "core/log.h"
+
 namespace simchair {
 
-// The comparison as a plain-text table; InputError when a summary.csv is
-// missing or the two runs share no load case and speed.
-std::string CompareRuns(const std::filesystem::path& run_a, const std::filesystem::path& run_b);
+struct CompareOptions {
+  std::filesystem::path report_dir;  // empty: the terminal summary only
+  bool common_only = false;          // compare the load cases and speeds both runs have
+};
+
+// The terminal summary; with a report directory also DIR/index.html (and its
+// SVGs) and DIR/comparison.csv. InputError when a run is not finished, the
+// runs' load cases or speeds differ (unless common_only) or they share none.
+std::string CompareRuns(const std::filesystem::path& run_a, const std::filesystem::path& run_b,
+                        const CompareOptions& options, const Log& log);
 
 }  // namespace simchair

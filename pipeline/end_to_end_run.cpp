@@ -30,6 +30,7 @@
 #include "pipeline/input_checks.h"
 #include "pipeline/peak_summary.h"
 #include "pipeline/report.h"
+#include "pipeline/run_inputs.h"
 #include "stages/parallel_for.h"
 #include "stages/stage_stamp.h"
 #include "stages/table_contract.h"
@@ -271,6 +272,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
                                   "this file exists they are absent and `simchair compare` refuses the directory\n");
   fs::remove(out / "summary.csv");
   fs::remove_all(out / "report");
+  WriteRunInputs(installation, out);  // what `simchair compare` names key by key (issue 29)
   try {
     RunOutcome outcome = RunStages(installation, options, log, ids, speeds, timeseries_format);
     fs::remove(marker);

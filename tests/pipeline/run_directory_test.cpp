@@ -143,8 +143,10 @@ TEST_F(RunDirectory, AFailedRunLeavesNoSummaryAndCompareRefusesIt) {
 }
 
 // compare printed every peak flat, in summary order, and dropped rows present
-// on one side only: now the largest changes lead, one-sided rows are named.
-TEST_F(RunDirectory, CompareLeadsWithTheLargestChangesAndNamesOneSidedRows) {
+// on one side only: now runs of different cases are refused, naming them
+// (issue 29); with --common-only the cases of one run alone are named and
+// the largest changes lead.
+TEST_F(RunDirectory, CompareRefusesDifferentCasesAndLeadsWithTheLargestChanges) {
   const fs::path a = FinishedRun("a", {Row(6, 2.6), Row(1, 1.4)});
   std::vector<SummaryRow> rows_b = {Row(6, 2.6), Row(3, 2.8)};
   const auto& names = SummaryPeakNames();
@@ -152,17 +154,20 @@ TEST_F(RunDirectory, CompareLeadsWithTheLargestChangesAndNamesOneSidedRows) {
   rows_b[0].peaks[small].value *= 1.01;
   rows_b[0].peaks[large].value *= 1.25;
   const fs::path b = FinishedRun("b", rows_b);
-  const auto r = RunSimchair(Concat("compare ", a, " ", b));
+  const auto refused = RunSimchair(Concat("compare ", a, " ", b));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_THAT(refused.output, AllOf(HasSubstr("different load cases or speeds"), HasSubstr("LC1 1.40 m/s"),
+                                    HasSubstr("LC3 2.80 m/s"), HasSubstr("--common-only")));
+  const auto r = RunSimchair(Concat("compare ", a, " ", b, " --common-only"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, AllOf(HasSubstr("only in A (not compared): LC1 at 1.40 m/s"),
-                              HasSubstr("only in B (not compared): LC3 at 2.80 m/s"),
-                              HasSubstr("14 peaks compared over 1 runs, 2 changed, largest change first"),
-                              HasSubstr("12 peaks unchanged (identical values, not listed)")));
-  const auto at_large = r.output.find(names[large]), at_small = r.output.find(names[small] + " ");
+  EXPECT_THAT(r.output, AllOf(HasSubstr("only in A (not compared): LC1 1.40 m/s"),
+                              HasSubstr("only in B (not compared): LC3 2.80 m/s"),
+                              HasSubstr("2 of 14 peaks changed; the largest")));
+  const auto at_large = r.output.find(names[large] + " "), at_small = r.output.find(names[small] + " ");
   ASSERT_NE(at_large, std::string::npos) << r.output;
   ASSERT_NE(at_small, std::string::npos) << r.output;
   EXPECT_LT(at_large, at_small) << r.output;
-  EXPECT_THAT(r.output, AllOf(HasSubstr("+25.00%"), HasSubstr("+1.00%")));
+  EXPECT_THAT(r.output, AllOf(HasSubstr("25.00% of the largest"), HasSubstr("1.00% of the largest")));
 }
 
 // Two runs into one directory: the second says who holds it and waits.

@@ -1,0 +1,23 @@
+// Whether a peak of a run rests on computed curves alone or on a table's
+// linear extension, as `simchair compare` shows it (issue 29). The one place
+// compare reads it: per peak it is recorded by the simulate stage's validity
+// flag (issue 27); until summary.csv carries it, a peak's validity reads "not
+// recorded", and the passage's own record -- which tables its motion left,
+// how far and for how long (summary.csv's *_beyond columns) -- is given
+// beside it.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "pipeline/peak_summary.h"
+
+namespace simchair {
+
+// Of the peak SummaryPeakNames()[peak] of the row.
+std::string PeakValidity(const SummaryRow& row, std::size_t peak);
+
+// "computed curves only" or "left guide_ring by 3.1 mm for 0.021 s; ..."
+std::string PassageTablesLeft(const SummaryRow& row);
+
+}  // namespace simchair
