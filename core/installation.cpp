@@ -60,6 +60,7 @@ Installation Read(const toml::table& root, const std::filesystem::path& file) {
   installation_toml::ReadSimulation(top, &inst);
   installation_toml::ReadLoadCases(top, file_name, &inst);
   if (auto r = top.OptionalSub("fatigue")) inst.fatigue = installation_toml::ReadFatigue(*r, inst);
+  if (auto r = top.OptionalSub("sensitivity")) inst.sensitivity = installation_toml::ReadSensitivity(*r);
   top.Finish();
   Serialize(root, "", inst.canonical_sections);
   return inst;

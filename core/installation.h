@@ -31,6 +31,7 @@ struct Installation {
   std::vector<LoadCase> load_cases;
   SimulationControls simulation;
   FatigueParameters fatigue;                // present only with a [fatigue] table
+  std::vector<SensitivityInput> sensitivity;  // [sensitivity] inputs; empty without the table
   // Accepted but unusual values (a speed outside the usual band): each
   // command that reads the file logs them as warnings.
   std::vector<std::string> warnings;

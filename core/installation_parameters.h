@@ -214,6 +214,18 @@ struct LoadCase {
   std::vector<PayloadItem> payload;
 };
 
+// [sensitivity] (an extension table; simchair sensitivity): the assumed
+// inputs to vary one at a time around the file's values. An input is one key
+// or several varied together (a material's constants scaled alike), at a low
+// and a high level: absolute values, or factors on the file's value(s).
+struct SensitivityInput {
+  std::string name;                  // for tables and charts (default: the key)
+  std::vector<std::string> keys;     // dotted installation keys, each a number in the file
+  double low = 0.0, high = 0.0;      // absolute values (the keys' unit) or factors
+  bool factor = false;
+  std::string where;                 // "FILE: sensitivity.inputs[2] (liner.swing_damping)", for messages
+};
+
 struct SimulationControls {                 // extension table [simulation]
   double relative_tolerance = 0.0;
   double absolute_tolerance = 0.0;

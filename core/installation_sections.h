@@ -38,5 +38,10 @@ void ReadGuideRing(TableReader r, Installation* inst);
 void ReadSimulation(TableReader& top, Installation* inst);
 void ReadLoadCases(TableReader& top, const std::string& file_name, Installation* inst);
 FatigueParameters ReadFatigue(TableReader r, const Installation& inst);
+// [sensitivity] (installation_sensitivity_section.cpp): the entries' form
+// (keys, levels, low <= high); whether each key is a number of the file and
+// each level a valid value is the sensitivity study's check (it builds the
+// variants), pipeline/design_sensitivity.h.
+std::vector<SensitivityInput> ReadSensitivity(TableReader r);
 
 }  // namespace simchair::installation_toml

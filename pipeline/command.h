@@ -27,6 +27,7 @@ Command RegisterRunCommand(CLI::App& parent);
 Command RegisterCompareCommand(CLI::App& parent);
 Command RegisterRainflowCommand(CLI::App& parent);
 Command RegisterStagesCommand(CLI::App& parent);
+Command RegisterSensitivityCommand(CLI::App& parent);
 void RegisterSweepCommands(CLI::App& parent, std::vector<Command>& commands);
 
 // Shared help text for the installation-file positional argument.

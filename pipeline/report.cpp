@@ -245,6 +245,23 @@ std::string TimeHistories(const Installation& installation, const fs::path& run_
   return html.str();
 }
 
+// "What the loads depend on": the study `simchair sensitivity` wrote into
+// DIR/sensitivity for this very file (issue 29), when it has [sensitivity].
+std::string SensitivitySection(const Installation& installation, const fs::path& run_dir) {
+  if (installation.sensitivity.empty()) return "";
+  const fs::path study = run_dir / "sensitivity";
+  std::string html = "<h2>What the loads depend on</h2>\n";
+  const std::string table = ReadText(study / "sensitivity.csv");
+  if (table.empty() || !fs::exists(study / "section.html"))
+    return html + "<p class=\"note\">Not computed: <code>simchair sensitivity " + Escape(installation.source.string()) +
+           " --out " + Escape(run_dir.string()) + "</code> varies the " +
+           std::to_string(installation.sensitivity.size()) + " inputs of its [sensitivity] table and draws it here.</p>\n";
+  if (table.find("# installation_hash: " + HashOf(ReadText(installation.source)) + "\n") == std::string::npos)
+    return html + "<p class=\"note\">The study in " + Escape(study.string()) + " is of another version of the "
+           "installation file: rerun <code>simchair sensitivity</code>.</p>\n";
+  return html + ReadText(study / "section.html") + Figures(study);
+}
+
 }  // namespace
 
 fs::path WriteReport(const Installation& installation, const fs::path& run_dir, const std::vector<SummaryRow>& rows,
@@ -262,6 +279,7 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   if (fs::exists(run_dir / "fatigue" / "section.html"))  // the fatigue stage's damage table and histograms
     html << ReadText(run_dir / "fatigue" / "section.html") << Figures(run_dir / "fatigue");
 
+  html << SensitivitySection(installation, run_dir);
   html << "<h2>Characteristic curves</h2>\n";
   html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << Figures(run_dir / "fit-liner");
   html << "<h3>Guide-ring steel stiffness k1 (Fig. 12)</h3>\n" << Figures(run_dir / "ring");

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
       RegisterCheckCommand(app),   RegisterRingCommand(app),     RegisterRubberCommand(app),
       RegisterFitLinerCommand(app), RegisterCombineCommand(app), RegisterSimulateCommand(app),
       RegisterRunCommand(app),     RegisterCompareCommand(app), RegisterRainflowCommand(app),
-      RegisterStagesCommand(app)};
+      RegisterStagesCommand(app),  RegisterSensitivityCommand(app)};
   RegisterSweepCommands(app, commands);
 
   try {

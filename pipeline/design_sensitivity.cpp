@@ -1,0 +1,181 @@
+#include "pipeline/design_sensitivity.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <regex>
+#include <toml++/toml.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "pipeline/design_sweep.h"
+#include "pipeline/end_to_end_run.h"
+#include "pipeline/run_comparison.h"
+
+namespace simchair {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", v);
+  return text;
+}
+
+// The file's value of each key of an input: a number, else InputError naming the entry.
+std::vector<double> BaseValues(const toml::table& root, const SensitivityInput& input) {
+  std::vector<double> values;
+  for (const std::string& key : input.keys) {
+    const toml::node_view<const toml::node> node = root.at_path(key);
+    if (!node)
+      throw InputError(input.where + ": " + key + " is not a key of the installation (expected a dotted key the file "
+                                                  "sets, e.g. liner.swing_damping)");
+    if (const auto i = node.value_exact<int64_t>()) values.push_back(static_cast<double>(*i));
+    else if (const auto d = node.value_exact<double>()) values.push_back(*d);
+    else throw InputError(input.where + ": " + key + " is not a number in the file; only numbers can be varied");
+  }
+  return values;
+}
+
+SensitivityLevel MakeLevel(const SensitivityPlan& plan, std::size_t i, bool high) {
+  const SensitivityInput& input = plan.inputs[i];
+  SensitivityLevel level{i, high, {}, {}};
+  const double x = high ? input.high : input.low;
+  SweepGrid grid;
+  for (std::size_t k = 0; k < input.keys.size(); ++k) {
+    level.values.push_back(input.factor ? plan.base_values[i][k] * x : x);
+    grid.keys.push_back(input.keys[k]);
+    grid.values.push_back({level.values.back()});
+  }
+  const std::string where = input.where + ", " + (high ? "high" : "low") + " level " + Text(x) +
+                            (input.factor ? " (factor)" : "");
+  try {
+    level.installation = SweepPointInstallation(plan.base_file, grid, 0);
+    ParseInstallation(level.installation, fs::absolute(plan.base_file).lexically_normal());
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what());
+  }
+  return level;
+}
+
+}  // namespace
+
+std::string SensitivityLevel::Name() const { return std::to_string(input + 1) + (high ? "-high" : "-low"); }
+
+SensitivityInput ParseSensitivityOption(const std::string& text) {
+  static const std::regex pattern(R"(([A-Za-z0-9_.]+)=(x?)([-+0-9.eE]+):([-+0-9.eE]+))");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern))
+    throw InputError("--vary: got '" + text + "', expected KEY=LOW:HIGH (absolute, the key's unit) or "
+                     "KEY=xLOW:HIGH (factors), e.g. liner.swing_damping=500:3000");
+  SensitivityInput input;
+  input.keys = {m[1]};
+  input.name = m[1];
+  input.factor = m[2] == "x";
+  try {
+    input.low = std::stod(m[3]);
+    input.high = std::stod(m[4]);
+  } catch (const std::exception&) {
+    throw InputError("--vary " + text + ": LOW and HIGH must be numbers");
+  }
+  input.where = "--vary " + text;
+  if (!(input.low <= input.high)) throw InputError(input.where + ": low " + Text(input.low) + " > high " +
+                                                   Text(input.high) + ", expected low <= high");
+  if (input.factor && !(input.low > 0.0)) throw InputError(input.where + ": factors must be positive");
+  return input;
+}
+
+SensitivityPlan PlanSensitivity(const fs::path& base_file, const std::vector<SensitivityInput>& inputs) {
+  if (inputs.empty())
+    throw InputError(base_file.string() + ": nothing to vary: expected a [sensitivity] table (inputs = [...]) or "
+                                          "--vary KEY=LOW:HIGH");
+  SensitivityPlan plan;
+  plan.base_file = base_file;
+  plan.inputs = inputs;
+  toml::table root;
+  try {
+    root = toml::parse_file(base_file.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(base_file.string() + ": TOML syntax error: " + std::string(e.description()));
+  }
+  for (const SensitivityInput& input : inputs) plan.base_values.push_back(BaseValues(root, input));
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    for (const bool high : {false, true}) plan.levels.push_back(MakeLevel(plan, i, high));
+  return plan;
+}
+
+const std::vector<StudyQuantity>& StudyQuantities() {
+  static const std::vector<StudyQuantity> quantities = {
+      {"C_abs_N", "peak |C| (N)"},
+      {"MC_abs_Nm", "peak |M_C| (N m)"},
+      {"MC_y_abs_Nm", "peak |M_Cy| (N m)"},
+      {"vm_AA_max_MPa", "peak von Mises stress at A-A (MPa)"},
+      {"damage_per_year", "damage per year"},
+      {"years_to_damage_1", "years to D = 1"},
+  };
+  return quantities;
+}
+
+std::vector<double> GoverningQuantities(const fs::path& run_dir) {
+  const DesignFacts d = ReadDesignFacts(run_dir);
+  const auto& names = SummaryPeakNames();
+  const std::size_t mcy = static_cast<std::size_t>(std::find(names.begin(), names.end(), "MC_y_Nm") - names.begin());
+  std::vector<double> q = {0.0, 0.0, 0.0, 0.0, d.damage_per_year, d.years_to_damage_1};
+  for (const PassageFacts& p : d.passages) {
+    q[0] = std::max(q[0], Value(p, Governing::kC));
+    q[1] = std::max(q[1], Value(p, Governing::kMC));
+    q[2] = std::max(q[2], std::abs(p.row.peaks[mcy].value));
+    q[3] = std::isnan(p.stress_AA_MPa) ? kNaN : std::max(q[3], p.stress_AA_MPa);
+  }
+  return q;
+}
+
+void WriteSensitivityOutputs(const SensitivityPlan& plan, const SensitivityResult& result, const fs::path& dir,
+                             const Log& log);
+
+SensitivityResult RunSensitivity(const SensitivityPlan& plan, const fs::path& out_dir, int jobs, const Log& log) {
+  const fs::path study = out_dir / "sensitivity";
+  RunOptions options;
+  options.jobs = jobs;
+  options.write_report = false;
+  options.stage_cache_dir = study / "cache";
+  SensitivityResult result;
+  log.Progress("sensitivity", "the file as it is");
+  options.out_dir = out_dir;
+  RunEndToEnd(LoadInstallation(plan.base_file), options, log);
+  result.base = GoverningQuantities(out_dir);
+  for (std::size_t l = 0; l < plan.levels.size(); ++l) {
+    const SensitivityLevel& level = plan.levels[l];
+    log.Progress("sensitivity", "level " + std::to_string(l + 1) + " of " + std::to_string(plan.levels.size()) +
+                                    ": " + plan.inputs[level.input].name + (level.high ? " high" : " low"));
+    const fs::path dir = study / "levels" / level.Name();
+    WriteFileAtomically(dir / "installation.toml", level.installation);
+    options.out_dir = dir / "run";
+    RunEndToEnd(LoadInstallation(dir / "installation.toml"), options, log);
+    result.levels.push_back(GoverningQuantities(options.out_dir));
+  }
+  WriteSensitivityOutputs(plan, result, study, log);
+  // The base run's report, now with the chart (every stage reused).
+  options.out_dir = out_dir;
+  options.write_report = true;
+  RunEndToEnd(LoadInstallation(plan.base_file), options, log);
+  return result;
+}
+
+std::vector<std::size_t> RankInputs(const SensitivityPlan& plan, const SensitivityResult& result) {
+  std::vector<double> span(plan.inputs.size(), 0.0);
+  for (std::size_t l = 0; l < plan.levels.size(); ++l)
+    for (std::size_t q = 0; q < result.base.size(); ++q) {
+      const double b = result.base[q], v = result.levels[l][q];
+      if (std::isfinite(b) && std::isfinite(v) && b != 0.0)
+        span[plan.levels[l].input] = std::max(span[plan.levels[l].input], std::abs(v - b) / std::abs(b));
+    }
+  std::vector<std::size_t> order(plan.inputs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return span[x] > span[y]; });
+  return order;
+}
+
+}  // namespace simchair

@@ -1,0 +1,77 @@
+// `simchair sensitivity FILE --out DIR` (issue 29): what the loads depend on.
+// Each input of the installation's [sensitivity] table (or of the command
+// line) is set to its low and then its high level, the others kept at the
+// file's values (one at a time), and the chain rerun for every load case and
+// speed through the sweep's machinery: the variant file is the sweep's
+// (SweepPointInstallation) and stage results are shared through
+// DIR/sensitivity/cache/<stage>/<input hash>/, so a level reruns only the
+// stages that read its keys (a damping: the passages and fatigue; a rubber
+// constant: rubber, combine, the passages and fatigue).
+//
+//   DIR/                          the run of the file as it is (its report gets the chart)
+//   DIR/sensitivity/levels/<n>-<low|high>/installation.toml, run/
+//   DIR/sensitivity/sensitivity.csv   per input and level: each governing quantity and its change (%)
+//   DIR/sensitivity/tornado_<quantity>.svg, section.html (the report's fragment)
+//
+// Governing quantities (the largest over the load cases and speeds): peak
+// |C| (N), |M_C| (N m), |M_Cy| (N m), von Mises stress at A-A (MPa); with
+// [fatigue] the damage per year and the years to D = 1.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/installation.h"
+#include "core/log.h"
+
+namespace simchair {
+
+struct SensitivityLevel {
+  std::size_t input = 0;        // index into the study's inputs
+  bool high = false;            // else low
+  std::vector<double> values;   // each key's value at this level
+  std::string installation;     // the variant file's text
+  std::string Name() const;     // "3-high"
+};
+
+struct SensitivityPlan {
+  std::filesystem::path base_file;
+  std::vector<SensitivityInput> inputs;
+  std::vector<std::vector<double>> base_values;  // per input, per key: the file's value
+  std::vector<SensitivityLevel> levels;          // low, high of each input in turn
+};
+
+// "KEY=LOW:HIGH" (absolute) or "KEY=xLOW:HIGH" (factors), from the command line.
+SensitivityInput ParseSensitivityOption(const std::string& text);
+
+// Every level's installation, made and validated before anything runs:
+// InputError naming the entry (its `where`) for a key the file does not have,
+// a key whose value is not a number, or a level the installation reader
+// refuses (a value outside the key's valid range), with the reader's message.
+SensitivityPlan PlanSensitivity(const std::filesystem::path& base_file, const std::vector<SensitivityInput>& inputs);
+
+struct StudyQuantity {
+  const char* column;   // sensitivity.csv column, SI unit in the name
+  const char* label;    // for the chart
+};
+const std::vector<StudyQuantity>& StudyQuantities();
+
+// The governing quantities of a finished run directory, in StudyQuantities()
+// order (NaN for the fatigue ones without a fatigue stage).
+std::vector<double> GoverningQuantities(const std::filesystem::path& run_dir);
+
+struct SensitivityResult {
+  std::vector<double> base;                  // StudyQuantities() of the file as it is
+  std::vector<std::vector<double>> levels;   // per plan level
+};
+
+// Runs the base and every level (each on `jobs` threads), then writes the
+// study's table, charts and report fragment, and the base run's report.
+SensitivityResult RunSensitivity(const SensitivityPlan& plan, const std::filesystem::path& out_dir, int jobs,
+                                 const Log& log);
+
+// The inputs ranked by their largest |change| (%) over the quantities, largest first.
+std::vector<std::size_t> RankInputs(const SensitivityPlan& plan, const SensitivityResult& result);
+
+}  // namespace simchair

@@ -1,0 +1,166 @@
+// `simchair sensitivity FILE --out DIR` (issue 29) on a coarse reference
+// (tests/pipeline/coarse_installation.h) with a [sensitivity] table of two
+// inputs: liner.swing_damping (read by simulate alone) and the hold-down
+// rubber's shear modulus (c10 and c01 scaled together; read by the rubber
+// stage, upstream of combine and simulate). ~20 s.
+//
+// - Each level's numbers are those of a `simchair run` of the same modified
+//   file into a directory of its own (no shared cache): sensitivity.csv
+//   prints 9 significant digits, so they agree to 1e-8 relative.
+// - A level reruns only the stages that read its keys (the damping level
+//   reuses rubber and combine from the study's cache).
+// - Bad [sensitivity] entries -- an unknown key, a key that is not a number,
+//   low > high, a level outside the key's valid range -- are refused before
+//   anything runs (exit 2, nothing written), naming the entry.
+// - The run's report has "What the loads depend on" with the charts.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "pipeline/design_sensitivity.h"
+#include "tests/pipeline/coarse_installation.h"
+#include "tests/pipeline/command_runner.h"
+
+namespace simchair {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using testing::Concat;
+using testing::ReadTextFile;
+using testing::RunSimchair;
+
+const char* kStudy = R"(
+[sensitivity]
+inputs = [
+  { key = "liner.swing_damping", low = 500.0, high = 3000.0 },
+  { name = "hold-down rubber shear modulus", keys = ["rubbers.hold_down_rubber.c10", "rubbers.hold_down_rubber.c01"], factor = [0.8, 1.2] },
+]
+)";
+
+// sensitivity.csv's rows: the level column and each quantity, by column name.
+struct StudyRow {
+  std::string input, level;
+  std::map<std::string, double> values;
+};
+std::vector<StudyRow> ReadStudy(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::string> header;
+  std::vector<StudyRow> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    StudyRow row{cells[0], cells[2], {}};
+    for (std::size_t c = 4; c < cells.size() && c < header.size(); ++c)
+      row.values[header[c]] = cells[c].empty() ? std::nan("") : std::stod(cells[c]);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class Sensitivity : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / Concat("simchair_sensitivity_", ::getpid());
+    fs::remove_all(root_);
+    file_ = testing::WriteCoarseInstallation(root_);
+    std::ofstream(file_, std::ios::app) << kStudy;
+    study_ = RunSimchair(Concat("run ", file_, " --out ", root_ / "plain", " --jobs 2 -q"));  // not the study
+    study_ = RunSimchair(Concat("sensitivity ", file_, " --out ", root_ / "study", " --jobs 2"));
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  void SetUp() override { ASSERT_EQ(study_.exit_code, 0) << study_.output; }
+
+  static inline fs::path root_, file_;
+  static inline testing::CommandResult study_;
+};
+
+// The level's installation, run by `simchair run` on its own, gives the same governing numbers.
+void ExpectLevelEqualsItsOwnRun(const fs::path& root, const std::string& level, const StudyRow& row) {
+  const fs::path level_file = root / "study" / "sensitivity" / "levels" / level / "installation.toml";
+  ASSERT_TRUE(fs::exists(level_file)) << level_file;
+  const fs::path own = root / Concat("own_", level);
+  const auto r = RunSimchair(Concat("-q run ", level_file, " --out ", own, " --jobs 2"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<double> q = GoverningQuantities(own);
+  const auto& names = StudyQuantities();
+  ASSERT_EQ(q.size(), names.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double v = row.values.at(names[i].column);
+    EXPECT_NEAR(v, q[i], 1e-8 * std::abs(q[i])) << level << " " << names[i].column;
+  }
+}
+
+TEST_F(Sensitivity, ALevelReadBySimulateAloneEqualsARunOfTheModifiedFile) {
+  const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[1].input, "liner.swing_damping");
+  EXPECT_EQ(rows[1].level, "500");
+  ExpectLevelEqualsItsOwnRun(root_, "1-low", rows[1]);
+  // Less damping, larger loads; the base is the file as it is.
+  EXPECT_GT(rows[1].values.at("MC_abs_Nm"), rows[0].values.at("MC_abs_Nm"));
+  EXPECT_LT(rows[2].values.at("MC_abs_Nm"), rows[0].values.at("MC_abs_Nm"));
+  const std::vector<double> base = GoverningQuantities(root_ / "plain");
+  EXPECT_NEAR(rows[0].values.at("C_abs_N"), base[0], 1e-8 * base[0]);
+  // It reran no stage upstream of simulate: its rubber is the base's, from the cache.
+  const std::string stamp = ReadTextFile(root_ / "study" / "sensitivity" / "levels" / "1-low" / "run" / "rubber" /
+                                         "stage.json");
+  EXPECT_EQ(stamp, ReadTextFile(root_ / "study" / "rubber" / "stage.json"));
+}
+
+TEST_F(Sensitivity, ALevelUpstreamOfTheRubberStageEqualsARunOfTheModifiedFile) {
+  const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[4].input, "hold-down rubber shear modulus");
+  EXPECT_EQ(rows[4].level, "x1.2");
+  ExpectLevelEqualsItsOwnRun(root_, "2-high", rows[4]);
+  const std::string level = ReadTextFile(root_ / "study" / "sensitivity" / "levels" / "2-high" / "installation.toml");
+  EXPECT_THAT(level, AllOf(HasSubstr("c10 = 660000"), HasSubstr("c01 = 168000")));
+}
+
+TEST_F(Sensitivity, TheRunsReportShowsWhatTheLoadsDependOn) {
+  const std::string html = ReadTextFile(root_ / "study" / "report" / "index.html");
+  EXPECT_THAT(html, AllOf(HasSubstr("<h2>What the loads depend on</h2>"), HasSubstr("tornado_MC_abs_Nm.svg"),
+                          HasSubstr("hold-down rubber shear modulus")));
+  // A plain run of the file says how to compute it.
+  EXPECT_THAT(ReadTextFile(root_ / "plain" / "report" / "index.html"),
+              AllOf(HasSubstr("<h2>What the loads depend on</h2>"), HasSubstr("Not computed: <code>simchair sensitivity")));
+  EXPECT_THAT(study_.output, HasSubstr("inputs ranked by their largest change"));
+}
+
+TEST_F(Sensitivity, BadEntriesAreRefusedBeforeAnythingRunsNamingThem) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {R"({ key = "liner.swing_dampning", low = 500.0, high = 3000.0 })",
+       {"sensitivity.inputs[0] (liner.swing_dampning)", "not a key of the installation"}},
+      {R"({ key = "hold_down_ring.rubber", factor = [0.5, 2.0] })",
+       {"sensitivity.inputs[0] (hold_down_ring.rubber)", "is not a number"}},
+      {R"({ key = "liner.swing_damping", low = 3000.0, high = 500.0 })",
+       {"sensitivity.inputs[0].low: low 3000 > high 500 for liner.swing_damping"}},
+      {R"({ key = "liner.swing_damping", low = -500.0, high = 3000.0 })",
+       {"sensitivity.inputs[0] (liner.swing_damping), low level -500", "liner.swing_damping", ">= 0"}},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path dir = root_ / Concat("bad_", i);
+    const fs::path file = testing::WriteCoarseInstallation(dir);
+    std::ofstream(file, std::ios::app) << "\n[sensitivity]\ninputs = [ " << cases[i].first << " ]\n";
+    const auto r = RunSimchair(Concat("sensitivity ", file, " --out ", dir / "out"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    for (const std::string& expected : cases[i].second) EXPECT_THAT(r.output, HasSubstr(expected)) << cases[i].first;
+    EXPECT_FALSE(fs::exists(dir / "out")) << "nothing runs: " << cases[i].first;
+  }
+}
+
+}  // namespace
+}  // namespace simchair
