@@ -58,8 +58,6 @@ SensitivityInput ReadEntry(TableReader& e, const std::string& where) {
   if (!(input.low <= input.high))
     e.Fail(absolute ? "low" : "factor", "low " + Format(input.low) + " > high " + Format(input.high) + " for " +
                                             input.name + ", expected low <= high");
-  if (input.keys.size() > 1 && absolute)
-    e.Fail("keys", "several keys varied together take factor = [low, high], not absolute values");
   e.Finish();
   return input;
 }

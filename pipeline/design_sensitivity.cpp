@@ -135,32 +135,79 @@ std::vector<double> GoverningQuantities(const fs::path& run_dir) {
 void WriteSensitivityOutputs(const SensitivityPlan& plan, const SensitivityResult& result, const fs::path& dir,
                              const Log& log);
 
-SensitivityResult RunSensitivity(const SensitivityPlan& plan, const fs::path& out_dir, int jobs, const Log& log) {
-  const fs::path study = out_dir / "sensitivity";
+namespace {
+
+RunOptions StudyRunOptions(const fs::path& out_dir, int jobs) {
   RunOptions options;
   options.jobs = jobs;
   options.write_report = false;
-  options.stage_cache_dir = study / "cache";
+  options.stage_cache_dir = out_dir / "sensitivity" / "cache";
+  options.out_dir = out_dir;
+  return options;
+}
+
+// Level l of the plan into DIR/sensitivity/levels/<name>/run: its governing
+// quantities, or NaN and the message where its solver did not converge.
+std::vector<double> RunLevel(const SensitivityPlan& plan, std::size_t l, const fs::path& out_dir, int jobs,
+                             const Log& log, std::string* failed) {
+  const SensitivityLevel& level = plan.levels[l];
+  log.Progress("sensitivity", "level " + std::to_string(l + 1) + " of " + std::to_string(plan.levels.size()) + ": " +
+                                  plan.inputs[level.input].name + (level.high ? " high" : " low"));
+  const fs::path dir = out_dir / "sensitivity" / "levels" / level.Name();
+  WriteFileAtomically(dir / "installation.toml", level.installation);
+  RunOptions options = StudyRunOptions(out_dir, jobs);
+  options.out_dir = dir / "run";
+  try {
+    RunEndToEnd(LoadInstallation(dir / "installation.toml"), options, log);
+    return GoverningQuantities(options.out_dir);
+  } catch (const SolverError& e) {
+    log.Warning("sensitivity: level " + level.Name() + " (" + plan.inputs[level.input].name +
+                (level.high ? " high" : " low") + ") not computed: " + e.what());
+    *failed = e.what();
+    return std::vector<double>(StudyQuantities().size(), kNaN);
+  }
+}
+
+}  // namespace
+
+void RunSensitivityLevel(const SensitivityPlan& plan, std::size_t k, const fs::path& out_dir, int jobs,
+                         const Log& log) {
+  if (k > plan.levels.size())
+    throw InputError("--level: got " + std::to_string(k) + ", expected 0 (the file as it is) .. " +
+                     std::to_string(plan.levels.size()) + " (the levels)");
+  if (k == 0) {
+    RunEndToEnd(LoadInstallation(plan.base_file), StudyRunOptions(out_dir, jobs), log);
+    return;
+  }
+  std::string failed;
+  RunLevel(plan, k - 1, out_dir, jobs, log, &failed);
+  if (!failed.empty()) throw SolverError("sensitivity level " + plan.levels[k - 1].Name() + ": " + failed);
+}
+
+SensitivityResult RunSensitivity(const SensitivityPlan& plan, const fs::path& out_dir, int jobs, const Log& log) {
+  const fs::path study = out_dir / "sensitivity";
   SensitivityResult result;
   log.Progress("sensitivity", "the file as it is");
-  options.out_dir = out_dir;
+  RunOptions options = StudyRunOptions(out_dir, jobs);
   RunEndToEnd(LoadInstallation(plan.base_file), options, log);
   result.base = GoverningQuantities(out_dir);
   for (std::size_t l = 0; l < plan.levels.size(); ++l) {
-    const SensitivityLevel& level = plan.levels[l];
-    log.Progress("sensitivity", "level " + std::to_string(l + 1) + " of " + std::to_string(plan.levels.size()) +
-                                    ": " + plan.inputs[level.input].name + (level.high ? " high" : " low"));
-    const fs::path dir = study / "levels" / level.Name();
-    WriteFileAtomically(dir / "installation.toml", level.installation);
-    options.out_dir = dir / "run";
-    RunEndToEnd(LoadInstallation(dir / "installation.toml"), options, log);
-    result.levels.push_back(GoverningQuantities(options.out_dir));
+    result.failed.emplace_back();
+    result.levels.push_back(RunLevel(plan, l, out_dir, jobs, log, &result.failed.back()));
   }
   WriteSensitivityOutputs(plan, result, study, log);
   // The base run's report, now with the chart (every stage reused).
-  options.out_dir = out_dir;
   options.write_report = true;
   RunEndToEnd(LoadInstallation(plan.base_file), options, log);
+  std::string failed;
+  for (std::size_t l = 0; l < plan.levels.size(); ++l)
+    if (!result.failed[l].empty())
+      failed += std::string(failed.empty() ? "" : "; ") + plan.levels[l].Name() + " (" +
+                plan.inputs[plan.levels[l].input].name + ")";
+  if (!failed.empty())
+    throw SolverError("sensitivity: not computed, the solver did not converge: " + failed + " (" +
+                      (study / "levels").string() + "/<level>/run/run-incomplete.txt says why); the other levels are "
+                      "in " + (study / "sensitivity.csv").string());
   return result;
 }
 

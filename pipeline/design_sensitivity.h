@@ -63,13 +63,24 @@ std::vector<double> GoverningQuantities(const std::filesystem::path& run_dir);
 
 struct SensitivityResult {
   std::vector<double> base;                  // StudyQuantities() of the file as it is
-  std::vector<std::vector<double>> levels;   // per plan level
+  std::vector<std::vector<double>> levels;   // per plan level (NaN where it failed)
+  std::vector<std::string> failed;           // per plan level: "" or why its solver did not converge
 };
 
 // Runs the base and every level (each on `jobs` threads), then writes the
-// study's table, charts and report fragment, and the base run's report.
+// study's table, charts and report fragment, and the base run's report. A
+// level whose solver does not converge is recorded as such (no numbers, its
+// message in the table and the report) and the others go on; then a
+// SolverError names the levels that failed (exit 3).
 SensitivityResult RunSensitivity(const SensitivityPlan& plan, const std::filesystem::path& out_dir, int jobs,
                                  const Log& log);
+
+// One run of the study alone, for a Slurm array task (--level K): K = 0 the
+// file as it is into DIR, K = 1 .. levels the plan's level K - 1; the same
+// directories and shared cache as RunSensitivity, which afterwards reuses
+// every stage and writes the outputs.
+void RunSensitivityLevel(const SensitivityPlan& plan, std::size_t k, const std::filesystem::path& out_dir, int jobs,
+                         const Log& log);
 
 // The inputs ranked by their largest |change| (%) over the quantities, largest first.
 std::vector<std::size_t> RankInputs(const SensitivityPlan& plan, const SensitivityResult& result);

@@ -26,6 +26,17 @@ std::string Num(double v) {
   return text;
 }
 
+std::string HtmlText(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    if (ch == '<') out += "&lt;";
+    else if (ch == '>') out += "&gt;";
+    else if (ch == '&') out += "&amp;";
+    else out += ch;
+  }
+  return out;
+}
+
 // (v - base) / |base| in %, NaN where either is not a finite number or base is 0.
 double ChangePercent(double v, double base) {
   return std::isfinite(v) && std::isfinite(base) && base != 0.0 ? 100.0 * (v - base) / std::abs(base) : std::nan("");
@@ -49,7 +60,12 @@ std::string CsvText(const SensitivityPlan& plan, const SensitivityResult& result
       << "\n# installation_hash: " << hash << "\n# installation: " << fs::absolute(plan.base_file).string()
       << "\n# level: x = a factor on the file's value, else the value set (the key's unit); base = the file as it is"
       << "\n# change_pct: (level - base) / |base| x 100 of the governing quantity (largest over load cases and speeds)"
-      << "\n# rows: " << plan.levels.size() + 1 << "\ninput,keys,level,values";
+      << "\n";
+  for (std::size_t l = 0; l < plan.levels.size(); ++l)
+    if (!result.failed[l].empty())
+      csv << "# not_computed: " << plan.levels[l].Name() << " " << plan.inputs[plan.levels[l].input].name << " "
+          << LevelText(plan, l) << ": " << result.failed[l] << "\n";
+  csv << "# rows: " << plan.levels.size() + 1 << "\ninput,keys,level,values";
   for (const StudyQuantity& q : StudyQuantities()) csv << "," << q.column << "," << q.column << "_change_pct";
   csv << "\n" << "base,,base,";
   for (const double v : result.base) csv << "," << Num(v) << ",0";
@@ -106,7 +122,7 @@ std::string SectionHtml(const SensitivityPlan& plan, const SensitivityResult& re
   for (const double v : result.base) html << "<td>" << Num(v) << "</td>";
   html << "</tr>\n";
   for (const std::size_t i : ranked) {
-    html << "<tr><td>" << plan.inputs[i].name << "</td>";
+    html << "<tr><td>" << HtmlText(plan.inputs[i].name) << "</td>";
     std::size_t lo = 0, hi = 0;
     for (std::size_t l = 0; l < plan.levels.size(); ++l)
       if (plan.levels[l].input == i) (plan.levels[l].high ? hi : lo) = l;
@@ -115,11 +131,16 @@ std::string SectionHtml(const SensitivityPlan& plan, const SensitivityResult& re
       char cell[64];
       std::snprintf(cell, sizeof(cell), "%+.3g / %+.3g", ChangePercent(result.levels[lo][q], result.base[q]),
                     ChangePercent(result.levels[hi][q], result.base[q]));
-      html << "<td>" << cell << "</td>";
+      html << "<td>" << cell << "</td>";  // "nan": a level not computed, said below
     }
     html << "</tr>\n";
   }
   html << "</table>\n";
+  for (std::size_t l = 0; l < plan.levels.size(); ++l)
+    if (!result.failed[l].empty())
+      html << "<p class=\"beyond\"><b>Not computed</b>: " << HtmlText(plan.inputs[plan.levels[l].input].name)
+           << " at " << LevelText(plan, l) << ": the solver did not converge (" << HtmlText(result.failed[l])
+           << ").</p>\n";
   return html.str();
 }
 

@@ -1,6 +1,6 @@
 // simchair: the dynamic loads on a fixed-grip chair's rope grip as it passes
 // around the bull wheel (Luger, SIMCHAIR). One executable, one subcommand per
-// stage: check, ring, rubber, fit-liner, combine, simulate, run, compare, sweep.
+// stage: check, ring, rubber, fit-liner, combine, simulate, run, compare, sweep, sensitivity.
 #include <signal.h>
 #include <unistd.h>
 

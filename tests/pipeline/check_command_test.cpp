@@ -62,7 +62,8 @@ TEST(CheckCommand, BadFileExitsNonZeroWithTheMessage) {
 TEST(CheckCommand, HelpListsEveryCommand) {
   const auto result = RunSimchair("--help");
   EXPECT_EQ(result.exit_code, 0);
-  for (const char* command : {"check", "ring", "rubber", "fit-liner", "combine", "simulate", "run", "compare", "sweep"})
+  for (const char* command : {"check", "ring", "rubber", "fit-liner", "combine", "simulate", "run", "compare", "sweep",
+                              "sensitivity"})
     EXPECT_THAT(result.output, HasSubstr(command));
 }
 

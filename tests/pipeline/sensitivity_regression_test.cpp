@@ -32,6 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::Concat;
 using testing::ReadTextFile;
 using testing::RunSimchair;
@@ -43,6 +44,15 @@ inputs = [
   { name = "hold-down rubber shear modulus", keys = ["rubbers.hold_down_rubber.c10", "rubbers.hold_down_rubber.c01"], factor = [0.8, 1.2] },
 ]
 )";
+
+// The coarse installation with `table` as its [sensitivity] (in place of the reference's).
+fs::path WriteStudyInstallation(const fs::path& dir, const std::string& table) {
+  const fs::path file = testing::WriteCoarseInstallation(dir);
+  std::string text = ReadTextFile(file);
+  text = text.substr(0, text.find("\n[sensitivity]")) + "\n" + table;
+  std::ofstream(file) << text;
+  return file;
+}
 
 // sensitivity.csv's rows: the level column and each quantity, by column name.
 struct StudyRow {
@@ -75,8 +85,7 @@ class Sensitivity : public ::testing::Test {
   static void SetUpTestSuite() {
     root_ = fs::temp_directory_path() / Concat("simchair_sensitivity_", ::getpid());
     fs::remove_all(root_);
-    file_ = testing::WriteCoarseInstallation(root_);
-    std::ofstream(file_, std::ios::app) << kStudy;
+    file_ = WriteStudyInstallation(root_, kStudy);
     study_ = RunSimchair(Concat("run ", file_, " --out ", root_ / "plain", " --jobs 2 -q"));  // not the study
     study_ = RunSimchair(Concat("sensitivity ", file_, " --out ", root_ / "study", " --jobs 2"));
   }
@@ -153,13 +162,32 @@ TEST_F(Sensitivity, BadEntriesAreRefusedBeforeAnythingRunsNamingThem) {
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const fs::path dir = root_ / Concat("bad_", i);
-    const fs::path file = testing::WriteCoarseInstallation(dir);
-    std::ofstream(file, std::ios::app) << "\n[sensitivity]\ninputs = [ " << cases[i].first << " ]\n";
+    const fs::path file = WriteStudyInstallation(dir, "[sensitivity]\ninputs = [ " + cases[i].first + " ]\n");
     const auto r = RunSimchair(Concat("sensitivity ", file, " --out ", dir / "out"));
     EXPECT_EQ(r.exit_code, 2) << r.output;
     for (const std::string& expected : cases[i].second) EXPECT_THAT(r.output, HasSubstr(expected)) << cases[i].first;
     EXPECT_FALSE(fs::exists(dir / "out")) << "nothing runs: " << cases[i].first;
   }
+}
+
+// --slurm writes the job array (one task per run: the file as it is and the
+// four levels) and the study script; --level K runs one of them (here every
+// stage is current, so it reuses them) and refuses a K the plan has not.
+TEST_F(Sensitivity, SlurmScriptsRunOneTaskPerRunAndTheStudyAfterwards) {
+  const fs::path out = root_ / "study";
+  const auto r = RunSimchair(Concat("sensitivity ", file_, " --out ", out, " --slurm --cpus-per-task 2"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string array = ReadTextFile(out / "sensitivity" / "slurm" / "levels-array.sh");
+  EXPECT_THAT(array, AllOf(HasSubstr("#SBATCH --array=0-4\n"), HasSubstr("#SBATCH --cpus-per-task=2\n"),
+                           HasSubstr("--level \"${SLURM_ARRAY_TASK_ID}\"")));
+  EXPECT_THAT(ReadTextFile(out / "sensitivity" / "slurm" / "study.sh"),
+              AllOf(HasSubstr(" sensitivity "), Not(HasSubstr("--level"))));
+  const auto level = RunSimchair(Concat("sensitivity ", file_, " --out ", out, " --level 3"));
+  EXPECT_EQ(level.exit_code, 0) << level.output;
+  EXPECT_THAT(level.output, HasSubstr("nothing changed: every stage reused"));
+  const auto bad = RunSimchair(Concat("sensitivity ", file_, " --out ", out, " --level 5"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("--level: got 5, expected 0 (the file as it is) .. 4 (the levels)"));
 }
 
 }  // namespace
