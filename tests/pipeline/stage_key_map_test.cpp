@@ -172,6 +172,7 @@ toml::node* Find(toml::table& root, const std::vector<std::string>& path) {
 const std::map<std::string, std::string> kReadByNoStage = {
     {"installation.name", "printed by the report and summary, which every run rewrites"},
     {"rope.diameter", "read by no stage (the liner's pull test carries the rope's effect)"},
+    {"sensitivity", "what simchair sensitivity varies; each of its levels is a run of its own"},
     {"rope.speeds[0]", "chooses which passages run; each passage's hash has its own speed"},
     {"rope.speeds[1]", "chooses which passages run; each passage's hash has its own speed"},
     {"rope.speeds[2]", "chooses which passages run; each passage's hash has its own speed"},
@@ -213,7 +214,10 @@ TEST(StageKeyMap, EveryKeyOfTheReferenceRerunsExactlyTheStagesDeclaredForIt) {
         EXPECT_EQ(stages, DeclaredStages(base_installation, leaf.key))
             << leaf.key << ": the stages whose input hash changed are not those whose declaration reads it";
         if (stages.empty()) {
-          const auto why = kReadByNoStage.find(leaf.key);
+          // [sensitivity] only says what `simchair sensitivity` varies (issue 29).
+          const auto why = leaf.key.rfind("sensitivity.", 0) == 0
+                               ? kReadByNoStage.find("sensitivity")
+                               : kReadByNoStage.find(leaf.key);
           stages = "none: " + (why != kReadByNoStage.end() ? why->second : std::string("NO REASON GIVEN"));
         }
         break;
