@@ -87,8 +87,9 @@ std::string GoverningSection(const RunComparison& c) {
          << CellDelta(Value(ga, q), Value(gb, q), info.scale) << "</td></tr>\n";
   }
   html << "<tr><td class=\"key\">fatigue life, years to D = 1 (section A-A)</td><td>" << CellNumber(c.a.years_to_damage_1)
-       << "</td><td class=\"key\">the spectrum</td><td>" << CellNumber(c.b.years_to_damage_1)
-       << "</td><td class=\"key\">the spectrum</td><td>" << CellDelta(c.a.years_to_damage_1, c.b.years_to_damage_1, 1.0)
+       << "</td><td class=\"key\">" << EscapeHtml(c.a.fatigue_governs) << "</td><td>"
+       << CellNumber(c.b.years_to_damage_1) << "</td><td class=\"key\">" << EscapeHtml(c.b.fatigue_governs)
+       << "</td><td>" << CellDelta(c.a.years_to_damage_1, c.b.years_to_damage_1, 1.0)
        << "</td></tr>\n<tr><td class=\"key\">damage per year</td><td>" << CellNumber(c.a.damage_per_year)
        << "</td><td></td><td>" << CellNumber(c.b.damage_per_year) << "</td><td></td><td>"
        << CellDelta(c.a.damage_per_year, c.b.damage_per_year, 1.0) << "</td></tr>\n</table>\n";

@@ -160,8 +160,10 @@ std::string ComparisonText(const RunComparison& c) {
   }
   s << "governing case (largest of each quantity over the load cases and speeds):\n";
   for (const Governing q : kGoverningQuantities) s << GoverningLine(c, q);
-  s << "  fatigue life (years to D = 1): A " << YearsText(c.a.years_to_damage_1) << ", B "
-    << YearsText(c.b.years_to_damage_1) << "\n";
+  s << "  fatigue life (years to D = 1): A " << YearsText(c.a.years_to_damage_1)
+    << (c.a.fatigue_governs.empty() ? "" : " (" + c.a.fatigue_governs + ")") << ", B "
+    << YearsText(c.b.years_to_damage_1) << (c.b.fatigue_governs.empty() ? "" : " (" + c.b.fatigue_governs + ")")
+    << "\n";
   if (!AnyChange(c)) {
     s << "no changes: all " << SummaryPeakNames().size() * c.cases.size() << " peaks of the " << c.cases.size()
       << " load cases and speeds and the fatigue life are identical\n";

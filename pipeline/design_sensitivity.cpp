@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "pipeline/design_sweep.h"
 #include "pipeline/end_to_end_run.h"
+#include "pipeline/paper_statements.h"
 #include "pipeline/run_comparison.h"
 
 namespace simchair {
@@ -149,7 +150,7 @@ RunOptions StudyRunOptions(const fs::path& out_dir, int jobs) {
 // Level l of the plan into DIR/sensitivity/levels/<name>/run: its governing
 // quantities, or NaN and the message where its solver did not converge.
 std::vector<double> RunLevel(const SensitivityPlan& plan, std::size_t l, const fs::path& out_dir, int jobs,
-                             const Log& log, std::string* failed) {
+                             const Log& log, std::string* failed, std::string* statements) {
   const SensitivityLevel& level = plan.levels[l];
   log.Progress("sensitivity", "level " + std::to_string(l + 1) + " of " + std::to_string(plan.levels.size()) + ": " +
                                   plan.inputs[level.input].name + (level.high ? " high" : " low"));
@@ -158,7 +159,9 @@ std::vector<double> RunLevel(const SensitivityPlan& plan, std::size_t l, const f
   RunOptions options = StudyRunOptions(out_dir, jobs);
   options.out_dir = dir / "run";
   try {
-    RunEndToEnd(LoadInstallation(dir / "installation.toml"), options, log);
+    const Installation installation = LoadInstallation(dir / "installation.toml");
+    RunEndToEnd(installation, options, log);
+    *statements = PaperStatementsHolding(options.out_dir, installation.rope.speed_m_per_s);
     return GoverningQuantities(options.out_dir);
   } catch (const SolverError& e) {
     log.Warning("sensitivity: level " + level.Name() + " (" + plan.inputs[level.input].name +
@@ -179,8 +182,8 @@ void RunSensitivityLevel(const SensitivityPlan& plan, std::size_t k, const fs::p
     RunEndToEnd(LoadInstallation(plan.base_file), StudyRunOptions(out_dir, jobs), log);
     return;
   }
-  std::string failed;
-  RunLevel(plan, k - 1, out_dir, jobs, log, &failed);
+  std::string failed, statements;
+  RunLevel(plan, k - 1, out_dir, jobs, log, &failed, &statements);
   if (!failed.empty()) throw SolverError("sensitivity level " + plan.levels[k - 1].Name() + ": " + failed);
 }
 
@@ -189,11 +192,15 @@ SensitivityResult RunSensitivity(const SensitivityPlan& plan, const fs::path& ou
   SensitivityResult result;
   log.Progress("sensitivity", "the file as it is");
   RunOptions options = StudyRunOptions(out_dir, jobs);
-  RunEndToEnd(LoadInstallation(plan.base_file), options, log);
+  const Installation base = LoadInstallation(plan.base_file);
+  RunEndToEnd(base, options, log);
   result.base = GoverningQuantities(out_dir);
+  result.base_statements = PaperStatementsHolding(out_dir, base.rope.speed_m_per_s);
   for (std::size_t l = 0; l < plan.levels.size(); ++l) {
     result.failed.emplace_back();
-    result.levels.push_back(RunLevel(plan, l, out_dir, jobs, log, &result.failed.back()));
+    result.level_statements.emplace_back();
+    result.levels.push_back(
+        RunLevel(plan, l, out_dir, jobs, log, &result.failed.back(), &result.level_statements.back()));
   }
   WriteSensitivityOutputs(plan, result, study, log);
   // The base run's report, now with the chart (every stage reused).
@@ -211,10 +218,24 @@ SensitivityResult RunSensitivity(const SensitivityPlan& plan, const fs::path& ou
   return result;
 }
 
-std::vector<std::size_t> RankInputs(const SensitivityPlan& plan, const SensitivityResult& result) {
+std::string PaperStatementsHolding(const fs::path& run_dir, double nominal_speed_m_per_s) {
+  int applicable = 0, holding = 0;
+  std::string failing;
+  for (const PaperStatement& s : CheckPaperStatements(ReadDesignFacts(run_dir), nominal_speed_m_per_s)) {
+    if (!s.applicable) continue;
+    ++applicable;
+    if (s.holds) ++holding;
+    else failing += std::string(failing.empty() ? "" : " ") + s.text.substr(0, s.text.find(':'));
+  }
+  return std::to_string(holding) + "/" + std::to_string(applicable) + (failing.empty() ? "" : " (not " + failing + ")");
+}
+
+std::vector<std::size_t> RankInputs(const SensitivityPlan& plan, const SensitivityResult& result,
+                                    std::size_t quantity) {
   std::vector<double> span(plan.inputs.size(), 0.0);
   for (std::size_t l = 0; l < plan.levels.size(); ++l)
     for (std::size_t q = 0; q < result.base.size(); ++q) {
+      if (quantity != kAllQuantities && q != quantity) continue;
       const double b = result.base[q], v = result.levels[l][q];
       if (std::isfinite(b) && std::isfinite(v) && b != 0.0)
         span[plan.levels[l].input] = std::max(span[plan.levels[l].input], std::abs(v - b) / std::abs(b));

@@ -65,7 +65,14 @@ struct SensitivityResult {
   std::vector<double> base;                  // StudyQuantities() of the file as it is
   std::vector<std::vector<double>> levels;   // per plan level (NaN where it failed)
   std::vector<std::string> failed;           // per plan level: "" or why its solver did not converge
+  // The paper's statements that hold (pipeline/paper_statements.h), "3/3" or
+  // "2/3 (not 7)": of the file as it is, and per level ("" where it failed).
+  std::string base_statements;
+  std::vector<std::string> level_statements;
 };
+
+// "3/3", "2/3 (not 7)" of the run in `run_dir` at the file's nominal speed.
+std::string PaperStatementsHolding(const std::filesystem::path& run_dir, double nominal_speed_m_per_s);
 
 // Runs the base and every level (each on `jobs` threads), then writes the
 // study's table, charts and report fragment, and the base run's report. A
@@ -82,7 +89,10 @@ SensitivityResult RunSensitivity(const SensitivityPlan& plan, const std::filesys
 void RunSensitivityLevel(const SensitivityPlan& plan, std::size_t k, const std::filesystem::path& out_dir, int jobs,
                          const Log& log);
 
-// The inputs ranked by their largest |change| (%) over the quantities, largest first.
-std::vector<std::size_t> RankInputs(const SensitivityPlan& plan, const SensitivityResult& result);
+// The inputs ranked by their largest |change| (%) over the quantities (or of
+// StudyQuantities()[quantity] alone, a tornado chart's order), largest first.
+inline constexpr std::size_t kAllQuantities = static_cast<std::size_t>(-1);
+std::vector<std::size_t> RankInputs(const SensitivityPlan& plan, const SensitivityResult& result,
+                                    std::size_t quantity = kAllQuantities);
 
 }  // namespace simchair

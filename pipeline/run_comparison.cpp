@@ -71,6 +71,24 @@ void ReadPassageDetails(PassageFacts* p) {
   p->stress_AA_MPa = LargestValue(table, "vm_AA_max_MPa");
 }
 
+// The spectrum entry of fatigue/damage.csv with the largest share of the yearly damage.
+std::string FatigueGoverns(const fs::path& damage_csv) {
+  if (!fs::exists(damage_csv)) return "";
+  TableReadOptions options;
+  options.layout = TableLayout::kFree;
+  options.minimum_rows = 1;
+  options.required_columns = {"load_case_id", "speed_m_per_s", "damage_fraction"};
+  const SpringTable t = ReadSpringTable(damage_csv, options);
+  Eigen::Index best = 0;
+  t.Column("damage_fraction").maxCoeff(&best);
+  SummaryRow row;
+  row.load_case_id = static_cast<int>(t.values(best, t.ColumnIndex("load_case_id")));
+  row.speed_m_per_s = t.values(best, t.ColumnIndex("speed_m_per_s"));
+  char share[64];
+  std::snprintf(share, sizeof(share), " (%.0f %% of the damage)", 100.0 * t.values(best, t.ColumnIndex("damage_fraction")));
+  return CaseName(row) + share;
+}
+
 bool SameCase(const SummaryRow& a, const SummaryRow& b) {
   return a.load_case_id == b.load_case_id && std::abs(a.speed_m_per_s - b.speed_m_per_s) <= 1e-9;
 }
@@ -131,6 +149,7 @@ DesignFacts ReadDesignFacts(const fs::path& run_dir) {
     const nlohmann::json years = f.value("years_to_damage_1", nlohmann::json());
     d.years_to_damage_1 = years.is_number() ? years.get<double>() : std::numeric_limits<double>::infinity();
   }
+  d.fatigue_governs = FatigueGoverns(run_dir / "fatigue" / "damage.csv");
   d.inputs = ReadRunInputs(run_dir);
   return d;
 }

@@ -45,6 +45,7 @@ struct DesignFacts {
   std::vector<PassageFacts> passages;      // in summary.csv order
   double damage_per_year = 0.0;            // NaN: no fatigue stage
   double years_to_damage_1 = 0.0;          // NaN: no fatigue stage; inf: no damage
+  std::string fatigue_governs;             // "LC6 2.60 m/s (70 % of the damage)": the spectrum entry of most damage
   std::optional<std::vector<RunInput>> inputs;  // nullopt: not recorded (older run)
 };
 

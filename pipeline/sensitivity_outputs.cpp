@@ -67,9 +67,9 @@ std::string CsvText(const SensitivityPlan& plan, const SensitivityResult& result
           << LevelText(plan, l) << ": " << result.failed[l] << "\n";
   csv << "# rows: " << plan.levels.size() + 1 << "\ninput,keys,level,values";
   for (const StudyQuantity& q : StudyQuantities()) csv << "," << q.column << "," << q.column << "_change_pct";
-  csv << "\n" << "base,,base,";
+  csv << ",paper_statements_holding\n" << "base,,base,";
   for (const double v : result.base) csv << "," << Num(v) << ",0";
-  csv << "\n";
+  csv << "," << result.base_statements << "\n";
   for (std::size_t l = 0; l < plan.levels.size(); ++l) {
     const SensitivityLevel& level = plan.levels[l];
     std::string values;
@@ -78,13 +78,13 @@ std::string CsvText(const SensitivityPlan& plan, const SensitivityResult& result
         << values;
     for (std::size_t q = 0; q < result.base.size(); ++q)
       csv << "," << Num(result.levels[l][q]) << "," << Num(ChangePercent(result.levels[l][q], result.base[q]));
-    csv << "\n";
+    csv << "," << result.level_statements[l] << "\n";
   }
   return csv.str();
 }
 
 // One horizontal bar per input and level (low blue, high red), the input of
-// the largest span on top.
+// the largest change of this quantity on top.
 SvgPlot Tornado(const SensitivityPlan& plan, const SensitivityResult& result, std::size_t q,
                 const std::vector<std::size_t>& ranked, const fs::path& dir) {
   std::vector<std::vector<double>> low, high;
@@ -115,12 +115,14 @@ std::string SectionHtml(const SensitivityPlan& plan, const SensitivityResult& re
   std::ostringstream html;
   html << "<p>One input at a time at its low and high level, the others at the file's values; each number the "
           "largest over the load cases and speeds, its change from the file as it is in %. Inputs ranked by their "
-          "largest change. Table: <code>sensitivity/sensitivity.csv</code>.</p>\n<table><tr><th>input</th>"
+          "largest change. The paper's statements: 1 the empty chair touches neither ring, 2 the full chair loads the "
+          "grip most, 7 every curve covers the motion (at the nominal speed). Table: "
+          "<code>sensitivity/sensitivity.csv</code>.</p>\n<table><tr><th>input</th>"
           "<th>low</th><th>high</th>";
   for (const StudyQuantity& q : StudyQuantities()) html << "<th>" << q.label << "<br>low / high %</th>";
-  html << "</tr>\n<tr><td>base (the file)</td><td></td><td></td>";
+  html << "<th>paper's statements that hold<br>low / high</th></tr>\n<tr><td>base (the file)</td><td></td><td></td>";
   for (const double v : result.base) html << "<td>" << Num(v) << "</td>";
-  html << "</tr>\n";
+  html << "<td>" << result.base_statements << "</td></tr>\n";
   for (const std::size_t i : ranked) {
     html << "<tr><td>" << HtmlText(plan.inputs[i].name) << "</td>";
     std::size_t lo = 0, hi = 0;
@@ -133,7 +135,7 @@ std::string SectionHtml(const SensitivityPlan& plan, const SensitivityResult& re
                     ChangePercent(result.levels[hi][q], result.base[q]));
       html << "<td>" << cell << "</td>";  // "nan": a level not computed, said below
     }
-    html << "</tr>\n";
+    html << "<td>" << result.level_statements[lo] << " / " << result.level_statements[hi] << "</td></tr>\n";
   }
   html << "</table>\n";
   for (std::size_t l = 0; l < plan.levels.size(); ++l)
@@ -153,7 +155,7 @@ void WriteSensitivityOutputs(const SensitivityPlan& plan, const SensitivityResul
   const std::vector<std::size_t> ranked = RankInputs(plan, result);
   std::vector<SvgPlot> plots;
   for (std::size_t q = 0; q < result.base.size(); ++q)
-    if (std::isfinite(result.base[q])) plots.push_back(Tornado(plan, result, q, ranked, dir));
+    if (std::isfinite(result.base[q])) plots.push_back(Tornado(plan, result, q, RankInputs(plan, result, q), dir));
   GnuplotSession plotter(log);
   plotter.Render(plots);
   WriteFileAtomically(dir / "section.html", SectionHtml(plan, result, ranked));

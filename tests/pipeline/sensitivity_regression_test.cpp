@@ -147,6 +147,10 @@ TEST_F(Sensitivity, TheRunsReportShowsWhatTheLoadsDependOn) {
   EXPECT_THAT(ReadTextFile(root_ / "plain" / "report" / "index.html"),
               AllOf(HasSubstr("<h2>What the loads depend on</h2>"), HasSubstr("Not computed: <code>simchair sensitivity")));
   EXPECT_THAT(study_.output, HasSubstr("inputs ranked by their largest change"));
+  // The paper's statements per level: LC1 touches no ring, LC6 loads the grip most, the curves cover the
+  // motion -- on the coarse reference the insert's curve (computed to 40 %) does not: "2/3 (not 7)".
+  const std::string csv = ReadTextFile(root_ / "study" / "sensitivity" / "sensitivity.csv");
+  EXPECT_THAT(csv, AllOf(HasSubstr(",paper_statements_holding\n"), HasSubstr(",2/3 (not 7)\n")));
 }
 
 TEST_F(Sensitivity, BadEntriesAreRefusedBeforeAnythingRunsNamingThem) {
