@@ -254,11 +254,11 @@ std::string SensitivitySection(const Installation& installation, const fs::path&
   const std::string table = ReadText(study / "sensitivity.csv");
   if (table.empty() || !fs::exists(study / "section.html"))
     return html + "<p class=\"note\">Not computed: <code>simchair sensitivity " + Escape(installation.source.string()) +
-           " --out " + Escape(run_dir.string()) + "</code> varies the " +
+           " --out DIR</code>, DIR this run's directory, varies the " +
            std::to_string(installation.sensitivity.size()) + " inputs of its [sensitivity] table and draws it here.</p>\n";
   if (table.find("# installation_hash: " + HashOf(ReadText(installation.source)) + "\n") == std::string::npos)
-    return html + "<p class=\"note\">The study in " + Escape(study.string()) + " is of another version of the "
-           "installation file: rerun <code>simchair sensitivity</code>.</p>\n";
+    return html + "<p class=\"note\">The study in this run's <code>sensitivity/</code> is of another version of "
+           "the installation file: rerun <code>simchair sensitivity</code>.</p>\n";
   return html + ReadText(study / "section.html") + Figures(study);
 }
 
