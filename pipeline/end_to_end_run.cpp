@@ -34,6 +34,7 @@
 #include "pipeline/peak_summary.h"
 #include "pipeline/report.h"
 #include "pipeline/run_directory.h"
+#include "pipeline/run_inputs.h"
 #include "stages/parallel_for.h"
 #include "stages/stage_stamp.h"
 #include "stages/table_contract.h"
@@ -257,6 +258,7 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
                                   "`simchair compare` refuses the directory\n");
   MarkReportStale(out / "report" / "index.html");
   SetMarkerForInterruptions(marker);
+  WriteRunInputs(installation, out);  // what `simchair compare` names key by key (issue 29)
   try {
     RunOutcome outcome = RunStages(installation, options, log, ids, speeds, timeseries_format);
     SetMarkerForInterruptions({});

@@ -1,6 +1,6 @@
 // simchair: the dynamic loads on a fixed-grip chair's rope grip as it passes
 // around the bull wheel (Luger, SIMCHAIR). One executable, one subcommand per
-// stage: check, ring, rubber, fit-liner, combine, simulate, run, compare, sweep.
+// stage: check, ring, rubber, fit-liner, combine, simulate, run, compare, sweep, sensitivity.
 #include <signal.h>
 #include <unistd.h>
 
@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
       RegisterCheckCommand(app),   RegisterRingCommand(app),     RegisterRubberCommand(app),
       RegisterFitLinerCommand(app), RegisterCombineCommand(app), RegisterSimulateCommand(app),
       RegisterRunCommand(app),     RegisterCompareCommand(app), RegisterRainflowCommand(app),
-      RegisterStagesCommand(app)};
+      RegisterStagesCommand(app),  RegisterSensitivityCommand(app)};
   RegisterSweepCommands(app, commands);
 
   try {

@@ -32,6 +32,11 @@ struct CommandResult {
   std::string output;  // stdout and stderr
 };
 
+// A `simchair run` that wrote its results: 0, or 5 (pipeline/end_to_end_run.h
+// kExitBeyondCurves) when a passage left a table's computed range -- which
+// the coarse installation's LC6 does (its insert curve ends at 10 mm).
+inline bool RunWroteItsResults(int exit_code) { return exit_code == 0 || exit_code == 5; }
+
 inline CommandResult RunShell(const std::string& command) {
   CommandResult result;
   FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");

@@ -132,7 +132,7 @@ TEST_F(Validity, CompareRanksPeaksOnAnExtensionApart) {
   ASSERT_EQ(compare.exit_code, 0) << compare.output;
   EXPECT_THAT(compare.output, HasSubstr("ranked apart"));
   const std::string apart = compare.output.substr(compare.output.find("ranked apart"));
-  EXPECT_THAT(apart, HasSubstr("6        2.60  "));
+  EXPECT_THAT(apart, HasSubstr("LC6 2.60 m/s"));
   // Above the line only peaks within their curves in both runs: no mark there.
   const std::string ranked = compare.output.substr(0, compare.output.find("ranked apart"));
   EXPECT_EQ(ranked.find("  A\n"), std::string::npos);
