@@ -38,19 +38,46 @@ RubberContactModel IndentationModel(const IndentationSetup& setup, const Log& lo
   return RubberContactModel(std::move(problem));
 }
 
-IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactModel& model, int increments,
-                                  const Log& log, const IndentationObserver& observer) {
+namespace {
+
+// Appends the model's converged state to the curve as row i.
+class CurveRecorder {
+ public:
+  CurveRecorder(const IndentationSetup& setup, const RubberContactModel& model, const IndentationObserver& observer,
+                IndentationCurve* curve)
+      : setup_(setup), model_(model), observer_(observer), curve_(curve) {}
+  void operator()(int i) const {
+    curve_->depth_m.push_back(model_.load_factor() * setup_.max_depth_m);
+    Eigen::Vector2d f = model_.IndenterForce_N() * setup_.effective_length_m * (setup_.half_model ? 2.0 : 1.0);
+    if (setup_.half_model) f.x() = 0.0;  // the halves' x forces cancel
+    curve_->force_N.push_back(f);
+    curve_->contact_width_m.push_back(ContactWidth_m(setup_, model_));
+    if (observer_) observer_(i, curve_->depth_m.back(), model_);
+  }
+
+ private:
+  const IndentationSetup& setup_;
+  const RubberContactModel& model_;
+  const IndentationObserver& observer_;
+  IndentationCurve* curve_;
+};
+
+void LogIncrement(const IndentationSetup& setup, const std::string& which, double depth_m, const IncrementReport& r,
+                  const Log& log) {
+  std::ostringstream msg;
+  msg << "increment " << which << ", depth " << Format(depth_m * 1e3) << " mm, " << r.newton_iterations
+      << " Newton iterations, " << r.augmentations << " augmentations"
+      << (r.cutbacks ? ", " + std::to_string(r.cutbacks) + " cutbacks" : "");
+  log.Progress(setup.name, msg.str());
+  log.Verbose(setup.name + ": " + msg.str());
+}
+
+// Rows at exactly i/n of the depth, each increment cut back internally.
+IndentationCurve SolveFixedIncrements(const IndentationSetup& setup, RubberContactModel& model, int increments,
+                                      const Log& log, const IndentationObserver& observer) {
   IndentationCurve curve;
   curve.elements = static_cast<int>(setup.problem.mesh.triangles.size());
-  const double factor = setup.half_model ? 2.0 : 1.0;
-  auto record = [&](int i) {
-    curve.depth_m.push_back(model.load_factor() * setup.max_depth_m);
-    Eigen::Vector2d f = model.IndenterForce_N() * setup.effective_length_m * factor;
-    if (setup.half_model) f.x() = 0.0;  // the halves' x forces cancel
-    curve.force_N.push_back(f);
-    curve.contact_width_m.push_back(ContactWidth_m(setup, model));
-    if (observer) observer(i, curve.depth_m.back(), model);
-  };
+  const CurveRecorder record(setup, model, observer, &curve);
   record(0);
   for (int i = 1; i <= increments; ++i) {
     IncrementReport r;
@@ -66,14 +93,96 @@ IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactMo
     curve.newton_iterations += r.newton_iterations;
     curve.cutbacks += r.cutbacks;
     record(i);
-    std::ostringstream msg;
-    msg << "increment " << i << "/" << increments << ", depth " << Format(curve.depth_m.back() * 1e3) << " mm, "
-        << r.newton_iterations << " Newton iterations, " << r.augmentations << " augmentations"
-        << (r.cutbacks ? ", " + std::to_string(r.cutbacks) + " cutbacks" : "");
-    log.Progress(setup.name, msg.str());
-    log.Verbose(setup.name + ": " + msg.str());
+    LogIncrement(setup, std::to_string(i) + "/" + std::to_string(increments), curve.depth_m.back(), r, log);
   }
   return curve;
+}
+
+// The longest next depth step (m) for which linear interpolation between the
+// last row and the next stays within the tolerance: the error of the chord
+// over a step h is h^2 |F''| / 8, F'' from the divided differences of the
+// last three rows (it lags by a row, so the tolerance is kept below the 1 %
+// the tables promise), and at most max_growth x the depth reached.
+double TableStepLimit_m(const IndentationStepping& st, const IndentationCurve& c) {
+  const size_t n = c.depth_m.size();
+  const double d = c.depth_m.back();
+  double h = st.max_growth * d;
+  if (n < 3 || d <= 0.0) return h;
+  const double d0 = c.depth_m[n - 3], d1 = c.depth_m[n - 2], d2 = c.depth_m[n - 1];
+  const Eigen::Vector2d s1 = (c.force_N[n - 2] - c.force_N[n - 3]) / (d1 - d0);
+  const Eigen::Vector2d s2 = (c.force_N[n - 1] - c.force_N[n - 2]) / (d2 - d1);
+  const double second = (2.0 * (s2 - s1) / (d2 - d0)).norm();
+  const double f = c.force_N.back().norm();
+  if (second > 0.0 && f > 0.0) h = std::min(h, std::sqrt(8.0 * st.interpolation_tolerance * f / second));
+  return h;
+}
+
+// Where the rubber cannot go on: the depth reached, the most distorted
+// element and what to change.
+[[noreturn]] void ThrowCannotGoOn(const IndentationSetup& setup, const RubberContactModel& model, double step,
+                                  const IncrementReport& last) {
+  const double d = model.load_factor() * setup.max_depth_m;
+  const RubberContactModel::Distortion w = model.MostDistortedElement();
+  std::ostringstream m;
+  m << setup.name << ": the rubber cannot be pressed deeper than " << Format(d * 1e3) << " mm of the "
+    << Format(setup.max_depth_m * 1e3) << " mm asked for";
+  if (setup.rubber_thickness_m > 0.0) m << " (" << Format(100.0 * d / setup.rubber_thickness_m) << " % of its thickness)";
+  m << ": Newton-Raphson did not converge even with the depth step cut back to " << Format(step * setup.max_depth_m * 1e3)
+    << " mm (" << last.newton_iterations << " iterations in the last attempts). The most distorted element, " << w.element
+    << " at (" << Format(w.position_m.x() * 1e3) << ", " << Format(w.position_m.y() * 1e3)
+    << ") mm in the model's section, is stretched " << Format(w.stretch_ratio) << ":1 (smallest det F "
+    << Format(w.min_jacobian) << "), where the rubber is squeezed out, folds or locks. To change: ask for less depth "
+    << "(model.max_depth_fraction below " << Format(setup.rubber_thickness_m > 0.0 ? d / setup.rubber_thickness_m : 0.0)
+    << "), refine the mesh there (model.contact_element_size), or take a thicker or harder rubber.";
+  throw SolverError(m.str());
+}
+
+// Automatic load stepping (IndentationStepping); every converged state a row.
+IndentationCurve SolveAdaptive(const IndentationSetup& setup, RubberContactModel& model, int increments,
+                               const Log& log, const IndentationObserver& observer) {
+  const IndentationStepping& st = setup.stepping;
+  IndentationCurve curve;
+  curve.elements = static_cast<int>(setup.problem.mesh.triangles.size());
+  const CurveRecorder record(setup, model, observer, &curve);
+  record(0);
+  const double longest = 1.0 / increments;
+  const double first_row = st.first_row_depth_m / setup.max_depth_m;   // in s
+  double step = longest;
+  int row = 0;
+  IncrementReport attempts;   // since the last row
+  while (model.load_factor() < 1.0 - 1e-12) {
+    const double s = model.load_factor();
+    double limit = std::min(longest, 1.0 - s);
+    if (s > 0.0) limit = std::min(limit, TableStepLimit_m(st, curve) / setup.max_depth_m);
+    if (first_row > s + 1e-12 && first_row < 1.0) limit = std::min(limit, first_row - s);
+    step = std::min(step, limit);
+    IncrementReport r;
+    const bool ok = model.TryAdvanceTo(1.0 - s - step < 1e-9 ? 1.0 : s + step, &r, log);
+    attempts.newton_iterations += r.newton_iterations;
+    attempts.cutbacks += r.cutbacks;
+    attempts.augmentations = r.augmentations;
+    curve.newton_iterations += r.newton_iterations;
+    if (!ok) {
+      ++curve.cutbacks;
+      step *= 0.5;
+      if (step < st.min_step) ThrowCannotGoOn(setup, model, step, attempts);
+      continue;
+    }
+    record(++row);
+    LogIncrement(setup, std::to_string(row), curve.depth_m.back(), attempts, log);
+    if (attempts.cutbacks == 0 && r.newton_iterations <= st.easy_iterations) step *= 1.5;
+    else if (r.newton_iterations > st.hard_iterations) step *= 0.7;
+    attempts = IncrementReport();
+  }
+  return curve;
+}
+
+}  // namespace
+
+IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactModel& model, int increments,
+                                  const Log& log, const IndentationObserver& observer) {
+  if (setup.stepping.adaptive) return SolveAdaptive(setup, model, increments, log, observer);
+  return SolveFixedIncrements(setup, model, increments, log, observer);
 }
 
 IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,

@@ -19,6 +19,26 @@
 
 namespace simchair {
 
+// How the depth steps are chosen (docs/rubber-model.md "Load stepping and
+// table rows"). Adaptive: every converged state is a row; a step grows x1.5
+// after an easy increment and shrinks after a hard one (Newton iterations),
+// halves after a failed one, and is never longer than the rows need for
+// linear interpolation within `interpolation_tolerance` of the curve (from
+// the curvature of the last three rows) nor than `max_growth` x the depth
+// reached, with a row at `first_row_depth_m`; the requested increments are
+// the first guess and the longest step (1/n of the depth). Fixed: rows at
+// exactly i/n of the depth (cut back internally; for comparisons with peers
+// that report there).
+struct IndentationStepping {
+  bool adaptive = false;
+  double first_row_depth_m = 0.0;           // 0: none (the first step is 1/n)
+  double interpolation_tolerance = 2e-3;    // relative, of the force between two rows
+  double max_growth = 0.15;                 // step <= this x the depth reached
+  int easy_iterations = 8;                  // grow after at most this many Newton iterations
+  int hard_iterations = 20;                 // shrink after more
+  double min_step = 1e-4;                   // of the depth: below it the rubber cannot go on
+};
+
 // One indentation model ready to run: the problem, how far and where.
 struct IndentationSetup {
   std::string name;                      // "hold_down_insert", "guide_ring_cushion_offset_0"
@@ -27,6 +47,8 @@ struct IndentationSetup {
   Eigen::Vector2d approach = Eigen::Vector2d(0.0, -1.0);  // unit, direction the indenter moves
   double effective_length_m = 1.0;       // plane strain: force per metre times this
   bool half_model = false;               // symmetric half: forces and width doubled
+  IndentationStepping stepping;
+  double rubber_thickness_m = 0.0;       // for the error message of a stop (depth / thickness)
 };
 
 struct IndentationCurve {
@@ -46,9 +68,10 @@ using IndentationObserver = std::function<void(int increment, double depth_m, co
 // of the rubber (InputError); verbose logging turns on Newton's own log.
 RubberContactModel IndentationModel(const IndentationSetup& setup, const Log& log);
 
-// Runs the indentation to max depth in `increments` equal depth steps (each
-// cut back automatically). Throws SolverError naming the setup, the
-// increment and the depth reached when an increment fails.
+// Runs the indentation to max depth, `increments` the first guess of the
+// number of steps (setup.stepping). Throws SolverError naming the setup, the
+// depth reached, the most distorted element and what to change when the
+// rubber cannot go on (the step below stepping.min_step).
 IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactModel& model, int increments,
                                   const Log& log, const IndentationObserver& observer = {});
 IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,

@@ -76,16 +76,17 @@ bool AssembleElements(const RubberContactProblem& p, const std::vector<T6Referen
   return true;
 }
 
-void AssembleContact(const RubberContactProblem& p, const std::vector<ContactPoint>& points,
-                     const Eigen::Vector2d& centre, const Eigen::VectorXd& u, const DofRows& rows,
-                     Eigen::VectorXd* full, std::vector<Eigen::Triplet<double>>* triplets) {
+void AssembleContact(const RubberContactProblem& p, const RigidIndenter& indenter, const ContactParameters& par,
+                     const std::vector<ContactPoint>& points, const Eigen::Vector2d& centre,
+                     const Eigen::VectorXd& u, const DofRows& rows, Eigen::VectorXd* full,
+                     std::vector<Eigen::Triplet<double>>* triplets) {
   Eigen::Matrix<double, 6, 1> rc;
   Eigen::Matrix<double, 6, 6> Kc;
   for (const auto& cp : points) {
     Eigen::Matrix<double, 3, 2> x_edge;
     for (int i = 0; i < 3; ++i)
       x_edge.row(i) = (p.mesh.nodes_m[cp.nodes[i]] + u.segment<2>(2 * cp.nodes[i])).transpose();
-    ContactPointResidualAndTangent(cp, p.indenter->indenter, centre, p.indenter->contact, x_edge, &rc,
+    ContactPointResidualAndTangent(cp, indenter, centre, par, x_edge, &rc,
                                    triplets ? &Kc : nullptr, nullptr);
     for (int i = 0; i < 3; ++i) full->segment<2>(2 * cp.nodes[i]) += rc.segment<2>(2 * i);
     if (triplets) AddBlock(cp.nodes, Kc, rows, triplets);
@@ -107,12 +108,15 @@ T6Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int, 6>&
 }
 
 bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>& elements,
-              const std::vector<ContactPoint>& points, const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
+              const std::vector<ContactPoint>& points, const ObstaclePoints& obstacle_points,
+              const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
               double s, const std::vector<int>* map, Eigen::Index n_rows, const Eigen::VectorXd* pressures_Pa,
               Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g) {
   Eigen::VectorXd full = Eigen::VectorXd::Zero(u.size());
   std::vector<Eigen::Triplet<double>> triplets;
-  if (K) triplets.reserve(elements.size() * (pressures_Pa ? 169 : 144) + points.size() * 36);
+  std::size_t n_points = points.size();
+  for (const auto& o : obstacle_points) n_points += o.size();
+  if (K) triplets.reserve(elements.size() * (pressures_Pa ? 169 : 144) + n_points * 36);
   const DofRows rows{map};
   Eigen::VectorXd pressure_rows(pressures_Pa ? static_cast<Eigen::Index>(elements.size()) : 0);
   if (K && g) g->resize(elements.size());
@@ -120,7 +124,15 @@ bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>&
   if (!AssembleElements(p, elements, u, pressures_Pa, rows, &full, tangent, &pressure_rows, K ? g : nullptr)) {
     return false;
   }
-  if (p.indenter) AssembleContact(p, points, centre, u, rows, &full, tangent);
+  if (p.indenter) {
+    AssembleContact(p, p.indenter->indenter, p.indenter->contact, points, centre, u, rows, &full, tangent);
+    ContactParameters frictionless = p.indenter->contact;
+    frictionless.friction = 0.0;
+    for (size_t k = 0; k < obstacle_points.size(); ++k) {
+      const RigidObstacle& ob = p.indenter->obstacles[k];
+      AssembleContact(p, ob.shape, frictionless, obstacle_points[k], ob.centre_m, u, rows, &full, tangent);
+    }
+  }
   if (p.external_force.size() == full.size()) full -= s * p.external_force;
   r->resize(n_rows + pressure_rows.size());
   if (map) {

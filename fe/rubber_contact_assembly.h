@@ -31,8 +31,13 @@ T6Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int, 6>&
 // whose g_e = dv_e/du are returned in *g for the step recovery
 // (RubberContactModel::IncrementSystem's ReducedResidual and RecoverStep).
 // False: an element is inverted.
+// The contact points of the fixed obstacles (IndenterLoading::obstacles), one
+// vector per obstacle; frictionless.
+using ObstaclePoints = std::vector<std::vector<ContactPoint>>;
+
 bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>& elements,
-              const std::vector<ContactPoint>& points, const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
+              const std::vector<ContactPoint>& points, const ObstaclePoints& obstacle_points,
+              const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
               double s, const std::vector<int>* map, Eigen::Index n_rows, const Eigen::VectorXd* pressures_Pa,
               Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g = nullptr);
 
@@ -55,6 +60,21 @@ void ForEachContactState(const RubberContactProblem& p, Points& points, const Ei
     ContactPointState state;
     ContactTraction<double>(cp, p.indenter->indenter, centre, p.indenter->contact, xp, &state);
     f(cp, xp, state);
+  }
+}
+
+// The same for the obstacles' points: f(cp, state), frictionless.
+template <typename Points, typename F>
+void ForEachObstacleState(const RubberContactProblem& p, Points& points, const Eigen::VectorXd& u, F&& f) {
+  for (size_t k = 0; k < points.size(); ++k) {
+    const RigidObstacle& ob = p.indenter->obstacles[k];
+    ContactParameters par = p.indenter->contact;
+    par.friction = 0.0;
+    for (auto& cp : points[k]) {
+      ContactPointState state;
+      ContactTraction<double>(cp, ob.shape, ob.centre_m, par, ContactPointPosition(p.mesh, cp, u), &state);
+      f(cp, state);
+    }
   }
 }
 

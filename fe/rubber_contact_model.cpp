@@ -13,6 +13,7 @@ namespace simchair {
 using rubber_contact::Assemble;
 using rubber_contact::ElementCoordinates;
 using rubber_contact::ForEachContactState;
+using rubber_contact::ForEachObstacleState;
 
 // The equilibrium of one load factor: x = [free displacements; q_e = p_e / mu]
 // for the two-field elements, or the free displacements alone.
@@ -26,7 +27,8 @@ class RubberContactModel::IncrementSystem : public NonlinearSystem {
   bool Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K) override {
     for (Eigen::Index i = 0; i < n_free_; ++i) u_(m_.free_dofs_[i]) = x(i);
     if (m_.mixed_) pressures_Pa_ = m_.problem_.material.ShearModulus_Pa() * x.tail(pressures_Pa_.size());
-    return Assemble(m_.problem_, m_.elements_, m_.contact_points_, m_.CentreAt(s_), u_, s_, &m_.global_to_free_,
+    return Assemble(m_.problem_, m_.elements_, m_.contact_points_, m_.obstacle_points_, m_.CentreAt(s_), u_, s_,
+                    &m_.global_to_free_,
                     n_free_, m_.mixed_ ? &pressures_Pa_ : nullptr, r, K, &g_);
   }
   bool JacobianIsSymmetric() const override {
@@ -129,6 +131,8 @@ RubberContactModel::RubberContactModel(RubberContactProblem problem) : problem_(
     std::vector<std::array<int, 3>> edges;
     for (int i : ind.contact_edges) edges.push_back(mesh.boundary.at(i).nodes);
     contact_points_ = MakeContactPoints(edges, mesh.nodes_m, problem_.kinematics, ind.start_centre_m);
+    for (const RigidObstacle& ob : ind.obstacles)
+      obstacle_points_.push_back(MakeContactPoints(edges, mesh.nodes_m, problem_.kinematics, ob.centre_m));
     // The indenter must start outside the rubber: no node inside the steel.
     for (size_t k = 0; k < mesh.nodes_m.size(); ++k) {
       Eigen::Vector2d n;
@@ -177,8 +181,8 @@ Eigen::Vector2d RubberContactModel::IndenterCentre() const { return CentreAt(loa
 
 bool RubberContactModel::EvaluateFull(const Eigen::VectorXd& u, double s, Eigen::VectorXd* residual,
                                       Eigen::SparseMatrix<double>* tangent) const {
-  return Assemble(problem_, elements_, contact_points_, CentreAt(s), u, s, nullptr, u.size(), nullptr, residual,
-                  tangent);
+  return Assemble(problem_, elements_, contact_points_, obstacle_points_, CentreAt(s), u, s, nullptr, u.size(),
+                  nullptr, residual, tangent);
 }
 
 Eigen::VectorXd RubberContactModel::TangentPredictor(double s) const {
@@ -246,44 +250,40 @@ double RubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const Eige
                       [&](const ContactPoint&, const Eigen::Vector2d&, const ContactPointState& st) {
                         if (st.pressure_Pa > 0.0) max_penetration = std::max(max_penetration, -st.gap_m);
                       });
+  ForEachObstacleState(problem_, obstacle_points_, u, [&](const ContactPoint&, const ContactPointState& st) {
+    if (st.pressure_Pa > 0.0) max_penetration = std::max(max_penetration, -st.gap_m);
+  });
   return max_penetration;
 }
 
 bool RubberContactModel::SolveAugmented(IncrementSystem& system, double s, Eigen::VectorXd* x,
                                         IncrementReport* report, const Log& log) {
   const int max_aug = problem_.indenter ? problem_.indenter->max_augmentations : 0;
-  Eigen::VectorXd x_converged;
-  std::vector<ContactPoint> points_converged;
   for (int aug = 0; aug <= max_aug; ++aug) {
     const NewtonReport nr = SolveNewton(system, x, problem_.newton, log);
     report->newton_iterations += nr.iterations;
-    if (!nr.converged && aug > 0) {
-      // An augmentation is a refinement of an already converged penalty
-      // solution: if it fails, keep the last converged one.
-      if (problem_.newton.verbose) log.Verbose("    augmentation " + std::to_string(aug) + " failed; keeping the last");
-      *x = x_converged;
-      contact_points_ = points_converged;
-      return true;
-    }
     report->last_residual_norms = nr.residual_norms;
     if (!nr.converged) {
-      if (problem_.newton.verbose) log.Verbose("    increment to s = " + std::to_string(s) + " failed: " + nr.failure);
+      // Also when an augmentation fails: a state with the rubber pressed into
+      // the steel by more than the tolerance is not a result (the step is cut
+      // back instead).
+      if (problem_.newton.verbose)
+        log.Verbose("    increment to s = " + std::to_string(s) + (aug ? " (augmentation " + std::to_string(aug) + ")" : "") +
+                    " failed: " + nr.failure);
       return false;
     }
     report->augmentations = aug;
     if (!problem_.indenter) return true;
-    x_converged = *x;
-    points_converged = contact_points_;
     // Augmented Lagrangian (Uzawa) update: lambda <- p; stop once the
     // penetration of every active point is below the tolerance.
     const Eigen::Vector2d c = CentreAt(s);
     Eigen::VectorXd u_full = system.full();
     for (size_t i = 0; i < free_dofs_.size(); ++i) u_full(free_dofs_[i]) = (*x)(i);
     if (MaxPenetration_m(u_full, c) <= problem_.indenter->penetration_tolerance_m || aug == max_aug) return true;
+    auto update = [](ContactPoint& cp, const ContactPointState& st) { cp.multiplier_Pa = st.pressure_Pa; };
     ForEachContactState(problem_, contact_points_, u_full, c,
-                        [](ContactPoint& cp, const Eigen::Vector2d&, const ContactPointState& st) {
-                          cp.multiplier_Pa = st.pressure_Pa;
-                        });
+                        [&](ContactPoint& cp, const Eigen::Vector2d&, const ContactPointState& st) { update(cp, st); });
+    ForEachObstacleState(problem_, obstacle_points_, u_full, update);
   }
   return true;
 }
@@ -313,13 +313,21 @@ bool RubberContactModel::SolveAt(double s, IncrementReport* report, const Log& l
   IncrementSystem system(*this, s);
   Eigen::VectorXd x = Predict(system, s);
   const std::vector<ContactPoint> saved = contact_points_;
+  const rubber_contact::ObstaclePoints saved_obstacles = obstacle_points_;
   if (!SolveAugmented(system, s, &x, report, log)) {
     contact_points_ = saved;
+    obstacle_points_ = saved_obstacles;
     return false;
   }
   // Displacement and the contact history of the converged state.
   Commit(s, x);
   return true;
+}
+
+bool RubberContactModel::TryAdvanceTo(double target, IncrementReport* report, const Log& log) {
+  if (SolveAt(target, report, log)) return true;
+  ++report->cutbacks;
+  return false;
 }
 
 IncrementReport RubberContactModel::AdvanceTo(double target, const Log& log) {

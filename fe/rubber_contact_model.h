@@ -26,6 +26,14 @@
 
 namespace simchair {
 
+// Fixed steel beside the rubber that the bulging rubber must not enter (the
+// insert's steel base plane either side of the insert): frictionless contact
+// with the indenter's normal penalty and augmentation.
+struct RigidObstacle {
+  RigidIndenter shape;
+  Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();
+};
+
 struct IndenterLoading {
   RigidIndenter indenter;
   Eigen::Vector2d start_centre_m = Eigen::Vector2d::Zero();   // s = 0, must not touch the rubber
@@ -34,6 +42,7 @@ struct IndenterLoading {
   ContactParameters contact;
   int max_augmentations = 10;                                 // augmented-Lagrangian updates per increment
   double penetration_tolerance_m = 0.0;                       // stop augmenting below this
+  std::vector<RigidObstacle> obstacles;                       // on the same contact edges
 };
 
 struct RubberContactProblem {
@@ -74,6 +83,9 @@ class RubberContactModel {
   // From the current converged state to s = target, with automatic cutback.
   // Throws SolverError when even the smallest step fails (state unchanged).
   IncrementReport AdvanceTo(double target, const Log& log);
+  // One attempt from the current converged state to s = target, no cutback:
+  // true with the state there, or false with the state unchanged.
+  bool TryAdvanceTo(double target, IncrementReport* report, const Log& log);
 
   // Output of the current converged state.
   double load_factor() const { return load_factor_; }
@@ -85,6 +97,16 @@ class RubberContactModel {
   VtkUnstructuredGrid DeformedGrid() const;  // von Mises and pressure per cell, displacement per point
   double Volume() const;                     // current volume (area per m, or volume)
   double ReferenceVolume() const;
+  // The element of the current state whose Gauss points are stretched most
+  // unevenly (largest ratio of the in-plane principal stretches): where the
+  // rubber is squeezed out or locks when the indentation cannot go on.
+  struct Distortion {
+    int element = -1;
+    Eigen::Vector2d position_m = Eigen::Vector2d::Zero();   // its centroid, deformed
+    double stretch_ratio = 1.0;                             // lambda_max / lambda_min
+    double min_jacobian = 1.0;                              // smallest det F of its Gauss points
+  };
+  Distortion MostDistortedElement() const;
   const RubberContactProblem& problem() const { return problem_; }
 
   // Global residual and tangent at displacement u and load factor s over all
@@ -98,7 +120,8 @@ class RubberContactModel {
   // commit. False (state unchanged): Newton did not converge.
   bool SolveAt(double s, IncrementReport* report, const Log& log);
   Eigen::VectorXd Predict(IncrementSystem& system, double s) const;
-  // False: the first Newton solve failed (contact history may be changed).
+  // False: a Newton solve (the penalty one or an augmentation) failed; the
+  // contact history may be changed (SolveAt restores it).
   bool SolveAugmented(IncrementSystem& system, double s, Eigen::VectorXd* x, IncrementReport* report,
                       const Log& log);
   // Largest penetration of the points in contact at displacement u.
@@ -110,6 +133,7 @@ class RubberContactModel {
   RubberContactProblem problem_;
   std::vector<T6ReferenceData> elements_;
   std::vector<ContactPoint> contact_points_;
+  std::vector<std::vector<ContactPoint>> obstacle_points_;   // per problem_.indenter->obstacles
   std::vector<int> free_dofs_;        // free dof -> global
   std::vector<int> global_to_free_;   // global -> free index or -1
   Eigen::VectorXd u_;

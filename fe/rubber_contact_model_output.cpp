@@ -3,6 +3,9 @@
 // volumes, and the deformed grid for ParaView.
 #include "fe/rubber_contact_model.h"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 
@@ -54,6 +57,29 @@ double RubberContactModel::Volume() const {
     v += elements_[e].volume * T6Stresses(elements_[e], problem_.material, ue).dilatation;
   }
   return v;
+}
+
+RubberContactModel::Distortion RubberContactModel::MostDistortedElement() const {
+  Distortion worst;
+  const auto& mesh = problem_.mesh;
+  for (size_t e = 0; e < elements_.size(); ++e) {
+    const T6Vector ue = ElementDisplacement(u_, mesh.triangles[e]);
+    double ratio = 1.0, min_J = 1e300;
+    for (int g = 0; g < kT6GaussPoints; ++g) {
+      const Eigen::Matrix3d F = T6DeformationGradient<double>(elements_[e], g, ue);
+      const Eigen::Matrix2d C = F.topLeftCorner<2, 2>().transpose() * F.topLeftCorner<2, 2>();
+      const Eigen::Vector2d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(C).eigenvalues();
+      ratio = std::max(ratio, std::sqrt(ev(1) / std::max(ev(0), 1e-300)));
+      min_J = std::min(min_J, F.determinant());
+    }
+    if (ratio <= worst.stretch_ratio) continue;
+    worst.element = static_cast<int>(e);
+    worst.stretch_ratio = ratio;
+    worst.min_jacobian = min_J;
+    worst.position_m.setZero();
+    for (int a = 0; a < 3; ++a) worst.position_m += (mesh.nodes_m[mesh.triangles[e][a]] + u_.segment<2>(2 * mesh.triangles[e][a])) / 3.0;
+  }
+  return worst;
 }
 
 VtkUnstructuredGrid RubberContactModel::DeformedGrid() const {

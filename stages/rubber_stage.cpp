@@ -25,12 +25,16 @@ void RequirePositive(double v, const std::string& key, const std::string& what) 
   }
 }
 
-// Normal penalty: stiff against the rubber's own contact stiffness E / h
-// (E = 3 mu), so the augmented-Lagrangian updates converge in a few steps.
+// Normal penalty 1000 mu / h_c (as the CalculiX peer's): an increment's
+// penalty solution penetrates dp h_c / (1000 mu), so the Uzawa updates are
+// few. At 30 mu / h_c (before issue 26) the confined rubber under the head was
+// far stiffer than the penalty, the updates failed and the accepted states had
+// the rubber 0.9 mm inside the head at 65 % depth. Stick penalty a tenth (as
+// ccx's): a stiffer one made Newton cycle between stick and slip.
 ContactParameters ContactFor(const HyperelasticMaterial& m, double contact_size, double friction) {
   ContactParameters c;
-  c.normal_penalty_Pa_per_m = 10.0 * 3.0 * m.ShearModulus_Pa() / contact_size;
-  c.tangential_penalty_Pa_per_m = c.normal_penalty_Pa_per_m;
+  c.normal_penalty_Pa_per_m = 1000.0 * m.ShearModulus_Pa() / contact_size;
+  c.tangential_penalty_Pa_per_m = 0.1 * c.normal_penalty_Pa_per_m;
   c.friction = friction;
   c.smoothing_Pa = 1e-4 * m.ShearModulus_Pa();
   return c;
@@ -67,6 +71,14 @@ void AddCircularIndenter(double radius_m, const Eigen::Vector2d& start_m, double
   p.indenter = ind;
 }
 
+// Automatic load stepping with the table rows fine enough for linear
+// interpolation within 1 % from 2 % of the thickness up (fe/indentation.h).
+void AdaptiveStepping(double thickness_m, IndentationSetup* setup) {
+  setup->rubber_thickness_m = thickness_m;
+  setup->stepping.adaptive = true;
+  setup->stepping.first_row_depth_m = 0.02 * thickness_m;
+}
+
 std::string Format(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.6g", v);
@@ -97,7 +109,7 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
   p.material = HyperelasticMaterialFrom(hd.rubber, "rubbers." + hd.rubber.name);
   p.kinematics = PlanarKinematics::kPlaneStrain;
   RubberProfile profile;
-  double centre_x = 0.0, top = t;
+  double centre_x = 0.0, top = t, base_y = 0.0;
   if (hd.model.profile_m.empty()) {
     profile = RectangularInsertHalfProfile(0.5 * hd.insert_width_m, t);
     s.half_model = true;
@@ -111,6 +123,7 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
     profile = UserProfile(hd.model.profile_m, key + ".model.profile", on_base, &ymin);
     centre_x = 0.5 * (xmin + xmax);
     top = ymax;
+    base_y = ymin;
     s.max_depth_m = hd.model.max_depth_fraction * (ymax - ymin);
   }
   // Fine zone: the contact half-width at the final depth, with margin.
@@ -123,6 +136,16 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
   p.mesh = MeshRubberSection(profile, sizing);
   AddCircularIndenter(hd.head_radius_m, Eigen::Vector2d(centre_x, top + hd.head_radius_m), hd.friction,
                       sizing.contact_element_size_m, &s);
+  // The steel the insert is bonded on goes on beside it (the ring's RHS and
+  // angle section, paper Fig. 7): the rubber bulging out at the sides rests on
+  // that plane instead of passing through it (at 50 % depth it would, and the
+  // elements at the bonded corner fold).
+  RigidObstacle base;
+  base.shape.shape = RigidIndenter::Shape::kFlat;
+  base.shape.face_normal = Eigen::Vector2d(0.0, 1.0);
+  base.centre_m = Eigen::Vector2d(centre_x, base_y);
+  p.indenter->obstacles.push_back(base);
+  AdaptiveStepping(top - base_y, &s);
   return s;
 }
 
@@ -172,6 +195,7 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& gr, double off
   }
   p.mesh = MeshRubberSection(profile, sizing);
   AddCircularIndenter(gr.arm_radius_m, start, gr.friction, sizing.contact_element_size_m, &s);
+  AdaptiveStepping(gr.cushion_thickness_m, &s);
   return s;
 }
 

@@ -138,8 +138,8 @@ TEST(RubberStage, CushionForceScalesWithTheContactLength) {
   EXPECT_DOUBLE_EQ(two.effective_length_m, 0.178);
   const IndentationCurve a = RunIndentation(one, 2, Log(Log::Level::kQuiet));
   const IndentationCurve b = RunIndentation(two, 2, Log(Log::Level::kQuiet));
-  ASSERT_EQ(a.depth_m.size(), 3u);
-  ASSERT_EQ(b.depth_m.size(), 3u);
+  ASSERT_GE(a.depth_m.size(), 3u);
+  ASSERT_EQ(b.depth_m.size(), a.depth_m.size());  // the steps follow the curve's shape, not its scale
   for (size_t i = 1; i < a.depth_m.size(); ++i) {
     EXPECT_DOUBLE_EQ(b.depth_m[i], a.depth_m[i]);
     const double f_res = a.force_N[i].norm();
@@ -212,7 +212,8 @@ TEST(RubberCommand, BadInputsAreInputErrorsNamingTheKey) {
 TEST(RubberStage, SmallInsertCurveRisesMonotonically) {
   const IndentationSetup s = HoldDownInsertSetup(Insert());
   const IndentationCurve c = RunIndentation(s, 4, Log(Log::Level::kQuiet));
-  ASSERT_EQ(c.depth_m.size(), 5u);
+  ASSERT_GE(c.depth_m.size(), 5u);  // at least the 4 requested increments, more where the curve bends
+  EXPECT_NEAR(c.depth_m[1], 0.02 * 0.025, 1e-12);  // the first row at 2 % of the thickness
   EXPECT_NEAR(c.depth_m.back(), 0.2 * 0.025, 1e-12);
   for (size_t i = 1; i < c.depth_m.size(); ++i) {
     EXPECT_GT(c.force_N[i].y(), c.force_N[i - 1].y());
@@ -221,9 +222,11 @@ TEST(RubberStage, SmallInsertCurveRisesMonotonically) {
   EXPECT_LT(c.contact_width_m.back(), 0.06);
 }
 
-// A solver failure names the model, the increment and the depth reached.
+// A solver failure names the model, the increment and the depth reached
+// (fixed increments, as the peers run them).
 TEST(RubberStage, SolverFailureNamesTheModelAndDepth) {
   IndentationSetup s = HoldDownInsertSetup(Insert());
+  s.stepping.adaptive = false;
   s.problem.newton.max_iterations = 1;  // cannot converge
   s.problem.min_step = 0.3;
   try {
@@ -233,6 +236,25 @@ TEST(RubberStage, SolverFailureNamesTheModelAndDepth) {
     const std::string m = e.what();
     EXPECT_NE(m.find("hold_down_insert, increment 1/4 (depth 0 mm converged of 5 mm)"), std::string::npos) << m;
     EXPECT_NE(m.find("did not converge"), std::string::npos) << m;
+  }
+}
+
+// With automatic stepping the stop names the depth reached (also as a
+// fraction of the thickness), the most distorted element and what to change.
+TEST(RubberStage, AdaptiveStopNamesTheDepthTheElementAndWhatToChange) {
+  IndentationSetup s = HoldDownInsertSetup(Insert());
+  ASSERT_TRUE(s.stepping.adaptive);
+  s.problem.newton.max_iterations = 1;  // cannot converge
+  s.stepping.min_step = 0.01;
+  try {
+    RunIndentation(s, 4, Log(Log::Level::kQuiet));
+    FAIL() << "expected SolverError";
+  } catch (const SolverError& e) {
+    const std::string m = e.what();
+    for (const char* f : {"hold_down_insert: the rubber cannot be pressed deeper than 0 mm of the 5 mm asked for",
+                          "(0 % of its thickness)", "did not converge", "The most distorted element",
+                          "model.max_depth_fraction", "model.contact_element_size"})
+      EXPECT_NE(m.find(f), std::string::npos) << f << " in: " << m;
   }
 }
 
