@@ -131,7 +131,8 @@ double TableStepLimit_m(const IndentationStepping& st, const IndentationCurve& c
     << " mm (" << last.newton_iterations << " iterations in the last attempts). The most distorted element, " << w.element
     << " at (" << Format(w.position_m.x() * 1e3) << ", " << Format(w.position_m.y() * 1e3)
     << ") mm in the model's section, is stretched " << Format(w.stretch_ratio) << ":1 (smallest det F "
-    << Format(w.min_jacobian) << "), where the rubber is squeezed out, folds or locks. To change: ask for less depth "
+    << Format(w.min_jacobian) << "; 9:1 is 200 % strain in plane strain, about where rubbers tear), where the rubber "
+    << "is squeezed out, folds or locks. To change: ask for less depth "
     << "(model.max_depth_fraction below " << Format(setup.rubber_thickness_m > 0.0 ? d / setup.rubber_thickness_m : 0.0)
     << "), refine the mesh there (model.contact_element_size), or take a thicker or harder rubber.";
   throw SolverError(m.str());

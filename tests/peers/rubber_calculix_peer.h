@@ -72,6 +72,7 @@ struct Comparison {
 inline Comparison Compare(const IndentationSetup& setup, bool friction, const std::string& label) {
   IndentationSetup s = setup;
   if (!friction) s.problem.indenter->contact.friction = 0.0;
+  s.stepping.adaptive = false;  // rows at i/n, where ccx's curve is resampled
   const int n = kIncrements;
   const IndentationCurve ours = RunIndentation(s, n, Log(Log::Level::kQuiet));
   for (size_t i = 1; i < ours.depth_m.size(); ++i)
