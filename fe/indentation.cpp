@@ -192,4 +192,29 @@ IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, c
   return SolveIndentation(setup, model, increments, log, observer);
 }
 
+std::vector<IndentationCurve> OnCommonRows(const std::vector<IndentationCurve>& curves) {
+  std::vector<double> depths;
+  for (const auto& c : curves) depths.insert(depths.end(), c.depth_m.begin(), c.depth_m.end());
+  std::sort(depths.begin(), depths.end());
+  const double end = depths.empty() ? 0.0 : depths.back();
+  depths.erase(std::unique(depths.begin(), depths.end(),
+                           [end](double a, double b) { return std::abs(b - a) <= 1e-9 * end; }),
+               depths.end());
+  std::vector<IndentationCurve> out;
+  for (const auto& c : curves) {
+    IndentationCurve r = c;
+    r.depth_m.clear(), r.force_N.clear(), r.contact_width_m.clear();
+    size_t i = 1;
+    for (double d : depths) {
+      while (i + 1 < c.depth_m.size() && c.depth_m[i] < d - 1e-9 * end) ++i;
+      const double w = std::clamp((d - c.depth_m[i - 1]) / (c.depth_m[i] - c.depth_m[i - 1]), 0.0, 1.0);
+      r.depth_m.push_back(d);
+      r.force_N.push_back((1.0 - w) * c.force_N[i - 1] + w * c.force_N[i]);
+      r.contact_width_m.push_back((1.0 - w) * c.contact_width_m[i - 1] + w * c.contact_width_m[i]);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 }  // namespace simchair

@@ -77,4 +77,11 @@ IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactMo
 IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
                                 const IndentationObserver& observer = {});
 
+// Curves with their own rows on common rows (a grid table over several
+// models, e.g. the cushion's approach offsets): the union of their depths,
+// each curve read linearly there. The rows added to a curve lie on its chords,
+// so the table read linearly is each curve read linearly, exactly. All curves
+// must start at 0 and end at the same depth.
+std::vector<IndentationCurve> OnCommonRows(const std::vector<IndentationCurve>& curves);
+
 }  // namespace simchair

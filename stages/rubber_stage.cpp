@@ -57,7 +57,7 @@ void ControlsOrThrow(const RubberModelControls& c, const std::string& key) {
 // controls of ContactFor and the augmented-Lagrangian stop at 0.2 % of the
 // contact element size; the mesh's edge kinds give supports and contact edges.
 void AddCircularIndenter(double radius_m, const Eigen::Vector2d& start_m, double friction, double contact_size_m,
-                         IndentationSetup* setup) {
+                         double thickness_m, IndentationSetup* setup) {
   RubberContactProblem& p = setup->problem;
   IndenterLoading ind;
   ind.indenter.shape = RigidIndenter::Shape::kCircle;
@@ -69,11 +69,8 @@ void AddCircularIndenter(double radius_m, const Eigen::Vector2d& start_m, double
   ind.max_augmentations = 4;
   ApplyProfileEdgeKinds(&p, &ind);
   p.indenter = ind;
-}
-
-// Automatic load stepping with the table rows fine enough for linear
-// interpolation within 1 % from 2 % of the thickness up (fe/indentation.h).
-void AdaptiveStepping(double thickness_m, IndentationSetup* setup) {
+  // Automatic load stepping, the rows fine enough for linear interpolation
+  // within 1 % from 2 % of the thickness up (fe/indentation.h).
   setup->rubber_thickness_m = thickness_m;
   setup->stepping.adaptive = true;
   setup->stepping.first_row_depth_m = 0.02 * thickness_m;
@@ -135,7 +132,7 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
   sizing.contact_radius_m = 1.3 * a_max + sizing.contact_element_size_m;
   p.mesh = MeshRubberSection(profile, sizing);
   AddCircularIndenter(hd.head_radius_m, Eigen::Vector2d(centre_x, top + hd.head_radius_m), hd.friction,
-                      sizing.contact_element_size_m, &s);
+                      sizing.contact_element_size_m, top - base_y, &s);
   // The steel the insert is bonded on goes on beside it (the ring's RHS and
   // angle section, paper Fig. 7): the rubber bulging out at the sides rests on
   // that plane instead of passing through it (at 50 % depth it would, and the
@@ -145,7 +142,6 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
   base.shape.face_normal = Eigen::Vector2d(0.0, 1.0);
   base.centre_m = Eigen::Vector2d(centre_x, base_y);
   p.indenter->obstacles.push_back(base);
-  AdaptiveStepping(top - base_y, &s);
   return s;
 }
 
@@ -194,21 +190,24 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& gr, double off
     profile = UserProfile(gr.model.profile_m, key + ".cushion.model.profile", on_tube, &ri);
   }
   p.mesh = MeshRubberSection(profile, sizing);
-  AddCircularIndenter(gr.arm_radius_m, start, gr.friction, sizing.contact_element_size_m, &s);
-  AdaptiveStepping(gr.cushion_thickness_m, &s);
+  AddCircularIndenter(gr.arm_radius_m, start, gr.friction, sizing.contact_element_size_m, gr.cushion_thickness_m, &s);
   return s;
 }
 
 IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, RubberContactModel& model, int increments,
                                           const Log& log, const std::filesystem::path& vtk_dir) {
+  // A picture at the first state past each 1/increments of the depth (every row: 13 MB more).
   std::vector<PvdEntry> pvd;
-  const IndentationCurve curve =
-      SolveIndentation(setup, model, increments, log, [&](int i, double depth_m, const RubberContactModel& state) {
-        char name[256];
-        std::snprintf(name, sizeof name, "%s_%03d.vtu", setup.name.c_str(), i);
-        WriteVtu(vtk_dir / name, state.DeformedGrid());
-        pvd.push_back({depth_m, name});
-      });
+  double next_m = 0.0;
+  const IndentationCurve curve = SolveIndentation(setup, model, increments, log, [&](int, double depth_m,
+                                                                                     const RubberContactModel& state) {
+    if (depth_m < next_m - 1e-9 * setup.max_depth_m) return;
+    while (next_m <= depth_m + 1e-9 * setup.max_depth_m) next_m += setup.max_depth_m / increments;
+    char name[256];
+    std::snprintf(name, sizeof name, "%s_%03zu.vtu", setup.name.c_str(), pvd.size());
+    WriteVtu(vtk_dir / name, state.DeformedGrid());
+    pvd.push_back({depth_m, name});
+  });
   WritePvd(vtk_dir / (setup.name + ".pvd"), pvd);
   return curve;
 }
@@ -246,7 +245,7 @@ RubberTables RubberStageTables(const Installation& inst, const std::string& hash
   RubberTables t;
   SpringTable& hd = t.hold_down_insert;
   SpringTable& gc = t.guide_ring_cushion;
-    hd.columns = HoldDownInsertContract().columns;
+  hd.columns = HoldDownInsertContract().columns;
   hd.values.resize(static_cast<Eigen::Index>(insert_curve.depth_m.size()), 3);
   for (size_t i = 0; i < insert_curve.depth_m.size(); ++i)
     hd.values.row(i) << insert_curve.depth_m[i], -insert_curve.force_N[i].dot(insert.approach),
@@ -286,7 +285,6 @@ RubberTables RubberStageTables(const Installation& inst, const std::string& hash
       if (!std::isfinite(table->values.data()[i])) throw SolverError("rubber: a result is not finite");
   HoldDownInsertContract().CheckWritten(hd);
   GuideRingCushionContract().CheckWritten(gc);
-
   return t;
 }
 
@@ -316,9 +314,7 @@ std::vector<SvgPlot> RubberStagePlots(const RubberTables& t, const std::vector<d
       const auto r = gc.values.row(static_cast<Eigen::Index>(o) * rows_per + i);
       offset_rows.push_back({r(1) * 1e3, r(2), r(3), r(4), r(5)});
     }
-    std::string block = "o";
-    block += std::to_string(o);
-    p2 << GnuplotDataBlock(block, offset_rows);
+    p2 << GnuplotDataBlock("o" + std::to_string(o), offset_rows);
   }
   p2 << "plot ";
   for (size_t o = 0; o < offsets.size(); ++o) {
@@ -382,8 +378,10 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
     std::filesystem::remove_all(vtk_tmp);
     throw;
   }
-  const RubberTables tables = RubberStageTables(inst, hash, insert, cushions.front(), offsets, curves.front(),
-                                                std::vector<IndentationCurve>(curves.begin() + 1, curves.end()));
+  // The cushion table is a grid (one block per offset, the same depths).
+  const RubberTables tables = RubberStageTables(
+      inst, hash, insert, cushions.front(), offsets, curves.front(),
+      OnCommonRows(std::vector<IndentationCurve>(curves.begin() + 1, curves.end())));
   std::filesystem::create_directories(out_dir);
   for (const auto& entry : std::filesystem::directory_iterator(vtk_tmp)) {
     const auto target = out_dir / entry.path().filename();
@@ -392,7 +390,6 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
   std::filesystem::remove_all(vtk_tmp);
   WriteSpringTable(out_dir / HoldDownInsertContract().file, tables.hold_down_insert);
   WriteSpringTable(out_dir / GuideRingCushionContract().file, tables.guide_ring_cushion);
-
   RenderSvgPlots(RubberStagePlots(tables, offsets, out_dir), log);
 }
 
