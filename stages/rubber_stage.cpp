@@ -218,7 +218,7 @@ const StageDescriptor& RubberStage() {
   // simulate), the tube's size from the steel ring's section alone.
   static const StageDescriptor stage{
       "rubber",
-      "rubber-2d-1",
+      "rubber-2d-2",  // 2: issue 26 (penalty, base plane, adaptive rows)
       {"hold_down_ring.head_radius", "hold_down_ring.insert_thickness", "hold_down_ring.insert_width",
        "hold_down_ring.contact_length", "hold_down_ring.friction", "hold_down_ring.rubber", "hold_down_ring.model",
        "rubbers.{hold_down_ring.rubber}", "guide_ring.arm_radius", "guide_ring.friction", "guide_ring.rubber",
