@@ -65,7 +65,8 @@ class CurveRecorder {
 void LogIncrement(const IndentationSetup& setup, const std::string& which, double depth_m, const IncrementReport& r,
                   const Log& log) {
   std::ostringstream msg;
-  msg << "increment " << which << ", depth " << Format(depth_m * 1e3) << " mm, " << r.newton_iterations
+  msg << "increment " << which << ", depth " << Format(depth_m * 1e3) << " of " << Format(setup.max_depth_m * 1e3)
+      << " mm, " << r.newton_iterations
       << " Newton iterations, " << r.augmentations << " augmentations"
       << (r.cutbacks ? ", " + std::to_string(r.cutbacks) + " cutbacks" : "");
   log.Progress(setup.name, msg.str());

@@ -225,8 +225,9 @@ TEST_F(RunDirectory, RubberProgressOnATerminalOnly) {
   const auto tty = RunShell(Concat("script -qec \"'", SIMCHAIR_BINARY, "' rubber '", file.string(), "' --out '",
                                    (root_ / "tty").string(), "' --jobs 1\" /dev/null"));
   EXPECT_EQ(tty.exit_code, 0) << tty.output;
-  EXPECT_THAT(tty.output, AllOf(HasSubstr("hold_down_insert: increment 1/2, depth"),
-                                HasSubstr("guide_ring_cushion_offset_0: increment 2/2"), HasSubstr("\r\033[K")));
+  // Automatic stepping (fe/indentation.h): the increments are numbered, not out of a total.
+  EXPECT_THAT(tty.output, AllOf(HasSubstr("hold_down_insert: increment 1, depth"),
+                                HasSubstr("guide_ring_cushion_offset_0: increment 2, depth"), HasSubstr("\r\033[K")));
   const auto piped = RunSimchair(Concat("rubber ", file, " --out ", root_ / "piped", " --jobs 1"));
   EXPECT_EQ(piped.exit_code, 0) << piped.output;
   EXPECT_THAT(piped.output, AllOf(HasSubstr("rubber: hold_down_insert"), Not(HasSubstr("increment")),
