@@ -16,21 +16,12 @@
 #include <numbers>
 
 #include "dynamics/ring_contact_damping.h"
+#include "tests/support/hunt_crossley_restitution.h"
 
 namespace simchair {
 namespace {
 
-// e from the closed form by bisection on (0, min(1, 1/x)), x = c v_in.
-double ClosedFormRestitution(double x) {
-  if (x == 0.0) return 1.0;  // elastic
-  const double target = x - std::log1p(x);
-  double lo = 0.0, hi = std::min(1.0, (1.0 - 1e-15) / x);
-  for (int i = 0; i < 200; ++i) {
-    const double e = 0.5 * (lo + hi);
-    (-x * e - std::log1p(-x * e) < target ? lo : hi) = e;
-  }
-  return 0.5 * (lo + hi);
-}
+double ClosedFormRestitution(double x) { return testing::HuntCrossleyRestitution(x); }
 
 struct Drop {
   double mass_kg, stiffness, exponent, damping_s_per_m, v_in_m_per_s;

@@ -25,6 +25,7 @@
 #include "dynamics/hold_down_ring_contact.h"
 #include "dynamics/ring_contact_damping.h"
 #include "peers/simbody/simbody_hunt_crossley_impact.h"
+#include "tests/support/hunt_crossley_restitution.h"
 
 namespace simchair::peers {
 namespace {
@@ -89,17 +90,7 @@ std::vector<engine::ImpactSample> SimchairImpact(const engine::HalfSpaceImpact& 
   return samples;
 }
 
-// e of the law in closed form for x = c v_in (ring_contact_damping_test.cpp).
-double ClosedFormRestitution(double x) {
-  if (x == 0.0) return 1.0;  // elastic
-  const double target = x - std::log1p(x);
-  double lo = 0.0, hi = std::min(1.0, (1.0 - 1e-15) / x);
-  for (int i = 0; i < 200; ++i) {
-    const double e = 0.5 * (lo + hi);
-    (-x * e - std::log1p(-x * e) < target ? lo : hi) = e;
-  }
-  return 0.5 * (lo + hi);
-}
+double ClosedFormRestitution(double x) { return testing::HuntCrossleyRestitution(x); }
 
 struct Comparison {
   double max_path_difference_m = 0.0, max_velocity_difference_m_per_s = 0.0, deepest_m = 0.0;
