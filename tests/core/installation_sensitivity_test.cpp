@@ -1,4 +1,4 @@
-// [sensitivity] (issue 29): the reference's table reads into its six inputs;
+// [sensitivity] (issue 29): the reference's table reads into its seven inputs;
 // a malformed entry is an error naming the file, the entry and what was
 // expected. (Whether a key is a number of the file and a level a valid value
 // is the study's check, tests/pipeline/sensitivity_regression_test.cpp.)
@@ -43,9 +43,9 @@ std::string ErrorOf(const std::string& text) {
   return {};
 }
 
-TEST(InstallationSensitivity, TheReferenceTableReadsIntoItsSixInputs) {
+TEST(InstallationSensitivity, TheReferenceTableReadsIntoItsSevenInputs) {
   const Installation inst = LoadInstallation(kReference);
-  ASSERT_EQ(inst.sensitivity.size(), 6u);
+  ASSERT_EQ(inst.sensitivity.size(), 7u);
   const SensitivityInput& damping = inst.sensitivity[0];
   EXPECT_EQ(damping.name, "liner swing damping");
   EXPECT_EQ(damping.keys, std::vector<std::string>{"liner.swing_damping"});
@@ -58,6 +58,12 @@ TEST(InstallationSensitivity, TheReferenceTableReadsIntoItsSixInputs) {
   EXPECT_EQ(length.high, 2.0);
   EXPECT_EQ(inst.sensitivity[4].keys.size(), 5u) << "both rubbers' c10, the insert's c01, both bulk moduli";
   EXPECT_EQ(inst.sensitivity[5].keys.size(), 2u) << "both rings' friction";
+  EXPECT_EQ(inst.sensitivity[5].low, 0.3);
+  const SensitivityInput& loss = inst.sensitivity[6];
+  EXPECT_EQ(loss.keys.size(), 2u) << "both rubbers' loss factor (issue 27)";
+  EXPECT_FALSE(loss.factor) << "absolute levels: a factor of the reference's 0.05 could not reach 0";
+  EXPECT_EQ(loss.low, 0.0);
+  EXPECT_EQ(loss.high, 0.2);
   EXPECT_THAT(inst.sensitivity[3].where, HasSubstr("sensitivity.inputs[3] (lift of A)"));
   // Without the table: no inputs.
   EXPECT_TRUE(ParseInstallation(WithSensitivity(""), kReference).sensitivity.empty());
