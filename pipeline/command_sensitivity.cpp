@@ -72,7 +72,7 @@ Command RegisterSensitivityCommand(CLI::App& parent) {
                   "KEY=LOW:HIGH (absolute, the key's unit) or KEY=xLOW:HIGH (factors on the file's value), "
                   "instead of the file's [sensitivity] table; repeatable");
   app->add_option("--jobs", args->jobs, "threads for the rubber models and the passages (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(ThreadCount());
   app->add_option("--level", args->level,
                   "run only one run of the study (0: the file as it is; K: level K), as a Slurm array task does");
   CLI::Option* slurm = app->add_flag(

@@ -10,19 +10,16 @@
 
 #include "core/error.h"
 #include "core/installation.h"
+#include "tests/core/reference_installation.h"
 
 namespace simchair::installation_fatigue_test {
 namespace {
 
 using ::testing::HasSubstr;
 
-const std::filesystem::path kReference =
-    std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "data/reference/saloberkopf-like.toml";
+const std::filesystem::path& kReference = testing::kReferenceInstallation;
 
-std::string ReferenceText() {
-  std::ifstream in(kReference);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string ReferenceText() { return testing::ReferenceInstallationText(); }
 
 std::string Edited(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -37,15 +34,7 @@ std::string WithoutFatigue() {
   return text.substr(0, text.find("# Fatigue of section A-A"));
 }
 
-std::string ErrorOf(const std::string& text) {
-  try {
-    ParseInstallation(text, kReference);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
+std::string ErrorOf(const std::string& text) { return testing::InstallationErrorOf(text); }
 
 TEST(InstallationFatigue, ReferenceSectionAndFatigueReadIntoSiValues) {
   const Installation inst = LoadInstallation(kReference);

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/installation.h"
+#include "tests/core/reference_installation.h"
 
 namespace simchair::installation_sensitivity_test {
 namespace {
@@ -17,30 +18,19 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-const std::filesystem::path kReference =
-    std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "data/reference/saloberkopf-like.toml";
+const std::filesystem::path& kReference = testing::kReferenceInstallation;
 
 // The reference with `table` in place of its [sensitivity] (the file's last table).
 std::string WithSensitivity(const std::string& table) {
-  std::ifstream in(kReference);
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string text = testing::ReferenceInstallationText();
   return text.substr(0, text.find("\n[sensitivity]")) + "\n" + table;
 }
 
+std::string ErrorOf(const std::string& text) { return testing::InstallationErrorOf(text); }
+
 // The reference with a [sensitivity] of the one entry `item`, its error.
-std::string ErrorOf(const std::string& text);
 std::string EntryError(const std::string& item) {
   return ErrorOf(WithSensitivity("[sensitivity]\ninputs = [ " + item + " ]\n"));
-}
-
-std::string ErrorOf(const std::string& text) {
-  try {
-    ParseInstallation(text, kReference);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
 }
 
 TEST(InstallationSensitivity, TheReferenceTableReadsIntoItsSevenInputs) {

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "tests/core/reference_installation.h"
 
 namespace simchair::installation_test {
 namespace {
@@ -20,13 +21,9 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-const std::filesystem::path kReference =
-    std::filesystem::path(SIMCHAIR_SOURCE_DIR) / "data/reference/saloberkopf-like.toml";
+const std::filesystem::path& kReference = testing::kReferenceInstallation;
 
-std::string ReferenceText() {
-  std::ifstream in(kReference);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string ReferenceText() { return testing::ReferenceInstallationText(); }
 
 // The reference text with the first occurrence of `from` replaced by `to`.
 std::string Edited(const std::string& from, const std::string& to) {
@@ -36,15 +33,7 @@ std::string Edited(const std::string& from, const std::string& to) {
   return text.replace(at, from.size(), to);
 }
 
-std::string ErrorOf(const std::string& text) {
-  try {
-    ParseInstallation(text, kReference);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
+std::string ErrorOf(const std::string& text) { return testing::InstallationErrorOf(text); }
 
 TEST(Installation, ReferenceParsesIntoSiValues) {
   const Installation inst = LoadInstallation(kReference);

@@ -467,6 +467,10 @@ TEST_F(RunDirectory, ASweepSaysItsSizeAndRefusesAnAbsurdGrid) {
   EXPECT_THAT(r.output, HasSubstr("got '-1', expected 0 (all cores) or a thread count 1 .. 1024"));
   EXPECT_LT(r.output.size(), 400u) << r.output;
   EXPECT_FALSE(fs::exists(root_ / "out"));
+  r = RunSimchair(Concat("sensitivity ", file, " --out ", root_ / "study", " --jobs 2000"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("got '2000', expected 0 (all cores) or a thread count 1 .. 1024"));
+  EXPECT_FALSE(fs::exists(root_ / "study"));
 }
 
 // An unknown grid key was reported against points/point-0/installation.toml,
