@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "fe/sparse_solvers.h"
 
@@ -44,11 +45,13 @@ void LogNewtonIteration(const Log& log, int it, double norm, const Eigen::Vector
 
 }  // namespace
 
-NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const NewtonOptions& options, const Log& log) {
+NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const NewtonOptions& options, const Log& log,
+                         SparseDirectSolver* solver) {
   NewtonReport report;
   Eigen::VectorXd r, du, dx, r_trial, x_trial;
   Eigen::SparseMatrix<double> K;
-  SparseDirectSolver solver;
+  SparseDirectSolver own_solver;
+  SparseDirectSolver& linear = solver ? *solver : own_solver;
   if (!system.Evaluate(*x, &r, &K)) {
     report.failure = "the starting state is inadmissible (inverted element)";
     return report;
@@ -69,7 +72,7 @@ NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const Newt
       report.failure = "the residual is not finite";
       return report;
     }
-    if (!solver.Solve(K, system.JacobianIsSymmetric(), -system.ReducedResidual(r), &du)) {
+    if (!linear.Solve(K, system.JacobianIsSymmetric(), -system.ReducedResidual(r), &du)) {
       report.failure = "the tangent matrix is singular";
       return report;
     }
@@ -80,23 +83,22 @@ NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const Newt
       report.failure = "the line search found no admissible step";
       return report;
     }
-    *x = x_trial;
-    if (!system.Evaluate(*x, &r, &K)) {
-      report.failure = "inadmissible state";
-      return report;
-    }
+    std::swap(*x, x_trial);
+    std::swap(r, r_trial);   // R at the new iterate, from the line search
     norm = r.norm();
     report.iterations = it;
     report.residual_norms.push_back(norm);
     if (options.verbose) LogNewtonIteration(log, it, norm, dx, alpha);
-    if (negligible_correction && alpha == 1.0) {
+    if ((negligible_correction && alpha == 1.0) || converged(norm)) {
       report.converged = true;
       return report;
     }
-  }
-  if (converged(norm)) {
-    report.converged = true;
-    return report;
+    // Only now the tangent at the new iterate (the last one is never needed).
+    if (it < options.max_iterations && !system.Evaluate(*x, &r, &K)) {
+      report.failure = "inadmissible state";
+      return report;
+    }
+    norm = r.norm();
   }
   report.failure = "no convergence in " + std::to_string(options.max_iterations) + " iterations (|R| = " +
                    std::to_string(norm) + ")";

@@ -46,7 +46,15 @@ struct NewtonReport {
   std::string failure;                  // why not, when not converged
 };
 
+class SparseDirectSolver;
+
 // Solves from *x (updated in place, also on failure: the caller restores).
-NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const NewtonOptions& options, const Log& log);
+// `solver`, if given, is the linear solver to use and keep (its symbolic
+// analysis is reused across calls while the Jacobian's pattern stays the
+// same, e.g. over the increments of one model); else one for this call.
+// The tangent is evaluated only where a further correction is needed: the
+// line search's residual decides convergence.
+NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const NewtonOptions& options, const Log& log,
+                         SparseDirectSolver* solver = nullptr);
 
 }  // namespace simchair

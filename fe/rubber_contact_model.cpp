@@ -260,7 +260,7 @@ bool RubberContactModel::SolveAugmented(IncrementSystem& system, double s, Eigen
                                         IncrementReport* report, const Log& log) {
   const int max_aug = problem_.indenter ? problem_.indenter->max_augmentations : 0;
   for (int aug = 0; aug <= max_aug; ++aug) {
-    const NewtonReport nr = SolveNewton(system, x, problem_.newton, log);
+    const NewtonReport nr = SolveNewton(system, x, problem_.newton, log, &linear_solver_);
     report->newton_iterations += nr.iterations;
     report->last_residual_norms = nr.residual_norms;
     if (!nr.converged) {

@@ -22,6 +22,7 @@
 #include "fe/large_strain_element.h"
 #include "fe/nonlinear_solver.h"
 #include "fe/rigid_indenter.h"
+#include "fe/sparse_solvers.h"
 #include "meshes/rubber_section_mesh.h"
 
 namespace simchair {
@@ -144,6 +145,10 @@ class RubberContactModel {
   Eigen::VectorXd previous_u_;        // the converged state before, for the secant predictor
   double previous_load_factor_ = 0.0;
   bool has_previous_ = false;
+  // The Newton solves' linear solver, kept over the increments: the tangent's
+  // pattern is the same in every one (the contact points add their blocks,
+  // zeros included), so it is analysed once per model.
+  SparseDirectSolver linear_solver_;
 };
 
 }  // namespace simchair

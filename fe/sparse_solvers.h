@@ -5,12 +5,20 @@
 // Cholesky failure (tangent not positive definite, e.g. far from equilibrium)
 // falls back to UMFPACK.
 //
+// The symbolic analysis (fill-reducing ordering, elimination tree) depends on
+// the sparsity pattern alone; it is kept while the pattern stays the same, so
+// one solver kept over a model's increments analyses once (the rubber contact
+// model's pattern is fixed: every contact point adds its block, zeros
+// included). A changed pattern is detected (compared entry by entry) and
+// analysed again.
+//
 // Internal to fe: the linear and nonlinear solvers use it.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
+#include <vector>
 
 namespace simchair {
 
@@ -19,15 +27,23 @@ class SparseDirectSolver {
   enum class Method { kCholmod, kUmfpack };
   SparseDirectSolver();
   ~SparseDirectSolver();
-  // Factorises A (lower+upper stored, square) and solves A x = b. Returns false
-  // when A is singular. `symmetric` chooses CHOLMOD first.
+  // A copy starts with nothing analysed (the cache is not part of the value).
+  SparseDirectSolver(const SparseDirectSolver&);
+  SparseDirectSolver& operator=(const SparseDirectSolver&);
+  SparseDirectSolver(SparseDirectSolver&&) noexcept;
+  SparseDirectSolver& operator=(SparseDirectSolver&&) noexcept;
+  // Factorises A (lower+upper stored, square, compressed) and solves A x = b.
+  // Returns false when A is singular. `symmetric` chooses CHOLMOD first.
   bool Solve(const Eigen::SparseMatrix<double>& A, bool symmetric, const Eigen::VectorXd& b, Eigen::VectorXd* x);
   Method last_method() const { return last_method_; }
+  int analyses() const { return analyses_; }   // symbolic analyses done so far (for the tests)
 
  private:
   struct Impl;
+  bool SamePattern(const Eigen::SparseMatrix<double>& A) const;
   std::unique_ptr<Impl> impl_;
   Method last_method_ = Method::kCholmod;
+  int analyses_ = 0;
 };
 
 }  // namespace simchair
