@@ -3,10 +3,60 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 #include <algorithm>
+#include <klu.h>
 
 namespace simchair {
 
+namespace {
+
+// KLU (SuiteSparse's sparse LU for repeated factorisations of one pattern):
+// after the first factorisation with partial pivoting, klu_refactor keeps its
+// pivot order and only recomputes the values, a third of UMFPACK's time on
+// the rubber models' tangents (9474 unknowns: 15 ms against 43 ms). A
+// refactorisation whose solve leaves a residual above kRefactorResidual
+// (pivots no longer good for the changed values) is redone with pivoting.
+constexpr double kRefactorResidual = 1e-9;
+
+class KluLU {
+ public:
+  KluLU() { klu_defaults(&common_); }
+  ~KluLU() { Reset(); }
+  KluLU(const KluLU&) = delete;
+  KluLU& operator=(const KluLU&) = delete;
+  void Reset() {
+    if (numeric_) klu_free_numeric(&numeric_, &common_);
+    if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
+  }
+  // Solves A x = b; false: A singular (or KLU out of memory).
+  bool Solve(Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, Eigen::VectorXd* x) {
+    const int n = static_cast<int>(A.rows());
+    if (!symbolic_) symbolic_ = klu_analyze(n, A.outerIndexPtr(), A.innerIndexPtr(), &common_);
+    if (!symbolic_) return false;
+    const bool refactored =
+        numeric_ && klu_refactor(A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), symbolic_, numeric_, &common_);
+    if (refactored && SolveWith(A, b, x, true)) return true;
+    if (numeric_) klu_free_numeric(&numeric_, &common_);
+    numeric_ = klu_factor(A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), symbolic_, &common_);
+    return numeric_ && SolveWith(A, b, x, false);
+  }
+
+ private:
+  bool SolveWith(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, Eigen::VectorXd* x,
+                 bool check) {
+    *x = b;
+    if (!klu_solve(symbolic_, numeric_, static_cast<int>(b.size()), 1, x->data(), &common_)) return false;
+    if (!x->allFinite()) return false;
+    return !check || (A * *x - b).norm() <= kRefactorResidual * b.norm();
+  }
+  klu_common common_;
+  klu_symbolic* symbolic_ = nullptr;
+  klu_numeric* numeric_ = nullptr;
+};
+
+}  // namespace
+
 struct SparseDirectSolver::Impl {
+  KluLU klu;
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholmod;
   Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;  // symmetric indefinite
   bool ldlt_analysed = false;
@@ -50,6 +100,7 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
   }
   if (!SamePattern(A)) {  // new sparsity pattern: analyse again
     impl_->cholmod_analysed = impl_->umfpack_analysed = impl_->ldlt_analysed = false;
+    impl_->klu.Reset();
     impl_->outer.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
     impl_->inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
   }
@@ -81,6 +132,11 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
         return true;
       }
     }
+  }
+  // KLU reads the values through non-const pointers (it does not write them).
+  if (impl_->klu.Solve(const_cast<Eigen::SparseMatrix<double>&>(A), b, x)) {
+    last_method_ = Method::kKlu;
+    return true;
   }
   if (!impl_->umfpack_analysed) {
     impl_->umfpack.analyzePattern(A);

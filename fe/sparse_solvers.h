@@ -1,9 +1,10 @@
 // Sparse direct solves of the Newton systems of the rubber contact solver with
-// SuiteSparse: CHOLMOD (supernodal Cholesky) when the tangent is symmetric
-// (frictionless contact: the system is the Hessian of a potential), UMFPACK
-// (unsymmetric multifrontal LU) when Coulomb slip makes it unsymmetric. A
-// Cholesky failure (tangent not positive definite, e.g. far from equilibrium)
-// falls back to UMFPACK.
+// SuiteSparse: CHOLMOD (supernodal Cholesky, else LDL^T) when the tangent is
+// symmetric (frictionless contact: the system is the Hessian of a potential),
+// KLU (sparse LU that refactorises a known pattern keeping its pivot order)
+// when Coulomb slip makes it unsymmetric, UMFPACK (multifrontal LU) where
+// KLU fails. A Cholesky failure (tangent not positive definite, e.g. far
+// from equilibrium) falls back to the LU.
 //
 // The symbolic analysis (fill-reducing ordering, elimination tree) depends on
 // the sparsity pattern alone; it is kept while the pattern stays the same, so
@@ -24,7 +25,7 @@ namespace simchair {
 
 class SparseDirectSolver {
  public:
-  enum class Method { kCholmod, kUmfpack };
+  enum class Method { kCholmod, kKlu, kUmfpack };
   SparseDirectSolver();
   ~SparseDirectSolver();
   // A copy starts with nothing analysed (the cache is not part of the value).
