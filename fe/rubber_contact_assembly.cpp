@@ -1,5 +1,6 @@
 #include "fe/rubber_contact_assembly.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace simchair::rubber_contact {
@@ -93,6 +94,41 @@ void AssembleContact(const RubberContactProblem& p, const RigidIndenter& indente
   }
 }
 
+// K from the triplets through the kept pattern, or (first call, or the
+// pattern changed) by setFromTriplets, recording the pattern.
+void TangentFromTriplets(const std::vector<Eigen::Triplet<double>>& triplets, Eigen::Index n_rows,
+                         TangentPattern* pattern, Eigen::SparseMatrix<double>* K) {
+  if (pattern && pattern->slot.size() == triplets.size() && pattern->K.rows() == n_rows) {
+    Eigen::SparseMatrix<double>& P = pattern->K;
+    double* values = P.valuePtr();
+    const int* rows = P.innerIndexPtr();
+    std::fill(values, values + P.nonZeros(), 0.0);
+    bool same = true;
+    for (std::size_t k = 0; k < triplets.size() && same; ++k) {
+      const int slot = pattern->slot[k];
+      same = rows[slot] == triplets[k].row() && pattern->column[k] == triplets[k].col();
+      values[slot] += triplets[k].value();
+    }
+    if (same) {
+      *K = P;
+      return;
+    }
+  }
+  K->resize(n_rows, n_rows);
+  K->setFromTriplets(triplets.begin(), triplets.end());
+  if (!pattern) return;
+  pattern->K = *K;
+  pattern->slot.resize(triplets.size());
+  pattern->column.resize(triplets.size());
+  for (std::size_t k = 0; k < triplets.size(); ++k) {
+    const int c = triplets[k].col();
+    const int* begin = K->innerIndexPtr() + K->outerIndexPtr()[c];
+    const int* end = K->innerIndexPtr() + K->outerIndexPtr()[c + 1];
+    pattern->slot[k] = static_cast<int>(std::lower_bound(begin, end, triplets[k].row()) - K->innerIndexPtr());
+    pattern->column[k] = c;
+  }
+}
+
 }  // namespace
 
 T6Coordinates ElementCoordinates(const TriangleMesh6& mesh, const std::array<int, 6>& t) {
@@ -111,7 +147,8 @@ bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>&
               const std::vector<ContactPoint>& points, const ObstaclePoints& obstacle_points,
               const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
               double s, const std::vector<int>* map, Eigen::Index n_rows, const Eigen::VectorXd* pressures_Pa,
-              Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g) {
+              Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g,
+              TangentPattern* pattern) {
   Eigen::VectorXd full = Eigen::VectorXd::Zero(u.size());
   std::vector<Eigen::Triplet<double>> triplets;
   std::size_t n_points = points.size();
@@ -142,10 +179,7 @@ bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>&
     r->head(full.size()) = full;
   }
   r->tail(pressure_rows.size()) = pressure_rows;
-  if (K) {
-    K->resize(n_rows, n_rows);
-    K->setFromTriplets(triplets.begin(), triplets.end());
-  }
+  if (K) TangentFromTriplets(triplets, n_rows, pattern, K);
   return true;
 }
 

@@ -39,7 +39,8 @@ bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>&
               const std::vector<ContactPoint>& points, const ObstaclePoints& obstacle_points,
               const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
               double s, const std::vector<int>* map, Eigen::Index n_rows, const Eigen::VectorXd* pressures_Pa,
-              Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g = nullptr);
+              Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g = nullptr,
+              TangentPattern* pattern = nullptr);
 
 // x_p = sum_i N_i (X_i + u_i): where a contact point is at displacement u.
 inline Eigen::Vector2d ContactPointPosition(const TriangleMesh6& mesh, const ContactPoint& cp,

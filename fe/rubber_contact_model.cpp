@@ -29,7 +29,7 @@ class RubberContactModel::IncrementSystem : public NonlinearSystem {
     if (m_.mixed_) pressures_Pa_ = m_.problem_.material.ShearModulus_Pa() * x.tail(pressures_Pa_.size());
     return Assemble(m_.problem_, m_.elements_, m_.contact_points_, m_.obstacle_points_, m_.CentreAt(s_), u_, s_,
                     &m_.global_to_free_,
-                    n_free_, m_.mixed_ ? &pressures_Pa_ : nullptr, r, K, &g_);
+                    n_free_, m_.mixed_ ? &pressures_Pa_ : nullptr, r, K, &g_, &m_.tangent_pattern_);
   }
   bool JacobianIsSymmetric() const override {
     return !m_.problem_.indenter || m_.problem_.indenter->contact.friction == 0.0;

@@ -67,6 +67,18 @@ struct RubberContactProblem {
 // prescribed once.
 void ApplyProfileEdgeKinds(RubberContactProblem* problem, IndenterLoading* indenter);
 
+namespace rubber_contact {
+// The tangent's sparsity pattern and where each element's and contact point's
+// entry goes in it, kept from one assembly to the next of the same model (its
+// blocks are always the same, zeros included): K's values are then summed in
+// place, in the order setFromTriplets would sum them, without its sort.
+struct TangentPattern {
+  Eigen::SparseMatrix<double> K;   // the pattern (values: the last tangent)
+  std::vector<int> slot;           // entry k of the assembly -> index into K's values
+  std::vector<int> column;         // its column (with K's row index, the check that the pattern holds)
+};
+}  // namespace rubber_contact
+
 struct IncrementReport {
   double load_factor = 0.0;
   int newton_iterations = 0;
@@ -149,6 +161,7 @@ class RubberContactModel {
   // pattern is the same in every one (the contact points add their blocks,
   // zeros included), so it is analysed once per model.
   SparseDirectSolver linear_solver_;
+  mutable rubber_contact::TangentPattern tangent_pattern_;   // of the Newton tangent (an assembly cache)
 };
 
 }  // namespace simchair

@@ -27,6 +27,7 @@ class KluLU {
     if (numeric_) klu_free_numeric(&numeric_, &common_);
     if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
   }
+  bool analysed() const { return symbolic_ != nullptr; }
   // Solves A x = b; false: A singular (or KLU out of memory).
   bool Solve(Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, Eigen::VectorXd* x) {
     const int n = static_cast<int>(A.rows());
@@ -134,7 +135,10 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
     }
   }
   // KLU reads the values through non-const pointers (it does not write them).
-  if (impl_->klu.Solve(const_cast<Eigen::SparseMatrix<double>&>(A), b, x)) {
+  const bool klu_analysed = impl_->klu.analysed();
+  const bool klu_solved = impl_->klu.Solve(const_cast<Eigen::SparseMatrix<double>&>(A), b, x);
+  if (!klu_analysed && impl_->klu.analysed()) ++analyses_;
+  if (klu_solved) {
     last_method_ = Method::kKlu;
     return true;
   }
