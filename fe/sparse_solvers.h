@@ -13,7 +13,8 @@
 // included). A changed pattern is detected (compared entry by entry) and
 // analysed again.
 //
-// Internal to fe: the linear and nonlinear solvers use it.
+// Internal to fe: the nonlinear solver and the rubber contact model (which
+// keeps one per model) use it.
 #pragma once
 
 #include <Eigen/Core>
