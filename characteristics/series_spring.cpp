@@ -99,8 +99,48 @@ SeriesSpring::Solution SeriesSpring::AtRubberDepth(double d) const {
   return s;
 }
 
+SeriesSpring SeriesSpring::WithSteelPastRubber() const {
+  if (!k1_) throw InputError(cushion_.name() + ": a rigid ring has no steel stiffness to continue on past the rubber");
+  SeriesSpring on_steel = *this;
+  on_steel.steel_past_rubber_ = true;
+  return on_steel;
+}
+
+SeriesSpring::Solution SeriesSpring::OnSteel(double D) const {
+  Solution end = AtRubberDepth(cushion_.max_depth_m());
+  const double F_end = end.F_arm_N.norm();
+  if (!(F_end > 0.0)) throw InputError(cushion_.name() + ": no force at the rubber's deepest depth to continue on the steel");
+  const Eigen::Vector2d e = end.F_arm_N / F_end;
+  const double radial_compliance = (compliance_ * e)(0);  // (k1^-1 e)_r, m/N
+  if (!(radial_compliance > 0.0)) {
+    std::ostringstream m;
+    m << cushion_.name() << ": the ring does not resist the end force direction (alpha " << end.alpha_rad()
+      << " rad): (k1^-1 e)_r = " << radial_compliance << " m/N; expected > 0";
+    throw InputError(m.str());
+  }
+  const double s = (D - end.arm_depth_m) / radial_compliance;  // force beyond the rubber's end, N
+  end.F_arm_N += s * e;
+  end.u_ring_m = -compliance_ * end.F_arm_N;
+  end.arm_depth_m = D;
+  end.on_steel = true;
+  return end;
+}
+
+Eigen::Vector2d SeriesSpring::ArmStiffness(const Solution& s) const {
+  if (s.on_steel) {
+    const Eigen::Vector2d e = s.F_arm_N.normalized();
+    return e / (compliance_ * e)(0);
+  }
+  const Eigen::Vector2d slope = cushion_.Slope(s.rubber_depth_m);
+  if (!k1_) return slope;
+  // R(u; D) = k1 u + F(D + u_r) = 0: J du/dD = -F', dF/dD = F' (1 + du_r/dD).
+  const Eigen::Vector2d du = -Jacobian(s.arm_depth_m, s.u_ring_m).partialPivLu().solve(slope);
+  return slope * (1.0 + du(0));
+}
+
 SeriesSpring::Solution SeriesSpring::Solve(double D, const Eigen::Vector2d& u_start,
                                            const SeriesSpringOptions& options) const {
+  if (steel_past_rubber_ && D > max_arm_depth_m()) return OnSteel(D);
   Solution s;
   s.arm_depth_m = D;
   if (!k1_) {

@@ -23,6 +23,16 @@
 // compliance (k1^-1)_rr = k_zz / det k1 > 1/k_rr; a rigid ring gives the rubber
 // curve. Every solution is also reachable explicitly from the rubber depth:
 // u = -k1^-1 F(d), D = d - u_r (AtRubberDepth).
+//
+// On the steel (issue 26, docs/characteristics.md "Where the steel takes
+// over"): past the cushion's deepest computed depth d_e the rubber left
+// between arm and tube cannot be squeezed further (it does not go to zero
+// thickness); it is taken as locked, so the force keeps the end direction e
+// and rises with the ring alone:
+//   F = F(d_e) + s e,  D = d_e + (k1^-1 F)_r  =>  dF/dD = e / (k1^-1 e)_r,
+// i.e. k1 alone along the approach (for e = e_r: 1 / (k1^-1)_rr, the ring's
+// radial stiffness with its vertical free). Only a spring made
+// WithSteelPastRubber() continues there; the others refuse such depths.
 #pragma once
 
 #include <Eigen/Core>
@@ -70,6 +80,7 @@ class SeriesSpring {
     Eigen::Vector2d u_ring_m = Eigen::Vector2d::Zero();  // ring displacement (r, z)
     Eigen::Vector2d F_arm_N = Eigen::Vector2d::Zero();   // (F_h, F_v) on the arm
     int iterations = 0;
+    bool on_steel = false;  // past the rubber's deepest computed depth (locked rubber, k1 alone)
     double F_res_N() const { return F_arm_N.norm(); }
     double alpha_rad() const;  // angle of F from the vertical, atan2(F_h, F_v)
   };
@@ -83,8 +94,18 @@ class SeriesSpring {
                  const SeriesSpringOptions& options = {}) const;
   // The explicit solution at a given rubber depth.
   Solution AtRubberDepth(double rubber_depth_m) const;
-  // Largest arm depth the cushion table covers.
+  // Largest arm depth the cushion table covers (where the steel takes over).
   double max_arm_depth_m() const { return AtRubberDepth(cushion_.max_depth_m()).arm_depth_m; }
+
+  // The same spring continued on the steel past the rubber (see the header
+  // comment); InputError for a rigid ring (no steel stiffness to continue with).
+  SeriesSpring WithSteelPastRubber() const;
+  bool steel_past_rubber() const { return steel_past_rubber_; }
+  // The explicit solution at an arm depth past max_arm_depth_m(), on the steel.
+  Solution OnSteel(double arm_depth_m) const;
+  // dF/dD of the solution at arm depth D (N/m, (F_h, F_v)): implicit
+  // differentiation of R(u; D) = 0 on the rubber, e / (k1^-1 e)_r on the steel.
+  Eigen::Vector2d ArmStiffness(const Solution& s) const;
 
   const CushionCharacteristic& cushion() const { return cushion_; }
   bool rigid_ring() const { return !k1_.has_value(); }
@@ -94,6 +115,7 @@ class SeriesSpring {
   std::optional<Eigen::Matrix2d> k1_;
   Eigen::Matrix2d compliance_ = Eigen::Matrix2d::Zero();  // k1^-1 (zero when rigid)
   CushionCharacteristic cushion_;
+  bool steel_past_rubber_ = false;
 };
 
 }  // namespace simchair

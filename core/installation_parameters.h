@@ -168,6 +168,15 @@ struct HoldDownRingParameters {
   double insert_width_m = 0.0;
   double contact_length_m = 0.0;            // effective length of the 2-D section model
   double friction = 0.0;                    // Coulomb coefficient, rubber on steel
+  // Key steel_stiffness, N/m: the ring's steel behind the insert under the
+  // head, along the insert's normal -- what the force rises with once the
+  // head has pressed the insert to its deepest computed depth (issue 26,
+  // characteristics/steel_takeover.h). Default: the reference's closed form
+  // (data/reference/SOURCE.md).
+  double steel_stiffness_N_per_m = kReferenceSteelStiffness_N_per_m;
+  static constexpr double kReferenceSteelStiffness_N_per_m = 4.0e7;
+  static constexpr double kMinimumSteelStiffness_N_per_m = 1.0e6;
+  static constexpr double kMaximumSteelStiffness_N_per_m = 1.0e11;
   RubberMaterial rubber;
   RubberModelControls model;
 };

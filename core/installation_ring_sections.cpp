@@ -137,6 +137,11 @@ void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation*
   h.insert_width_m = r.Number("insert_width", Sign::kPositive);
   h.contact_length_m = r.Number("contact_length", Sign::kPositive);
   h.friction = r.Number("friction", Sign::kNonNegative);
+  h.steel_stiffness_N_per_m = r.NumberOr("steel_stiffness", h.steel_stiffness_N_per_m, Sign::kPositive);
+  if (!(h.steel_stiffness_N_per_m >= HoldDownRingParameters::kMinimumSteelStiffness_N_per_m &&
+        h.steel_stiffness_N_per_m <= HoldDownRingParameters::kMaximumSteelStiffness_N_per_m))
+    r.Fail("steel_stiffness", "got " + Format(h.steel_stiffness_N_per_m) + " N/m, expected the ring's steel behind "
+           "the insert, 1e6 .. 1e11 N/m (reference 4e7 N/m, data/reference/SOURCE.md)");
   h.rubber = RubberNamed(r, "rubber", *inst);
   h.model = ReadModelControls(r.OptionalSub("model"), h.insert_thickness_m);
   r.Finish();
