@@ -56,6 +56,7 @@ TableProvenance HoldDownTableProvenance(const Installation& installation) {
           {"hold_down_ring.insert_width_m", Exact(hd.insert_width_m)},
           {"hold_down_ring.contact_length_m", Exact(hd.contact_length_m)},
           {"hold_down_ring.friction", Exact(hd.friction)},
+          {"hold_down_ring.steel_stiffness_N_per_m", Exact(hd.steel_stiffness_N_per_m)},
           {"hold_down_ring.insert", hash.Hex()}};
 }
 

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -56,6 +57,9 @@ struct CarrierForceModel {
   std::optional<SpringCharacteristic> liner;         // M_Nm(phi_rad) about +y0 on the grip; none = zero
   std::optional<SpringCharacteristic> hold_down;     // insert force_N(depth_m) along its normal; none = ring off
   HoldDownInsert hold_down_insert;                   // where the insert is (fixed to the wheel)
+  // Insert depth past which hold_down's force is the ring's steel (combine's
+  // steel_from_depth_m; infinity: none declared).
+  double hold_down_steel_from_depth_m = std::numeric_limits<double>::infinity();
   std::optional<CushionForceTable> guide_ring;       // (F_h, F_v)(offset, depth) on the arm; none = ring off
   GuideRingCushion guide_ring_cushion;               // where the cushion is (fixed to the wheel)
   // Hunt-Crossley c of each ring's rubber (ring_contact_damping.h), s/m: the

@@ -1,6 +1,9 @@
 #include "dynamics/cushion_force_table.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
@@ -41,6 +44,30 @@ CushionForceTable::CushionForceTable(const SpringTable& table, const std::string
     F_v_.emplace_back(depth.segment(r0, rows_per_block), F_v.segment(r0, rows_per_block), policy,
                       block.str() + ": F_v_N(depth_m)");
   }
+  if (const std::string* steel = table.metadata.Find("steel_from_depth_m")) {
+    std::stringstream list(*steel);
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      char* end = nullptr;
+      const double d = std::strtod(item.c_str(), &end);
+      if (end == item.c_str() || !(d >= 0.0) || !std::isfinite(d))
+        throw InputError(name + ": metadata steel_from_depth_m: \"" + item + "\" is not a depth >= 0 in m");
+      steel_from_m_.push_back(d);
+    }
+    if (steel_from_m_.size() != offsets_.size())
+      throw InputError(name + ": metadata steel_from_depth_m has " + std::to_string(steel_from_m_.size()) +
+                       " depths; expected one per offset block (" + std::to_string(offsets_.size()) + ")");
+  }
+}
+
+double CushionForceTable::SteelFromDepth_m(double offset_m) const {
+  if (steel_from_m_.empty()) return std::numeric_limits<double>::infinity();
+  if (steel_from_m_.size() == 1) return steel_from_m_[0];
+  std::size_t hi = 1;
+  while (hi + 1 < offsets_.size() && offset_m > offsets_[hi]) ++hi;
+  const std::size_t lo = hi - 1;
+  const double w = std::clamp((offset_m - offsets_[lo]) / (offsets_[hi] - offsets_[lo]), 0.0, 1.0);
+  return (1.0 - w) * steel_from_m_[lo] + w * steel_from_m_[hi];
 }
 
 CushionForceTable::CushionForceTable(std::vector<double> offsets_m, std::vector<SpringCharacteristic> F_h,

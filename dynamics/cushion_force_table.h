@@ -46,6 +46,10 @@ class CushionForceTable {
   double depth_max() const { return F_h_.front().x_max(); }
   const SpringCharacteristic& F_h_curve(std::size_t block) const { return F_h_[block]; }
   const std::string& name() const { return name_; }
+  // The arm depth past which the force is the steel's (combine's metadata
+  // steel_from_depth_m, one per offset block; linear in the offset, the end
+  // blocks' outside): infinity for a table without it.
+  double SteelFromDepth_m(double offset_m) const;
   // InputError (naming the table, argument, value, time and range) when a
   // used argument is outside the table and its policy is "error".
   void CheckCovers(double offset_m, double depth_m, double t_s) const;
@@ -55,6 +59,7 @@ class CushionForceTable {
   std::vector<SpringCharacteristic> F_h_, F_v_;
   OutOfRange offset_policy_ = OutOfRange::kLinearExtension;
   std::string name_;
+  std::vector<double> steel_from_m_;  // per block; empty: no steel continuation declared
 };
 
 }  // namespace simchair

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "core/error.h"
 
 #include "core/ring_placement.h"
 #include "dynamics/wheel_radial_position.h"
@@ -56,6 +60,16 @@ SpringCharacteristic HoldDownInsertCurve(const SpringTable& table, const std::st
     force = M / lever_m;
   }
   return SpringCharacteristic(depth, force, DeclaredOutOfRangePolicy(table, name), name + ": force_N(depth_m)");
+}
+
+double HoldDownSteelFromDepth_m(const SpringTable& table, const std::string& name) {
+  const std::string* declared = table.metadata.Find("steel_from_depth_m");
+  if (declared == nullptr) return std::numeric_limits<double>::infinity();
+  char* end = nullptr;
+  const double d = std::strtod(declared->c_str(), &end);
+  if (end == declared->c_str() || *end != '\0' || !(d >= 0.0) || !std::isfinite(d))
+    throw InputError(name + ": metadata steel_from_depth_m = \"" + *declared + "\": expected a depth >= 0 in m");
+  return d;
 }
 
 }  // namespace simchair

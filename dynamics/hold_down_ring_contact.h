@@ -70,4 +70,9 @@ double HoldDownDepthRate_m_per_s(const HoldDownInsert& insert, const HoldDownCon
 // about its last row phi_c: depth = lever (phi_c - phi), force = M / lever.
 SpringCharacteristic HoldDownInsertCurve(const SpringTable& table, const std::string& name, double lever_m);
 
+// The insert depth past which the table's force is the ring's steel, not the
+// rubber (combine's metadata steel_from_depth_m, issue 26); infinity for a
+// table without it. InputError naming `name` for a value that is not a depth.
+double HoldDownSteelFromDepth_m(const SpringTable& table, const std::string& name);
+
 }  // namespace simchair

@@ -89,6 +89,7 @@ CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase&
   f.guide_ring_damping_s_per_m = HuntCrossleyDamping_s_per_m(installation.guide_ring.rubber.loss_factor);
   if (options.hold_down_ring_on && tables.hold_down) {
     f.hold_down = HoldDownInsertCurve(*tables.hold_down, tables.hold_down_name, installation.hold_down_ring.lever_m);
+    f.hold_down_steel_from_depth_m = HoldDownSteelFromDepth_m(*tables.hold_down, tables.hold_down_name);
   }
   f.guide_ring_cushion =
       GuideRingCushionFrom(installation.guide_ring, CircularTubeDimensionsOf(installation.guide_ring.steel.ring_section,

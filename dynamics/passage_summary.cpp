@@ -94,7 +94,7 @@ void MergeExcursions(std::vector<TableExcursion>* into, const std::vector<TableE
   for (const TableExcursion& e : more) {
     TableExcursion* same = nullptr;
     for (TableExcursion& i : *into)
-      if (i.table == e.table) same = &i;
+      if (i.table == e.table && i.on_steel == e.on_steel) same = &i;
     if (same == nullptr) {
       into->push_back(e);
       continue;
@@ -136,8 +136,9 @@ void AddToEnvelope(EntrySwingEnvelope* envelope, const PassageSummary& summary, 
 void MarkTablesLeft(PassageSummary* summary) {
   const auto mark = [&](PeakValue* p) {
     p->tables_left.clear();
+    p->on_steel.clear();
     for (const TableExcursion& e : summary->table_excursions)
-      if (e.t_first_s <= p->t_s) p->tables_left.push_back(e.table);
+      if (e.t_first_s <= p->t_s) (e.on_steel ? p->on_steel : p->tables_left).push_back(e.table);
   };
   for (PeakValue& p : summary->peaks) mark(&p);
   for (PeakValue* p : {&summary->phi_min, &summary->phi_max, &summary->hold_down_moment_peak,
@@ -145,8 +146,14 @@ void MarkTablesLeft(PassageSummary* summary) {
     mark(p);
 }
 
+namespace {
+bool AnyLeft(const std::vector<TableExcursion>& excursions) {
+  return std::any_of(excursions.begin(), excursions.end(), [](const TableExcursion& e) { return !e.on_steel; });
+}
+}  // namespace
+
 bool WithinCurves(const PassageSummary& summary) {
-  return summary.table_excursions.empty() && (!summary.envelope || summary.envelope->table_excursions.empty());
+  return !AnyLeft(summary.table_excursions) && (!summary.envelope || !AnyLeft(summary.envelope->table_excursions));
 }
 
 namespace {
@@ -157,14 +164,22 @@ json PeakJson(const PeakValue& p) {
   json j{{"value", p.value}, {"t_s", p.t_s}, {"phase", static_cast<int>(p.phase)}, {"phase_name", PhaseName(p.phase)},
          {"within_curves", p.WithinCurves()}};
   if (!p.WithinCurves()) j["tables_left"] = p.tables_left;
+  j["on_steel"] = p.OnSteel();
+  if (p.OnSteel()) j["on_the_steel_of"] = p.on_steel;
   return j;
 }
 
 json VectorJson(const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); }
 
-json ExcursionsJson(const std::vector<TableExcursion>& excursions) {
+json ExcursionsJson(const std::vector<TableExcursion>& excursions, bool on_steel = false) {
   json list = json::array();
   for (const TableExcursion& e : excursions) {
+    if (e.on_steel != on_steel) continue;
+    if (on_steel) {
+      list.push_back({{"ring", e.table}, {"rubber_computed_to_m", e.x_max}, {"reached_m", e.reached},
+                      {"past_the_rubber_m", e.beyond_by}, {"first_t_s", e.t_first_s}, {"duration_s", e.duration_s}});
+      continue;
+    }
     json item = {{"table", e.table},
                  {"argument", e.argument},
                  {"computed_range", json::array({e.x_min, e.x_max})},
@@ -208,8 +223,9 @@ json EnvelopeJson(const EntrySwingEnvelope& e) {
   env["phi_max_rad"] = envelope_peak_json(e.phi_max);
   env["peak_hold_down_moment_Nm"] = envelope_peak_json(e.hold_down_moment_peak);
   env["peak_guide_ring_force_N"] = envelope_peak_json(e.guide_ring_force_peak);
-  env["within_curves"] = e.table_excursions.empty();
+  env["within_curves"] = !AnyLeft(e.table_excursions);
   env["tables_beyond_range"] = ExcursionsJson(e.table_excursions);
+  env["on_the_steel"] = ExcursionsJson(e.table_excursions, true);
   return env;
 }
 
@@ -255,6 +271,8 @@ std::string SummaryJson(const PassageSummary& summary) {
   j["ring_contacts"] = contacts;
   // Where the tables' linear extension, not a computed curve, gave the force.
   j["tables_beyond_range"] = ExcursionsJson(summary.table_excursions);
+  // Where a ring's steel took over past the rubber's deepest computed depth (issue 26).
+  j["on_the_steel"] = ExcursionsJson(summary.table_excursions, true);
   j["peak_hold_down_moment_Nm"] = PeakJson(summary.hold_down_moment_peak);
   j["peak_guide_ring_force_N"] = PeakJson(summary.guide_ring_force_peak);
   j["checks"] = {{"max_abs_MC_x_over_max_abs_MC", summary.mc_pin_axis_ratio},

@@ -27,7 +27,12 @@ struct PeakValue {
   // curve, acted before it and moved the motion that led to the peak). Empty:
   // the peak came from computed curves only.
   std::vector<std::string> tables_left = {};
+  // Issue 26: the rings whose steel the passage had reached by then (the
+  // force past the rubber's deepest computed depth is the steel's: modelled,
+  // not an extension; table_coverage.h TableExcursion::on_steel).
+  std::vector<std::string> on_steel = {};
   bool WithinCurves() const { return tables_left.empty(); }
+  bool OnSteel() const { return !on_steel.empty(); }
 };
 
 // The worst case over the entry swing: N passages whose entry states lie on
@@ -85,7 +90,8 @@ PassageSummary Summarize(const PassageResult& result);
 void MarkTablesLeft(PassageSummary* summary);
 
 // Whether every peak of the passage (of the envelope, when there is one)
-// came from computed curves only: no table excursion at all.
+// came from computed curves only: no table excursion at all (reaching a
+// ring's steel is not one: it is reported as on the steel).
 bool WithinCurves(const PassageSummary& summary);
 
 // Takes phase k's peaks (and its table excursions) into the envelope: each

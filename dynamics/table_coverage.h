@@ -33,11 +33,18 @@ struct TableExcursion {
   // m (0 for the other tables; the same as reached and x_max since the
   // insert's own force-depth curve is the table).
   double depth_reached_m = 0.0, depth_computed_m = 0.0;
+  // Issue 26: not an excursion but the rings' steel taking over -- the depth
+  // went past the rubber's deepest computed depth (x_max: combine's
+  // steel_from_depth_m) onto the steel continuation, a modelled force
+  // (characteristics/steel_takeover.h). beyond_by: how far past, m.
+  bool on_steel = false;
 };
 
 // The tables the passage left, in the order liner, hold-down ring, guide ring
 // (its depth, then its approach offset; none: every argument stayed inside
-// its table).
+// its table), then the rings whose steel it reached (on_steel: hold-down
+// ring, guide ring). A ring table that declares steel_from_depth_m continues
+// with the steel's line past its last row too: never "left" in depth.
 std::vector<TableExcursion> TableExcursions(const CarrierModel& model, const PassageResult& result,
                                             double output_interval_s);
 

@@ -47,7 +47,8 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
   auto entry = [&](const nlohmann::json& p, const std::string& key) {
     try {
       return PeakEntry{p.at("value").get<double>(), p.at("t_s").get<double>(), p.at("phase").get<int>(),
-                       p.value("entry_swing_phase_deg", 0.0), p.value("within_curves", true)};
+                       p.value("entry_swing_phase_deg", 0.0), p.value("within_curves", true),
+                       p.value("on_steel", false)};
     } catch (const nlohmann::json::exception& e) {
       throw InputError(summary_json.string() + ": key " + key + ": " + e.what());
     }
@@ -85,6 +86,15 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(summary_json.string() + ": tables_beyond_range: " + e.what());
   }
+  try {
+    for (const nlohmann::json& e : j.value("on_the_steel", nlohmann::json::array())) {
+      const std::string ring = e.at("ring").get<std::string>();
+      double& past = ring == "hold_down_ring" ? row.hold_down_ring_on_steel_m : row.guide_ring_on_steel_m;
+      past = e.at("past_the_rubber_m").get<double>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(summary_json.string() + ": on_the_steel: " + e.what());
+  }
   for (const std::string& name : SummaryPeakNames()) {
     if (name == "phi_min_rad" || name == "phi_max_rad") {
       row.peaks.push_back(entry(j.value(name, nlohmann::json::object()), name));
@@ -92,7 +102,7 @@ SummaryRow ReadSummaryRow(const std::filesystem::path& summary_json) {
       const std::string key = name == "hold_down_M_Nm" ? "peak_hold_down_moment_Nm" : "peak_guide_ring_force_N";
       PeakEntry peak = entry(j.value(key, nlohmann::json::object()), key);
       // A ring never touched has no peak: phase 0, "no contact" (was 0 at 0 s "before").
-      if (peak.value == 0.0) peak = {0.0, 0.0, kNoContactPhase, 0.0, true};
+      if (peak.value == 0.0) peak = {0.0, 0.0, kNoContactPhase, 0.0, true, false};
       row.peaks.push_back(peak);
     } else {
       const nlohmann::json peaks = j.value("peaks", nlohmann::json::object());
@@ -138,6 +148,14 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
   }
   table.columns.push_back("hold_down_insert_depth_reached_m");
   table.columns.push_back("hold_down_insert_depth_computed_m");
+  table.metadata.entries.push_back(
+      {"on_steel", "P_on_steel = 1: the peak's passage had pressed a ring past its rubber's deepest computed depth "
+                   "by then, where the force is the ring's steel (a modelled force, not an extension; issue 26); "
+                   "*_on_steel_m: how far past the rubber, m, 0 = never"});
+  const Eigen::Index first_steel = static_cast<Eigen::Index>(table.columns.size());
+  for (const std::string& name : SummaryPeakNames()) table.columns.push_back(name + "_on_steel");
+  table.columns.push_back("hold_down_ring_on_steel_m");
+  table.columns.push_back("guide_ring_on_steel_m");
   table.values.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(table.columns.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
     table.values(r, 0) = rows[r].load_case_id;
@@ -159,6 +177,11 @@ SpringTable SummaryTable(const std::vector<SummaryRow>& rows, const TableMetadat
     const Eigen::Index after_beyond = first_beyond + 2 * static_cast<Eigen::Index>(rows[r].beyond.size());
     table.values(r, after_beyond) = rows[r].hold_down_insert_depth_reached_m;
     table.values(r, after_beyond + 1) = rows[r].hold_down_insert_depth_computed_m;
+    for (std::size_t p = 0; p < rows[r].peaks.size(); ++p)
+      table.values(r, first_steel + static_cast<Eigen::Index>(p)) = rows[r].peaks[p].on_steel ? 1.0 : 0.0;
+    const Eigen::Index after_steel = first_steel + static_cast<Eigen::Index>(rows[r].peaks.size());
+    table.values(r, after_steel) = rows[r].hold_down_ring_on_steel_m;
+    table.values(r, after_steel + 1) = rows[r].guide_ring_on_steel_m;
   }
   return table;
 }
@@ -199,7 +222,12 @@ std::vector<SummaryRow> ReadSummaryTable(const std::filesystem::path& summary_cs
       row.peaks.push_back({table.values(r, table.ColumnIndex(name)), table.values(r, table.ColumnIndex(name + "_t_s")),
                            static_cast<int>(table.values(r, table.ColumnIndex(name + "_phase"))),
                            has_envelope ? table.values(r, table.ColumnIndex(name + "_entry_phase_deg")) : 0.0,
-                           !has_validity || table.values(r, table.ColumnIndex(name + "_within_curves")) != 0.0});
+                           !has_validity || table.values(r, table.ColumnIndex(name + "_within_curves")) != 0.0,
+                           table.HasColumn(name + "_on_steel") && table.values(r, table.ColumnIndex(name + "_on_steel")) != 0.0});
+    }
+    if (table.HasColumn("hold_down_ring_on_steel_m")) {
+      row.hold_down_ring_on_steel_m = table.values(r, table.ColumnIndex("hold_down_ring_on_steel_m"));
+      row.guide_ring_on_steel_m = table.values(r, table.ColumnIndex("guide_ring_on_steel_m"));
     }
     // Tables written before the coverage columns have none.
     const auto& names = SummaryTableNames();

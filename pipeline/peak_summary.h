@@ -15,7 +15,10 @@
 // Then, per table T in SummaryTableNames(), T_beyond_<unit> and
 // T_beyond_time_s (how far past its computed range the motion went and how
 // long the table's linear extension acted; 0 = never), and the hold-down
-// insert's depth reached and computed when it went beyond.
+// insert's depth reached and computed when it went beyond. Then (issue 26)
+// P_on_steel per peak (1: its passage had reached a ring's steel by then, the
+// force past the rubber the steel's, a modelled force) and
+// hold_down_ring_on_steel_m, guide_ring_on_steel_m (how far past the rubber).
 #pragma once
 
 #include <filesystem>
@@ -44,6 +47,7 @@ struct PeakEntry {
   int phase = 0;
   double entry_phase_deg = 0.0;
   bool within_curves = true;  // false: its passage had left a table by then (which: the row's T_beyond_*)
+  bool on_steel = false;      // its passage had reached a ring's steel by then (issue 26; the row's *_on_steel_m)
 };
 
 // How far and for how long a run's motion went past each table's computed
@@ -62,6 +66,10 @@ struct SummaryRow {
   std::vector<PeakEntry> peaks;  // in SummaryPeakNames() order
   std::vector<TableBeyond> beyond = std::vector<TableBeyond>(4);  // in SummaryTableNames() order
   double hold_down_insert_depth_reached_m = 0.0, hold_down_insert_depth_computed_m = 0.0;  // when beyond
+  // How far past the rubber's deepest computed depth onto each ring's steel
+  // the depth went (m; 0 = never): hold-down ring, guide ring (issue 26).
+  double hold_down_ring_on_steel_m = 0.0, guide_ring_on_steel_m = 0.0;
+  bool AnyOnSteel() const { return hold_down_ring_on_steel_m > 0.0 || guide_ring_on_steel_m > 0.0; }
   bool AnyTableBeyond() const;
   bool WithinCurves() const { return !AnyTableBeyond(); }  // every peak from computed curves only
 };

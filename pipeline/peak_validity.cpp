@@ -7,7 +7,21 @@ namespace simchair {
 
 std::string PeakValidity(const SummaryRow& row, std::size_t peak) {
   if (peak >= row.peaks.size()) return "not recorded";
-  return row.peaks[peak].within_curves ? "computed curves only" : "on a table's extension (" + PassageTablesLeft(row) + ")";
+  if (!row.peaks[peak].within_curves) return "on a table's extension (" + PassageTablesLeft(row) + ")";
+  if (!row.peaks[peak].on_steel) return "computed curves only";
+  // Past the rubber the force is the ring's steel: a modelled force (issue 26).
+  std::string out = "on the steel (";
+  char text[120];
+  if (row.hold_down_ring_on_steel_m > 0.0) {
+    std::snprintf(text, sizeof text, "hold_down_ring %.3g mm past its rubber", 1e3 * row.hold_down_ring_on_steel_m);
+    out += text;
+  }
+  if (row.guide_ring_on_steel_m > 0.0) {
+    std::snprintf(text, sizeof text, "%sguide_ring %.3g mm past its rubber", row.hold_down_ring_on_steel_m > 0.0 ? "; " : "",
+                  1e3 * row.guide_ring_on_steel_m);
+    out += text;
+  }
+  return out + ")";
 }
 
 std::string PassageTablesLeft(const SummaryRow& row) {

@@ -222,6 +222,24 @@ std::string BeyondTheTables(const std::vector<SummaryRow>& rows) {
             "table (for the rubber curves <code>model.max_depth_fraction</code>).</p>\n<ul>\n"
          << beyond_list.str() << "</ul>\n";
   }
+  // Issue 26: past the rubber's deepest computed depth the force is the ring's steel.
+  std::ostringstream steel_list;
+  for (const SummaryRow& row : rows) {
+    if (!row.AnyOnSteel()) continue;
+    steel_list << "<li>LC " << row.load_case_id << ", " << HtmlNumber(row.speed_m_per_s) << " m/s:";
+    if (row.hold_down_ring_on_steel_m > 0.0)
+      steel_list << " hold_down_ring " << HtmlNumber(1e3 * row.hold_down_ring_on_steel_m) << " mm past its rubber;";
+    if (row.guide_ring_on_steel_m > 0.0)
+      steel_list << " guide_ring " << HtmlNumber(1e3 * row.guide_ring_on_steel_m) << " mm past its rubber;";
+    steel_list << "</li>\n";
+  }
+  if (!steel_list.str().empty()) {
+    html << "<p class=\"steel\"><b>Rows on the steel</b>: the head or the arm pressed its rubber past the deepest "
+            "depth the rubber model computed; there the rubber is taken as locked and the force rises with the ring's "
+            "steel (a modelled force, not an extension: summary.csv <code>P_on_steel</code>; "
+            "docs/characteristics.md).</p>\n<ul>\n"
+         << steel_list.str() << "</ul>\n";
+  }
   return html.str();
 }
 

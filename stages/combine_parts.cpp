@@ -94,6 +94,28 @@ std::vector<std::pair<double, CushionCurve>> CushionBlocks(const SpringTable& ta
   return blocks;
 }
 
+Eigen::VectorXd ArmDepthsWithSteel(Eigen::Index rubber_rows, double shallowest_end_m, double deepest_end_m,
+                                   double extra_m) {
+  constexpr int kSteelRows = 8;
+  std::vector<double> d;
+  const double spacing = shallowest_end_m / static_cast<double>(rubber_rows - 1);
+  for (Eigen::Index i = 0; i < rubber_rows; ++i) d.push_back(shallowest_end_m * static_cast<double>(i) / (rubber_rows - 1));
+  const int between = static_cast<int>(std::ceil((deepest_end_m - shallowest_end_m) / spacing - 1e-9));
+  for (int i = 1; i <= between; ++i) d.push_back(shallowest_end_m + (deepest_end_m - shallowest_end_m) * i / between);
+  for (int i = 1; i <= kSteelRows; ++i) {
+    const double u = static_cast<double>(i) / kSteelRows;
+    d.push_back(deepest_end_m + extra_m * u * u);
+  }
+  return Eigen::Map<const Eigen::VectorXd>(d.data(), static_cast<Eigen::Index>(d.size()));
+}
+
+std::string SteelFromDepths(const std::vector<double>& depths_m) {
+  std::ostringstream s;
+  s.precision(10);
+  for (std::size_t i = 0; i < depths_m.size(); ++i) s << (i ? "," : "") << depths_m[i];
+  return s.str();
+}
+
 EffectiveCurve Combine(const SeriesSpring& spring, const Eigen::VectorXd& arm_depth_m) {
   EffectiveCurve curve;
   Eigen::Vector2d u = Eigen::Vector2d::Zero();
@@ -181,16 +203,21 @@ std::string HoldDownScript(const HoldDownRingMoment& m, double lever_m, double c
 SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& cushion_table, const std::string& name,
                                  Eigen::Index rows, double position_deg, const std::string& hash,
                                  const Installation& installation) {
-  std::vector<double> offsets;
+  std::vector<double> offsets, steel_from;
   std::vector<SeriesSpring> springs;
-  double depth_max = std::numeric_limits<double>::infinity();
+  double depth_max = std::numeric_limits<double>::infinity(), deepest = 0.0, rubber_depth = 0.0;
   for (const auto& [offset, curve] : CushionBlocks(cushion_table)) {
     offsets.push_back(offset);
-    springs.emplace_back(k1, CushionCharacteristic(curve.depth_m, curve.F_res_N, curve.alpha_rad,
-                                                   name + " at offset " + std::to_string(offset) + " m"));
-    depth_max = std::min(depth_max, springs.back().max_arm_depth_m());
+    springs.push_back(SeriesSpring(k1, CushionCharacteristic(curve.depth_m, curve.F_res_N, curve.alpha_rad,
+                                                             name + " at offset " + std::to_string(offset) + " m"))
+                          .WithSteelPastRubber());
+    steel_from.push_back(springs.back().max_arm_depth_m());
+    depth_max = std::min(depth_max, steel_from.back());
+    deepest = std::max(deepest, steel_from.back());
+    rubber_depth = std::max(rubber_depth, curve.depth_m.maxCoeff());
   }
-  const Eigen::VectorXd arm_depth = Eigen::VectorXd::LinSpaced(rows, 0.0, depth_max);
+  const Eigen::VectorXd arm_depth = ArmDepthsWithSteel(rows, depth_max, deepest, rubber_depth);
+  rows = arm_depth.size();
   SpringTable table;
   table.columns = GuideRingEffectiveOffsetsContract().columns;
   const Eigen::Index blocks = static_cast<Eigen::Index>(offsets.size());
@@ -208,9 +235,14 @@ SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& c
                                                 "(the cushion FE's approach_offsets); depth at each offset from the "
                                                 "unloaded cushion surface at that height");
   table.metadata.entries.emplace_back("position_deg", std::to_string(position_deg));
+  table.metadata.entries.emplace_back("steel_from_depth_m", SteelFromDepths(steel_from));
+  table.metadata.entries.emplace_back("steel_note", "per offset block, the arm depth of the cushion's deepest "
+                                                    "computed depth: past it the rubber is locked and the force rises "
+                                                    "with the steel ring k1 alone (on the steel)");
   table.metadata.entries.emplace_back("out_of_range", "linear_extension");
   table.metadata.entries.emplace_back("out_of_range_note", "depth < 0 is no contact (zero force); beyond the last "
-                                                           "depth or the end offsets the end slopes continue");
+                                                           "depth the steel's line continues; beyond the end offsets "
+                                                           "the end blocks' line");
   AddProvenance(GuideRingTableProvenance(installation), &table.metadata);
   return table;
 }

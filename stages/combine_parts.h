@@ -71,6 +71,18 @@ struct EffectiveCurve {
   std::vector<SeriesSpring::Solution> points;
 };
 
+// The arm depths of the effective tables: `rubber_rows` evenly from 0 to the
+// shallowest curve's end (where every curve is on the rubber, as before issue
+// 26), on at that spacing to the deepest curve's end, then 8 rows graded out
+// to `extra_m` past it on the steel (characteristics/steel_takeover.h).
+Eigen::VectorXd ArmDepthsWithSteel(Eigen::Index rubber_rows, double shallowest_end_m, double deepest_end_m,
+                                   double extra_m);
+
+// "0.0121,0.0123,0.0119": each curve's arm depth where the steel takes over,
+// for the tables' metadata steel_from_depth_m (simulate reports a passage
+// past it as on the steel).
+std::string SteelFromDepths(const std::vector<double>& depths_m);
+
 // The series spring at each arm depth, each solve started from the previous.
 EffectiveCurve Combine(const SeriesSpring& spring, const Eigen::VectorXd& arm_depth_m);
 

@@ -10,6 +10,7 @@
 
 #include "characteristics/hold_down_ring_moment.h"
 #include "characteristics/series_spring.h"
+#include "characteristics/steel_takeover.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/spring_table.h"
@@ -69,15 +70,19 @@ GuideRingTables GuideRingEffectiveTables(const Installation& installation, const
   const CushionCurve cushion_curve = CushionAtOffsetZero(cushion_table, inputs.guide_ring_cushion.string(), log);
   const CushionCharacteristic cushion(cushion_curve.depth_m, cushion_curve.F_res_N, cushion_curve.alpha_rad,
                                       inputs.guide_ring_cushion.string() + " at offset 0");
-  const SeriesSpring spring(k1_here, cushion);
+  // Past the cushion's deepest computed depth, on the steel (k1 alone; series_spring.h).
+  const SeriesSpring spring = SeriesSpring(k1_here, cushion).WithSteelPastRubber();
   std::vector<SeriesSpring> grid_springs;
-  double arm_depth_max = spring.max_arm_depth_m();
+  double arm_depth_max = spring.max_arm_depth_m(), deepest = arm_depth_max;
   for (Eigen::Index i = 0; i < k1.theta_deg().size(); ++i) {
-    grid_springs.emplace_back(k1.At(k1.theta_deg()(i)), cushion);
+    grid_springs.push_back(SeriesSpring(k1.At(k1.theta_deg()(i)), cushion).WithSteelPastRubber());
     arm_depth_max = std::min(arm_depth_max, grid_springs.back().max_arm_depth_m());
+    deepest = std::max(deepest, grid_springs.back().max_arm_depth_m());
   }
-  const Eigen::Index rows = std::max<Eigen::Index>(kMinimumDepthRows, cushion_curve.depth_m.size());
-  const Eigen::VectorXd arm_depth = Eigen::VectorXd::LinSpaced(rows, 0.0, arm_depth_max);
+  const Eigen::Index rubber_rows = std::max<Eigen::Index>(kMinimumDepthRows, cushion_curve.depth_m.size());
+  const Eigen::VectorXd arm_depth =
+      ArmDepthsWithSteel(rubber_rows, arm_depth_max, deepest, cushion_curve.depth_m.maxCoeff());
+  const Eigen::Index rows = arm_depth.size();
 
   SpringTable& effective = t.effective;
   effective.columns = GuideRingEffectiveContract().columns;
@@ -87,9 +92,12 @@ GuideRingTables GuideRingEffectiveTables(const Installation& installation, const
   effective.metadata = NewTableMetadata("simchair combine", hash);
   AddGuideRingMetadata(effective.metadata);
   effective.metadata.entries.emplace_back("position_deg", std::to_string(position_deg));
+  effective.metadata.entries.emplace_back("steel_from_depth_m", SteelFromDepths({spring.max_arm_depth_m()}));
   effective.metadata.entries.emplace_back("out_of_range", "linear_extension");
-  effective.metadata.entries.emplace_back("out_of_range_note", "depth < 0 is no contact (zero force); beyond the "
-                                                               "last depth the curve continues with its end slope");
+  effective.metadata.entries.emplace_back("out_of_range_note", "depth < 0 is no contact (zero force); past "
+                                                               "steel_from_depth_m the rubber is locked and the force "
+                                                               "rises with the steel ring k1 alone, a line that also "
+                                                               "continues beyond the last depth");
   AddProvenance(GuideRingTableProvenance(installation), &effective.metadata);
 
   SpringTable& grid = t.grid;
@@ -109,8 +117,8 @@ GuideRingTables GuideRingEffectiveTables(const Installation& installation, const
 
   // The same at the load position over every approach offset of the cushion
   // FE: the table simulate uses (docs/dynamics.md "Rings").
-  t.offsets = EffectiveOverOffsets(k1_here, cushion_table, inputs.guide_ring_cushion.string(), rows, position_deg,
-                                   hash, installation);
+  t.offsets = EffectiveOverOffsets(k1_here, cushion_table, inputs.guide_ring_cushion.string(), rubber_rows,
+                                   position_deg, hash, installation);
 
   t.script = GuideRingScript(cushion_curve, effective, position_deg, k1_here);
   t.last = here.points.back();
@@ -135,8 +143,14 @@ HoldDownRingTables HoldDownRingTable(const Installation& installation, const Com
   }
   Eigen::VectorXd insert_depth = insert_table.Column("depth_m");
   if (insert_depth(0) == 0.0 && std::abs(insert_force(0)) <= 1e-6 * force_scale) insert_force(0) = 0.0;
+  // Past the insert's deepest computed depth the rubber is locked and the
+  // force rises with the ring's steel (characteristics/steel_takeover.h), out
+  // to as far again as the rubber went (the same line continues beyond).
+  const RubberCurveOnSteel on_steel =
+      ContinueOnSteel(insert_depth, insert_force, hd.steel_stiffness_N_per_m, insert_depth.maxCoeff(), 8,
+                      inputs.hold_down_insert.string() + " with hold_down_ring.steel_stiffness");
   const HoldDownRingMoment moment = HoldDownRingMomentFromInsert(
-      insert_depth, insert_force, hd.lever_m, hd.contact_angle_rad, inputs.hold_down_insert.string());
+      on_steel.depth_m, on_steel.force_N, hd.lever_m, hd.contact_angle_rad, inputs.hold_down_insert.string());
   SpringTable hold_down;
   hold_down.columns = HoldDownRingContract().columns;
   hold_down.values.resize(moment.phi_rad.size(), 4);
@@ -145,13 +159,20 @@ HoldDownRingTables HoldDownRingTable(const Installation& installation, const Com
   auto& m = hold_down.metadata.entries;
   m.emplace_back("quantity", "moment about +y0 of the hold-down ring on the carrier (paper Figs. 7-9); positive, "
                              "it pushes phi back up");
-  m.emplace_back("note", "steel of the hold-down ring taken as rigid (paper: only the rubber's stiffness)");
+  m.emplace_back("note", "steel of the hold-down ring taken as rigid under the rubber (paper: only the rubber's "
+                         "stiffness); past steel_from_depth_m the rubber is locked and the force rises with "
+                         "hold_down_ring.steel_stiffness (on the steel)");
+  char steel[160];
+  std::snprintf(steel, sizeof steel, "%.10g", on_steel.steel_from_depth_m);
+  m.emplace_back("steel_from_depth_m", steel);
+  std::snprintf(steel, sizeof steel, "%.10g", on_steel.stiffness_past_N_per_m);
+  m.emplace_back("steel_stiffness_N_per_m", steel);
   m.emplace_back("conversion", "depth = lever (contact_angle - phi), M = lever force; lever " +
                                    std::to_string(hd.lever_m) + " m, contact angle " +
                                    std::to_string(hd.contact_angle_rad) + " rad");
   m.emplace_back("out_of_range", "linear_extension");
   m.emplace_back("out_of_range_note", "phi above the contact angle is no contact (M = 0); below the deepest "
-                                      "penetration the curve continues with its end slope");
+                                      "penetration the steel's line continues");
   AddProvenance(HoldDownTableProvenance(installation), &hold_down.metadata);
 
   return {hold_down, moment};
@@ -169,10 +190,10 @@ const StageDescriptor& CombineStage() {
   // the head's lever and the path of A give (core/ring_placement.h).
   static const StageDescriptor stage{
       "combine",
-      "series-spring-1",
+      "series-spring-2",  // 2: issue 26, the curves continued on the steel
       {"guide_ring.position_deg", "guide_ring.steel.feet", "hold_down_ring.lever", "hold_down_ring.insert_radius",
-       "hold_down_ring.insert_height", "hold_down_ring.insert_normal_deg", "grip.joint_c", "bull_wheel.rope_radius",
-       "bull_wheel.entry.lift"},
+       "hold_down_ring.insert_height", "hold_down_ring.insert_normal_deg", "hold_down_ring.steel_stiffness",
+       "grip.joint_c", "bull_wheel.rope_radius", "bull_wheel.entry.lift"},
       {},
       {&RingStage(), &RubberStage()},
       {&GuideRingEffectiveContract(), &GuideRingEffectiveGridContract(), &GuideRingEffectiveOffsetsContract(),

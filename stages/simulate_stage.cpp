@@ -197,6 +197,37 @@ void WritePlots(const PassageResult& result, const PassageSummary& summary, cons
 
 }  // namespace
 
+namespace {
+// What the passage's tables did not compute: each table it left (a warning:
+// its linear extension acted) and each ring's steel it reached (issue 26: a
+// modelled force, information).
+void LogTableExcursions(const PassageSummary& summary, const Log& log) {
+  const std::vector<TableExcursion>& excursions =
+      summary.envelope ? summary.envelope->table_excursions : summary.table_excursions;
+  for (const TableExcursion& e : excursions) {
+    std::ostringstream warning;
+    warning.precision(4);
+    if (e.on_steel) {  // a modelled force, said once as information (issue 26)
+      warning << "LC" << summary.load_case_id << " at " << summary.speed_m_per_s << " m/s: on the steel of the "
+              << e.table << " for " << e.duration_s << " s from t = " << e.t_first_s << " s: depth "
+              << 1e3 * e.reached << " mm, past the rubber's deepest computed " << 1e3 * e.x_max << " mm";
+      log.Info(warning.str());
+      continue;
+    }
+    warning << "LC" << summary.load_case_id << " at " << summary.speed_m_per_s << " m/s: the " << e.table
+            << " table's linear extension, not a computed curve, acted for " << e.duration_s << " s from t = "
+            << e.t_first_s << " s: " << e.argument << " reached " << e.reached << ", the table covers [" << e.x_min
+            << ", " << e.x_max << "]";
+    if (e.table == "hold_down_ring") {
+      warning << " (insert depth " << 1e3 * e.depth_reached_m << " mm, computed to " << 1e3 * e.depth_computed_m
+              << " mm)";
+    }
+    log.Warning(warning.str());
+  }
+}
+
+}  // namespace
+
 PassageSummary RunSimulateStage(const Installation& installation, const SimulateOptions& options,
                                 const std::filesystem::path& out_dir, const Log& log) {
   CheckRopeSpeed(options.speed_m_per_s, "--speed");
@@ -259,21 +290,7 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
           << summary.Peak("MC_abs_Nm").value << " N m at t = " << summary.Peak("MC_abs_Nm").t_s
           << " s; max|M_Cx|/max|M_C| = " << summary.mc_pin_axis_ratio;
   log.Info(message.str());
-  const std::vector<TableExcursion>& excursions =
-      summary.envelope ? summary.envelope->table_excursions : summary.table_excursions;
-  for (const TableExcursion& e : excursions) {
-    std::ostringstream warning;
-    warning.precision(4);
-    warning << "LC" << summary.load_case_id << " at " << summary.speed_m_per_s << " m/s: the " << e.table
-            << " table's linear extension, not a computed curve, acted for " << e.duration_s << " s from t = "
-            << e.t_first_s << " s: " << e.argument << " reached " << e.reached << ", the table covers [" << e.x_min
-            << ", " << e.x_max << "]";
-    if (e.table == "hold_down_ring") {
-      warning << " (insert depth " << 1e3 * e.depth_reached_m << " mm, computed to " << 1e3 * e.depth_computed_m
-              << " mm)";
-    }
-    log.Warning(warning.str());
-  }
+  LogTableExcursions(summary, log);
   return summary;
 }
 
