@@ -41,6 +41,7 @@ Command RegisterRunCommand(CLI::App& parent) {
             const RunOutcome outcome = RunEndToEnd(inst, args->options, log);
             log.Info("summary: " + outcome.summary_csv.string());
             if (!outcome.report_html.empty()) log.Info("report: " + outcome.report_html.string());
+            for (const std::string& note : outcome.rubber_extensions) log.Info(note);
             if (outcome.passages_beyond_curves.empty()) return 0;
             // Results written, but not every peak is the model's (README "Exit status").
             std::string list;

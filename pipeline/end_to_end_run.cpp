@@ -35,6 +35,7 @@
 #include "pipeline/report.h"
 #include "pipeline/run_directory.h"
 #include "pipeline/run_inputs.h"
+#include "pipeline/rubber_extension.h"
 #include "stages/parallel_for.h"
 #include "stages/stage_stamp.h"
 #include "stages/table_contract.h"
@@ -212,7 +213,8 @@ bool SpectrumSimulated(const Installation& installation, const std::vector<Job>&
 }
 
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
-                     const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format);
+                     const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format,
+                     const std::vector<std::string>& notes);
 
 // A table of the run directory that a stage refuses is most likely one edited
 // by hand: its stage is reused (its stamp is current) and every rerun would
@@ -260,7 +262,11 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   SetMarkerForInterruptions(marker);
   WriteRunInputs(installation, out);  // what `simchair compare` names key by key (issue 29)
   try {
-    RunOutcome outcome = RunStages(installation, options, log, ids, speeds, timeseries_format);
+    RunOutcome outcome;  // the last round's, the rubber curves extended while passages are on the steel
+    RunExtendingRubber(installation, [&](const Installation& inst, const std::vector<std::string>& notes) {
+      outcome = RunStages(inst, options, log, ids, speeds, timeseries_format, notes);
+      return outcome.summary_rows;
+    }, log, &outcome.rubber_extensions);
     SetMarkerForInterruptions({});
     fs::remove(marker);
     return outcome;
@@ -298,7 +304,8 @@ std::vector<SummaryRow> WriteRunSummary(const std::vector<Job>& jobs, const std:
 }
 
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
-                     const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format) {
+                     const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format,
+                     const std::vector<std::string>& notes) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path& out = options.out_dir;
   RunOutcome outcome;
@@ -367,7 +374,8 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   const std::vector<SummaryRow> rows = WriteRunSummary(jobs, input_hashes, fatigue_ran, out);
   outcome.summary_csv = out / "summary.csv";
   outcome.passages_beyond_curves = PassagesBeyondCurves(rows);
-  if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, plotter);
+  outcome.summary_rows = rows;
+  if (options.write_report) outcome.report_html = WriteReport(installation, out, rows, plotter, notes);
 
   const std::size_t reused = static_cast<std::size_t>(
       std::count_if(outcome.stages.begin(), outcome.stages.end(), [](const StageOutcome& s) { return s.reused; }));

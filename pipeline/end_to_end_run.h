@@ -17,6 +17,7 @@
 
 #include "core/installation.h"
 #include "core/log.h"
+#include "pipeline/peak_summary.h"
 #include "pipeline/run_directory.h"  // kRunIncompleteFile, CheckRunFinished
 
 namespace simchair {
@@ -53,6 +54,10 @@ struct RunOutcome {
   // computed range, "LC6 at 2.8 m/s: hold_down_ring"; empty: every peak of
   // the run came from computed curves only.
   std::vector<std::string> passages_beyond_curves;
+  std::vector<SummaryRow> summary_rows;  // summary.csv's rows
+  // Issue 26: the rubber curves the run extended itself (reruns of the rubber
+  // stage, pipeline/rubber_extension.h), as the log and the report say them.
+  std::vector<std::string> rubber_extensions;
 };
 
 // `simchair run`'s exit status when the run succeeded and wrote every result

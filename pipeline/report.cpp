@@ -296,7 +296,7 @@ std::string SensitivitySection(const Installation& installation, const fs::path&
 }  // namespace
 
 fs::path WriteReport(const Installation& installation, const fs::path& run_dir, const std::vector<SummaryRow>& rows,
-                     GnuplotSession& plotter) {
+                     GnuplotSession& plotter, const std::vector<std::string>& notes) {
   const fs::path report_dir = run_dir / "report";
   fs::create_directories(report_dir);
   std::vector<int> ids;
@@ -306,6 +306,12 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
 
   std::ostringstream html;
   html << PageHead(installation) << PeakTable(rows) << BeyondTheTables(rows);
+  if (!notes.empty()) {  // what the run did of its own accord (issue 26)
+    html << "<p><b>The run extended rubber curves itself</b> (passages on the steel past a curve the rubber could "
+            "go deeper than; the tables above are the deeper curves'):</p>\n<ul>\n";
+    for (const std::string& n : notes) html << "<li>" << Escape(n) << "</li>\n";
+    html << "</ul>\n";
+  }
   html << Figures(report_dir);
   if (fs::exists(run_dir / "fatigue" / "section.html"))  // the fatigue stage's damage table and histograms
     html << ReadText(run_dir / "fatigue" / "section.html") << Figures(run_dir / "fatigue");

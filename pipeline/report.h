@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "core/gnuplot.h"
@@ -18,8 +19,11 @@ namespace simchair {
 // Returns the path of index.html. The worst case is the run with the largest
 // resultant joint moment at C (|M_C|, the load that bends the grip). Its
 // one picture of its own is drawn by `plotter`.
+// `notes`: what the run did of its own accord (issue 26: the rubber curves it
+// extended), listed under the peak table.
 std::filesystem::path WriteReport(const Installation& installation, const std::filesystem::path& run_dir,
-                                  const std::vector<SummaryRow>& rows, GnuplotSession& plotter);
+                                  const std::vector<SummaryRow>& rows, GnuplotSession& plotter,
+                                  const std::vector<std::string>& notes = {});
 
 // Marks a report of an earlier run stale, for the time a new run into its
 // directory is under way (and after it, if it fails): a banner at the top of

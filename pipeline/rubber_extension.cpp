@@ -1,0 +1,120 @@
+#include "pipeline/rubber_extension.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/user_files.h"
+
+namespace simchair {
+
+namespace {
+
+// The next depth fraction for a ring `past_m` onto its steel: at least 0.15
+// deeper, or as deep again as it went past, up to the maximum.
+double DeeperFraction(double fraction, double past_m, double thickness_m) {
+  return std::min(kMaximumExtendedDepthFraction, fraction + std::max(0.15, past_m / thickness_m));
+}
+
+std::string PassageName(const SummaryRow& row, double past_m, double computed_m) {
+  char text[160];
+  std::snprintf(text, sizeof text, "LC%d at %.2f m/s: %.3g mm past the rubber's %.4g mm", row.load_case_id,
+                row.speed_m_per_s, 1e3 * past_m, 1e3 * computed_m);
+  return text;
+}
+
+}  // namespace
+
+std::vector<RubberExtension> RubberExtensionsNeeded(const Installation& installation,
+                                                    const std::vector<SummaryRow>& rows) {
+  struct Ring {
+    const char* key;
+    double fraction, thickness_m;
+    double SummaryRow::*past;
+  };
+  const Ring rings[] = {
+      {"hold_down_ring.model", installation.hold_down_ring.model.max_depth_fraction,
+       installation.hold_down_ring.insert_thickness_m, &SummaryRow::hold_down_ring_on_steel_m},
+      {"guide_ring.cushion.model", installation.guide_ring.model.max_depth_fraction,
+       installation.guide_ring.cushion_thickness_m, &SummaryRow::guide_ring_on_steel_m}};
+  std::vector<RubberExtension> extensions;
+  for (const Ring& ring : rings) {
+    const SummaryRow* furthest = nullptr;
+    for (const SummaryRow& row : rows)
+      if (row.*ring.past > 0.0 && (furthest == nullptr || row.*ring.past > (*furthest).*ring.past)) furthest = &row;
+    if (furthest == nullptr || !(ring.fraction < kMaximumExtendedDepthFraction - 1e-12)) continue;
+    const double past = (*furthest).*ring.past;
+    extensions.push_back({ring.key, ring.fraction, DeeperFraction(ring.fraction, past, ring.thickness_m),
+                          PassageName(*furthest, past, ring.fraction * ring.thickness_m)});
+  }
+  return extensions;
+}
+
+Installation ExtendedInstallation(const Installation& installation, const std::vector<RubberExtension>& extensions) {
+  if (installation.source.empty())
+    throw InputError("the rubber curves cannot be extended: the installation has no file to re-read");
+  toml::table root;
+  try {
+    root = toml::parse(ReadUserFile(installation.source, "an installation (TOML)", kMaxTomlFileBytes),
+                       installation.source.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(installation.source.string() + ": " + std::string(e.description()));
+  }
+  for (const RubberExtension& e : extensions) {
+    toml::table* table = &root;
+    std::stringstream path(e.model_key);
+    std::string part;
+    while (std::getline(path, part, '.')) {
+      if (!table->contains(part)) table->insert(part, toml::table{});
+      table = (*table)[part].as_table();
+      if (table == nullptr) throw InputError(installation.source.string() + ": " + e.model_key + " is not a table");
+    }
+    table->insert_or_assign("max_depth_fraction", e.to_fraction);
+  }
+  std::ostringstream text;
+  text << root << "\n";
+  return ParseInstallation(text.str(), installation.source);
+}
+
+std::string DescribeExtension(const RubberExtension& e) {
+  char text[320];
+  std::snprintf(text, sizeof text, "%s.max_depth_fraction %.3g -> %.3g (%s)", e.model_key.c_str(), e.from_fraction,
+                e.to_fraction, e.why.c_str());
+  return text;
+}
+
+std::vector<SummaryRow> RunExtendingRubber(
+    const Installation& installation,
+    const std::function<std::vector<SummaryRow>(const Installation&, const std::vector<std::string>& notes)>& run_stages,
+    const Log& log, std::vector<std::string>* notes) {
+  std::vector<SummaryRow> rows = run_stages(installation, *notes);
+  Installation current = installation;
+  for (int round = 1; round <= kMaximumRubberExtensions; ++round) {
+    const std::vector<RubberExtension> extensions = RubberExtensionsNeeded(current, rows);
+    if (extensions.empty()) break;
+    std::vector<std::string> asked = *notes;
+    for (const RubberExtension& e : extensions) {
+      asked.push_back("rubber curve extended (rerun " + std::to_string(round) + " of at most " +
+                      std::to_string(kMaximumRubberExtensions) + "): " + DescribeExtension(e));
+      log.Info("run: a passage is on the steel past a rubber curve that can go deeper; rerunning the rubber "
+               "stage: " + DescribeExtension(e));
+    }
+    Installation deeper = ExtendedInstallation(current, extensions);
+    try {
+      rows = run_stages(deeper, asked);
+    } catch (const std::exception& e) {  // the rubber cannot go that deep: keep the curves there are
+      log.Warning(std::string("run: the deeper rubber curve failed, the previous curves stay (on the steel past "
+                              "them): ") + e.what());
+      notes->push_back(std::string("a deeper rubber curve was asked for and failed: ") + e.what());
+      return run_stages(current, *notes);
+    }
+    *notes = asked;
+    current = std::move(deeper);
+  }
+  return rows;
+}
+
+}  // namespace simchair
