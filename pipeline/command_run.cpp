@@ -1,5 +1,6 @@
 // `simchair run FILE --out DIR`: the whole chain, incrementally (see
 // pipeline/end_to_end_run.h), then the summary table and the report.
+#include <cstdint>
 #include <iostream>
 
 #include "core/installation.h"
@@ -21,6 +22,10 @@ Command RegisterRunCommand(CLI::App& parent) {
   app->add_option("FILE", args->file, kInstallationFileHelp)->required();
   app->add_option("--out", args->out, "output directory; each stage writes DIR/<stage>/")->required();
   app->add_flag("--force", args->options.force, "rerun every stage even if its inputs are unchanged");
+  args->options.extend_rubber_curves = true;
+  app->add_flag("--no-extend-rubber", [args](std::int64_t) { args->options.extend_rubber_curves = false; },
+                "do not rerun the rubber stage deeper when a passage is on the steel past a rubber curve that could "
+                "go deeper (default: up to 2 reruns, each said in the log and the report)");
   app->add_option("--jobs", args->options.jobs, "threads for the rubber models and the simulate runs (default: all cores)")
       ->check(ThreadCount());
   // Checked by RunEndToEnd against the modelled range, with a message of ours

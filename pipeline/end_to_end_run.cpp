@@ -263,10 +263,13 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
   WriteRunInputs(installation, out);  // what `simchair compare` names key by key (issue 29)
   try {
     RunOutcome outcome;  // the last round's, the rubber curves extended while passages are on the steel
-    RunExtendingRubber(installation, [&](const Installation& inst, const std::vector<std::string>& notes) {
+    const auto run_stages = [&](const Installation& inst, const std::vector<std::string>& notes) {
       outcome = RunStages(inst, options, log, ids, speeds, timeseries_format, notes);
       return outcome.summary_rows;
-    }, log, &outcome.rubber_extensions);
+    };
+    if (options.extend_rubber_curves) RunExtendingRubber(installation, run_stages, log, &outcome.rubber_extensions);
+    else
+      run_stages(installation, {});
     SetMarkerForInterruptions({});
     fs::remove(marker);
     return outcome;
@@ -303,6 +306,7 @@ std::vector<SummaryRow> WriteRunSummary(const std::vector<Job>& jobs, const std:
   return rows;
 }
 
+// Long function: the run's stages in their order, each a RunStage call; split, the order would be hidden.
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
                      const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format,
                      const std::vector<std::string>& notes) {

@@ -32,6 +32,11 @@ struct RunOptions {
   bool full_timeseries = false;       // every sample in timeseries.csv (default: every 10 ms and the peaks)
   std::string timeseries_format = "csv";  // csv | csv.gz | mat (stages/timeseries_file.h)
   bool allow_tension_extrapolation = false;  // fit the liner far outside the pull test's tensions
+  // Rerun the rubber stage deeper while passages are on the steel past a
+  // curve that could go deeper (pipeline/rubber_extension.h; `simchair run`
+  // does unless --no-extend-rubber; sweeps and studies compare designs on the
+  // curves asked for).
+  bool extend_rubber_curves = false;
   // A sweep point whose grid sets rope.speeds: a [fatigue] spectrum speed
   // may be none of them (the fatigue stage is then skipped, with a warning).
   bool speeds_set_by_sweep_grid = false;

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/user_files.h"
+#include "stages/rubber_stage.h"
 
 namespace simchair {
 
@@ -74,6 +75,14 @@ Installation ExtendedInstallation(const Installation& installation, const std::v
     }
     table->insert_or_assign("max_depth_fraction", e.to_fraction);
   }
+  // The file must be the installation run (not a sweep point's or a study
+  // level's text in memory): its rubber unchanged before the keys are set.
+  std::ostringstream original;
+  original << ReadUserFile(installation.source, "an installation (TOML)", kMaxTomlFileBytes);
+  if (RubberStageInputHash(ParseInstallation(original.str(), installation.source)) !=
+      RubberStageInputHash(installation))
+    throw InputError(installation.source.string() + ": the rubber curves cannot be extended: the installation run "
+                     "is not the file's");
   std::ostringstream text;
   text << root << "\n";
   return ParseInstallation(text.str(), installation.source);
@@ -92,8 +101,12 @@ std::vector<SummaryRow> RunExtendingRubber(
     const Log& log, std::vector<std::string>* notes) {
   std::vector<SummaryRow> rows = run_stages(installation, *notes);
   Installation current = installation;
+  std::vector<RubberExtension> failed;  // the last attempt's, when it failed: the next asks half as far
   for (int round = 1; round <= kMaximumRubberExtensions; ++round) {
-    const std::vector<RubberExtension> extensions = RubberExtensionsNeeded(current, rows);
+    std::vector<RubberExtension> extensions = RubberExtensionsNeeded(current, rows);
+    for (RubberExtension& e : extensions)
+      for (const RubberExtension& f : failed)
+        if (f.model_key == e.model_key) e.to_fraction = 0.5 * (f.from_fraction + f.to_fraction);
     if (extensions.empty()) break;
     std::vector<std::string> asked = *notes;
     for (const RubberExtension& e : extensions) {
@@ -102,15 +115,26 @@ std::vector<SummaryRow> RunExtendingRubber(
       log.Info("run: a passage is on the steel past a rubber curve that can go deeper; rerunning the rubber "
                "stage: " + DescribeExtension(e));
     }
-    Installation deeper = ExtendedInstallation(current, extensions);
+    Installation deeper;
+    try {
+      deeper = ExtendedInstallation(current, extensions);
+    } catch (const InputError& e) {
+      log.Warning(std::string("run: ") + e.what() + "; the passages stay on the steel past the curves there are");
+      break;
+    }
     try {
       rows = run_stages(deeper, asked);
     } catch (const std::exception& e) {  // the rubber cannot go that deep: keep the curves there are
-      log.Warning(std::string("run: the deeper rubber curve failed, the previous curves stay (on the steel past "
-                              "them): ") + e.what());
-      notes->push_back(std::string("a deeper rubber curve was asked for and failed: ") + e.what());
-      return run_stages(current, *notes);
+      log.Warning(std::string("run: the deeper rubber curve failed; the previous curves stay (on the steel past "
+                              "them)") + (round < kMaximumRubberExtensions ? ", half as deep next" : "") + ": " +
+                  e.what());
+      for (const RubberExtension& x : extensions)
+        notes->push_back("asked for " + DescribeExtension(x) + ": failed (" + e.what() + ")");
+      failed = extensions;
+      rows = run_stages(current, *notes);
+      continue;
     }
+    failed.clear();
     *notes = asked;
     current = std::move(deeper);
   }

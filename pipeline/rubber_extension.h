@@ -8,7 +8,8 @@
 // combine and every passage (they all read the new tables), and says so in
 // the log and the report. At most kMaximumRubberExtensions rounds; a rerun the
 // rubber cannot reach (the FE stops at a physical limit) keeps the previous
-// curves, on the steel past them, with a warning.
+// curves, on the steel past them, with a warning, and the next round asks for
+// half as much more.
 #pragma once
 
 #include <functional>

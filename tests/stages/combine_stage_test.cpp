@@ -108,14 +108,26 @@ TEST(CombineStage, SeriesConnectionThroughTheWholeStage) {
   const Eigen::VectorXd D = effective.Column("depth_m"), F_h = effective.Column("F_h_N");
   ASSERT_GE(D.size(), 41);
   EXPECT_EQ(D(0), 0.0);
+  // Past the rubber's last depth (0.015 m) the rubber is locked and the ring
+  // k1 alone takes the arm further (issue 26): F = F_e + (D - D_e) / (k1^-1)_rr.
+  ASSERT_NE(effective.metadata.Find("steel_from_depth_m"), nullptr);
+  const double D_e = std::stod(*effective.metadata.Find("steel_from_depth_m"));
+  EXPECT_NEAR(D_e, 0.015 * kRubber_N_per_m * compliance, 1e-14);
+  const double F_e = D_e / compliance;
+  int on_steel = 0;
   for (Eigen::Index i = 1; i < D.size(); ++i) {
-    EXPECT_NEAR(F_h(i), D(i) / compliance, 1e-9 * F_h(i)) << i;
+    const double expected = D(i) <= D_e * (1.0 + 1e-10) ? D(i) / compliance : F_e + (D(i) - D_e) / K1(7.5).inverse()(0, 0);
+    EXPECT_NEAR(F_h(i), expected, 1e-9 * F_h(i)) << i;
     EXPECT_NEAR(effective.Column("alpha_deg")(i), 90.0, 1e-9);
+    if (D(i) > D_e) {
+      ++on_steel;
+      EXPECT_DOUBLE_EQ(effective.Column("rubber_depth_m")(i), 0.015) << i;
+    }
   }
-  // The table reaches the rubber's last depth at the stiffest position (a foot).
-  const double last_rubber = effective.Column("rubber_depth_m")(D.size() - 1);
-  EXPECT_LE(last_rubber, 0.015 + 1e-15);
-  EXPECT_GT(last_rubber, 0.013);
+  // 8 graded rows past the softest position's end (mid-segment), as far again
+  // as the rubber went, and the rows between this position's end and that one.
+  EXPECT_GE(on_steel, 8);
+  EXPECT_GE(D(D.size() - 1), D_e + 0.015);
 
   // The grid over the load positions: foot .. mid-segment, same depths.
   TableReadOptions grid_options;
@@ -125,7 +137,7 @@ TEST(CombineStage, SeriesConnectionThroughTheWholeStage) {
   ASSERT_EQ(grid.values.rows(), 16 * D.size());
   for (int p : {0, 15}) {
     const double c = K1(p).inverse()(0, 0) + 1.0 / kRubber_N_per_m;
-    const Eigen::Index row = p * D.size() + D.size() - 1;
+    const Eigen::Index row = p * D.size() + 40;  // on the rubber at every position (41 rows to the shallowest end)
     EXPECT_EQ(grid.values(row, 0), p);
     EXPECT_NEAR(grid.values(row, 4), grid.values(row, 1) / c, 1e-9 * grid.values(row, 4));
   }
@@ -137,10 +149,19 @@ TEST(CombineStage, SeriesConnectionThroughTheWholeStage) {
   const Eigen::VectorXd phi = hd.Column("phi_rad"), M = hd.Column("M_Nm");
   EXPECT_DOUBLE_EQ(phi(phi.size() - 1), -11.0 * kDeg);
   EXPECT_EQ(M(M.size() - 1), 0.0);
-  EXPECT_NEAR(phi(0), -11.0 * kDeg - 0.01 / 0.18, 1e-15);
+  // Past the insert's 10 mm the rubber is locked and the force rises with the
+  // steel (issue 26, default hold_down_ring.steel_stiffness 4e7 N/m), 8 rows
+  // out to 20 mm: M = lever (F(10 mm) + k_steel (d - 10 mm)).
+  EXPECT_NEAR(phi(0), -11.0 * kDeg - 0.02 / 0.18, 1e-15);
+  ASSERT_NE(hd.metadata.Find("steel_from_depth_m"), nullptr);
+  EXPECT_DOUBLE_EQ(std::stod(*hd.metadata.Find("steel_from_depth_m")), 0.01);
+  EXPECT_DOUBLE_EQ(std::stod(*hd.metadata.Find("steel_stiffness_N_per_m")), 4.0e7);
   for (Eigen::Index i = 0; i < phi.size(); ++i) {
-    EXPECT_NEAR(M(i), kInsert_N_per_m * 0.18 * 0.18 * (-11.0 * kDeg - phi(i)), 1e-9 * M(0));
+    const double d = 0.18 * (-11.0 * kDeg - phi(i));
+    const double F = d <= 0.01 + 1e-12 ? kInsert_N_per_m * d : kInsert_N_per_m * 0.01 + 4.0e7 * (d - 0.01);
+    EXPECT_NEAR(M(i), 0.18 * F, 1e-9 * M(0)) << i;
   }
+  EXPECT_EQ(phi.size(), 11 + 8);
   ASSERT_NE(hd.metadata.Find("out_of_range"), nullptr);
   EXPECT_EQ(*hd.metadata.Find("out_of_range"), "linear_extension");
   ASSERT_NE(hd.metadata.Find("note"), nullptr);
@@ -157,10 +178,15 @@ TEST(CombineStage, OffsetZeroIsInterpolatedBetweenApproaches) {
   RunCombineStage(inst, CombineInputs::InDirectory(dir), dir, Log(Log::Level::kQuiet));
   const SpringTable effective = ReadSpringTable(dir / "guide_ring_effective.csv", {});
   const double compliance = K1(7.5).inverse()(0, 0) + 1.0 / kRubber_N_per_m;
-  const Eigen::Index last = effective.values.rows() - 1;
+  // The last row on the rubber (the steel's rows follow it, issue 26).
+  const double D_e = std::stod(*effective.metadata.Find("steel_from_depth_m"));
+  Eigen::Index last = 0;
+  while (last + 1 < effective.values.rows() && effective.Column("depth_m")(last + 1) <= D_e) ++last;
+  ASSERT_GT(last, 30);
   EXPECT_NEAR(effective.Column("F_h_N")(last), effective.Column("depth_m")(last) / compliance,
               1e-9 * effective.Column("F_h_N")(last));
   EXPECT_NEAR(effective.Column("F_v_N")(last), 0.0, 1e-6);
+  EXPECT_NEAR(effective.Column("F_v_N")(effective.values.rows() - 1), 0.0, 1e-6);
   fs::remove_all(dir);
 
   const fs::path dir2 = FreshDirectory("no_zero");
