@@ -111,7 +111,7 @@ Eigen::VectorXd ArmDepthsWithSteel(Eigen::Index rubber_rows, double shallowest_e
 
 std::string SteelFromDepths(const std::vector<double>& depths_m) {
   std::ostringstream s;
-  s.precision(10);
+  s.precision(17);  // round trip: the passages compare depths with it
   for (std::size_t i = 0; i < depths_m.size(); ++i) s << (i ? "," : "") << depths_m[i];
   return s.str();
 }
