@@ -101,7 +101,8 @@ std::vector<SummaryRow> RunExtendingRubber(
     const Log& log, std::vector<std::string>* notes) {
   std::vector<SummaryRow> rows = run_stages(installation, *notes);
   Installation current = installation;
-  std::vector<RubberExtension> failed;  // the last attempt's, when it failed: the next asks half as far
+  std::vector<RubberExtension> failed;   // the last attempt's, when it failed: the next asks half as far
+  std::vector<RubberExtension> applied;  // the extensions in `current`
   for (int round = 1; round <= kMaximumRubberExtensions; ++round) {
     std::vector<RubberExtension> extensions = RubberExtensionsNeeded(current, rows);
     for (RubberExtension& e : extensions)
@@ -115,9 +116,17 @@ std::vector<SummaryRow> RunExtendingRubber(
       log.Info("run: a passage is on the steel past a rubber curve that can go deeper; rerunning the rubber "
                "stage: " + DescribeExtension(e));
     }
+    // Every extension so far, from the file (the guard there compares with the original).
+    std::vector<RubberExtension> cumulative = applied;
+    for (const RubberExtension& e : extensions) {
+      const auto same = std::find_if(cumulative.begin(), cumulative.end(),
+                                     [&](const RubberExtension& c) { return c.model_key == e.model_key; });
+      if (same == cumulative.end()) cumulative.push_back(e);
+      else same->to_fraction = e.to_fraction;
+    }
     Installation deeper;
     try {
-      deeper = ExtendedInstallation(current, extensions);
+      deeper = ExtendedInstallation(installation, cumulative);
     } catch (const InputError& e) {
       log.Warning(std::string("run: ") + e.what() + "; the passages stay on the steel past the curves there are");
       break;
@@ -135,6 +144,7 @@ std::vector<SummaryRow> RunExtendingRubber(
       continue;
     }
     failed.clear();
+    applied = cumulative;
     *notes = asked;
     current = std::move(deeper);
   }
