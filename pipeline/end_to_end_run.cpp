@@ -267,7 +267,8 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
       outcome = RunStages(inst, options, log, ids, speeds, timeseries_format, notes);
       return outcome.summary_rows;
     };
-    if (options.extend_rubber_curves) RunExtendingRubber(installation, run_stages, log, &outcome.rubber_extensions);
+    if (options.extend_rubber_curves)
+      RunExtendingRubber(installation, run_stages, log, out / "rubber_extensions.txt", &outcome.rubber_extensions);
     else
       run_stages(installation, {});
     SetMarkerForInterruptions({});

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/user_files.h"
 #include "stages/rubber_stage.h"
@@ -95,14 +97,64 @@ std::string DescribeExtension(const RubberExtension& e) {
   return text;
 }
 
+namespace {
+
+// DIR/rubber_extensions.txt: the original rubber's input hash, then per line
+// model_key, from and to fraction, and the note.
+void WriteRecord(const std::filesystem::path& file, const std::string& hash,
+                 const std::vector<RubberExtension>& applied, const std::vector<std::string>& notes) {
+  std::ostringstream s;
+  s.precision(17);
+  s << hash << "\n" << applied.size() << "\n";
+  for (const RubberExtension& e : applied) s << e.model_key << " " << e.from_fraction << " " << e.to_fraction << "\n";
+  for (const std::string& n : notes) s << n << "\n";
+  WriteFileAtomically(file, s.str());
+}
+
+// The record's extensions and notes when it is this rubber's; else none.
+bool ReadRecord(const std::filesystem::path& file, const std::string& hash, std::vector<RubberExtension>* applied,
+                std::vector<std::string>* notes) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line) || line != hash) return false;
+  std::size_t count = 0;
+  if (!(in >> count) || count > 2) return false;
+  for (std::size_t i = 0; i < count; ++i) {
+    RubberExtension e;
+    if (!(in >> e.model_key >> e.from_fraction >> e.to_fraction)) return false;
+    applied->push_back(e);
+  }
+  std::getline(in, line);
+  while (std::getline(in, line)) notes->push_back(line);
+  return true;
+}
+
+}  // namespace
+
 std::vector<SummaryRow> RunExtendingRubber(
     const Installation& installation,
     const std::function<std::vector<SummaryRow>(const Installation&, const std::vector<std::string>& notes)>& run_stages,
-    const Log& log, std::vector<std::string>* notes) {
-  std::vector<SummaryRow> rows = run_stages(installation, *notes);
-  Installation current = installation;
+    const Log& log, const std::filesystem::path& record_file, std::vector<std::string>* notes) {
+  const std::string hash = RubberStageInputHash(installation);
   std::vector<RubberExtension> failed;   // the last attempt's, when it failed: the next asks half as far
   std::vector<RubberExtension> applied;  // the extensions in `current`
+  Installation current = installation;
+  std::vector<std::string> recorded;
+  if (ReadRecord(record_file, hash, &applied, &recorded) && !applied.empty()) {
+    try {
+      current = ExtendedInstallation(installation, applied);
+      *notes = recorded;
+      log.Info("run: starting from the rubber curves an earlier run extended (" + record_file.string() + ")");
+    } catch (const InputError&) {
+      applied.clear();
+      current = installation;
+    }
+  } else {
+    applied.clear();
+    std::error_code ec;
+    std::filesystem::remove(record_file, ec);
+  }
+  std::vector<SummaryRow> rows = run_stages(current, *notes);
   for (int round = 1; round <= kMaximumRubberExtensions; ++round) {
     std::vector<RubberExtension> extensions = RubberExtensionsNeeded(current, rows);
     for (RubberExtension& e : extensions)
@@ -146,6 +198,7 @@ std::vector<SummaryRow> RunExtendingRubber(
     failed.clear();
     applied = cumulative;
     *notes = asked;
+    WriteRecord(record_file, hash, applied, *notes);
     current = std::move(deeper);
   }
   return rows;

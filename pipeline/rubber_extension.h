@@ -12,6 +12,7 @@
 // half as much more.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -48,10 +49,13 @@ std::string DescribeExtension(const RubberExtension& extension);
 // Runs `run_stages` on the installation, then on deeper ones while passages
 // are on the steel of a rubber that could go deeper (see above). `run_stages`
 // gets the notes for the report (the extensions so far) and returns the
-// run's summary rows.
+// run's summary rows. `record_file` (DIR/rubber_extensions.txt) keeps the
+// extensions made for this installation's rubber, so that the next run of
+// the same file starts from them (its stages reused) instead of again from
+// the fraction in the file; removed when the rubber's inputs change.
 std::vector<SummaryRow> RunExtendingRubber(
     const Installation& installation,
     const std::function<std::vector<SummaryRow>(const Installation&, const std::vector<std::string>& notes)>& run_stages,
-    const Log& log, std::vector<std::string>* notes);
+    const Log& log, const std::filesystem::path& record_file, std::vector<std::string>* notes);
 
 }  // namespace simchair

@@ -86,7 +86,7 @@ class Sensitivity : public ::testing::Test {
     root_ = fs::temp_directory_path() / Concat("simchair_sensitivity_", ::getpid());
     fs::remove_all(root_);
     file_ = WriteStudyInstallation(root_, kStudy);
-    study_ = RunSimchair(Concat("run ", file_, " --out ", root_ / "plain", " --jobs 2 -q"));  // not the study
+    study_ = RunSimchair(Concat("run ", file_, " --out ", root_ / "plain", " --jobs 2 -q --no-extend-rubber"));  // not the study
     study_ = RunSimchair(Concat("sensitivity ", file_, " --out ", root_ / "study", " --jobs 2"));
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
@@ -101,7 +101,7 @@ void ExpectLevelEqualsItsOwnRun(const fs::path& root, const std::string& level, 
   const fs::path level_file = root / "study" / "sensitivity" / "levels" / level / "installation.toml";
   ASSERT_TRUE(fs::exists(level_file)) << level_file;
   const fs::path own = root / Concat("own_", level);
-  const auto r = RunSimchair(Concat("-q run ", level_file, " --out ", own, " --jobs 2"));
+  const auto r = RunSimchair(Concat("-q run ", level_file, " --out ", own, " --jobs 2 --no-extend-rubber"));  // as the study
   ASSERT_TRUE(testing::RunWroteItsResults(r.exit_code)) << r.output;
   const std::vector<double> q = GoverningQuantities(own);
   const auto& names = StudyQuantities();
