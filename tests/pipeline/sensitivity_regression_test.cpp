@@ -148,9 +148,12 @@ TEST_F(Sensitivity, TheRunsReportShowsWhatTheLoadsDependOn) {
               AllOf(HasSubstr("<h2>What the loads depend on</h2>"), HasSubstr("Not computed: <code>simchair sensitivity")));
   EXPECT_THAT(study_.output, HasSubstr("inputs ranked by their largest change"));
   // The paper's statements per level: LC1 touches no ring, LC6 loads the grip most, the curves cover the
-  // motion -- on the coarse reference the insert's curve (computed to 40 %) does not: "2/3 (not 7)".
+  // motion. On the coarse reference LC6 presses the insert past its curve (computed to 40 %); since issue 26
+  // it goes on the ring's steel there, a modelled force, so statement 7 holds at the base ("3/3"); the
+  // softest liner damping breaks statement 1 ("2/3 (not 1)").
   const std::string csv = ReadTextFile(root_ / "study" / "sensitivity" / "sensitivity.csv");
-  EXPECT_THAT(csv, AllOf(HasSubstr(",paper_statements_holding\n"), HasSubstr(",2/3 (not 7)\n")));
+  EXPECT_THAT(csv, AllOf(HasSubstr(",paper_statements_holding\n"), HasSubstr(",3/3\nliner.swing_damping"),
+                         HasSubstr(",2/3 (not 1)\n")));
 }
 
 TEST_F(Sensitivity, BadEntriesAreRefusedBeforeAnythingRunsNamingThem) {
