@@ -267,10 +267,12 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
       outcome = RunStages(inst, options, log, ids, speeds, timeseries_format, notes);
       return outcome.summary_rows;
     };
+    std::vector<std::string> extensions;  // not in `outcome`: each round replaces it
     if (options.extend_rubber_curves)
-      RunExtendingRubber(installation, run_stages, log, out / "rubber_extensions.txt", &outcome.rubber_extensions);
+      RunExtendingRubber(installation, run_stages, log, out / "rubber_extensions.txt", &extensions);
     else
       run_stages(installation, {});
+    outcome.rubber_extensions = extensions;
     SetMarkerForInterruptions({});
     fs::remove(marker);
     return outcome;
