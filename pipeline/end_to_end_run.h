@@ -17,6 +17,7 @@
 
 #include "core/installation.h"
 #include "core/log.h"
+#include "pipeline/peak_summary.h"
 #include "pipeline/run_directory.h"  // kRunIncompleteFile, CheckRunFinished
 
 namespace simchair {
@@ -31,6 +32,11 @@ struct RunOptions {
   bool full_timeseries = false;       // every sample in timeseries.csv (default: every 10 ms and the peaks)
   std::string timeseries_format = "csv";  // csv | csv.gz | mat (stages/timeseries_file.h)
   bool allow_tension_extrapolation = false;  // fit the liner far outside the pull test's tensions
+  // Rerun the rubber stage deeper while passages are on the steel past a
+  // curve that could go deeper (pipeline/rubber_extension.h; `simchair run`
+  // does unless --no-extend-rubber; sweeps and studies compare designs on the
+  // curves asked for).
+  bool extend_rubber_curves = false;
   // A sweep point whose grid sets rope.speeds: a [fatigue] spectrum speed
   // may be none of them (the fatigue stage is then skipped, with a warning).
   bool speeds_set_by_sweep_grid = false;
@@ -53,6 +59,10 @@ struct RunOutcome {
   // computed range, "LC6 at 2.8 m/s: hold_down_ring"; empty: every peak of
   // the run came from computed curves only.
   std::vector<std::string> passages_beyond_curves;
+  std::vector<SummaryRow> summary_rows;  // summary.csv's rows
+  // Issue 26: the rubber curves the run extended itself (reruns of the rubber
+  // stage, pipeline/rubber_extension.h), as the log and the report say them.
+  std::vector<std::string> rubber_extensions;
 };
 
 // `simchair run`'s exit status when the run succeeded and wrote every result
