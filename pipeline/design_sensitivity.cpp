@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <regex>
 #include <toml++/toml.h>
@@ -11,6 +12,7 @@
 #include "pipeline/design_sweep.h"
 #include "pipeline/end_to_end_run.h"
 #include "pipeline/paper_statements.h"
+#include "pipeline/peak_validity.h"
 #include "pipeline/run_comparison.h"
 
 namespace simchair {
@@ -133,6 +135,29 @@ std::vector<double> GoverningQuantities(const fs::path& run_dir) {
   return q;
 }
 
+std::string GoverningPeaksValidity(const fs::path& run_dir) {
+  const DesignFacts d = ReadDesignFacts(run_dir);
+  const auto& names = SummaryPeakNames();
+  std::string out;
+  for (const auto& [column, label] : {std::pair<const char*, const char*>{"C_abs_N", "|C|"},
+                                      {"MC_abs_Nm", "|M_C|"}, {"MC_y_Nm", "|M_Cy|"}}) {
+    const std::size_t peak = static_cast<std::size_t>(std::find(names.begin(), names.end(), column) - names.begin());
+    const PassageFacts* governing = nullptr;
+    for (const PassageFacts& p : d.passages)
+      if (peak < p.row.peaks.size() &&
+          (governing == nullptr || std::abs(p.row.peaks[peak].value) > std::abs(governing->row.peaks[peak].value)))
+        governing = &p;
+    if (governing == nullptr) continue;
+    const std::string validity = PeakValidity(governing->row, peak);
+    if (validity == "computed curves only") continue;
+    char where[64];
+    std::snprintf(where, sizeof where, " (LC%d %.2f m/s): ", governing->row.load_case_id,
+                  governing->row.speed_m_per_s);
+    out += std::string(out.empty() ? "" : "; ") + label + where + validity;
+  }
+  return out.empty() ? "computed curves only" : out;
+}
+
 void WriteSensitivityOutputs(const SensitivityPlan& plan, const SensitivityResult& result, const fs::path& dir,
                              const Log& log);
 
@@ -150,7 +175,7 @@ RunOptions StudyRunOptions(const fs::path& out_dir, int jobs) {
 // Level l of the plan into DIR/sensitivity/levels/<name>/run: its governing
 // quantities, or NaN and the message where its solver did not converge.
 std::vector<double> RunLevel(const SensitivityPlan& plan, std::size_t l, const fs::path& out_dir, int jobs,
-                             const Log& log, std::string* failed, std::string* statements) {
+                             const Log& log, std::string* failed, std::string* statements, std::string* validity) {
   const SensitivityLevel& level = plan.levels[l];
   log.Progress("sensitivity", "level " + std::to_string(l + 1) + " of " + std::to_string(plan.levels.size()) + ": " +
                                   plan.inputs[level.input].name + (level.high ? " high" : " low"));
@@ -162,6 +187,7 @@ std::vector<double> RunLevel(const SensitivityPlan& plan, std::size_t l, const f
     const Installation installation = LoadInstallation(dir / "installation.toml");
     RunEndToEnd(installation, options, log);
     *statements = PaperStatementsHolding(options.out_dir, installation.rope.speed_m_per_s);
+    *validity = GoverningPeaksValidity(options.out_dir);
     return GoverningQuantities(options.out_dir);
   } catch (const SolverError& e) {
     log.Warning("sensitivity: level " + level.Name() + " (" + plan.inputs[level.input].name +
@@ -182,8 +208,8 @@ void RunSensitivityLevel(const SensitivityPlan& plan, std::size_t k, const fs::p
     RunEndToEnd(LoadInstallation(plan.base_file), StudyRunOptions(out_dir, jobs), log);
     return;
   }
-  std::string failed, statements;
-  RunLevel(plan, k - 1, out_dir, jobs, log, &failed, &statements);
+  std::string failed, statements, validity;
+  RunLevel(plan, k - 1, out_dir, jobs, log, &failed, &statements, &validity);
   if (!failed.empty()) throw SolverError("sensitivity level " + plan.levels[k - 1].Name() + ": " + failed);
 }
 
@@ -196,11 +222,13 @@ SensitivityResult RunSensitivity(const SensitivityPlan& plan, const fs::path& ou
   RunEndToEnd(base, options, log);
   result.base = GoverningQuantities(out_dir);
   result.base_statements = PaperStatementsHolding(out_dir, base.rope.speed_m_per_s);
+  result.base_validity = GoverningPeaksValidity(out_dir);
   for (std::size_t l = 0; l < plan.levels.size(); ++l) {
     result.failed.emplace_back();
     result.level_statements.emplace_back();
-    result.levels.push_back(
-        RunLevel(plan, l, out_dir, jobs, log, &result.failed.back(), &result.level_statements.back()));
+    result.level_validity.emplace_back();
+    result.levels.push_back(RunLevel(plan, l, out_dir, jobs, log, &result.failed.back(),
+                                     &result.level_statements.back(), &result.level_validity.back()));
   }
   WriteSensitivityOutputs(plan, result, study, log);
   // The base run's report, now with the chart (every stage reused).

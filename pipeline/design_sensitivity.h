@@ -69,7 +69,18 @@ struct SensitivityResult {
   // "2/3 (not 7)": of the file as it is, and per level ("" where it failed).
   std::string base_statements;
   std::vector<std::string> level_statements;
+  // Whether the governing peaks rest on computed curves (GoverningPeaksValidity):
+  // of the file as it is, and per level ("" where it failed).
+  std::string base_validity;
+  std::vector<std::string> level_validity;
 };
+
+// "computed curves only" when the governing |C|, |M_C| and |M_Cy| of the run
+// in `run_dir` come from computed curves alone; else, for each that does not,
+// "|C| (LC6 12.00 m/s): on the steel (...)" (pipeline/peak_validity.h), so
+// that a level's change is not read as the model's where it is a table's
+// extension or the steel behind the rubber.
+std::string GoverningPeaksValidity(const std::filesystem::path& run_dir);
 
 // "3/3", "2/3 (not 7)" of the run in `run_dir` at the file's nominal speed.
 std::string PaperStatementsHolding(const std::filesystem::path& run_dir, double nominal_speed_m_per_s);

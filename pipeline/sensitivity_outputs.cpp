@@ -48,6 +48,14 @@ std::string Keys(const SensitivityInput& input) {
   return keys;
 }
 
+// A CSV field: quoted (quotes doubled) when it holds a comma or a quote.
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
 std::string LevelText(const SensitivityPlan& plan, std::size_t l) {
   const SensitivityLevel& level = plan.levels[l];
   const SensitivityInput& input = plan.inputs[level.input];
@@ -60,6 +68,8 @@ std::string CsvText(const SensitivityPlan& plan, const SensitivityResult& result
       << "\n# installation_hash: " << hash << "\n# installation: " << fs::absolute(plan.base_file).string()
       << "\n# level: x = a factor on the file's value, else the value set (the key's unit); base = the file as it is"
       << "\n# change_pct: (level - base) / |base| x 100 of the governing quantity (largest over load cases and speeds)"
+      << "\n# governing_peaks_validity: whether the governing |C|, |M_C|, |M_Cy| come from computed curves only, or"
+         " which rests on the steel behind the rubber or on a table's extension"
       << "\n";
   for (std::size_t l = 0; l < plan.levels.size(); ++l)
     if (!result.failed[l].empty())
@@ -67,9 +77,9 @@ std::string CsvText(const SensitivityPlan& plan, const SensitivityResult& result
           << LevelText(plan, l) << ": " << result.failed[l] << "\n";
   csv << "# rows: " << plan.levels.size() + 1 << "\ninput,keys,level,values";
   for (const StudyQuantity& q : StudyQuantities()) csv << "," << q.column << "," << q.column << "_change_pct";
-  csv << ",paper_statements_holding\n" << "base,,base,";
+  csv << ",paper_statements_holding,governing_peaks_validity\n" << "base,,base,";
   for (const double v : result.base) csv << "," << Num(v) << ",0";
-  csv << "," << result.base_statements << "\n";
+  csv << "," << result.base_statements << "," << CsvField(result.base_validity) << "\n";
   for (std::size_t l = 0; l < plan.levels.size(); ++l) {
     const SensitivityLevel& level = plan.levels[l];
     std::string values;
@@ -78,7 +88,7 @@ std::string CsvText(const SensitivityPlan& plan, const SensitivityResult& result
         << values;
     for (std::size_t q = 0; q < result.base.size(); ++q)
       csv << "," << Num(result.levels[l][q]) << "," << Num(ChangePercent(result.levels[l][q], result.base[q]));
-    csv << "," << result.level_statements[l] << "\n";
+    csv << "," << result.level_statements[l] << "," << CsvField(result.level_validity[l]) << "\n";
   }
   return csv.str();
 }
@@ -120,9 +130,10 @@ std::string SectionHtml(const SensitivityPlan& plan, const SensitivityResult& re
           "<code>sensitivity/sensitivity.csv</code>.</p>\n<table><tr><th>input</th>"
           "<th>low</th><th>high</th>";
   for (const StudyQuantity& q : StudyQuantities()) html << "<th>" << q.label << "<br>low / high %</th>";
-  html << "<th>paper's statements that hold<br>low / high</th></tr>\n<tr><td>base (the file)</td><td></td><td></td>";
+  html << "<th>paper's statements that hold<br>low / high</th><th>governing peaks from<br>low / high</th></tr>\n"
+          "<tr><td>base (the file)</td><td></td><td></td>";
   for (const double v : result.base) html << "<td>" << Num(v) << "</td>";
-  html << "<td>" << result.base_statements << "</td></tr>\n";
+  html << "<td>" << result.base_statements << "</td><td>" << HtmlText(result.base_validity) << "</td></tr>\n";
   for (const std::size_t i : ranked) {
     html << "<tr><td>" << HtmlText(plan.inputs[i].name) << "</td>";
     std::size_t lo = 0, hi = 0;
@@ -135,7 +146,8 @@ std::string SectionHtml(const SensitivityPlan& plan, const SensitivityResult& re
                     ChangePercent(result.levels[hi][q], result.base[q]));
       html << "<td>" << cell << "</td>";  // "nan": a level not computed, said below
     }
-    html << "<td>" << result.level_statements[lo] << " / " << result.level_statements[hi] << "</td></tr>\n";
+    html << "<td>" << result.level_statements[lo] << " / " << result.level_statements[hi] << "</td><td>"
+         << HtmlText(result.level_validity[lo]) << " / " << HtmlText(result.level_validity[hi]) << "</td></tr>\n";
   }
   html << "</table>\n";
   for (std::size_t l = 0; l < plan.levels.size(); ++l)

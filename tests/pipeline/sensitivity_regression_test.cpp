@@ -73,8 +73,10 @@ std::vector<StudyRow> ReadStudy(const fs::path& csv) {
       continue;
     }
     StudyRow row{cells[0], cells[2], {}};
-    for (std::size_t c = 4; c < cells.size() && c < header.size(); ++c)
+    for (std::size_t c = 4; c < cells.size() && c < header.size(); ++c) {
+      if (header[c] == "paper_statements_holding" || header[c] == "governing_peaks_validity") continue;  // text
       row.values[header[c]] = cells[c].empty() ? std::nan("") : std::stod(cells[c]);
+    }
     rows.push_back(row);
   }
   return rows;
@@ -152,8 +154,18 @@ TEST_F(Sensitivity, TheRunsReportShowsWhatTheLoadsDependOn) {
   // it goes on the ring's steel there, a modelled force, so statement 7 holds at the base ("3/3"); the
   // softest liner damping breaks statement 1 ("2/3 (not 1)").
   const std::string csv = ReadTextFile(root_ / "study" / "sensitivity" / "sensitivity.csv");
-  EXPECT_THAT(csv, AllOf(HasSubstr(",paper_statements_holding\n"), HasSubstr(",3/3\nliner.swing_damping"),
-                         HasSubstr(",2/3 (not 1)\n")));
+  EXPECT_THAT(csv, AllOf(HasSubstr(",paper_statements_holding,governing_peaks_validity\n"),
+                         HasSubstr(",3/3,"), HasSubstr(",2/3 (not 1),")));
+  // Each row says whether its governing peaks rest on computed curves: the base's LC6 is on the insert's
+  // steel, and the row says so with the passage that governs, as summary.csv's P_on_steel does.
+  const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
+  ASSERT_FALSE(rows.empty());
+  const std::string base_validity = GoverningPeaksValidity(root_ / "study");
+  EXPECT_NE(csv.find(",3/3," + base_validity + "\n"), std::string::npos) << base_validity;
+  EXPECT_THAT(base_validity, AllOf(HasSubstr("|C| (LC6 "), HasSubstr("|M_C| (LC6 "),
+                                   HasSubstr("on the steel (hold_down_ring ")));
+  EXPECT_THAT(csv, HasSubstr(",3/3,computed curves only\n"));  // the stiffest liner damping stays on the rubber
+  EXPECT_EQ(GoverningPeaksValidity(root_ / "plain"), base_validity);
 }
 
 TEST_F(Sensitivity, BadEntriesAreRefusedBeforeAnythingRunsNamingThem) {
