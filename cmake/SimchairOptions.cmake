@@ -73,6 +73,7 @@ endif()
 # the user, and -Winvalid-pch (CMake adds it) would say if one were refused.
 if(SIMCHAIR_LAYER_PCH)
   add_library(simchair_layer_pch OBJECT ${CMAKE_CURRENT_LIST_DIR}/pch_stub.cpp)
+  set_target_properties(simchair_layer_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)  # as the layers that reuse it
   target_link_libraries(simchair_layer_pch PRIVATE Eigen3::Eigen simchair_warnings)
   target_precompile_headers(simchair_layer_pch PRIVATE <Eigen/Core> <filesystem> <map> <optional> <string>
                             <utility> <vector>)
@@ -96,6 +97,12 @@ function(simchair_layer)
     return()
   endif()
   add_library(simchair_${L_NAME} STATIC ${sources})
+  # Position independent, so that a shared module (the Python front end of
+  # issue 31) can link the static layers. Per library, not the global
+  # CMAKE_POSITION_INDEPENDENT_CODE: that would also make the executables
+  # -fPIE and the tests' shared precompiled header (an OBJECT library, -fPIC)
+  # unusable for them.
+  set_target_properties(simchair_${L_NAME} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   if(SIMCHAIR_UNITY_BUILD AND (NOT L_NO_UNITY OR SIMCHAIR_UNITY_ALL_LAYERS))
     set_target_properties(simchair_${L_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()

@@ -262,7 +262,7 @@ TEST(InstallationErrors, NonPositiveCushionContactLength) {
 
 // The bad rubber inputs of issue 4 that the parser itself rejects (a
 // self-intersecting profile and an indenter inside the rubber need the
-// geometry: tests/fe/rubber_stage_test.cpp).
+// geometry: tests/stages/rubber_stage_test.cpp).
 TEST(InstallationErrors, ZeroRubberThickness) {
   EXPECT_THAT(ErrorOf(Edited("thickness = 0.020 ", "thickness = 0.0 ")),
               AllOf(HasSubstr("guide_ring.cushion.thickness"), HasSubstr("got 0"), HasSubstr("positive")));

@@ -1,4 +1,4 @@
-// Golden-file regression of the two rubber curves (fe/rubber_stage.h) on the
+// Golden-file regression of the two rubber curves (stages/rubber_stage.h) on the
 // reference installation's geometry, materials and friction (mu = 0.5), with
 // coarse meshes and 6 increments so that it runs in seconds: the hold-down
 // insert force and contact width, and the guide-ring cushion F_h, F_v at the

@@ -1,4 +1,4 @@
-// CalculiX peer of the guide-ring cushion curve, frictionless (tests/fe/rubber_calculix_peer.h
+// CalculiX peer of the guide-ring cushion curve, frictionless (tests/peers/rubber_calculix_peer.h
 // says what is compared and why the tolerance is 5 %).
 #include "rubber_calculix_peer.h"
 

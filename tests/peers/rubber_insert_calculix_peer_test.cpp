@@ -1,5 +1,5 @@
 // CalculiX peer of the hold-down insert curve with the reference friction
-// (tests/fe/rubber_calculix_peer.h says what is compared and why 5 %).
+// (tests/peers/rubber_calculix_peer.h says what is compared and why 5 %).
 #include "rubber_calculix_peer.h"
 
 namespace simchair::rubber_peer {

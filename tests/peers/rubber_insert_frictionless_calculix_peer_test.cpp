@@ -1,5 +1,5 @@
 // CalculiX peer of the frictionless hold-down insert, at the reference bulk
-// modulus and at K = 10 mu (tests/fe/rubber_calculix_peer.h says what is
+// modulus and at K = 10 mu (tests/peers/rubber_calculix_peer.h says what is
 // compared and why 5 %).
 #include "rubber_calculix_peer.h"
 

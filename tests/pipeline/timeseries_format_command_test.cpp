@@ -1,7 +1,7 @@
 // --timeseries-format on the command line of `simchair simulate` and
 // `simchair run`: the file it names is what is written, and a value other
 // than csv, csv.gz or mat exits 2 naming option and value before anything is
-// written. (The formats' contents: tests/dynamics/timeseries_format_test.cpp.)
+// written. (The formats' contents: tests/stages/timeseries_format_test.cpp.)
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>

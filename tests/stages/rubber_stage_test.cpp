@@ -1,4 +1,4 @@
-// Input checks of the rubber stage (fe/rubber_stage.h): bad geometry and
+// Input checks of the rubber stage (stages/rubber_stage.h): bad geometry and
 // material are clear InputErrors naming the key (the bad-input list of issue
 // 4: a self-intersecting profile, a zero thickness, a negative modulus, an
 // indenter that starts inside the rubber, also through `simchair rubber`);

@@ -1,4 +1,4 @@
-// --timeseries-format csv|csv.gz|mat (dynamics/timeseries_file.h): each file
+// --timeseries-format csv|csv.gz|mat (stages/timeseries_file.h): each file
 // read back by a reader that is not ours and compared with timeseries.csv.
 //   csv.gz: zcat (GNU gzip, not zlib) gives timeseries.csv byte for byte.
 //   mat:    h5py (tests/tools/read_mat_with_h5py.py) reads the full doubles;
