@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "dynamics/contact_elements.h"
 
 namespace simchair {
 
@@ -26,13 +27,21 @@ EquationsOfMotion AssembleEquationsOfMotion(const CarrierMassModel& mass, const 
 CarrierEvaluation EvaluateCarrier(const CarrierModel& model, const AccompanyingFrameState& frame,
                                   const ContactState& contact, const Eigen::Vector3d& q,
                                   const Eigen::Vector3d& q_dot) {
+  const ContactElements elements(model.forces);
+  return EvaluateCarrier(model, elements, frame, contact, q, q_dot);
+}
+
+CarrierEvaluation EvaluateCarrier(const CarrierModel& model, const ContactElements& elements,
+                                  const AccompanyingFrameState& frame, const ContactState& contact,
+                                  const Eigen::Vector3d& q, const Eigen::Vector3d& q_dot) {
   CarrierEvaluation e;
-  // H and P need their Jacobians only where a ring pushes on them.
-  const bool on_wheel = frame.phase == PassagePhase::kBullWheel;
-  e.kinematics = EvaluateCarrierKinematics(model.geometry, q, q_dot, frame,
-                                           on_wheel && contact.hold_down && model.forces.hold_down.has_value(),
-                                           on_wheel && contact.guide_ring && model.forces.guide_ring.has_value());
-  e.loads = EvaluateAppliedLoads(model.forces, frame, contact, q, q_dot, e.kinematics);
+  // A contact point needs its Jacobian only where an element pushes on it.
+  ContactPointMotion points = ContactPointMotion::PositionsOnly();
+  if (frame.phase == PassagePhase::kBullWheel)
+    for (int i = 0; i < elements.size(); ++i)
+      if (contact[i] && elements[i].active()) points.At(elements[i].point()) = true;
+  e.kinematics = EvaluateCarrierKinematics(model.geometry, q, q_dot, frame, points);
+  e.loads = EvaluateAppliedLoads(model.forces, elements, frame, contact, q, q_dot, e.kinematics);
   e.equations = AssembleEquationsOfMotion(model.mass, e.kinematics, GeneralizedAppliedForces(e.loads, e.kinematics));
   // M is symmetric positive definite for a positive-definite body inertia.
   const Eigen::LLT<Eigen::Matrix3d> llt(e.equations.M);

@@ -55,6 +55,11 @@ struct CarrierEvaluation {
   Eigen::Vector3d q_ddot = Eigen::Vector3d::Zero();
 };
 
+// `elements`: the model's contact elements (contact_elements.h; made from
+// model.forces when not given).
+CarrierEvaluation EvaluateCarrier(const CarrierModel& model, const ContactElements& elements,
+                                  const AccompanyingFrameState& frame, const ContactState& contact,
+                                  const Eigen::Vector3d& q, const Eigen::Vector3d& q_dot);
 CarrierEvaluation EvaluateCarrier(const CarrierModel& model, const AccompanyingFrameState& frame,
                                   const ContactState& contact, const Eigen::Vector3d& q, const Eigen::Vector3d& q_dot);
 

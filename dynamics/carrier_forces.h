@@ -20,9 +20,15 @@
 //   (ring_contact_damping.h), the cushion's (F_h, F_v) scaled alike.
 // - H is on the line A-C at `lever` from A; P on the hanger arm taken vertical
 //   below C at contact_height (core HangerHeadPoint_1, HangerArmPoint_1).
+// - The rings act as contact elements (contact_elements.h,
+//   ring_contact_elements.h): this model holds their data, the elements
+//   their event functions, forces, table checks and columns.
 #pragma once
 
 #include <Eigen/Core>
+#include <bitset>
+#include <cstddef>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
@@ -68,27 +74,37 @@ struct CarrierForceModel {
   double guide_ring_damping_s_per_m = 0.0;
 };
 
-// Which rings are in contact on the current piece of integration (frozen over a
-// step; switched only at located events).
-struct ContactState {
-  bool hold_down = false;
-  bool guide_ring = false;
-  bool operator==(const ContactState&) const = default;
-};
+// The carrier's contact elements by their index in its list
+// (contact_element.h ContactElements): the two rings.
+inline constexpr int kHoldDownRingElement = 0;
+inline constexpr int kGuideRingElement = 1;
+inline constexpr int kMaxContactElements = 8;
 
-// Event functions, positive in contact: the insert depth at H, the cushion
-// depth at P (m), for the frame's instant.
-double HoldDownDepth_m(const CarrierForceModel& model, const AccompanyingFrameState& frame,
-                       const Eigen::Vector3d& p_AH_0);
-double GuideRingDepth_m(const CarrierForceModel& model, const AccompanyingFrameState& frame,
-                        const Eigen::Vector3d& p_AP_0);
+// Which contact elements are in contact on the current piece of integration,
+// by index (frozen over a step; switched only at located events).
+class ContactState {
+ public:
+  ContactState() = default;
+  static ContactState With(std::initializer_list<int> in_contact) {
+    ContactState state;
+    for (int element : in_contact) state.Set(element, true);
+    return state;
+  }
+  bool operator[](int element) const { return bits_[static_cast<std::size_t>(element)]; }
+  void Set(int element, bool in_contact) { bits_[static_cast<std::size_t>(element)] = in_contact; }
+  bool operator==(const ContactState&) const = default;
+
+ private:
+  std::bitset<kMaxContactElements> bits_;
+};
 
 struct AppliedLoads {
   Eigen::Vector3d F_G1_0 = Eigen::Vector3d::Zero();  // on body 1 at G1 (gravity)
   Eigen::Vector3d M_1_0 = Eigen::Vector3d::Zero();   // couple on body 1 (liner, torsion, rope)
   Eigen::Vector3d F_G2_0 = Eigen::Vector3d::Zero();  // on body 2 at G2 (gravity)
-  Eigen::Vector3d F_H_0 = Eigen::Vector3d::Zero();   // on body 2 at H (hold-down ring)
-  Eigen::Vector3d F_P_0 = Eigen::Vector3d::Zero();   // on body 2 at P (guide ring)
+  // On body 2 at its contact points, from the contact element acting there.
+  Eigen::Vector3d F_H_0 = Eigen::Vector3d::Zero();   // at H (the hold-down ring)
+  Eigen::Vector3d F_P_0 = Eigen::Vector3d::Zero();   // at P (the guide ring)
   // Diagnostics.
   double liner_moment_Nm = 0.0;       // table part, about +y0
   double swing_damping_moment_Nm = 0.0;
@@ -102,6 +118,14 @@ struct AppliedLoads {
   double guide_ring_F_v_N = 0.0;
 };
 
+class ContactElements;
+
+// Gravity, the liner and the restraints, and on the wheel each active contact
+// element's force (contact_elements.h; made from `model` when not given).
+AppliedLoads EvaluateAppliedLoads(const CarrierForceModel& model, const ContactElements& elements,
+                                  const AccompanyingFrameState& frame, const ContactState& contact,
+                                  const Eigen::Vector3d& q, const Eigen::Vector3d& q_dot,
+                                  const CarrierKinematics& kinematics);
 AppliedLoads EvaluateAppliedLoads(const CarrierForceModel& model, const AccompanyingFrameState& frame,
                                   const ContactState& contact,
                                   const Eigen::Vector3d& q, const Eigen::Vector3d& q_dot,

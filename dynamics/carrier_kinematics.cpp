@@ -63,7 +63,7 @@ CarrierConfiguration<double> CarrierConfigurationAt(const CarrierGeometry& geome
 
 CarrierKinematics EvaluateCarrierKinematics(const CarrierGeometry& geometry, const Eigen::Vector3d& q,
                                             const Eigen::Vector3d& q_dot, const AccompanyingFrameState& frame,
-                                            bool full_H, bool full_P) {
+                                            ContactPointMotion points) {
   // One sincos per angle; the Jets of cos and sin are built from it.
   double c[3], s[3];
   for (int i = 0; i < 3; ++i) {
@@ -79,7 +79,7 @@ CarrierKinematics EvaluateCarrierKinematics(const CarrierGeometry& geometry, con
     sin_jet[i].v[i] = c[i];
   }
   const CarrierConfiguration<Jet3> c_jet = CarrierConfigurationFromTrig<Jet3>(
-      geometry, cos_jet[0], sin_jet[0], cos_jet[1], sin_jet[1], cos_jet[2], sin_jet[2], full_H, full_P);
+      geometry, cos_jet[0], sin_jet[0], cos_jet[1], sin_jet[1], cos_jet[2], sin_jet[2], points);
   // Pass 2: along the trajectory q(tau) = q + q' tau (q'' = 0), second-order
   // Taylor coefficients: sin = s + c w tau - s w^2 tau^2 / 2, cos = c - s w tau - c w^2 tau^2 / 2.
   Taylor2 cos_tau[3], sin_tau[3];
@@ -97,7 +97,7 @@ CarrierKinematics EvaluateCarrierKinematics(const CarrierGeometry& geometry, con
     sin_tau[i] = make(s[i], c[i], -s[i]);
   }
   const CarrierConfiguration<Taylor2> c_tau = CarrierConfigurationFromTrig<Taylor2>(
-      geometry, cos_tau[0], sin_tau[0], cos_tau[1], sin_tau[1], cos_tau[2], sin_tau[2], full_H, full_P);
+      geometry, cos_tau[0], sin_tau[0], cos_tau[1], sin_tau[1], cos_tau[2], sin_tau[2], points);
 
   CarrierKinematics k;
   FillBody(c_jet.R_0_1, c_tau.R_0_1, frame, &k.body1);
@@ -109,8 +109,8 @@ CarrierKinematics EvaluateCarrierKinematics(const CarrierGeometry& geometry, con
   auto position_only = [&](const Eigen::Vector3d& p_C_2, PointKinematics* point) {
     point->p_0 = k.C.p_0 + k.body2.R_0_i * p_C_2;
   };
-  if (full_H) FillPoint(c_jet.p_AH_0, c_tau.p_AH_0, q_dot, frame, &k.H); else position_only(geometry.p_CH_2, &k.H);
-  if (full_P) FillPoint(c_jet.p_AP_0, c_tau.p_AP_0, q_dot, frame, &k.P); else position_only(geometry.p_CP_2, &k.P);
+  if (points.hanger_head_H) FillPoint(c_jet.p_AH_0, c_tau.p_AH_0, q_dot, frame, &k.H); else position_only(geometry.p_CH_2, &k.H);
+  if (points.hanger_arm_P) FillPoint(c_jet.p_AP_0, c_tau.p_AP_0, q_dot, frame, &k.P); else position_only(geometry.p_CP_2, &k.P);
   return k;
 }
 

@@ -42,6 +42,20 @@ struct CarrierGeometry {
   Eigen::Vector3d p_CP_2 = Eigen::Vector3d::Zero();   // hanger arm's contact point with the guide ring
 };
 
+// The points of body 2 a contact element (contact_element.h) pushes.
+enum class CarrierContactPoint { kHangerHead /* H */, kHangerArm /* P */ };
+
+// Which of the contact points H and P get their full motion (Jacobian,
+// velocity, a*); the others their position only (no force acts there, and
+// the AD passes are ~1/4 cheaper without them).
+struct ContactPointMotion {
+  bool hanger_head_H = true;
+  bool hanger_arm_P = true;
+  static constexpr ContactPointMotion Full() { return {true, true}; }
+  static constexpr ContactPointMotion PositionsOnly() { return {false, false}; }
+  bool& At(CarrierContactPoint point) { return point == CarrierContactPoint::kHangerHead ? hanger_head_H : hanger_arm_P; }
+};
+
 template <typename T>
 using Vector3T = Eigen::Matrix<T, 3, 1>;
 template <typename T>
@@ -89,11 +103,11 @@ Vector3T<T> RotateConstant(const Matrix3T<T>& R, const Eigen::Vector3d& p) {
 // multiplied out by hand (the zeros of the elementary rotations skipped).
 // From the cosines and sines of (phi, beta, chi), so that the AD passes can
 // build their trigonometric Jets from one sincos per angle.
-// The ring contact points H and P may be skipped (left zero) where no ring acts.
+// The contact points H and P may be skipped (left zero) where no ring acts.
 template <typename T>
 CarrierConfiguration<T> CarrierConfigurationFromTrig(const CarrierGeometry& geometry, const T& cp, const T& sp,
                                                      const T& cb, const T& sb, const T& cc, const T& sc,
-                                                     bool with_H = true, bool with_P = true) {
+                                                     ContactPointMotion points = ContactPointMotion::Full()) {
   CarrierConfiguration<T> c;
   // Ry(phi) = [cp 0 sp; 0 1 0; -sp 0 cp], Rz(beta) = [cb -sb 0; sb cb 0; 0 0 1].
   c.R_0_1(0, 0) = cp * cb;
@@ -115,8 +129,8 @@ CarrierConfiguration<T> CarrierConfigurationFromTrig(const CarrierGeometry& geom
   c.p_AC_0 = RotateConstant<T>(c.R_0_1, geometry.p_AC_1);
   c.p_AG2_0 = c.p_AC_0 + RotateConstant<T>(c.R_0_2, geometry.p_CG2_2);
   const T zero = ScalarConstant<T>::Of(0.0);
-  c.p_AH_0 = with_H ? Vector3T<T>(c.p_AC_0 + RotateConstant<T>(c.R_0_2, geometry.p_CH_2)) : Vector3T<T>(zero, zero, zero);
-  c.p_AP_0 = with_P ? Vector3T<T>(c.p_AC_0 + RotateConstant<T>(c.R_0_2, geometry.p_CP_2)) : Vector3T<T>(zero, zero, zero);
+  c.p_AH_0 = points.hanger_head_H ? Vector3T<T>(c.p_AC_0 + RotateConstant<T>(c.R_0_2, geometry.p_CH_2)) : Vector3T<T>(zero, zero, zero);
+  c.p_AP_0 = points.hanger_arm_P ? Vector3T<T>(c.p_AC_0 + RotateConstant<T>(c.R_0_2, geometry.p_CP_2)) : Vector3T<T>(zero, zero, zero);
   return c;
 }
 
@@ -149,12 +163,11 @@ struct CarrierKinematics {
 };
 
 // Evaluates the configuration with Jets: Jacobians, velocities, local accelerations.
-// The ring contact points H and P get their full kinematics only when asked
-// (a ring acts there); otherwise only their positions (J, v, a* zero): their
-// forces are zero then, and the AD passes are ~1/4 cheaper.
+// The contact points H and P get their full kinematics only when asked (a
+// ring acts there); otherwise only their positions (J, v, a* zero).
 CarrierKinematics EvaluateCarrierKinematics(const CarrierGeometry& geometry, const Eigen::Vector3d& q,
                                             const Eigen::Vector3d& q_dot, const AccompanyingFrameState& frame,
-                                            bool full_H = true, bool full_P = true);
+                                            ContactPointMotion points = ContactPointMotion::Full());
 
 // Positions only (double), for event functions and plots.
 CarrierConfiguration<double> CarrierConfigurationAt(const CarrierGeometry& geometry, const Eigen::Vector3d& q);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "dynamics/contact_elements.h"
 #include "dynamics/passage_segment_ode.h"
 
 namespace simchair {
@@ -57,7 +58,8 @@ namespace {
 class PassageRun {
  public:
   PassageRun(const CarrierModel& model, const BullWheelPath& path, const IntegratorSettings& settings)
-      : model_(model), path_(path), settings_(settings), open_contact_{-1, -1} {
+      : model_(model), path_(path), settings_(settings), elements_(model.forces) {
+    open_contact_.fill(-1);
     result_.samples.reserve(static_cast<size_t>(path.duration_s() / settings.output_interval_s) + 2);
     result_.boundary_samples.reserve(4 * path.segments().size() + 16);
   }
@@ -72,17 +74,17 @@ class PassageRun {
   double SampleTime(long k) const { return static_cast<double>(k) * settings_.output_interval_s; }
   void Emit(const PathSegment& segment, const ContactState& contact, double t, const State& state,
             std::vector<PassageSample>* into);
-  void Open(Ring ring, double t);
-  void Close(Ring ring, double t);
+  void Open(int element, double t);
+  void Close(int element, double t);
   void ApplySuddenSwitch(const PathSegment& previous, const PathSegment& segment, State* x);
   // One segment from t_begin to its end; *x the state at t_begin, then at the end.
   void ForwardSegment(const PathSegment& segment, double t_begin, State* x);
   // The forward samples on the output grid up to t_reached, with the model of this step.
   void EmitSamplesUpTo(const DenseStepper& dense, const PathSegment& segment, const ContactState& contact,
                        double t_reached);
-  // The event of `ring` at t: both sides' samples, the contact interval, and
-  // the event functions g on the new side.
-  void SwitchContact(Ring ring, const PathSegment& segment, double t, const State& x, ContactState* contact,
+  // The event of contact element `element` at t: both sides' samples, the
+  // contact interval, and the event functions g on the new side.
+  void SwitchContact(int element, const PathSegment& segment, double t, const State& x, ContactState* contact,
                      EventValues* g);
   // One controlled step, every failure a SolverError naming the time t = t0 +
   // sign * (the stepper's time): sign -1, t0 = t_start on the reversed ODE.
@@ -92,10 +94,12 @@ class PassageRun {
   const CarrierModel& model_;
   const BullWheelPath& path_;
   const IntegratorSettings& settings_;
+  const ContactElements elements_;
   PassageResult result_;
   long next_sample_ = 0;  // index k of the next forward sample time k * dt_out
   double dt_ = 0.0;
-  int open_contact_[2];   // index into result_.contacts of the open interval per ring
+  // Per contact element, the index into result_.contacts of its open interval (-1: none).
+  std::array<int, kMaxContactElements> open_contact_;
   State x_final_{};
 };
 
@@ -109,23 +113,24 @@ void PassageRun::Emit(const PathSegment& segment, const ContactState& contact, d
   }
 }
 
-void PassageRun::Open(Ring ring, double t) {
+void PassageRun::Open(int element, double t) {
   // A contact that goes on across a segment boundary (a lift ramp's end) is one interval.
   std::vector<ContactInterval>& contacts = result_.contacts;
+  int& open = open_contact_[static_cast<std::size_t>(element)];
   for (int i = static_cast<int>(contacts.size()) - 1; i >= 0; --i) {
-    if (contacts[i].ring != ring) continue;
+    if (contacts[i].element != element) continue;
     if (contacts[i].t_off_s == t) {
-      open_contact_[static_cast<int>(ring)] = i;
+      open = i;
       return;
     }
     break;
   }
-  open_contact_[static_cast<int>(ring)] = static_cast<int>(contacts.size());
-  contacts.push_back({ring, t, t});
+  open = static_cast<int>(contacts.size());
+  contacts.push_back({element, elements_[element].name(), t, t});
 }
 
-void PassageRun::Close(Ring ring, double t) {
-  int& index = open_contact_[static_cast<int>(ring)];
+void PassageRun::Close(int element, double t) {
+  int& index = open_contact_[static_cast<std::size_t>(element)];
   if (index >= 0) result_.contacts[index].t_off_s = t;
   index = -1;
 }
@@ -151,7 +156,7 @@ std::pair<double, double> PassageRun::Advance(Dense& dense, Ode& ode, double t_n
 }
 
 void PassageRun::ApplySuddenSwitch(const PathSegment& previous, const PathSegment& segment, State* x) {
-  if (!segment.frame_rate_jumps_at_begin || settings_.sudden_switch != SuddenSwitch::kMomentum) return;
+  if (!segment.frame_rate_jumps_at_begin || settings_.sudden_switch != BullWheelParameters::Switch::kMomentum) return;
   const double t = segment.t_begin_s;
   const Eigen::Vector3d q_dot_before = Rates(*x);
   const Eigen::Vector3d q_dot_after = RatesAfterMomentumSwitch(model_, path_.StateAt(previous, t),
@@ -226,8 +231,8 @@ void PassageRun::ForwardSegment(const PathSegment& segment, double t_begin, Stat
       t_begin == path_.t_entry_s())
     CheckNoContactStartsInsideARing(model_, g_old, t_begin);
   ContactState contact = ContactFromEvents(g_old);
-  if (contact.hold_down) Open(Ring::kHoldDown, t_begin);
-  if (contact.guide_ring) Open(Ring::kGuideRing, t_begin);
+  for (int i = 0; i < elements_.size(); ++i)
+    if (contact[i]) Open(i, t_begin);
   CheckTablesCover(model_, path_, segment, contact, *x, t_begin);
   Emit(segment, contact, t_begin, *x, &result_.boundary_samples);
 
@@ -242,14 +247,14 @@ void PassageRun::ForwardSegment(const PathSegment& segment, double t_begin, Stat
     const EventValues g_new = EvaluateEvents(model_, path_, segment, x_stop, t_stop);
     const ContactSwitch event =
         EarliestContactSwitch(dense, model_, path_, segment, contact, g_old, g_new, t, t_stop);
-    if (event.ring) x_stop = StateAt(dense, event.t_s);
-    const double t_reached = event.ring ? event.t_s : t_stop;
+    if (event.element) x_stop = StateAt(dense, event.t_s);
+    const double t_reached = event.element ? event.t_s : t_stop;
     EmitSamplesUpTo(dense, segment, contact, t_reached);
     CheckTablesCover(model_, path_, segment, contact, x_stop, t_reached);
     t = t_reached;
     dt_ = dense.current_time_step();
-    if (event.ring) {
-      SwitchContact(*event.ring, segment, t, x_stop, &contact, &g_old);
+    if (event.element) {
+      SwitchContact(*event.element, segment, t, x_stop, &contact, &g_old);
       ode.contact = contact;
       dense.initialize(x_stop, t, std::min(dt_, std::max(t_end - t, 1e-12)));
     } else {
@@ -258,8 +263,7 @@ void PassageRun::ForwardSegment(const PathSegment& segment, double t_begin, Stat
     *x = x_stop;
   }
   Emit(segment, contact, t_end, *x, &result_.boundary_samples);
-  Close(Ring::kHoldDown, t_end);
-  Close(Ring::kGuideRing, t_end);
+  for (int i = 0; i < elements_.size(); ++i) Close(i, t_end);
   ++result_.statistics.restarts;
 }
 
@@ -276,19 +280,19 @@ void PassageRun::EmitSamplesUpTo(const DenseStepper& dense, const PathSegment& s
   }
 }
 
-void PassageRun::SwitchContact(Ring ring, const PathSegment& segment, double t, const State& x,
+void PassageRun::SwitchContact(int element, const PathSegment& segment, double t, const State& x,
                                ContactState* contact, EventValues* g) {
   ++result_.statistics.events;
   ++result_.statistics.restarts;
   Emit(segment, *contact, t, x, &result_.boundary_samples);
-  bool& in_contact = ring == Ring::kHoldDown ? contact->hold_down : contact->guide_ring;
-  in_contact = !in_contact;
-  if (in_contact) Open(ring, t); else Close(ring, t);
+  const bool in_contact = !(*contact)[element];
+  contact->Set(element, in_contact);
+  if (in_contact) Open(element, t); else Close(element, t);
   Emit(segment, *contact, t, x, &result_.boundary_samples);
   *g = EvaluateEvents(model_, path_, segment, x, t);
   // Keep the new side's sign exactly (the root is located on the new side).
-  double& g_ring = ring == Ring::kHoldDown ? g->hold_down : g->guide_ring;
-  g_ring = in_contact ? std::max(g_ring, 0.0) : std::min(g_ring, 0.0);
+  double& g_element = (*g)[element];
+  g_element = in_contact ? std::max(g_element, 0.0) : std::min(g_element, 0.0);
 }
 
 PassageResult PassageRun::Finish() {
@@ -326,8 +330,10 @@ PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& p
 Eigen::Vector3d RatesAfterMomentumSwitch(const CarrierModel& model, const AccompanyingFrameState& frame_before,
                                          const AccompanyingFrameState& frame_after, const Eigen::Vector3d& q,
                                          const Eigen::Vector3d& q_dot_before) {
-  const CarrierKinematics before = EvaluateCarrierKinematics(model.geometry, q, q_dot_before, frame_before, false, false);
-  const CarrierKinematics after = EvaluateCarrierKinematics(model.geometry, q, q_dot_before, frame_after, false, false);
+  const CarrierKinematics before = EvaluateCarrierKinematics(model.geometry, q, q_dot_before, frame_before,
+                                                             ContactPointMotion::PositionsOnly());
+  const CarrierKinematics after = EvaluateCarrierKinematics(model.geometry, q, q_dot_before, frame_after,
+                                                            ContactPointMotion::PositionsOnly());
   const Eigen::Vector3d p_before = GeneralizedMomenta(model.mass, before);
   const Eigen::Vector3d p_after = GeneralizedMomenta(model.mass, after);
   // p_after(q') = M q' + b_after is affine with slope M(q): one solve is exact.

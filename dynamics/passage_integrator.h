@@ -19,7 +19,7 @@
 // switched. q is continuous at every restart, and q' too (the paper: the end
 // state of one phase is the initial state of the next) except where K0's
 // angular velocity jumps (a sudden switch at entry or exit, bull_wheel_path.h):
-// there the rule of `SuddenSwitch` applies.
+// there the rule of `BullWheelParameters::Switch` (core) applies.
 //
 // The state may be given at any instant t_start (the "entry" initial state
 // holds when the chair arrives at the wheel): phase 1 before it is integrated
@@ -29,6 +29,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "dynamics/bull_wheel_path.h"
@@ -44,7 +45,8 @@ inline constexpr double kDefaultRelativeTolerance = 1e-8;
 inline constexpr double kDefaultAbsoluteTolerance = 1e-10;  // = the schema's [simulation] defaults
 
 // What is continuous where K0's angular velocity jumps by dOmega (a sudden
-// switch at entry or exit, transition length 0):
+// switch at entry or exit, transition length 0) is the installation's
+// `[bull_wheel.entry] switch`, core's BullWheelParameters::Switch:
 //  - kMomentum: the generalized momenta p = dT/dq' (T the kinetic energy in
 //    the ground frame) - the limit of a finite transition, since no spring or
 //    damper can deliver an impulse; only the prescribed directions (the rope's
@@ -52,8 +54,6 @@ inline constexpr double kDefaultAbsoluteTolerance = 1e-10;  // = the schema's [s
 //    M(q) dq' = -(b_after - b_before), b = p at q' = 0.
 //  - kPaper: the rates q' relative to K0 (the paper's SIMCHAIR); the bodies'
 //    absolute yaw rate then jumps by dOmega with no torque to cause it.
-enum class SuddenSwitch { kMomentum, kPaper };
-
 struct IntegratorSettings {
   double relative_tolerance = kDefaultRelativeTolerance;
   double absolute_tolerance = kDefaultAbsoluteTolerance;  // rad, rad/s
@@ -61,7 +61,7 @@ struct IntegratorSettings {
   double max_step_s = 0.02;      // so that no contact shorter than this is stepped over
   double initial_step_s = 1e-4;
   long max_steps = 2'000'000;
-  SuddenSwitch sudden_switch = SuddenSwitch::kMomentum;
+  BullWheelParameters::Switch sudden_switch = BullWheelParameters::Switch::kMomentum;
   // A carrier already inside a ring at the entry (where the rings begin to
   // act) deeper than kEntryOverlapTolerance_m: InputError instead of a step
   // force from the overlap (passage_segment_ode.h). Off for hand-built models
@@ -82,10 +82,10 @@ struct IntegratorStatistics {
   int restarts = 0;              // segment boundaries + events
 };
 
-enum class Ring { kHoldDown, kGuideRing };
-
+// One contact of a contact element (contact_elements.h), from onset to release.
 struct ContactInterval {
-  Ring ring = Ring::kHoldDown;
+  int element = kHoldDownRingElement;  // its index in the carrier's list
+  std::string ring = "hold_down";       // its name (ContactElement::name)
   double t_on_s = 0.0;
   double t_off_s = 0.0;
 };
@@ -142,7 +142,7 @@ PassageResult IntegratePassage(const CarrierModel& model, const BullWheelPath& p
                                const Eigen::Vector3d& q_dot0, const IntegratorSettings& settings);
 
 // q' just after a sudden switch from frame_before to frame_after at fixed q,
-// keeping the generalized momenta continuous (SuddenSwitch::kMomentum).
+// keeping the generalized momenta continuous (Switch::kMomentum).
 Eigen::Vector3d RatesAfterMomentumSwitch(const CarrierModel& model, const AccompanyingFrameState& frame_before,
                                          const AccompanyingFrameState& frame_after, const Eigen::Vector3d& q,
                                          const Eigen::Vector3d& q_dot_before);

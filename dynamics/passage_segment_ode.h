@@ -2,9 +2,9 @@
 // as Boost.Odeint sees it - the state x = (q, q'), the right-hand side with the
 // ring contacts frozen (paper Eq. 8 solved for q'', carrier_equations_of_motion.h),
 // its time reversal for phase 1 before the initial instant, and the event
-// functions of the rings (the hold-down insert's and the cushion's depth,
-// positive in contact) with their roots located on the dense output by the
-// Illinois method.
+// functions of the contact elements (contact_elements.h: the hold-down
+// insert's and the cushion's depth, positive in contact) with their roots
+// located on the dense output by the Illinois method.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,6 +15,7 @@
 
 #include "dynamics/bull_wheel_path.h"
 #include "dynamics/carrier_equations_of_motion.h"
+#include "dynamics/contact_elements.h"
 #include "dynamics/passage_integrator.h"
 
 namespace simchair::passage {
@@ -60,22 +61,29 @@ struct ReversedSegmentOde {
   }
 };
 
-// Event functions, positive in contact; only rings that exist on this segment.
+// Event functions per contact element, positive in contact; -1 for the
+// elements that do not act on this segment.
 struct EventValues {
-  double hold_down = -1.0;
-  double guide_ring = -1.0;
+  EventValues() { depth_m.fill(-1.0); }
+  double& operator[](int element) { return depth_m[static_cast<std::size_t>(element)]; }
+  double operator[](int element) const { return depth_m[static_cast<std::size_t>(element)]; }
+  std::array<double, kMaxContactElements> depth_m;
 };
 
 EventValues EvaluateEvents(const CarrierModel& model, const BullWheelPath& path, const PathSegment& segment,
                            const State& x, double t);
 
-inline ContactState ContactFromEvents(const EventValues& g) { return {g.hold_down > 0.0, g.guide_ring > 0.0}; }
+inline ContactState ContactFromEvents(const EventValues& g) {
+  ContactState contact;
+  for (int i = 0; i < ContactElements::size(); ++i) contact.Set(i, g[i] > 0.0);
+  return contact;
+}
 
 // At the entry (the first instant on the wheel, where the rings begin to
-// act): InputError when the carrier is already inside a ring (g >
-// kEntryOverlapTolerance_m), naming
-// the ring, the overlap in mm and whether a lead-in would clear it; a contact
-// must begin at depth zero, not with a step force of the overlap.
+// act): InputError when the carrier is already inside a contact element (g >
+// kEntryOverlapTolerance_m), naming it, the overlap in mm and whether a
+// lead-in would clear it; a contact must begin at depth zero, not with a step
+// force of the overlap.
 void CheckNoContactStartsInsideARing(const CarrierModel& model, const EventValues& g, double t);
 
 // The motion must stay inside the tables it uses (unless their policy extends them).
@@ -115,9 +123,9 @@ double LocateEvent(const Dense& dense, const G& g_of_state, double t_lo, double 
   return t_hi;
 }
 
-// A ring's contact switching within a step.
+// A contact element's contact switching within a step.
 struct ContactSwitch {
-  std::optional<Ring> ring;  // none: no switch in the step
+  std::optional<int> element;  // its index; none: no switch in the step
   double t_s = 0.0;
 };
 
@@ -129,18 +137,18 @@ ContactSwitch EarliestContactSwitch(const Dense& dense, const CarrierModel& mode
                                     const EventValues& g_old, const EventValues& g_new, double t, double t_stop) {
   ContactSwitch first{std::nullopt, t_stop};
   if (segment.phase != PassagePhase::kBullWheel) return first;
-  const auto consider = [&](Ring ring, double g0, double g1, bool in_contact) {
+  const auto consider = [&](int element, double g0, double g1, bool in_contact) {
     const bool switches = in_contact ? g1 < 0.0 : g1 > 0.0;
     if (!switches) return;
     const auto g_of_state = [&](const State& s, double ts) {
-      const EventValues g = EvaluateEvents(model, path, segment, s, ts);
-      return ring == Ring::kHoldDown ? g.hold_down : g.guide_ring;
+      return EvaluateEvents(model, path, segment, s, ts)[element];
     };
     const double te = LocateEvent(dense, g_of_state, t, g0, t_stop, g1);
-    if (te < first.t_s || !first.ring) first = {ring, te};
+    if (te < first.t_s || !first.element) first = {element, te};
   };
-  if (model.forces.hold_down) consider(Ring::kHoldDown, g_old.hold_down, g_new.hold_down, contact.hold_down);
-  if (model.forces.guide_ring) consider(Ring::kGuideRing, g_old.guide_ring, g_new.guide_ring, contact.guide_ring);
+  const ContactElements elements(model.forces);
+  for (int i = 0; i < elements.size(); ++i)
+    if (elements[i].active()) consider(i, g_old[i], g_new[i], contact[i]);
   return first;
 }
 

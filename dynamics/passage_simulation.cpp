@@ -204,9 +204,7 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
   const double chi0 = options.chi0_rad.value_or(StaticChi_rad(model.geometry, phi0, beta0));
   IntegratorSettings settings = PassageIntegratorSettings(installation, options);
   settings.refuse_contact_inside_ring_at_entry = options.refuse_contact_inside_ring_at_entry;
-  settings.sudden_switch = installation.bull_wheel.entry_switch == BullWheelParameters::Switch::kPaper
-                               ? SuddenSwitch::kPaper
-                               : SuddenSwitch::kMomentum;
+  settings.sudden_switch = installation.bull_wheel.entry_switch;
   const double t_initial = InitialStateInstant_s(installation, path);
   const int phases = options.entry_swing_phases.value_or(installation.simulation.entry_swing_phases);
   const Eigen::Vector3d q0(phi0, beta0, chi0);
@@ -226,9 +224,9 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
   summary.initial_state =
       installation.simulation.initial_state == SimulationControls::InitialState::kStart ? "start" : "entry";
   summary.transition_length_m = path.parameters().transition_length_m;
-  summary.entry_switch = summary.transition_length_m > 0.0                 ? "transition"
-                         : settings.sudden_switch == SuddenSwitch::kPaper ? "paper"
-                                                                           : "momentum";
+  summary.entry_switch = summary.transition_length_m > 0.0                                ? "transition"
+                         : settings.sudden_switch == BullWheelParameters::Switch::kPaper ? "paper"
+                                                                                          : "momentum";
   summary.rate_jumps = simulation.result.rate_jumps;
   summary.t_entry_s = path.t_entry_s();
   summary.t_exit_s = path.t_exit_s();

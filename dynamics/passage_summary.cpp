@@ -264,7 +264,7 @@ std::string SummaryJson(const PassageSummary& summary) {
   j["phi_max_rad"] = PeakJson(summary.phi_max);
   json contacts = json::array();
   for (const ContactInterval& c : summary.contacts) {
-    contacts.push_back({{"ring", c.ring == Ring::kHoldDown ? "hold_down" : "guide_ring"},
+    contacts.push_back({{"ring", c.ring},
                         {"t_on_s", c.t_on_s},
                         {"t_off_s", c.t_off_s}});
   }

@@ -3,56 +3,60 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics/contact_elements.h"
+
 namespace simchair {
 
 const std::vector<TimeseriesColumn>& TimeseriesColumns() {
-  static const std::vector<TimeseriesColumn> columns = {
-      {"t_s", [](const PassageSample& s) { return s.t_s; }, false},
-      {"s_m", [](const PassageSample& s) { return s.s_m; }, false},
-      {"phase", [](const PassageSample& s) { return static_cast<double>(s.phase); }, false},
-      {"phi_rad", [](const PassageSample& s) { return s.q(0); }, false},
-      {"beta_rad", [](const PassageSample& s) { return s.q(1); }, false},
-      {"chi_rad", [](const PassageSample& s) { return s.q(2); }, false},
-      {"phi_dot_rad_s", [](const PassageSample& s) { return s.q_dot(0); }, false},
-      {"beta_dot_rad_s", [](const PassageSample& s) { return s.q_dot(1); }, false},
-      {"chi_dot_rad_s", [](const PassageSample& s) { return s.q_dot(2); }, false},
-      {"C_x_N", [](const PassageSample& s) { return s.joint.C_1.x(); }, true},
-      {"C_y_N", [](const PassageSample& s) { return s.joint.C_1.y(); }, true},
-      {"C_z_N", [](const PassageSample& s) { return s.joint.C_1.z(); }, true},
-      {"MC_x_Nm", [](const PassageSample& s) { return s.joint.MC_1.x(); }, true},
-      {"MC_y_Nm", [](const PassageSample& s) { return s.joint.MC_1.y(); }, true},
-      {"MC_z_Nm", [](const PassageSample& s) { return s.joint.MC_1.z(); }, true},
-      {"phi_ddot_rad_s2", [](const PassageSample& s) { return s.q_ddot(0); }, false},
-      {"beta_ddot_rad_s2", [](const PassageSample& s) { return s.q_ddot(1); }, false},
-      {"chi_ddot_rad_s2", [](const PassageSample& s) { return s.q_ddot(2); }, false},
-      {"C2_x_N", [](const PassageSample& s) { return s.joint.C_2.x(); }, true},
-      {"C2_y_N", [](const PassageSample& s) { return s.joint.C_2.y(); }, true},
-      {"C2_z_N", [](const PassageSample& s) { return s.joint.C_2.z(); }, true},
-      {"MC2_x_Nm", [](const PassageSample& s) { return s.joint.MC_2.x(); }, true},
-      {"MC2_y_Nm", [](const PassageSample& s) { return s.joint.MC_2.y(); }, true},
-      {"MC2_z_Nm", [](const PassageSample& s) { return s.joint.MC_2.z(); }, true},
-      {"A_x_N", [](const PassageSample& s) { return s.joint.A_1.x(); }, true},
-      {"A_y_N", [](const PassageSample& s) { return s.joint.A_1.y(); }, true},
-      {"A_z_N", [](const PassageSample& s) { return s.joint.A_1.z(); }, true},
-      {"MA_x_Nm", [](const PassageSample& s) { return s.joint.MA_1.x(); }, true},
-      {"MA_y_Nm", [](const PassageSample& s) { return s.joint.MA_1.y(); }, true},
-      {"MA_z_Nm", [](const PassageSample& s) { return s.joint.MA_1.z(); }, true},
-      {"N_AA_N", [](const PassageSample& s) { return s.section.N_N; }, true},
-      {"Q_AA_x_N", [](const PassageSample& s) { return s.section.Q_x_N; }, true},
-      {"Q_AA_y_N", [](const PassageSample& s) { return s.section.Q_y_N; }, true},
-      {"T_AA_Nm", [](const PassageSample& s) { return s.section.T_Nm; }, true},
-      {"Mb_AA_x_Nm", [](const PassageSample& s) { return s.section.Mb_x_Nm; }, true},
-      {"Mb_AA_y_Nm", [](const PassageSample& s) { return s.section.Mb_y_Nm; }, true},
-      {"liner_M_Nm", [](const PassageSample& s) { return s.loads.liner_moment_Nm; }, true},
-      {"torsion_M_Nm", [](const PassageSample& s) { return s.loads.torsion_moment_Nm; }, true},
-      {"hold_down_contact", [](const PassageSample& s) { return s.contact.hold_down ? 1.0 : 0.0; }, false},
-      {"hold_down_M_Nm", [](const PassageSample& s) { return s.loads.hold_down_moment_Nm; }, true},
-      {"guide_ring_contact", [](const PassageSample& s) { return s.contact.guide_ring ? 1.0 : 0.0; }, false},
-      {"guide_ring_depth_m", [](const PassageSample& s) { return s.loads.guide_ring_depth_m; }, false},
-      {"guide_ring_F_h_N", [](const PassageSample& s) { return s.loads.guide_ring_F_h_N; }, true},
-      {"guide_ring_F_v_N", [](const PassageSample& s) { return s.loads.guide_ring_F_v_N; }, true},
-      {"energy_J", [](const PassageSample& s) { return s.energy_J; }, false},
-  };
+  static const std::vector<TimeseriesColumn> columns = [] {
+    std::vector<TimeseriesColumn> c = {
+        {"t_s", [](const PassageSample& s) { return s.t_s; }, false},
+        {"s_m", [](const PassageSample& s) { return s.s_m; }, false},
+        {"phase", [](const PassageSample& s) { return static_cast<double>(s.phase); }, false},
+        {"phi_rad", [](const PassageSample& s) { return s.q(0); }, false},
+        {"beta_rad", [](const PassageSample& s) { return s.q(1); }, false},
+        {"chi_rad", [](const PassageSample& s) { return s.q(2); }, false},
+        {"phi_dot_rad_s", [](const PassageSample& s) { return s.q_dot(0); }, false},
+        {"beta_dot_rad_s", [](const PassageSample& s) { return s.q_dot(1); }, false},
+        {"chi_dot_rad_s", [](const PassageSample& s) { return s.q_dot(2); }, false},
+        {"C_x_N", [](const PassageSample& s) { return s.joint.C_1.x(); }, true},
+        {"C_y_N", [](const PassageSample& s) { return s.joint.C_1.y(); }, true},
+        {"C_z_N", [](const PassageSample& s) { return s.joint.C_1.z(); }, true},
+        {"MC_x_Nm", [](const PassageSample& s) { return s.joint.MC_1.x(); }, true},
+        {"MC_y_Nm", [](const PassageSample& s) { return s.joint.MC_1.y(); }, true},
+        {"MC_z_Nm", [](const PassageSample& s) { return s.joint.MC_1.z(); }, true},
+        {"phi_ddot_rad_s2", [](const PassageSample& s) { return s.q_ddot(0); }, false},
+        {"beta_ddot_rad_s2", [](const PassageSample& s) { return s.q_ddot(1); }, false},
+        {"chi_ddot_rad_s2", [](const PassageSample& s) { return s.q_ddot(2); }, false},
+        {"C2_x_N", [](const PassageSample& s) { return s.joint.C_2.x(); }, true},
+        {"C2_y_N", [](const PassageSample& s) { return s.joint.C_2.y(); }, true},
+        {"C2_z_N", [](const PassageSample& s) { return s.joint.C_2.z(); }, true},
+        {"MC2_x_Nm", [](const PassageSample& s) { return s.joint.MC_2.x(); }, true},
+        {"MC2_y_Nm", [](const PassageSample& s) { return s.joint.MC_2.y(); }, true},
+        {"MC2_z_Nm", [](const PassageSample& s) { return s.joint.MC_2.z(); }, true},
+        {"A_x_N", [](const PassageSample& s) { return s.joint.A_1.x(); }, true},
+        {"A_y_N", [](const PassageSample& s) { return s.joint.A_1.y(); }, true},
+        {"A_z_N", [](const PassageSample& s) { return s.joint.A_1.z(); }, true},
+        {"MA_x_Nm", [](const PassageSample& s) { return s.joint.MA_1.x(); }, true},
+        {"MA_y_Nm", [](const PassageSample& s) { return s.joint.MA_1.y(); }, true},
+        {"MA_z_Nm", [](const PassageSample& s) { return s.joint.MA_1.z(); }, true},
+        {"N_AA_N", [](const PassageSample& s) { return s.section.N_N; }, true},
+        {"Q_AA_x_N", [](const PassageSample& s) { return s.section.Q_x_N; }, true},
+        {"Q_AA_y_N", [](const PassageSample& s) { return s.section.Q_y_N; }, true},
+        {"T_AA_Nm", [](const PassageSample& s) { return s.section.T_Nm; }, true},
+        {"Mb_AA_x_Nm", [](const PassageSample& s) { return s.section.Mb_x_Nm; }, true},
+        {"Mb_AA_y_Nm", [](const PassageSample& s) { return s.section.Mb_y_Nm; }, true},
+        {"liner_M_Nm", [](const PassageSample& s) { return s.loads.liner_moment_Nm; }, true},
+        {"torsion_M_Nm", [](const PassageSample& s) { return s.loads.torsion_moment_Nm; }, true},
+    };
+    // What each contact element writes, in the elements' order (the columns
+    // are the same for every carrier: an element without its table writes zeros).
+    const CarrierForceModel no_tables;
+    const ContactElements elements(no_tables);
+    for (int i = 0; i < elements.size(); ++i) elements[i].AppendColumns(i, &c);
+    c.push_back({"energy_J", [](const PassageSample& s) { return s.energy_J; }, false});
+    return c;
+  }();
   return columns;
 }
 

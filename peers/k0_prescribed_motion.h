@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/installation_parameters.h"
 #include "dynamics/bull_wheel_path.h"
 
 namespace simchair::peers {
@@ -35,13 +36,13 @@ namespace simchair::peers {
 // At a sudden switch (L = 0) Omega jumps; what stays continuous (issue 13's
 // `[bull_wheel.entry] switch`): the rates relative to K0 ("paper", the
 // paper's SIMCHAIR and simchair before issue 13) or the generalized momenta
-// ("momentum"). Without a jump both are the same.
-enum class SuddenSwitch { kPaper, kMomentum };
+// ("momentum"), core's BullWheelParameters::Switch. Without a jump both are
+// the same.
 
 struct RopePathParameters {
   BullWheelPathParameters wheel;     // speed, R, wrap angle, straights, lift, ramp length
   double transition_length_m = 0.0;  // L of the chord heading; 0 = the sudden switch
-  SuddenSwitch sudden_switch = SuddenSwitch::kPaper;
+  BullWheelParameters::Switch sudden_switch = BullWheelParameters::Switch::kPaper;
 };
 
 // Which analytic piece of the rope path a point is on.

@@ -113,7 +113,7 @@ SimbodyPassage SimulatePassageWithSimbody(const CarrierModel& model, const RopeP
 
   engine::Result run;
   try {
-    const engine::SwitchContinuity at_switch = path.sudden_switch == SuddenSwitch::kMomentum
+    const engine::SwitchContinuity at_switch = path.sudden_switch == BullWheelParameters::Switch::kMomentum
                                                    ? engine::SwitchContinuity::kMomenta
                                                    : engine::SwitchContinuity::kRates;
     run = engine::Integrate(tree, engine_segments, k0, loads, q0, q_dot0,

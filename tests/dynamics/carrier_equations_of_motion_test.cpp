@@ -208,7 +208,7 @@ TEST(JointForces, PinMomentAndFreeRopeMomentsVanishToRoundOff) {
   frame.a_A_0 = Eigen::Vector3d(1.5 - 2.6 * 2.6 / 2.4, 0.3, 0);
   for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.1, 0.05, -0.1), Eigen::Vector3d(-0.25, -0.2, 0.3)}) {
     const Eigen::Vector3d q_dot(0.7, -1.2, 0.4);
-    const CarrierEvaluation e = EvaluateCarrier(model, frame, {true, true}, q, q_dot);
+    const CarrierEvaluation e = EvaluateCarrier(model, frame, ContactState::With({kHoldDownRingElement, kGuideRingElement}), q, q_dot);
     ASSERT_GT(e.loads.F_H_0.norm() + e.loads.F_P_0.norm(), 10.0);  // the rings do act
     const JointForces j = ComputeJointForces(model, e);
     EXPECT_LT(std::abs(j.MC_pin_axis_Nm), 1e-11 * j.MC_1.norm());

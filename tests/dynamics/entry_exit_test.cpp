@@ -17,6 +17,9 @@
 namespace simchair::entry_exit_test {
 namespace {
 
+// H and P positions only: no ring acts in these checks of the switch.
+constexpr ContactPointMotion kPositionsOnly = ContactPointMotion::PositionsOnly();
+
 using testing::CentralDifferenceGradient;
 using testing::Deg;
 using testing::MatchesCentralDifferences;
@@ -45,7 +48,7 @@ CarrierModel LinerOnlyModel() {
 // Kinetic energy in the ground frame: (1/2) sum m |v_G|^2 + (1/2) w . I w.
 double GroundKineticEnergy(const CarrierModel& model, const Eigen::Vector3d& q, const Eigen::Vector3d& q_dot,
                            const AccompanyingFrameState& frame) {
-  const CarrierKinematics k = EvaluateCarrierKinematics(model.geometry, q, q_dot, frame, false, false);
+  const CarrierKinematics k = EvaluateCarrierKinematics(model.geometry, q, q_dot, frame, kPositionsOnly);
   const Eigen::Vector3d w1_1 = k.body1.R_0_i.transpose() * k.body1.w_0;
   const Eigen::Vector3d w2_2 = k.body2.R_0_i.transpose() * k.body2.w_0;
   return 0.5 * model.mass.grip_mass_kg * k.G1.v_0.squaredNorm() +
@@ -85,7 +88,7 @@ TEST(GeneralizedMomenta, AreTheGradientOfTheGroundKineticEnergyInTheRates) {
   const CarrierModel model = LinerOnlyModel();
   const BullWheelPath path(ShortPath(0.0));
   for (const AccompanyingFrameState& frame : {FramesAtEntry(path).before, FramesAtEntry(path).after}) {
-    const CarrierKinematics k = EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frame, false, false);
+    const CarrierKinematics k = EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frame, kPositionsOnly);
     const Eigen::Vector3d p = GeneralizedMomenta(model.mass, k);
     const Eigen::VectorXd fd = CentralDifferenceGradient(
         [&](const Eigen::VectorXd& q_dot) { return GroundKineticEnergy(model, kQ, q_dot, frame); }, kQDot, 1e-6);
@@ -96,7 +99,7 @@ TEST(GeneralizedMomenta, AreTheGradientOfTheGroundKineticEnergyInTheRates) {
     }
     // Affine in q' with slope M(q).
     const Eigen::Matrix3d M = AssembleEquationsOfMotion(model.mass, k, Eigen::Vector3d::Zero()).M;
-    const CarrierKinematics k0 = EvaluateCarrierKinematics(model.geometry, kQ, Eigen::Vector3d::Zero(), frame, false, false);
+    const CarrierKinematics k0 = EvaluateCarrierKinematics(model.geometry, kQ, Eigen::Vector3d::Zero(), frame, kPositionsOnly);
     EXPECT_LT((p - GeneralizedMomenta(model.mass, k0) - M * kQDot).norm(), 1e-10 * p.norm());
   }
 }
@@ -107,9 +110,9 @@ TEST(MomentumSwitch, KeepsTheGeneralizedMomentaContinuous) {
   ASSERT_GT((frames.after.w_0 - frames.before.w_0).norm(), 1.0);  // Omega = v / R jumps
   const Eigen::Vector3d q_dot_after = RatesAfterMomentumSwitch(model, frames.before, frames.after, kQ, kQDot);
   const Eigen::Vector3d p_before =
-      GeneralizedMomenta(model.mass, EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frames.before, false, false));
+      GeneralizedMomenta(model.mass, EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frames.before, kPositionsOnly));
   const Eigen::Vector3d p_after = GeneralizedMomenta(
-      model.mass, EvaluateCarrierKinematics(model.geometry, kQ, q_dot_after, frames.after, false, false));
+      model.mass, EvaluateCarrierKinematics(model.geometry, kQ, q_dot_after, frames.after, kPositionsOnly));
   EXPECT_LT((p_after - p_before).norm(), 1e-9 * p_before.norm());
   // The torsion rate takes about -Omega (the bodies keep their absolute yaw).
   const double Omega = 2.6 / 2.4;
@@ -124,10 +127,10 @@ TEST(MomentumSwitch, OnlyThePrescribedDirectionsTakeAnImpulse) {
   // liner could deliver a finite impulse. The paper's switch violates this.
   const CarrierModel model = LinerOnlyModel();
   const SwitchAtEntry frames = FramesAtEntry(BullWheelPath(ShortPath(0.0)));
-  const CarrierKinematics before = EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frames.before, false, false);
+  const CarrierKinematics before = EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frames.before, kPositionsOnly);
   const Eigen::Vector3d q_dot_after = RatesAfterMomentumSwitch(model, frames.before, frames.after, kQ, kQDot);
-  const CarrierKinematics after = EvaluateCarrierKinematics(model.geometry, kQ, q_dot_after, frames.after, false, false);
-  const CarrierKinematics paper = EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frames.after, false, false);
+  const CarrierKinematics after = EvaluateCarrierKinematics(model.geometry, kQ, q_dot_after, frames.after, kPositionsOnly);
+  const CarrierKinematics paper = EvaluateCarrierKinematics(model.geometry, kQ, kQDot, frames.after, kPositionsOnly);
   const Momentum m0 = MomentumOf(model, before), m1 = MomentumOf(model, after), mp = MomentumOf(model, paper);
   const Eigen::Vector3d impulse_moment = m1.H_A - m0.H_A, paper_moment = mp.H_A - m0.H_A;
   const Eigen::Vector3d y0 = Eigen::Vector3d::UnitY(), z1 = before.body1.R_0_i.col(2);
@@ -148,7 +151,7 @@ TEST(MomentumSwitch, OnlyThePrescribedDirectionsTakeAnImpulse) {
 }
 
 // Run from the same state at t = 0 with a switch or a transition.
-PassageResult RunShort(double transition_length_m, SuddenSwitch sudden_switch) {
+PassageResult RunShort(double transition_length_m, BullWheelParameters::Switch sudden_switch) {
   IntegratorSettings settings;
   settings.relative_tolerance = 1e-10;
   settings.absolute_tolerance = 1e-12;
@@ -158,11 +161,11 @@ PassageResult RunShort(double transition_length_m, SuddenSwitch sudden_switch) {
 }
 
 TEST(FiniteTransition, ConvergesToTheMomentumSwitchAsItsLengthVanishes) {
-  const Eigen::Matrix<double, 6, 1> sudden = RunShort(0.0, SuddenSwitch::kMomentum).final_state;
-  const Eigen::Matrix<double, 6, 1> paper = RunShort(0.0, SuddenSwitch::kPaper).final_state;
+  const Eigen::Matrix<double, 6, 1> sudden = RunShort(0.0, BullWheelParameters::Switch::kMomentum).final_state;
+  const Eigen::Matrix<double, 6, 1> paper = RunShort(0.0, BullWheelParameters::Switch::kPaper).final_state;
   std::vector<double> errors;
   for (const double L : {0.16, 0.08, 0.04, 0.02}) {
-    errors.push_back((RunShort(L, SuddenSwitch::kMomentum).final_state - sudden).norm());
+    errors.push_back((RunShort(L, BullWheelParameters::Switch::kMomentum).final_state - sudden).norm());
   }
   for (std::size_t i = 1; i < errors.size(); ++i) {
     EXPECT_LT(errors[i], 0.6 * errors[i - 1]) << "halving L should at least nearly halve the difference";
@@ -173,9 +176,9 @@ TEST(FiniteTransition, ConvergesToTheMomentumSwitchAsItsLengthVanishes) {
 }
 
 TEST(PaperSwitch, KeepsTheRatesContinuousAndJumpsNothing) {
-  const PassageResult r = RunShort(0.0, SuddenSwitch::kPaper);
+  const PassageResult r = RunShort(0.0, BullWheelParameters::Switch::kPaper);
   EXPECT_TRUE(r.rate_jumps.empty());
-  const PassageResult m = RunShort(0.0, SuddenSwitch::kMomentum);
+  const PassageResult m = RunShort(0.0, BullWheelParameters::Switch::kMomentum);
   ASSERT_EQ(m.rate_jumps.size(), 2u);  // entry and exit
   // Boundary samples on both sides of the entry: q equal, q' jumped by the recorded amount.
   const RateJump& jump = m.rate_jumps.front();

@@ -74,7 +74,7 @@ Lc5Figures Figures(const PassageSimulation& p) {
   for (const PassageSample& s : p.result.samples) {
     if (s.t_s >= t0 && s.t_s <= t0 + 0.2) f.entry_mc = std::max(f.entry_mc, s.joint.MC_1.norm());
     f.peak_force = std::max(f.peak_force, s.loads.hold_down_force_N);
-    if (s.contact.hold_down) f.peak_depth = std::max(f.peak_depth, s.loads.hold_down_depth_m);
+    if (s.contact[kHoldDownRingElement]) f.peak_depth = std::max(f.peak_depth, s.loads.hold_down_depth_m);
   }
   if (!p.summary.contacts.empty()) f.first_contact_after_entry_s = p.summary.contacts.front().t_on_s - t0;
   f.peak_mc = p.summary.Peak("MC_abs_Nm").value;

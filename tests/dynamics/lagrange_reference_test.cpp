@@ -96,7 +96,7 @@ TEST(LagrangeReference, NewtonEulerFollowsTheSymbolicLagrangePassage) {
   settings.relative_tolerance = 1e-11;
   settings.absolute_tolerance = 1e-12;
   settings.output_interval_s = 0.01;
-  settings.sudden_switch = SuddenSwitch::kPaper;  // the sympy derivation keeps q' continuous at entry and exit
+  settings.sudden_switch = BullWheelParameters::Switch::kPaper;  // the sympy derivation keeps q' continuous at entry and exit
   const PassageResult r =
       IntegratePassage(ReferenceModel(), BullWheelPath(p), Eigen::Vector3d(0.15, 0.0, 0.02), Eigen::Vector3d::Zero(),
                        settings);
@@ -106,8 +106,8 @@ TEST(LagrangeReference, NewtonEulerFollowsTheSymbolicLagrangePassage) {
     ASSERT_NEAR(r.samples[i].t_s, reference[i].t, 1e-9);
     worst_q = std::max(worst_q, (r.samples[i].q - reference[i].q).cwiseAbs().maxCoeff());
     worst_rate = std::max(worst_rate, (r.samples[i].q_dot - reference[i].q_dot).cwiseAbs().maxCoeff());
-    EXPECT_EQ(r.samples[i].contact.hold_down ? 1 : 0, reference[i].hold_down) << "t = " << reference[i].t;
-    EXPECT_EQ(r.samples[i].contact.guide_ring ? 1 : 0, reference[i].guide_ring) << "t = " << reference[i].t;
+    EXPECT_EQ(r.samples[i].contact[kHoldDownRingElement] ? 1 : 0, reference[i].hold_down) << "t = " << reference[i].t;
+    EXPECT_EQ(r.samples[i].contact[kGuideRingElement] ? 1 : 0, reference[i].guide_ring) << "t = " << reference[i].t;
   }
   // RK4 at 1e-4 s and DOPRI5 at 1e-11 agree to ~1e-9; 1e-7 rad leaves room for
   // the event-location differences, far below any modelling difference.

@@ -154,7 +154,7 @@ TEST_F(EntryAndExit, TheRingCurvesCoverTheMotionOfAllThirtyPassages) {
       const PassageSimulation p = SimulatePassage(inst, o, *tables_);
       ++passages;
       for (const PassageSample& s : p.result.samples)
-        if (s.contact.hold_down) deepest = std::max(deepest, s.loads.hold_down_depth_m);
+        if (s.contact[kHoldDownRingElement]) deepest = std::max(deepest, s.loads.hold_down_depth_m);
       for (const TableExcursion& e : p.summary.table_excursions) {
         ADD_FAILURE() << "LC" << lc.id << " at " << v << " m/s: " << e.table << " " << e.argument << " reached "
                       << e.reached;
@@ -254,7 +254,7 @@ TEST_F(EntryAndExit, PaperFindingsWithTheDefaults) {
       (inst.bull_wheel.entry_ramp_length_m + inst.bull_wheel.entry_transition_length_m) / lc5.summary.speed_m_per_s;
   double t_on = -1.0, t_gives_way = lc5.summary.duration_s, deepest = 0.0;
   for (const PassageSample& s : lc5.result.samples) {
-    const double d = s.contact.hold_down ? s.loads.hold_down_depth_m : 0.0;
+    const double d = s.contact[kHoldDownRingElement] ? s.loads.hold_down_depth_m : 0.0;
     if (s.t_s < lc5.summary.t_entry_s || (t_on < 0.0 && d <= 0.0)) continue;
     if (t_on < 0.0) t_on = s.t_s;
     if (d >= deepest) {

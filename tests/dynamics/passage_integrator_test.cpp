@@ -40,7 +40,7 @@ TEST(PassageIntegrator, ContactOnsetsAndReleasesAreLocatedOnTheEventSurface) {
   const CarrierModel model = ChairWithSyntheticTables();
   const PassageResult r = IntegratePassage(model, ReferencePath(), kStart, Eigen::Vector3d::Zero(), IntegratorSettings{});
   int hold_down = 0, guide = 0;
-  for (const ContactInterval& c : r.contacts) (c.ring == Ring::kHoldDown ? hold_down : guide)++;
+  for (const ContactInterval& c : r.contacts) (c.element == kHoldDownRingElement ? hold_down : guide)++;
   ASSERT_GE(hold_down, 1);
   ASSERT_GE(guide, 1);
   EXPECT_GE(r.statistics.events, 3);
@@ -53,7 +53,7 @@ TEST(PassageIntegrator, ContactOnsetsAndReleasesAreLocatedOnTheEventSurface) {
       for (const PassageSample& s : r.boundary_samples) {
         if (s.t_s != t) continue;
         found = true;
-        if (c.ring == Ring::kHoldDown) {
+        if (c.element == kHoldDownRingElement) {
           EXPECT_NEAR(s.loads.hold_down_depth_m, 0.0, 1e-11);
         } else {
           EXPECT_NEAR(s.loads.guide_ring_depth_m, 0.0, 1e-11);

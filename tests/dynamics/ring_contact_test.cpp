@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/ring_placement.h"
 #include "dynamics/carrier_forces.h"
+#include "dynamics/contact_elements.h"
 #include "dynamics/wheel_radial_position.h"
 #include "dynamics_test_support.h"
 #include "stages/rubber_stage.h"
@@ -84,11 +85,11 @@ TEST(HoldDownInsert, TheGeneralizedForceIsMinusTheForceTimesTheDepthGradientInQ)
   const AccompanyingFrameState f = ArcFrame(0.6, 2.406);
   const Eigen::Vector3d q(Deg(-11.6), Deg(4.0), Deg(9.0)), q_dot = Eigen::Vector3d::Zero();
   const auto depth = [&](const Eigen::Vector3d& qq) {
-    return HoldDownDepth_m(model.forces, f, CarrierConfigurationAt(model.geometry, qq).p_AH_0);
+    return HoldDownRingElement(model.forces).Depth_m(f, CarrierConfigurationAt(model.geometry, qq));
   };
   ASSERT_GT(depth(q), 0.0005);
   const CarrierKinematics k = EvaluateCarrierKinematics(model.geometry, q, q_dot, f);
-  const AppliedLoads loads = EvaluateAppliedLoads(model.forces, f, ContactState{true, false}, q, q_dot, k);
+  const AppliedLoads loads = EvaluateAppliedLoads(model.forces, f, ContactState::With({kHoldDownRingElement}), q, q_dot, k);
   const double F = model.forces.hold_down->Value(depth(q));
   ASSERT_GT(F, 10.0);
   EXPECT_DOUBLE_EQ(loads.hold_down_force_N, F);
@@ -154,10 +155,10 @@ TEST(RingPlacement, DerivedContactAnglesOfTheReference) {
   // 1.3 rad after the entry: past both rings' lead-ins.
   const AccompanyingFrameState f =
       ArcFrame(1.3, 2.406, inst.bull_wheel.straight_before_m + 1.3 * inst.bull_wheel.rope_radius_m);
-  EXPECT_NEAR(HoldDownDepth_m(model.forces, f, CarrierConfigurationAt(model.geometry, Eigen::Vector3d(phi_hd, 0, 0)).p_AH_0),
-              0.0, 1e-12);
-  EXPECT_NEAR(GuideRingDepth_m(model.forces, f, CarrierConfigurationAt(model.geometry, Eigen::Vector3d(phi_gr, 0, 0)).p_AP_0),
-              0.0, 1e-12);
+  const ContactElements elements(model.forces);
+  const auto at = [&](double phi) { return CarrierConfigurationAt(model.geometry, Eigen::Vector3d(phi, 0, 0)); };
+  EXPECT_NEAR(elements[kHoldDownRingElement].Depth_m(f, at(phi_hd)), 0.0, 1e-12);
+  EXPECT_NEAR(elements[kGuideRingElement].Depth_m(f, at(phi_gr)), 0.0, 1e-12);
   // Placing a ring at an angle and deriving the angle back is the identity.
   Installation moved = inst;
   PlaceHoldDownInsertAt(&moved, Deg(-6.5));

@@ -150,7 +150,7 @@ TEST(EntryIntoARing, WithALeadInTheSamePassageRunsAndItsContactBeginsAtZeroDepth
   const PassageSimulation sim = SimulatePassage(inst, LoadCase4SwungIn(), testing::ReferenceTables());
   bool guide_contact = false;
   for (const ContactInterval& c : sim.result.contacts) {
-    if (c.ring != Ring::kGuideRing) continue;
+    if (c.element != kGuideRingElement) continue;
     guide_contact = true;
     EXPECT_GT(c.t_on_s, sim.summary.t_entry_s);  // caught by the easing ring, not at the entry
   }
@@ -158,7 +158,7 @@ TEST(EntryIntoARing, WithALeadInTheSamePassageRunsAndItsContactBeginsAtZeroDepth
   // Every contact begins at depth zero: the boundary samples at each onset read d = 0 (to the event's 1e-12 s).
   for (const PassageSample& s : sim.result.boundary_samples)
     for (const ContactInterval& c : sim.result.contacts)
-      if (c.ring == Ring::kGuideRing && s.t_s == c.t_on_s) {
+      if (c.element == kGuideRingElement && s.t_s == c.t_on_s) {
         EXPECT_LT(std::abs(s.loads.guide_ring_depth_m), 1e-4);
       }
 }

@@ -51,12 +51,12 @@ TEST(TableCoverage, AnExcursionPastTheInsertTableIsFoundMeasuredAndTimed) {
   // The deepest insert depth in contact, from every sample.
   double depth_max = 0.0, beyond_samples = 0.0;
   for (const PassageSample& s : run.result.samples) {
-    if (s.phase != PassagePhase::kBullWheel || !s.contact.hold_down) continue;
+    if (s.phase != PassagePhase::kBullWheel || !s.contact[kHoldDownRingElement]) continue;
     depth_max = std::max(depth_max, s.loads.hold_down_depth_m);
     if (s.loads.hold_down_depth_m > 0.18 * Deg(0.5) + 1e-12) ++beyond_samples;
   }
   for (const PassageSample& s : run.result.boundary_samples)
-    if (s.phase == PassagePhase::kBullWheel && s.contact.hold_down)
+    if (s.phase == PassagePhase::kBullWheel && s.contact[kHoldDownRingElement])
       depth_max = std::max(depth_max, s.loads.hold_down_depth_m);
   EXPECT_EQ(e[0].reached, depth_max);
   EXPECT_NEAR(e[0].beyond_by, depth_max - 0.18 * Deg(0.5), 1e-15);

@@ -92,12 +92,12 @@ class SimbodyPeer : public ::testing::Test {
     Installation installation = *installation_;
     if (edit) edit(&installation);
     BullWheelParameters& wheel = installation.bull_wheel;
-    SuddenSwitch sudden = SuddenSwitch::kMomentum;
+    BullWheelParameters::Switch sudden = BullWheelParameters::Switch::kMomentum;
     if (entry != EntryModel::kTransition) {
       wheel.entry_transition_length_m = 0.0;
       wheel.entry_switch =
           entry == EntryModel::kPaper ? BullWheelParameters::Switch::kPaper : BullWheelParameters::Switch::kMomentum;
-      sudden = entry == EntryModel::kPaper ? SuddenSwitch::kPaper : SuddenSwitch::kMomentum;
+      sudden = wheel.entry_switch;
     }
     SimulateOptions o;
     o.load_case_id = load_case;
@@ -260,7 +260,7 @@ TEST_F(SimbodyPeer, FiniteTransitionConvergesToTheMomentumSwitch) {
   const LoadCase& lc = installation_->FindLoadCase(6);
   const CarrierModel model = BuildCarrierModel(*installation_, lc, o, tables);
   const Eigen::Vector3d q0(lc.phi0_rad, 0.0, StaticChi_rad(model.geometry, lc.phi0_rad, 0.0));
-  auto run = [&](double L, SuddenSwitch sudden) {
+  auto run = [&](double L, BullWheelParameters::Switch sudden) {
     const RopePathParameters path{PathParametersFrom(installation_->bull_wheel, kSpeed_m_per_s), L, sudden};
     return SimulatePassageWithSimbody(model, path, q0, Eigen::Vector3d::Zero(), SimbodyPassageSettings{});
   };
@@ -275,9 +275,9 @@ TEST_F(SimbodyPeer, FiniteTransitionConvergesToTheMomentumSwitch) {
     for (const SimbodyPassageSample& s : p.samples) b = std::max(b, std::abs(s.q(1)));
     return b * 180.0 / M_PI;
   };
-  const SimbodyPassage momentum = run(0.0, SuddenSwitch::kMomentum), paper = run(0.0, SuddenSwitch::kPaper);
-  const double d_100mm = max_dq(run(0.1, SuddenSwitch::kMomentum), momentum);
-  const double d_10mm = max_dq(run(0.01, SuddenSwitch::kMomentum), momentum);
+  const SimbodyPassage momentum = run(0.0, BullWheelParameters::Switch::kMomentum), paper = run(0.0, BullWheelParameters::Switch::kPaper);
+  const double d_100mm = max_dq(run(0.1, BullWheelParameters::Switch::kMomentum), momentum);
+  const double d_10mm = max_dq(run(0.01, BullWheelParameters::Switch::kMomentum), momentum);
   const double d_paper = max_dq(paper, momentum);
   std::printf(
       "LC6 no rings: max|dq| to the momentum switch: L = 0.1 m %.2e, L = 0.01 m %.2e rad; paper's switch %.2e "
