@@ -30,6 +30,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -311,9 +312,9 @@ TEST_F(ReferenceRun, PaperStatement7EveryCurveCoversTheMotionOfAllThirtyPassages
 // A file's bytes without the lines that hold wall-clock timings (stage.json
 // "elapsed_s", summary.json "compute_time_s") and with the source tree's
 // path written as "<source>" (liner_fit.json and the report name the input
-// files by their absolute paths): everything else of a run is deterministic
-// (two runs on one machine differ in those lines only; a clone elsewhere in
-// the source path).
+// files by their absolute paths) and the stages' input-hash values as
+// "<input_hash>": everything else of a run is deterministic (two runs on one
+// machine differ in those lines only; a clone elsewhere in the source path).
 std::string WithoutTimings(const fs::path& file) {
   std::istringstream in(testing::ReadTextFile(file));
   const std::string source = SIMCHAIR_SOURCE_DIR;
@@ -323,6 +324,11 @@ std::string WithoutTimings(const fs::path& file) {
       continue;
     for (std::size_t at = line.find(source); at != std::string::npos; at = line.find(source, at + 8))
       line.replace(at, source.size(), "<source>");
+    // A stage's input hash is a digest of its inputs' serialization, which
+    // changes with the serialization (issue 28) without any number moving: the
+    // value is set aside, the line kept (its presence is part of the format).
+    static const std::regex input_hash("(input_hash\"?:\\s*\"?)[0-9a-f]+");
+    if (line.find("input_hash") != std::string::npos) line = std::regex_replace(line, input_hash, "$1<input_hash>");
     kept += line + "\n";
   }
   return kept;
@@ -361,7 +367,8 @@ TEST_F(ReferenceRun, EveryOutputIsByteIdenticalToTheGoldenManifest) {
   if (testing::UpdatingGoldenFiles()) {
     std::ostringstream out;
     out << "# Every file of `simchair run data/reference/saloberkopf-like.toml`: ContentHash (FNV-1a 64) of its bytes\n"
-           "# without the lines holding \"elapsed_s\" or \"compute_time_s\", the source tree's path as <source>\n"
+           "# without the lines holding \"elapsed_s\" or \"compute_time_s\", the source tree's path as <source>,\n"
+           "# input_hash values as <input_hash>\n"
            "# (tests/pipeline/reference_run_regression_test.cpp).\n"
            "# cpu: " << ThisCpu() << "\n";
     for (const auto& [path, hash] : now) out << hash << " " << path << "\n";
