@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -16,26 +17,24 @@ std::string Format(double v) {
   return b;
 }
 
-// The chord of the contact zone across the approach: the points pressed
-// beyond the contact's smoothing (20 x its pressure), mirrored for a half model.
-double ContactWidth_m(const IndentationSetup& setup, const RubberContactModel& model) {
-  const Eigen::Vector2d across(-setup.approach.y(), setup.approach.x());
-  double lo = 1e300, hi = -1e300;
-  for (const auto& st : model.ContactStates()) {
-    if (st.pressure_Pa <= 20.0 * setup.problem.indenter->contact.smoothing_Pa) continue;  // in contact
-    const double c = st.position_m.dot(across);
-    lo = std::min(lo, c), hi = std::max(hi, c);
-  }
-  if (setup.half_model) return hi >= lo ? 2.0 * std::max(std::abs(hi), std::abs(lo)) : 0.0;
-  return hi >= lo ? hi - lo : 0.0;
+RubberContactProblem PlanarProblem(const IndentationSetup& setup, const Log& log) {
+  RubberContactProblem problem = setup.problem;
+  if (log.level() == Log::Level::kVerbose) problem.newton.verbose = true;
+  return problem;
 }
 
 }  // namespace
 
-RubberContactModel IndentationModel(const IndentationSetup& setup, const Log& log) {
-  RubberContactProblem problem = setup.problem;
-  if (log.level() == Log::Level::kVerbose) problem.newton.verbose = true;
-  return RubberContactModel(std::move(problem));
+std::unique_ptr<IndentationModel> MakeIndentationModel(const IndentationSetup& setup, int dimension,
+                                                       const Log& log) {
+  if (dimension == kPlanarIndentationDimension)
+    return std::make_unique<PlanarRubberContactModel>(PlanarProblem(setup, log));
+  throw InputError(setup.name + ": model dimension " + std::to_string(dimension) +
+                   ": expected 2 (the planar section model; a 3-D model is issue 30's)");
+}
+
+PlanarRubberContactModel PlanarIndentationModel(const IndentationSetup& setup, const Log& log) {
+  return PlanarRubberContactModel(PlanarProblem(setup, log));
 }
 
 namespace {
@@ -43,21 +42,22 @@ namespace {
 // Appends the model's converged state to the curve as row i.
 class CurveRecorder {
  public:
-  CurveRecorder(const IndentationSetup& setup, const RubberContactModel& model, const IndentationObserver& observer,
+  CurveRecorder(const IndentationSetup& setup, const IndentationModel& model, const IndentationObserver& observer,
                 IndentationCurve* curve)
       : setup_(setup), model_(model), observer_(observer), curve_(curve) {}
   void operator()(int i) const {
     curve_->depth_m.push_back(model_.load_factor() * setup_.max_depth_m);
-    Eigen::Vector2d f = model_.IndenterForce_N() * setup_.effective_length_m * (setup_.half_model ? 2.0 : 1.0);
+    Eigen::Vector3d f = model_.IndenterForce_N() * setup_.effective_length_m * (setup_.half_model ? 2.0 : 1.0);
     if (setup_.half_model) f.x() = 0.0;  // the halves' x forces cancel
     curve_->force_N.push_back(f);
-    curve_->contact_width_m.push_back(ContactWidth_m(setup_, model_));
+    const Eigen::Vector3d approach(setup_.approach.x(), setup_.approach.y(), 0.0);
+    curve_->contact_width_m.push_back(model_.ContactWidth_m(approach, setup_.half_model));
     if (observer_) observer_(i, curve_->depth_m.back(), model_);
   }
 
  private:
   const IndentationSetup& setup_;
-  const RubberContactModel& model_;
+  const IndentationModel& model_;
   const IndentationObserver& observer_;
   IndentationCurve* curve_;
 };
@@ -74,10 +74,10 @@ void LogIncrement(const IndentationSetup& setup, const std::string& which, doubl
 }
 
 // Rows at exactly i/n of the depth, each increment cut back internally.
-IndentationCurve SolveFixedIncrements(const IndentationSetup& setup, RubberContactModel& model, int increments,
+IndentationCurve SolveFixedIncrements(const IndentationSetup& setup, IndentationModel& model, int increments,
                                       const Log& log, const IndentationObserver& observer) {
   IndentationCurve curve;
-  curve.elements = static_cast<int>(setup.problem.mesh.triangles.size());
+  curve.elements = model.elements();
   const CurveRecorder record(setup, model, observer, &curve);
   record(0);
   for (int i = 1; i <= increments; ++i) {
@@ -110,8 +110,8 @@ double TableStepLimit_m(const IndentationStepping& st, const IndentationCurve& c
   double h = st.max_growth * d;
   if (n < 3 || d <= 0.0) return h;
   const double d0 = c.depth_m[n - 3], d1 = c.depth_m[n - 2], d2 = c.depth_m[n - 1];
-  const Eigen::Vector2d s1 = (c.force_N[n - 2] - c.force_N[n - 3]) / (d1 - d0);
-  const Eigen::Vector2d s2 = (c.force_N[n - 1] - c.force_N[n - 2]) / (d2 - d1);
+  const Eigen::Vector3d s1 = (c.force_N[n - 2] - c.force_N[n - 3]) / (d1 - d0);
+  const Eigen::Vector3d s2 = (c.force_N[n - 1] - c.force_N[n - 2]) / (d2 - d1);
   const double second = (2.0 * (s2 - s1) / (d2 - d0)).norm();
   const double f = c.force_N.back().norm();
   if (second > 0.0 && f > 0.0) h = std::min(h, std::sqrt(8.0 * st.interpolation_tolerance * f / second));
@@ -120,10 +120,10 @@ double TableStepLimit_m(const IndentationStepping& st, const IndentationCurve& c
 
 // Where the rubber cannot go on: the depth reached, the most distorted
 // element and what to change.
-[[noreturn]] void ThrowCannotGoOn(const IndentationSetup& setup, const RubberContactModel& model, double step,
+[[noreturn]] void ThrowCannotGoOn(const IndentationSetup& setup, const IndentationModel& model, double step,
                                   const IncrementReport& last) {
   const double d = model.load_factor() * setup.max_depth_m;
-  const RubberContactModel::Distortion w = model.MostDistortedElement();
+  const ElementDistortion w = model.MostDistortedElement();
   std::ostringstream m;
   m << setup.name << ": the rubber cannot be pressed deeper than " << Format(d * 1e3) << " mm of the "
     << Format(setup.max_depth_m * 1e3) << " mm asked for";
@@ -140,11 +140,11 @@ double TableStepLimit_m(const IndentationStepping& st, const IndentationCurve& c
 }
 
 // Automatic load stepping (IndentationStepping); every converged state a row.
-IndentationCurve SolveAdaptive(const IndentationSetup& setup, RubberContactModel& model, int increments,
+IndentationCurve SolveAdaptive(const IndentationSetup& setup, IndentationModel& model, int increments,
                                const Log& log, const IndentationObserver& observer) {
   const IndentationStepping& st = setup.stepping;
   IndentationCurve curve;
-  curve.elements = static_cast<int>(setup.problem.mesh.triangles.size());
+  curve.elements = model.elements();
   const CurveRecorder record(setup, model, observer, &curve);
   record(0);
   const double longest = 1.0 / increments;
@@ -181,7 +181,7 @@ IndentationCurve SolveAdaptive(const IndentationSetup& setup, RubberContactModel
 
 }  // namespace
 
-IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactModel& model, int increments,
+IndentationCurve SolveIndentation(const IndentationSetup& setup, IndentationModel& model, int increments,
                                   const Log& log, const IndentationObserver& observer) {
   if (setup.stepping.adaptive) return SolveAdaptive(setup, model, increments, log, observer);
   return SolveFixedIncrements(setup, model, increments, log, observer);
@@ -189,8 +189,8 @@ IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactMo
 
 IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
                                 const IndentationObserver& observer) {
-  RubberContactModel model = IndentationModel(setup, log);
-  return SolveIndentation(setup, model, increments, log, observer);
+  const std::unique_ptr<IndentationModel> model = MakeIndentationModel(setup, kPlanarIndentationDimension, log);
+  return SolveIndentation(setup, *model, increments, log, observer);
 }
 
 std::vector<IndentationCurve> OnCommonRows(const std::vector<IndentationCurve>& curves) {

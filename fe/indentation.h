@@ -1,7 +1,8 @@
 // A rigid indenter pressed into a rubber cross-section, increment by
 // increment: the force-depth (and contact-width) curve of the hold-down
 // ring's insert (paper Figs. 7-9) and of the guide ring's cushion (Figs. 10,
-// 13, 14) from the 2-D large-strain contact model (rubber_contact_model.h).
+// 13, 14) from an indentation model (indentation_model.h; today the 2-D
+// large-strain contact model, planar_rubber_contact_model.h).
 //
 // Pure: a problem in, a curve out; what to do with each converged state (the
 // stage writes a .vtu of it) is the caller's observer. How an installation's
@@ -11,11 +12,13 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/log.h"
-#include "fe/rubber_contact_model.h"
+#include "fe/indentation_model.h"
+#include "fe/planar_rubber_contact_model.h"
 
 namespace simchair {
 
@@ -42,7 +45,7 @@ struct IndentationStepping {
 // One indentation model ready to run: the problem, how far and where.
 struct IndentationSetup {
   std::string name;                      // "hold_down_insert", "guide_ring_cushion_offset_0"
-  RubberContactProblem problem;
+  RubberContactProblem problem;          // the planar model's (dimension 2)
   double max_depth_m = 0.0;              // depth at s = 1
   Eigen::Vector2d approach = Eigen::Vector2d(0.0, -1.0);  // unit, direction the indenter moves
   double effective_length_m = 1.0;       // plane strain: force per metre times this
@@ -53,7 +56,7 @@ struct IndentationSetup {
 
 struct IndentationCurve {
   std::vector<double> depth_m;
-  std::vector<Eigen::Vector2d> force_N;  // of the rubber on the indenter, whole part, model axes
+  std::vector<Eigen::Vector3d> force_N;  // of the rubber on the indenter, whole part, model axes (planar: z = 0)
   std::vector<double> contact_width_m;   // chord of the contact zone across the approach
   int newton_iterations = 0;
   int cutbacks = 0;
@@ -62,18 +65,24 @@ struct IndentationCurve {
 
 // Called with each converged state: increment 0 (undeformed) .. increments,
 // its depth in m, and the model in that state.
-using IndentationObserver = std::function<void(int increment, double depth_m, const RubberContactModel& model)>;
+using IndentationObserver = std::function<void(int increment, double depth_m, const IndentationModel& model)>;
 
-// Constructing the model checks its mesh and that the indenter starts clear
-// of the rubber (InputError); verbose logging turns on Newton's own log.
-RubberContactModel IndentationModel(const IndentationSetup& setup, const Log& log);
+// The model of `dimension` (the installation's [*.model] dimension): 2, the
+// planar section of setup.problem. Constructing it checks its mesh and that
+// the indenter starts clear of the rubber (InputError); verbose logging turns
+// on Newton's own log. Any other dimension: InputError (3 is issue 30's).
+inline constexpr int kPlanarIndentationDimension = 2;
+std::unique_ptr<IndentationModel> MakeIndentationModel(const IndentationSetup& setup, int dimension,
+                                                       const Log& log);
+PlanarRubberContactModel PlanarIndentationModel(const IndentationSetup& setup, const Log& log);
 
 // Runs the indentation to max depth, `increments` the first guess of the
 // number of steps (setup.stepping). Throws SolverError naming the setup, the
 // depth reached, the most distorted element and what to change when the
 // rubber cannot go on (the step below stepping.min_step).
-IndentationCurve SolveIndentation(const IndentationSetup& setup, RubberContactModel& model, int increments,
+IndentationCurve SolveIndentation(const IndentationSetup& setup, IndentationModel& model, int increments,
                                   const Log& log, const IndentationObserver& observer = {});
+// The same on the planar model (MakeIndentationModel, dimension 2).
 IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
                                 const IndentationObserver& observer = {});
 

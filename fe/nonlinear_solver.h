@@ -1,5 +1,5 @@
 // Newton-Raphson with a backtracking line search for the equilibrium of one
-// load increment of the rubber contact models (rubber_contact_model.h), with
+// load increment of the rubber contact models (planar_rubber_contact_model.h), with
 // the residual norms kept (and printed in verbose mode) so that the quadratic
 // rate near the solution can be seen and tested.
 #pragma once

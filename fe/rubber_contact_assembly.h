@@ -1,5 +1,5 @@
 // Internal to fe: the global residual R(u, s) and tangent K of the rubber
-// contact model (rubber_contact_model.h): the T6 elements' internal forces,
+// contact model (planar_rubber_contact_model.h): the T6 elements' internal forces,
 // the indenter's contact points, the external forces s f; and the contact
 // points' current positions and tractions for the augmentation and the
 // output. The paper's 2-D FE model of the hold-down insert (Fig. 8) and the
@@ -13,7 +13,7 @@
 
 #include "fe/frictional_contact.h"
 #include "fe/large_strain_element.h"
-#include "fe/rubber_contact_model.h"
+#include "fe/planar_rubber_contact_model.h"
 
 namespace simchair::rubber_contact {
 
@@ -29,7 +29,7 @@ T6Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int, 6>&
 // with the pressures condensed out element by element,
 //   K_uu + (K / V_e) g_e g_e^T,
 // whose g_e = dv_e/du are returned in *g for the step recovery
-// (RubberContactModel::IncrementSystem's ReducedResidual and RecoverStep).
+// (PlanarRubberContactModel::IncrementSystem's ReducedResidual and RecoverStep).
 // False: an element is inverted.
 // The contact points of the fixed obstacles (IndenterLoading::obstacles), one
 // vector per obstacle; frictionless.

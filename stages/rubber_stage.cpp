@@ -194,13 +194,13 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& gr, double off
   return s;
 }
 
-IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, RubberContactModel& model, int increments,
+IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
                                           const Log& log, const std::filesystem::path& vtk_dir) {
   // A picture at the first state past each 1/increments of the depth (every row: 13 MB more).
   std::vector<PvdEntry> pvd;
   double next_m = 0.0;
   const IndentationCurve curve = SolveIndentation(setup, model, increments, log, [&](int, double depth_m,
-                                                                                     const RubberContactModel& state) {
+                                                                                     const IndentationModel& state) {
     if (depth_m < next_m - 1e-9 * setup.max_depth_m) return;
     while (next_m <= depth_m + 1e-9 * setup.max_depth_m) next_m += setup.max_depth_m / increments;
     char name[256];
@@ -250,7 +250,7 @@ RubberTables RubberStageTables(const Installation& inst, const std::string& hash
   hd.columns = HoldDownInsertContract().columns;
   hd.values.resize(static_cast<Eigen::Index>(insert_curve.depth_m.size()), 3);
   for (size_t i = 0; i < insert_curve.depth_m.size(); ++i)
-    hd.values.row(i) << insert_curve.depth_m[i], -insert_curve.force_N[i].dot(insert.approach),
+    hd.values.row(i) << insert_curve.depth_m[i], -insert_curve.force_N[i].head<2>().dot(insert.approach),
         insert_curve.contact_width_m[i];
   hd.metadata = NewTableMetadata("simchair rubber", hash);
   hd.metadata.entries = {
@@ -266,7 +266,7 @@ RubberTables RubberStageTables(const Installation& inst, const std::string& hash
   for (size_t o = 0; o < offsets.size(); ++o) {
     const auto& c = cushion_curves[o];
     for (Eigen::Index i = 0; i < rows_per; ++i) {
-      const Eigen::Vector2d f = c.force_N[i];
+      const Eigen::Vector2d f = c.force_N[i].head<2>();  // the planar section's
       const double alpha = f.norm() > 0.0 ? std::atan2(f.x(), f.y()) * 180.0 / std::numbers::pi : 90.0;
       gc.values.row(static_cast<Eigen::Index>(o) * rows_per + i) << offsets[o], c.depth_m[i], f.x(), f.y(), f.norm(),
           alpha, c.contact_width_m[i];
@@ -316,7 +316,7 @@ std::vector<SvgPlot> RubberStagePlots(const RubberTables& t, const std::vector<d
       const auto r = gc.values.row(static_cast<Eigen::Index>(o) * rows_per + i);
       offset_rows.push_back({r(1) * 1e3, r(2), r(3), r(4), r(5)});
     }
-    p2 << GnuplotDataBlock("o" + std::to_string(o), offset_rows);
+    p2 << GnuplotDataBlock(std::string("o").append(std::to_string(o)), offset_rows);  // not "o" + ...: GCC 12 -O3 warns wrongly (PR 105651)
   }
   p2 << "plot ";
   for (size_t o = 0; o < offsets.size(); ++o) {
@@ -339,7 +339,7 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
   std::vector<double> offsets = inst.guide_ring.approach_offsets_m;  // sorted: the cushion table's order
   IndentationSetup insert;
   std::vector<IndentationSetup> cushions;
-  std::vector<RubberContactModel> models;
+  std::vector<std::unique_ptr<IndentationModel>> models;
   try {
     insert = HoldDownInsertSetup(inst.hold_down_ring);
     if (offsets.empty()) throw InputError("guide_ring.cushion.approach_offsets: expected at least one offset");
@@ -352,8 +352,8 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
       cushions.back().name = "guide_ring_cushion_offset_" + std::to_string(i);
     }
     models.reserve(1 + cushions.size());
-    models.push_back(IndentationModel(insert, log));
-    for (const IndentationSetup& c : cushions) models.push_back(IndentationModel(c, log));
+    models.push_back(MakeIndentationModel(insert, kPlanarIndentationDimension, log));
+    for (const IndentationSetup& c : cushions) models.push_back(MakeIndentationModel(c, kPlanarIndentationDimension, log));
   } catch (const InputError& e) {
     if (inst.source.empty()) throw;
     throw InputError(inst.source.string() + ": " + e.what());
@@ -374,7 +374,7 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
     ParallelFor(models.size(), jobs, [&](std::size_t i) {
       log.Info("rubber: " + setups[i]->name + ", " + std::to_string(setups[i]->problem.mesh.triangles.size()) +
                " elements");
-      curves[i] = RunIndentationWritingVtk(*setups[i], models[i], increments[i], log, vtk_tmp);
+      curves[i] = RunIndentationWritingVtk(*setups[i], *models[i], increments[i], log, vtk_tmp);
     });
   } catch (...) {
     std::filesystem::remove_all(vtk_tmp);

@@ -1,7 +1,7 @@
 // The `simchair rubber` stage: the spring characteristics of the hold-down
 // ring's rubber insert (paper Figs. 7-9) and of the guide ring's rubber cushion
 // (Figs. 10, 13, 14) from 2-D large-strain hyperelastic contact models
-// (rubber_contact_model.h). Writes hold_down_insert.csv (force and contact
+// (planar_rubber_contact_model.h). Writes hold_down_insert.csv (force and contact
 // width vs depth) and guide_ring_cushion.csv (F_h, F_v, F_res and alpha vs
 // depth, a grid over the arm's approach offsets), a .vtu per increment with a
 // .pvd per curve (the pictures of Figs. 8 and 14) and an SVG per curve.
@@ -37,7 +37,7 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offs
 
 // RunIndentation (fe/indentation.h) writing <name>_NNN.vtu of each converged
 // state into vtk_dir and, when the run is complete, <name>.pvd.
-IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, RubberContactModel& model, int increments,
+IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
                                           const Log& log, const std::filesystem::path& vtk_dir);
 
 // Reads the insert's and the cushion's keys and their rubbers; writes

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "fe/rubber_contact_model.h"
+#include "fe/planar_rubber_contact_model.h"
 
 namespace simchair::contact_coulomb_test {
 namespace {
@@ -33,7 +33,7 @@ TEST(ContactCoulomb, SlidingBlockTransmitsMuTimesTheNormalForce) {
   ind.penetration_tolerance_m = 1e-7;
   ApplyProfileEdgeKinds(&p, &ind);
   p.indenter = ind;
-  RubberContactModel model(p);
+  PlanarRubberContactModel model(p);
   for (int i = 1; i <= 10; ++i) model.AdvanceTo(i / 10.0, Log(Log::Level::kQuiet));
   int active = 0, slipping = 0;
   for (const auto& st : model.ContactStates()) {
@@ -48,7 +48,7 @@ TEST(ContactCoulomb, SlidingBlockTransmitsMuTimesTheNormalForce) {
   }
   ASSERT_GT(active, 4);
   EXPECT_EQ(slipping, active);
-  const Eigen::Vector2d f = model.IndenterForce_N();  // of the rubber on the flat
+  const Eigen::Vector2d f = model.IndenterForce_N().head<2>();  // of the rubber on the flat
   ASSERT_GT(f.y(), 0.0);
   EXPECT_NEAR(-f.x() / f.y(), mu, 1e-6);
 }

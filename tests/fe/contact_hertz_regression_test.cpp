@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "fe/rubber_contact_model.h"
+#include "fe/planar_rubber_contact_model.h"
 
 namespace simchair {
 namespace {
@@ -37,7 +37,7 @@ void RunHertz(double nu) {
   ind.penetration_tolerance_m = 1e-4 * depth;
   ApplyProfileEdgeKinds(&p, &ind);
   p.indenter = ind;
-  RubberContactModel model(p);
+  PlanarRubberContactModel model(p);
   model.AdvanceTo(0.5, Log(Log::Level::kQuiet));
   model.AdvanceTo(1.0, Log(Log::Level::kQuiet));
   const double P = 2.0 * model.IndenterForce_N().y();  // both halves, per metre

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "fe/frictional_contact.h"
-#include "fe/rubber_contact_model.h"
+#include "fe/planar_rubber_contact_model.h"
 #include "tests/support/finite_difference.h"
 
 namespace simchair::contact_tangent_test {
@@ -127,7 +127,7 @@ TEST(ContactTangent, ModelTangentMatchesFiniteDifferences) {
   ind.contact = ContactParameters{3e9, 3e9, 0.4};
   ApplyProfileEdgeKinds(&p, &ind);
   p.indenter = ind;
-  RubberContactModel model(p);
+  PlanarRubberContactModel model(p);
   model.AdvanceTo(0.5, Log(Log::Level::kQuiet));
   int active = 0;
   for (const auto& st : model.ContactStates()) active += st.pressure_Pa > 0.0;

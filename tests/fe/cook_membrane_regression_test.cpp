@@ -1,7 +1,7 @@
 // Cook's membrane at finite strain with a nearly incompressible neo-Hookean
 // material, plane strain: the locking benchmark of the rubber element
 // (fe/large_strain_element.h, mean-dilatation P2/P0 triangle) solved with the
-// rubber model (fe/rubber_contact_model.h, no indenter) on CGAL meshes of the
+// rubber model (fe/planar_rubber_contact_model.h, no indenter) on CGAL meshes of the
 // panel drawn as a user profile (meshes/rubber_profiles.h).
 //
 // Benchmark (Cook 1974 geometry; finite-strain version of de Souza Neto,
@@ -39,7 +39,7 @@
 #include <vector>
 
 #include "core/log.h"
-#include "fe/rubber_contact_model.h"
+#include "fe/planar_rubber_contact_model.h"
 #include "meshes/rubber_profiles.h"
 #include "meshes/rubber_section_mesh.h"
 
@@ -106,7 +106,7 @@ CookModel MakeCookModel(double h) {
 constexpr int kIncrements = 5;
 
 double TipDisplacementOfModel(const CookModel& m) {
-  RubberContactModel model(m.problem);
+  PlanarRubberContactModel model(m.problem);
   for (int i = 1; i <= kIncrements; ++i) model.AdvanceTo(static_cast<double>(i) / kIncrements, Log(Log::Level::kQuiet));
   return model.displacement()(2 * m.tip_node + 1);
 }
@@ -226,7 +226,7 @@ TEST(CookMembrane, PlainQuadraticElementIsStifferButDoesNotLock) {
   {
     CookModel small = coarse;
     small.problem.external_force *= 1e-4;
-    RubberContactModel model(small.problem);
+    PlanarRubberContactModel model(small.problem);
     model.AdvanceTo(1.0, Log(Log::Level::kQuiet));
     const double linear = ElementHarness(coarse, /*mean_dilatation=*/true).LinearTipDisplacement();
     EXPECT_NEAR(model.displacement()(2 * coarse.tip_node + 1) / 1e-4, linear, 1e-3 * linear);

@@ -11,7 +11,7 @@ IndentationCurve CurveOfRows(const std::vector<double>& depth_m, double scale) {
   IndentationCurve c;
   for (double d : depth_m) {
     c.depth_m.push_back(d);
-    c.force_N.emplace_back(scale * d * d, -scale * d);   // any shape: the rows are what matters
+    c.force_N.emplace_back(scale * d * d, -scale * d, 0.0);   // any shape: the rows are what matters
     c.contact_width_m.push_back(10.0 * d);
   }
   return c;

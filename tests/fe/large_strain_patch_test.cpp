@@ -1,4 +1,4 @@
-// Patch tests of the rubber FE model (fe/rubber_contact_model.h) on
+// Patch tests of the rubber FE model (fe/planar_rubber_contact_model.h) on
 // unstructured CGAL meshes: a homogeneous deformation prescribed on the
 // boundary is reproduced exactly inside (nodes and stresses, 1e-8), plane
 // strain and axisymmetric; the reaction equals the closed-form first Piola
@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "fe/rubber_contact_model.h"
+#include "fe/planar_rubber_contact_model.h"
 
 namespace simchair::large_strain_patch_test {
 namespace {
@@ -56,7 +56,7 @@ void RunPatch(PlanarKinematics kin, const HyperelasticMaterial& mat) {
   ASSERT_GT(interior, 3);
   p.newton.verbose = getenv("RUBBER_VERBOSE") != nullptr;
   const Log log(p.newton.verbose ? Log::Level::kVerbose : Log::Level::kQuiet);
-  RubberContactModel model(p);
+  PlanarRubberContactModel model(p);
   model.AdvanceTo(0.25, log);
   model.AdvanceTo(1.0, log);
   for (size_t k = 0; k < p.mesh.nodes_m.size(); ++k) {
@@ -95,7 +95,7 @@ void RunCompression(const HyperelasticMaterial& mat) {
     if (std::abs(X.x()) < 1e-12) p.prescribed.emplace_back(2 * k, 0.0);
   }
   p.newton.verbose = getenv("RUBBER_VERBOSE") != nullptr;
-  RubberContactModel model(p);
+  PlanarRubberContactModel model(p);
   for (int i = 1; i <= 5; ++i) model.AdvanceTo(i / 5.0, Log(p.newton.verbose ? Log::Level::kVerbose : Log::Level::kQuiet));
   const double dv = model.Volume() / model.ReferenceVolume() - 1.0;
   EXPECT_LT(std::abs(dv), 0.005);

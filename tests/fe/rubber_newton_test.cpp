@@ -1,5 +1,5 @@
 // Newton-Raphson of the rubber models (fe/nonlinear_solver.h,
-// fe/rubber_contact_model.h): quadratic convergence near the solution on one
+// fe/planar_rubber_contact_model.h): quadratic convergence near the solution on one
 // increment (e_{k+1} <= C e_k^2 on the residual norms), and a clear
 // SolverError (state unchanged) when an increment cannot converge.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "core/error.h"
-#include "fe/rubber_contact_model.h"
+#include "fe/planar_rubber_contact_model.h"
 
 namespace simchair::rubber_newton_test {
 namespace {
@@ -37,7 +37,7 @@ RubberContactProblem ShearedBlock(double shear) {
 TEST(RubberNewton, ConvergesQuadratically) {
   RubberContactProblem prob = ShearedBlock(0.3);
   prob.newton.relative_tolerance = 1e-13;  // run down to the round-off floor
-  RubberContactModel model(prob);
+  PlanarRubberContactModel model(prob);
   model.AdvanceTo(0.5, Log(Log::Level::kQuiet));
   const IncrementReport r = model.AdvanceTo(1.0, Log(Log::Level::kQuiet));
   ASSERT_EQ(r.cutbacks, 0);
@@ -71,7 +71,7 @@ TEST(RubberNewton, TwoFieldAndDisplacementFormsReachTheSameState) {
   prob.newton.relative_tolerance = 1e-12;
   RubberContactProblem displacement_form = prob;
   displacement_form.mixed_pressure = false;
-  RubberContactModel mixed(prob), plain(displacement_form);
+  PlanarRubberContactModel mixed(prob), plain(displacement_form);
   const Log quiet(Log::Level::kQuiet);
   int mixed_iterations = 0, plain_iterations = 0;
   for (double s : {0.25, 0.5, 0.75, 1.0}) {
@@ -92,7 +92,7 @@ TEST(RubberNewton, FailureIsASolverErrorAndKeepsTheState) {
   RubberContactProblem prob = ShearedBlock(0.5);
   prob.newton.max_iterations = 1;  // cannot converge in one iteration
   prob.min_step = 0.2;
-  RubberContactModel model(prob);
+  PlanarRubberContactModel model(prob);
   EXPECT_THROW(model.AdvanceTo(1.0, Log(Log::Level::kQuiet)), SolverError);
   EXPECT_EQ(model.load_factor(), 0.0);
   EXPECT_EQ(model.displacement().norm(), 0.0);
@@ -107,7 +107,7 @@ TEST(RubberNewton, IndenterStartingInsideIsAnInputError) {
   ind.end_centre_m = ind.start_centre_m;
   prob.indenter = ind;
   try {
-    RubberContactModel model(prob);
+    PlanarRubberContactModel model(prob);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("starts inside the rubber"), std::string::npos) << e.what();

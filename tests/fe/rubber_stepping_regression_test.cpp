@@ -42,7 +42,7 @@ bool FullGrid() {
 double ReadLinearly(const IndentationCurve& c, const IndentationSetup& s, double x) {
   const auto it = std::lower_bound(c.depth_m.begin(), c.depth_m.end(), x);
   const size_t i = std::clamp<size_t>(static_cast<size_t>(it - c.depth_m.begin()), 1, c.depth_m.size() - 1);
-  const double f0 = -c.force_N[i - 1].dot(s.approach), f1 = -c.force_N[i].dot(s.approach);
+  const double f0 = -c.force_N[i - 1].head<2>().dot(s.approach), f1 = -c.force_N[i].head<2>().dot(s.approach);
   return f0 + (f1 - f0) * (x - c.depth_m[i - 1]) / (c.depth_m[i] - c.depth_m[i - 1]);
 }
 
@@ -83,7 +83,7 @@ IndentationCurve RunToDepth(const std::string& label, const IndentationSetup& s,
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%-40s %4zu rows %5d Newton %3d cutbacks %6.1f s, %.2f mm (%.0f %% of t), force %.1f N\n",
               label.c_str(), c.depth_m.size(), c.newton_iterations, c.cutbacks, seconds, c.depth_m.back() * 1e3,
-              100.0 * c.depth_m.back() / s.rubber_thickness_m, -c.force_N.back().dot(s.approach));
+              100.0 * c.depth_m.back() / s.rubber_thickness_m, -c.force_N.back().head<2>().dot(s.approach));
   std::fflush(stdout);
   EXPECT_NEAR(c.depth_m.back(), s.max_depth_m, 1e-12) << label;
   return c;

@@ -184,7 +184,7 @@ TEST(VtkReaderPeer, ReadsEveryIncrementOfARubberCollection) {
   hd.model.depth_increments = kIncrements;
   const IndentationSetup setup = HoldDownInsertSetup(hd);
   const fs::path dir = FreshDirectory("rubber");
-  RubberContactModel model = IndentationModel(setup, Log(Log::Level::kQuiet));
+  PlanarRubberContactModel model = PlanarIndentationModel(setup, Log(Log::Level::kQuiet));
   RunIndentationWritingVtk(setup, model, kIncrements, Log(Log::Level::kQuiet), dir);
 
   int status = -1;

@@ -77,7 +77,7 @@ inline Comparison Compare(const IndentationSetup& setup, bool friction, const st
   const IndentationCurve ours = RunIndentation(s, n, Log(Log::Level::kQuiet));
   for (size_t i = 1; i < ours.depth_m.size(); ++i)
     std::printf("%s simchair depth %5.2f mm: force along the approach %10.2f N\n", label.c_str(), ours.depth_m[i] * 1e3,
-                -ours.force_N[i].dot(s.approach));
+                -ours.force_N[i].head<2>().dot(s.approach));
   std::printf("%s: %zu CPE6 elements\n", label.c_str(), s.problem.mesh.triangles.size());
   std::fflush(stdout);
   CalculixRubberOptions o;
@@ -92,7 +92,7 @@ inline Comparison Compare(const IndentationSetup& setup, bool friction, const st
   for (size_t i = 0; i < ccx.time.size() && i + 1 < ours.depth_m.size(); ++i) {
     EXPECT_NEAR(ccx.time[i], static_cast<double>(i + 1) / n, 1e-6);
     EXPECT_NEAR(ccx.depth_m[i], ours.depth_m[i + 1], 1e-9);
-    const Eigen::Vector2d a = ours.force_N[i + 1], b = ccx.force_N[i];
+    const Eigen::Vector2d a = ours.force_N[i + 1].head<2>(), b = ccx.force_N[i];
     const double fa = -a.dot(s.approach), fb = -b.dot(s.approach);
     const double rel = fa / fb - 1.0;
     const double angle = std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b))) * 180.0 / M_PI;

@@ -3,7 +3,8 @@
 // prescribed displacements and dead nodal forces, solved increment by increment
 // with Newton-Raphson (nonlinear_solver.h) and automatic cutback. This is the
 // 2-D nonlinear FE model of the paper's hold-down ring insert (Fig. 8) and
-// guide-ring cushion (Fig. 14).
+// guide-ring cushion (Fig. 14): planar (plane strain or axisymmetric), one of
+// the indentation models of fe/indentation_model.h.
 //
 // Loading is one parameter s in [0, 1]: prescribed displacements s * u_D,
 // external forces s * f, indenter centre c_0 + s (c_1 - c_0).
@@ -19,6 +20,7 @@
 #include "core/vtk_writer.h"
 #include "fe/frictional_contact.h"
 #include "fe/hyperelastic_material.h"
+#include "fe/indentation_model.h"
 #include "fe/large_strain_element.h"
 #include "fe/nonlinear_solver.h"
 #include "fe/rigid_indenter.h"
@@ -79,47 +81,29 @@ struct TangentPattern {
 };
 }  // namespace rubber_contact
 
-struct IncrementReport {
-  double load_factor = 0.0;
-  int newton_iterations = 0;
-  int cutbacks = 0;
-  int augmentations = 0;
-  std::vector<double> last_residual_norms;          // of the final Newton solve
-};
-
-class RubberContactModel {
+class PlanarRubberContactModel final : public IndentationModel {
  public:
   // Throws InputError for an inverted element or an indenter that starts
   // inside the rubber (names the node).
-  explicit RubberContactModel(RubberContactProblem problem);
+  explicit PlanarRubberContactModel(RubberContactProblem problem);
 
-  // From the current converged state to s = target, with automatic cutback.
-  // Throws SolverError when even the smallest step fails (state unchanged).
-  IncrementReport AdvanceTo(double target, const Log& log);
-  // One attempt from the current converged state to s = target, no cutback:
-  // true with the state there, or false with the state unchanged.
-  bool TryAdvanceTo(double target, IncrementReport* report, const Log& log);
+  IncrementReport AdvanceTo(double target, const Log& log) override;
+  bool TryAdvanceTo(double target, IncrementReport* report, const Log& log) override;
 
   // Output of the current converged state.
-  double load_factor() const { return load_factor_; }
+  double load_factor() const override { return load_factor_; }
   const Eigen::VectorXd& displacement() const { return u_; }   // 2 per node
   Eigen::Vector2d IndenterCentre() const;
-  Eigen::Vector2d IndenterForce_N() const;   // force of the rubber on the indenter (per m or total, axisym)
+  Eigen::Vector3d IndenterForce_N() const override;   // z = 0 (per m or total, axisym)
+  double ContactWidth_m(const Eigen::Vector3d& approach, bool mirrored) const override;
   Eigen::VectorXd ReactionForces() const;    // internal force - external, per DOF (nonzero at prescribed DOFs)
   std::vector<ContactPointState> ContactStates() const;
-  VtkUnstructuredGrid DeformedGrid() const;  // von Mises and pressure per cell, displacement per point
-  double Volume() const;                     // current volume (area per m, or volume)
-  double ReferenceVolume() const;
-  // The element of the current state whose Gauss points are stretched most
-  // unevenly (largest ratio of the in-plane principal stretches): where the
-  // rubber is squeezed out or locks when the indentation cannot go on.
-  struct Distortion {
-    int element = -1;
-    Eigen::Vector2d position_m = Eigen::Vector2d::Zero();   // its centroid, deformed
-    double stretch_ratio = 1.0;                             // lambda_max / lambda_min
-    double min_jacobian = 1.0;                              // smallest det F of its Gauss points
-  };
-  Distortion MostDistortedElement() const;
+  VtkUnstructuredGrid DeformedGrid() const override;  // von Mises and pressure per cell, displacement per point
+  double Volume() const override;                     // current volume (area per m, or volume)
+  double ReferenceVolume() const override;
+  // The in-plane principal stretches; position z = 0.
+  ElementDistortion MostDistortedElement() const override;
+  int elements() const override { return static_cast<int>(elements_.size()); }
   const RubberContactProblem& problem() const { return problem_; }
 
   // Global residual and tangent at displacement u and load factor s over all

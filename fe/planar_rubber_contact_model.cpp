@@ -1,4 +1,4 @@
-#include "fe/rubber_contact_model.h"
+#include "fe/planar_rubber_contact_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,9 +17,9 @@ using rubber_contact::ForEachObstacleState;
 
 // The equilibrium of one load factor: x = [free displacements; q_e = p_e / mu]
 // for the two-field elements, or the free displacements alone.
-class RubberContactModel::IncrementSystem : public NonlinearSystem {
+class PlanarRubberContactModel::IncrementSystem : public NonlinearSystem {
  public:
-  IncrementSystem(const RubberContactModel& m, double s)
+  IncrementSystem(const PlanarRubberContactModel& m, double s)
       : m_(m), s_(s), u_(m.u_), pressures_Pa_(m.pressures_Pa_), n_free_(static_cast<Eigen::Index>(m.free_dofs_.size())) {
     for (const auto& [dof, value] : m.problem_.prescribed) u_(dof) = s * value;
   }
@@ -81,7 +81,7 @@ class RubberContactModel::IncrementSystem : public NonlinearSystem {
   const Eigen::VectorXd& pressures_Pa() const { return pressures_Pa_; }
 
  private:
-  const RubberContactModel& m_;
+  const PlanarRubberContactModel& m_;
   double s_;
   Eigen::VectorXd u_;
   Eigen::VectorXd pressures_Pa_;
@@ -89,7 +89,7 @@ class RubberContactModel::IncrementSystem : public NonlinearSystem {
   std::vector<T6Vector> g_;   // dv_e/du of the last tangent evaluation (mixed_)
 };
 
-RubberContactModel::RubberContactModel(RubberContactProblem problem) : problem_(std::move(problem)) {
+PlanarRubberContactModel::PlanarRubberContactModel(RubberContactProblem problem) : problem_(std::move(problem)) {
   const auto& mesh = problem_.mesh;
   const int n_dofs = 2 * static_cast<int>(mesh.nodes_m.size());
   elements_.resize(mesh.triangles.size());
@@ -172,20 +172,20 @@ void ApplyProfileEdgeKinds(RubberContactProblem* p, IndenterLoading* ind) {
                       p->prescribed.end());
 }
 
-Eigen::Vector2d RubberContactModel::CentreAt(double s) const {
+Eigen::Vector2d PlanarRubberContactModel::CentreAt(double s) const {
   if (!problem_.indenter) return Eigen::Vector2d::Zero();
   return problem_.indenter->start_centre_m + s * (problem_.indenter->end_centre_m - problem_.indenter->start_centre_m);
 }
 
-Eigen::Vector2d RubberContactModel::IndenterCentre() const { return CentreAt(load_factor_); }
+Eigen::Vector2d PlanarRubberContactModel::IndenterCentre() const { return CentreAt(load_factor_); }
 
-bool RubberContactModel::EvaluateFull(const Eigen::VectorXd& u, double s, Eigen::VectorXd* residual,
+bool PlanarRubberContactModel::EvaluateFull(const Eigen::VectorXd& u, double s, Eigen::VectorXd* residual,
                                       Eigen::SparseMatrix<double>* tangent) const {
   return Assemble(problem_, elements_, contact_points_, obstacle_points_, CentreAt(s), u, s, nullptr, u.size(),
                   nullptr, residual, tangent);
 }
 
-Eigen::VectorXd RubberContactModel::TangentPredictor(double s) const {
+Eigen::VectorXd PlanarRubberContactModel::TangentPredictor(double s) const {
   // Linearisation about the converged state u_n (prescribed DOFs at their old
   // values) with the new loads: K_ff dx = -(R_f(u_n; s) + K_fd du_D). Without
   // it the first iterate moves only the boundary nodes and distorts (even
@@ -217,7 +217,7 @@ Eigen::VectorXd RubberContactModel::TangentPredictor(double s) const {
   return x;
 }
 
-Eigen::VectorXd RubberContactModel::Predict(IncrementSystem& system, double s) const {
+Eigen::VectorXd PlanarRubberContactModel::Predict(IncrementSystem& system, double s) const {
   Eigen::VectorXd x = system.State();
   const Eigen::Index n_free = static_cast<Eigen::Index>(free_dofs_.size());
   if (has_previous_ && load_factor_ > previous_load_factor_) {
@@ -244,7 +244,7 @@ Eigen::VectorXd RubberContactModel::Predict(IncrementSystem& system, double s) c
   return x;
 }
 
-double RubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector2d& centre) const {
+double PlanarRubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector2d& centre) const {
   double max_penetration = 0.0;
   ForEachContactState(problem_, contact_points_, u, centre,
                       [&](const ContactPoint&, const Eigen::Vector2d&, const ContactPointState& st) {
@@ -256,7 +256,7 @@ double RubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const Eige
   return max_penetration;
 }
 
-bool RubberContactModel::SolveAugmented(IncrementSystem& system, double s, Eigen::VectorXd* x,
+bool PlanarRubberContactModel::SolveAugmented(IncrementSystem& system, double s, Eigen::VectorXd* x,
                                         IncrementReport* report, const Log& log) {
   const int max_aug = problem_.indenter ? problem_.indenter->max_augmentations : 0;
   for (int aug = 0; aug <= max_aug; ++aug) {
@@ -288,7 +288,7 @@ bool RubberContactModel::SolveAugmented(IncrementSystem& system, double s, Eigen
   return true;
 }
 
-void RubberContactModel::Commit(double s, const Eigen::VectorXd& x) {
+void PlanarRubberContactModel::Commit(double s, const Eigen::VectorXd& x) {
   previous_u_ = u_;
   previous_pressures_Pa_ = pressures_Pa_;
   previous_load_factor_ = load_factor_;
@@ -309,7 +309,7 @@ void RubberContactModel::Commit(double s, const Eigen::VectorXd& x) {
   load_factor_ = s;
 }
 
-bool RubberContactModel::SolveAt(double s, IncrementReport* report, const Log& log) {
+bool PlanarRubberContactModel::SolveAt(double s, IncrementReport* report, const Log& log) {
   IncrementSystem system(*this, s);
   Eigen::VectorXd x = Predict(system, s);
   const std::vector<ContactPoint> saved = contact_points_;
@@ -324,13 +324,13 @@ bool RubberContactModel::SolveAt(double s, IncrementReport* report, const Log& l
   return true;
 }
 
-bool RubberContactModel::TryAdvanceTo(double target, IncrementReport* report, const Log& log) {
+bool PlanarRubberContactModel::TryAdvanceTo(double target, IncrementReport* report, const Log& log) {
   if (SolveAt(target, report, log)) return true;
   ++report->cutbacks;
   return false;
 }
 
-IncrementReport RubberContactModel::AdvanceTo(double target, const Log& log) {
+IncrementReport PlanarRubberContactModel::AdvanceTo(double target, const Log& log) {
   IncrementReport report;
   double step = target - load_factor_;
   while (load_factor_ < target - 1e-14) {

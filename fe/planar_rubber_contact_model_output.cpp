@@ -1,7 +1,8 @@
-// The output of RubberContactModel's converged state (rubber_contact_model.h):
-// the indenter's force and the contact points' tractions, the reactions, the
-// volumes, and the deformed grid for ParaView.
-#include "fe/rubber_contact_model.h"
+// The output of PlanarRubberContactModel's converged state
+// (planar_rubber_contact_model.h): the indenter's force, the contact points'
+// tractions and the contact width, the reactions, the volumes, and the
+// deformed grid for ParaView.
+#include "fe/planar_rubber_contact_model.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -16,14 +17,28 @@ namespace simchair {
 using rubber_contact::ElementDisplacement;
 using rubber_contact::ForEachContactState;
 
-Eigen::Vector2d RubberContactModel::IndenterForce_N() const {
+Eigen::Vector3d PlanarRubberContactModel::IndenterForce_N() const {
   Eigen::Vector2d f = Eigen::Vector2d::Zero();
   const auto states = ContactStates();
   for (size_t i = 0; i < states.size(); ++i) f -= contact_points_[i].weight * states[i].traction_Pa;
-  return f;
+  return Eigen::Vector3d(f.x(), f.y(), 0.0);
 }
 
-std::vector<ContactPointState> RubberContactModel::ContactStates() const {
+// The points pressed beyond 20 x the contact's smoothing pressure are in contact.
+double PlanarRubberContactModel::ContactWidth_m(const Eigen::Vector3d& approach, bool mirrored) const {
+  if (!problem_.indenter) return 0.0;
+  const Eigen::Vector2d across(-approach.y(), approach.x());
+  double lo = 1e300, hi = -1e300;
+  for (const auto& st : ContactStates()) {
+    if (st.pressure_Pa <= 20.0 * problem_.indenter->contact.smoothing_Pa) continue;
+    const double c = st.position_m.dot(across);
+    lo = std::min(lo, c), hi = std::max(hi, c);
+  }
+  if (mirrored) return hi >= lo ? 2.0 * std::max(std::abs(hi), std::abs(lo)) : 0.0;
+  return hi >= lo ? hi - lo : 0.0;
+}
+
+std::vector<ContactPointState> PlanarRubberContactModel::ContactStates() const {
   std::vector<ContactPointState> states(contact_points_.size());
   if (!problem_.indenter) return states;
   // The traction follows from multiplier and gap; `slipping` is the one of
@@ -38,19 +53,19 @@ std::vector<ContactPointState> RubberContactModel::ContactStates() const {
   return states;
 }
 
-Eigen::VectorXd RubberContactModel::ReactionForces() const {
+Eigen::VectorXd PlanarRubberContactModel::ReactionForces() const {
   Eigen::VectorXd r;
   EvaluateFull(u_, load_factor_, &r, nullptr);
   return r;
 }
 
-double RubberContactModel::ReferenceVolume() const {
+double PlanarRubberContactModel::ReferenceVolume() const {
   double v = 0.0;
   for (const auto& e : elements_) v += e.volume;
   return v;
 }
 
-double RubberContactModel::Volume() const {
+double PlanarRubberContactModel::Volume() const {
   double v = 0.0;
   for (size_t e = 0; e < elements_.size(); ++e) {
     const T6Vector ue = ElementDisplacement(u_, problem_.mesh.triangles[e]);
@@ -59,8 +74,8 @@ double RubberContactModel::Volume() const {
   return v;
 }
 
-RubberContactModel::Distortion RubberContactModel::MostDistortedElement() const {
-  Distortion worst;
+ElementDistortion PlanarRubberContactModel::MostDistortedElement() const {
+  ElementDistortion worst;
   const auto& mesh = problem_.mesh;
   for (size_t e = 0; e < elements_.size(); ++e) {
     const T6Vector ue = ElementDisplacement(u_, mesh.triangles[e]);
@@ -76,13 +91,14 @@ RubberContactModel::Distortion RubberContactModel::MostDistortedElement() const 
     worst.element = static_cast<int>(e);
     worst.stretch_ratio = ratio;
     worst.min_jacobian = min_J;
-    worst.position_m.setZero();
-    for (int a = 0; a < 3; ++a) worst.position_m += (mesh.nodes_m[mesh.triangles[e][a]] + u_.segment<2>(2 * mesh.triangles[e][a])) / 3.0;
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (int a = 0; a < 3; ++a) centroid += (mesh.nodes_m[mesh.triangles[e][a]] + u_.segment<2>(2 * mesh.triangles[e][a])) / 3.0;
+    worst.position_m << centroid, 0.0;
   }
   return worst;
 }
 
-VtkUnstructuredGrid RubberContactModel::DeformedGrid() const {
+VtkUnstructuredGrid PlanarRubberContactModel::DeformedGrid() const {
   const auto& mesh = problem_.mesh;
   VtkUnstructuredGrid g;
   const Eigen::Index n = static_cast<Eigen::Index>(mesh.nodes_m.size());
