@@ -1,8 +1,9 @@
 // The installation's parameters, one value type per section of the file
 // (docs/installation-schema.md lists every key with its unit): what the
 // models of each layer take. Plain values in SI (m, kg, s, N, Pa; angles in
-// radians whatever the file's `_deg` keys say), with no file, TOML key or
-// validation of their own: core/installation.h reads and checks them once.
+// radians whatever the file's `_deg` keys say), with no file or TOML key of
+// their own: core/installation.h reads them, core/parameter_checks.h checks
+// each type once (for the reader and any other front end).
 //
 // Frames (docs/conventions.md): A = rope centre at the grip; x outside (away
 // from the bull-wheel axis), y along the rope in the direction of travel, z up.
@@ -144,6 +145,10 @@ struct RubberModelControls {
   double max_depth_fraction = 0.0;          // indentation depth / rubber thickness at the end
   int depth_increments = 0;                 // requested increments (cut back automatically)
   static constexpr int kMinimumDepthIncrements = 2, kMaximumDepthIncrements = 10000;
+  // Key dimension: which indentation model (fe/indentation_model.h) -- 2, the
+  // planar section; the only one there is until issue 30's 3-D model.
+  int dimension = kPlanarDimension;
+  static constexpr int kPlanarDimension = 2;
   std::vector<Eigen::Vector2d> profile_m;   // optional user cross-section polygon; empty = generated
 };
 

@@ -7,14 +7,31 @@
 // hold-down ring's lead-in is checked against.
 #include "core/installation_sections.h"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/parameter_checks.h"
 #include "core/ring_placement.h"
 #include "core/units.h"
 
 namespace simchair::installation_toml {
+namespace {
+
+// The first problem of a value read from the reader's table
+// (core/parameter_checks.h), but those of the keys under `not_yet_read`.
+void FailOnProblems(const TableReader& reader, const std::vector<ParameterProblem>& problems,
+                    const std::string& not_yet_read = "") {
+  for (const ParameterProblem& p : problems)
+    if (not_yet_read.empty() || p.key.rfind(not_yet_read, 0) != 0) reader.Fail(p.key, p.message);
+}
+
+int AnyInteger(TableReader& reader, const std::string& key, int fallback) {
+  return reader.IntegerOr(key, fallback, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+}
+
+}  // namespace
 
 RubberMaterial ReadRubber(TableReader reader, const std::string& name) {
   RubberMaterial rubber;
@@ -27,23 +44,17 @@ RubberMaterial ReadRubber(TableReader reader, const std::string& name) {
   } else {
     reader.Fail("model", "got \"" + model + "\", expected \"neo-hookean\" or \"mooney-rivlin\"");
   }
-  rubber.c10_Pa = reader.Number("c10", Sign::kPositive);
-  if (rubber.model == RubberMaterial::Model::kMooneyRivlin) {
-    rubber.c01_Pa = reader.Number("c01", Sign::kNonNegative);
-  }
-  rubber.bulk_modulus_Pa = reader.Number("bulk_modulus", Sign::kPositive);
-  rubber.loss_factor = reader.NumberOr("loss_factor", 0.0, Sign::kNonNegative);
-  if (rubber.loss_factor > RubberMaterial::kMaximumLossFactor)
-    reader.Fail("loss_factor", "got " + Format(rubber.loss_factor) +
-                                   ", expected a dimensionless loss factor 0 .. 1 (0.05 .. 0.2 for such compounds)");
-  if (rubber.bulk_modulus_Pa < kMinimumBulkToShearModulus * rubber.ShearModulus_Pa())
-    reader.Fail("bulk_modulus", "got " + Format(rubber.bulk_modulus_Pa) +
-                                    " Pa, expected a nearly incompressible rubber: at least 10 x the shear "
-                                    "modulus 2 (c10 + c01) = " + Format(rubber.ShearModulus_Pa()) + " Pa");
+  rubber.c10_Pa = reader.Number("c10");
+  if (rubber.model == RubberMaterial::Model::kMooneyRivlin) rubber.c01_Pa = reader.Number("c01");
+  rubber.bulk_modulus_Pa = reader.Number("bulk_modulus");
+  rubber.loss_factor = reader.NumberOr("loss_factor", 0.0);
+  FailOnProblems(reader, Problems(rubber));
   reader.Finish();
   return rubber;
 }
 
+// Checked with the ring (Problems(HoldDownRingParameters), ...), after the
+// thickness its defaults come from.
 RubberModelControls ReadModelControls(std::optional<TableReader> reader, double thickness_m) {
   RubberModelControls controls;
   // Defaults from the rubber mesh study (docs/rubber-model.md): 0.15 % on the
@@ -53,20 +64,14 @@ RubberModelControls ReadModelControls(std::optional<TableReader> reader, double 
   controls.max_depth_fraction = 0.4;
   controls.depth_increments = 10;
   if (!reader) return controls;
-  controls.element_size_m = reader->NumberOr("element_size", controls.element_size_m, Sign::kPositive);
-  controls.contact_element_size_m =
-      reader->NumberOr("contact_element_size", controls.contact_element_size_m, Sign::kPositive);
-  controls.max_depth_fraction = reader->NumberOr("max_depth_fraction", controls.max_depth_fraction, Sign::kPositive);
-  if (controls.max_depth_fraction >= 0.9)
-    reader->Fail("max_depth_fraction", "got " + Format(controls.max_depth_fraction) +
-                                           ", expected a fraction of the rubber thickness below 0.9");
-  controls.depth_increments = reader->IntegerOr("depth_increments", controls.depth_increments,
-                                                RubberModelControls::kMinimumDepthIncrements,
-                                                RubberModelControls::kMaximumDepthIncrements);
+  controls.element_size_m = reader->NumberOr("element_size", controls.element_size_m);
+  controls.contact_element_size_m = reader->NumberOr("contact_element_size", controls.contact_element_size_m);
+  controls.max_depth_fraction = reader->NumberOr("max_depth_fraction", controls.max_depth_fraction);
+  controls.depth_increments = AnyInteger(*reader, "depth_increments", controls.depth_increments);
+  controls.dimension = AnyInteger(*reader, "dimension", controls.dimension);
   if (reader->Has("profile")) {
     const toml::array& points = reader->Array("profile");
-    if (points.size() < 3) reader->Fail("profile", "got " + std::to_string(points.size()) +
-                                                       " points, expected a polygon of at least 3 [x, y] points (m)");
+    if (points.empty()) reader->Fail("profile", "got 0 points, expected a polygon of at least 3 [x, y] points (m)");
     for (std::size_t i = 0; i < points.size(); ++i) {
       const std::string key = "profile[" + std::to_string(i) + "]";
       const toml::array* xy = points[i].as_array();
@@ -123,27 +128,25 @@ double ReadLeadInAngle_rad(TableReader& r, const Installation& inst) {
 // [hold_down_ring], placed on the wheel; its nominal contact angle derived (core/ring_placement.h).
 void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation* inst) {
   HoldDownRingParameters& h = inst->hold_down_ring;
-  h.lever_m = r.Number("lever", Sign::kPositive);
+  h.lever_m = r.Number("lever");
   RefuseContactAngle(r, "insert_radius, insert_height and insert_normal_deg (m from the wheel axis, m from the "
                         "rope's plane, deg below the horizontal)");
-  h.insert_radius_m = r.Number("insert_radius", Sign::kPositive);
+  h.insert_radius_m = r.Number("insert_radius");
   h.insert_height_m = r.Number("insert_height");
   const double normal_deg = r.Number("insert_normal_deg");
   CheckAngle(r, "insert_normal_deg", normal_deg, -90.0, 90.0);
   h.insert_normal_rad = normal_deg * kDegree;
   h.lead_in_angle_rad = ReadLeadInAngle_rad(r, *inst);
-  h.head_radius_m = r.Number("head_radius", Sign::kPositive);
-  h.insert_thickness_m = r.Number("insert_thickness", Sign::kPositive);
-  h.insert_width_m = r.Number("insert_width", Sign::kPositive);
-  h.contact_length_m = r.Number("contact_length", Sign::kPositive);
-  h.friction = r.Number("friction", Sign::kNonNegative);
-  h.steel_stiffness_N_per_m = r.NumberOr("steel_stiffness", h.steel_stiffness_N_per_m, Sign::kPositive);
-  if (!(h.steel_stiffness_N_per_m >= HoldDownRingParameters::kMinimumSteelStiffness_N_per_m &&
-        h.steel_stiffness_N_per_m <= HoldDownRingParameters::kMaximumSteelStiffness_N_per_m))
-    r.Fail("steel_stiffness", "got " + Format(h.steel_stiffness_N_per_m) + " N/m, expected the ring's steel behind "
-           "the insert, 1e6 .. 1e11 N/m (reference 4e7 N/m, data/reference/SOURCE.md)");
+  h.head_radius_m = r.Number("head_radius");
+  h.insert_thickness_m = r.Number("insert_thickness");
+  h.insert_width_m = r.Number("insert_width");
+  h.contact_length_m = r.Number("contact_length");
+  h.friction = r.Number("friction");
+  h.steel_stiffness_N_per_m = r.NumberOr("steel_stiffness", h.steel_stiffness_N_per_m);
   h.rubber = RubberNamed(r, "rubber", *inst);
+  FailOnProblems(r, Problems(h), "model.");  // the thickness first: the model's defaults come from it
   h.model = ReadModelControls(r.OptionalSub("model"), h.insert_thickness_m);
+  FailOnProblems(r, Problems(h));
   r.Finish();
   try {
     h.contact_angle_rad = NominalHoldDownContactAngle_rad(*inst);
@@ -155,31 +158,32 @@ void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation*
 // [guide_ring], [guide_ring.steel], [guide_ring.cushion].
 void ReadGuideRing(TableReader r, Installation* inst) {
   GuideRingParameters& g = inst->guide_ring;
-  g.contact_height_m = r.Number("contact_height", Sign::kNegative);
+  g.contact_height_m = r.Number("contact_height");
   RefuseContactAngle(r, "guide_ring.steel.radius and guide_ring.steel.height (m from the wheel axis, m from the "
                         "rope's plane)");
   g.lead_in_angle_rad = ReadLeadInAngle_rad(r, *inst);
-  g.arm_radius_m = r.Number("arm_radius", Sign::kPositive);
-  g.friction = r.Number("friction", Sign::kNonNegative);
+  g.arm_radius_m = r.Number("arm_radius");
+  g.friction = r.Number("friction");
   g.rubber = RubberNamed(r, "rubber", *inst);
 
   TableReader s = r.Sub("steel");
   GuideRingSteelParameters& steel = g.steel;
-  steel.radius_m = s.Number("radius", Sign::kPositive);
+  steel.radius_m = s.Number("radius");
   steel.height_m = s.Number("height");
-  steel.feet = s.Integer("feet", 3, 360);
-  steel.foot_length_m = s.Number("foot_length", Sign::kPositive);
+  steel.feet = s.Integer("feet", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+  steel.foot_length_m = s.Number("foot_length");
   steel.ring_section = s.String("ring_section");
   steel.foot_section = s.String("foot_section");
-  steel.youngs_modulus_Pa = s.Number("youngs_modulus", Sign::kPositive);
-  steel.shear_modulus_Pa = s.Number("shear_modulus", Sign::kPositive);
-  steel.load_points = s.Integer("load_points", 2, 10000);
-  steel.elements_per_segment = s.IntegerOr("elements_per_segment", 24, 2, 100000);
-  steel.elements_per_foot = s.IntegerOr("elements_per_foot", 4, 1, 100000);
+  steel.youngs_modulus_Pa = s.Number("youngs_modulus");
+  steel.shear_modulus_Pa = s.Number("shear_modulus");
+  steel.load_points = s.Integer("load_points", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+  steel.elements_per_segment = AnyInteger(s, "elements_per_segment", 24);
+  steel.elements_per_foot = AnyInteger(s, "elements_per_foot", 4);
   const std::string support = s.Has("foot_support") ? s.String("foot_support") : "clamped";
   if (support == "clamped") steel.foot_support = GuideRingSteelParameters::FootSupport::kClamped;
   else if (support == "pinned") steel.foot_support = GuideRingSteelParameters::FootSupport::kPinned;
   else s.Fail("foot_support", "got \"" + support + "\", expected \"clamped\" or \"pinned\"");
+  FailOnProblems(s, Problems(steel));  // before the load position from a foot, per feet
   s.Finish();
 
   const double half_segment_deg = 180.0 / steel.feet;
@@ -190,18 +194,14 @@ void ReadGuideRing(TableReader r, Installation* inst) {
   g.position_rad = position_deg * kDegree;
 
   TableReader c = r.Sub("cushion");
-  g.cushion_thickness_m = c.Number("thickness", Sign::kPositive);
-  g.cushion_contact_length_m = 2.0 * g.arm_radius_m;  // default: one arm diameter
-  if (c.Has("contact_length")) {
-    g.cushion_contact_length_m = c.Number("contact_length");
-    if (!(g.cushion_contact_length_m > 0.0))
-      c.Fail("contact_length", "got " + Format(g.cushion_contact_length_m) +
-                                   " m, expected a positive length in m along the ring (default 2 x arm_radius = " +
-                                   Format(2.0 * g.arm_radius_m) + " m)");
-  }
+  g.cushion_thickness_m = c.Number("thickness");
+  // Default: one arm diameter.
+  g.cushion_contact_length_m = c.NumberOr("contact_length", 2.0 * g.arm_radius_m);
   g.approach_offsets_m = c.Has("approach_offsets") ? c.Numbers("approach_offsets", Sign::kAny, 1)
                                                    : std::vector<double>{-0.02, 0.0, 0.02};
+  FailOnProblems(r, Problems(g), "cushion.model.");  // the thickness first: the model's defaults come from it
   g.model = ReadModelControls(c.OptionalSub("model"), g.cushion_thickness_m);
+  FailOnProblems(r, Problems(g));
   c.Finish();
   r.Finish();
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -17,14 +18,6 @@
 namespace simchair {
 namespace {
 
-void RequirePositive(double v, const std::string& key, const std::string& what) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    std::ostringstream s;
-    s << key << " = " << v << ": expected " << what;
-    throw InputError(s.str());
-  }
-}
-
 // Normal penalty 1000 mu / h_c (as the CalculiX peer's): an increment's
 // penalty solution penetrates dp h_c / (1000 mu), so the Uzawa updates are
 // few. At 30 mu / h_c (before issue 26) the confined rubber under the head was
@@ -38,18 +31,6 @@ ContactParameters ContactFor(const HyperelasticMaterial& m, double contact_size,
   c.friction = friction;
   c.smoothing_Pa = 1e-4 * m.ShearModulus_Pa();
   return c;
-}
-
-void ControlsOrThrow(const RubberModelControls& c, const std::string& key) {
-  RequirePositive(c.element_size_m, key + ".element_size", "a positive length in m");
-  RequirePositive(c.contact_element_size_m, key + ".contact_element_size", "a positive length in m");
-  if (!(c.max_depth_fraction > 0.0 && c.max_depth_fraction < 0.9))
-    throw InputError(key + ".max_depth_fraction = " + std::to_string(c.max_depth_fraction) + ": expected 0 < f < 0.9");
-  if (c.depth_increments < RubberModelControls::kMinimumDepthIncrements ||
-      c.depth_increments > RubberModelControls::kMaximumDepthIncrements)
-    throw InputError(key + ".depth_increments = " + std::to_string(c.depth_increments) + ": expected " +
-                     std::to_string(RubberModelControls::kMinimumDepthIncrements) + " .. " +
-                     std::to_string(RubberModelControls::kMaximumDepthIncrements));
 }
 
 // The rigid circle (hanger head or arm) of radius r from `start` (clear of the
@@ -91,12 +72,6 @@ double TubeOuterRadius_m(const std::string& ring_section) {
 
 IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
   const std::string key = "hold_down_ring";
-  RequirePositive(hd.insert_thickness_m, key + ".insert_thickness", "a positive thickness in m");
-  RequirePositive(hd.insert_width_m, key + ".insert_width", "a positive width in m");
-  RequirePositive(hd.head_radius_m, key + ".head_radius", "a positive radius in m");
-  RequirePositive(hd.contact_length_m, key + ".contact_length", "a positive length in m");
-  if (!(hd.friction >= 0.0)) throw InputError(key + ".friction = " + Format(hd.friction) + ": expected >= 0");
-  ControlsOrThrow(hd.model, key + ".model");
   IndentationSetup s;
   s.name = "hold_down_insert";
   s.effective_length_m = hd.contact_length_m;
@@ -147,10 +122,6 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
 
 IndentationSetup GuideRingCushionSetup(const GuideRingParameters& gr, double offset_m) {
   const std::string key = "guide_ring";
-  RequirePositive(gr.cushion_thickness_m, key + ".cushion.thickness", "a positive thickness in m");
-  RequirePositive(gr.arm_radius_m, key + ".arm_radius", "a positive radius in m");
-  if (!(gr.friction >= 0.0)) throw InputError(key + ".friction = " + Format(gr.friction) + ": expected >= 0");
-  ControlsOrThrow(gr.model, key + ".cushion.model");
   const double ri = TubeOuterRadius_m(gr.steel.ring_section);
   const double ro = ri + gr.cushion_thickness_m;
   if (!(std::abs(offset_m) < 0.9 * ro))
@@ -158,7 +129,6 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& gr, double off
                      " m misses the cushion (expected |offset| < 0.9 x its outer radius " + Format(ro) + " m)");
   IndentationSetup s;
   s.name = "guide_ring_cushion";
-  RequirePositive(gr.cushion_contact_length_m, key + ".cushion.contact_length", "a positive length in m");
   s.effective_length_m = gr.cushion_contact_length_m;  // guide_ring.cushion.contact_length
   s.approach = Eigen::Vector2d(-1.0, 0.0);
   RubberContactProblem& p = s.problem;
@@ -342,18 +312,14 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
   std::vector<std::unique_ptr<IndentationModel>> models;
   try {
     insert = HoldDownInsertSetup(inst.hold_down_ring);
-    if (offsets.empty()) throw InputError("guide_ring.cushion.approach_offsets: expected at least one offset");
     std::sort(offsets.begin(), offsets.end());
-    for (size_t i = 1; i < offsets.size(); ++i)
-      if (offsets[i] == offsets[i - 1])
-        throw InputError("guide_ring.cushion.approach_offsets: offset " + Format(offsets[i]) + " m given twice");
     for (size_t i = 0; i < offsets.size(); ++i) {
       cushions.push_back(GuideRingCushionSetup(inst.guide_ring, offsets[i]));
       cushions.back().name = "guide_ring_cushion_offset_" + std::to_string(i);
     }
     models.reserve(1 + cushions.size());
-    models.push_back(MakeIndentationModel(insert, kPlanarIndentationDimension, log));
-    for (const IndentationSetup& c : cushions) models.push_back(MakeIndentationModel(c, kPlanarIndentationDimension, log));
+    models.push_back(MakeIndentationModel(insert, inst.hold_down_ring.model.dimension, log));
+    for (const IndentationSetup& c : cushions) models.push_back(MakeIndentationModel(c, inst.guide_ring.model.dimension, log));
   } catch (const InputError& e) {
     if (inst.source.empty()) throw;
     throw InputError(inst.source.string() + ": " + e.what());

@@ -31,6 +31,8 @@ namespace simchair {
 // The tube outer radius from "CHS 114.3x5" (mm) -> 0.05715 m. InputError otherwise.
 double TubeOuterRadius_m(const std::string& ring_section);
 
+// The parameters valid (core/parameter_checks.h: the installation reader and
+// any other front end check them; here only what needs the mesh or the tube).
 IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& p);
 // The cushion model for the approach at `offset_m` above the tube centre.
 IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offset_m);

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +21,7 @@
 
 #include "core/error.h"
 #include "core/installation.h"
+#include "core/parameter_checks.h"
 #include "tests/fe/reference_hold_down_insert.h"
 
 namespace simchair::rubber_stage_test {
@@ -36,16 +38,31 @@ void ExpectInputError(const std::function<void()>& f, const std::string& fragmen
   }
 }
 
+// Whether the (partial) parameters have the problem `message` at `key`
+// among others (core/parameter_checks.h).
+template <typename T>
+bool HasProblem(const T& parameters, const std::string& key, const std::string& message) {
+  const std::vector<ParameterProblem> problems = Problems(parameters);
+  return std::any_of(problems.begin(), problems.end(),
+                     [&](const ParameterProblem& p) { return p.key == key && p.message == message; });
+}
+
 TEST(RubberStage, TubeRadiusFromTheRingSection) {
   EXPECT_DOUBLE_EQ(TubeOuterRadius_m("CHS 114.3x5"), 0.05715);
   ExpectInputError([] { TubeOuterRadius_m("RHS 120x80x6"); }, "CHS");
 }
 
 TEST(RubberStage, BadInsertInputsAreInputErrors) {
-  ExpectInputError([] { auto p = Insert(); p.insert_thickness_m = 0.0; HoldDownInsertSetup(p); }, "insert_thickness");
+  // The parameters' own checks are core's (core/parameter_checks.h), which
+  // the reader and any front end call; the setup checks what needs the model.
+  auto p = Insert();
+  p.insert_thickness_m = 0.0;
+  p.model.max_depth_fraction = 1.5;
+  EXPECT_TRUE(HasProblem(p, "insert_thickness", "got 0, expected a positive number"));
+  EXPECT_TRUE(HasProblem(p, "model.max_depth_fraction",
+                         "got 1.5, expected a fraction of the rubber thickness below 0.9"));
   ExpectInputError([] { auto p = Insert(); p.rubber.c10_Pa = -1e5; HoldDownInsertSetup(p); }, "rubbers.hold_down_rubber.c10");
   ExpectInputError([] { auto p = Insert(); p.rubber.bulk_modulus_Pa = -1.0; HoldDownInsertSetup(p); }, "bulk_modulus");
-  ExpectInputError([] { auto p = Insert(); p.model.max_depth_fraction = 1.5; HoldDownInsertSetup(p); }, "max_depth_fraction");
   ExpectInputError(
       [] {
         auto p = Insert();
@@ -62,7 +79,7 @@ TEST(RubberStage, BadCushionInputsAreInputErrors) {
   gr.steel.ring_section = "CHS 114.3x5";
   gr.rubber = RubberMaterial{"guide_ring_rubber", RubberMaterial::Model::kNeoHookean, 0.4e6, 0.0, 0.8e9};
   gr.model = Insert().model;
-  ExpectInputError([&] { GuideRingCushionSetup(gr, 0.0); }, "cushion.thickness");
+  EXPECT_TRUE(HasProblem(gr, "cushion.thickness", "got 0, expected a positive number"));
   gr.cushion_thickness_m = 0.02;
   ExpectInputError([&] { GuideRingCushionSetup(gr, 0.5); }, "approach_offsets");
 }

@@ -1,0 +1,49 @@
+// The checks of the parameter types (core/installation_parameters.h), once
+// per type: what values a model of the layers above accepts, with the key
+// names of the installation file (docs/installation-schema.md). The TOML
+// reader calls them after filling a value and reports a problem with the
+// file and the table's path; any other front end (issue 31's Python setters)
+// calls Validate; the stages take the values as valid and do not check again.
+//
+// Checked here: the values in SI as the types hold them. The reader keeps
+// what only the file has (types, unknown keys, angles in the file's degrees
+// against the wheel's wrap) and the checks that need another layer (the
+// guide ring's tube from its section name, meshes/beam_section.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/installation_parameters.h"
+
+namespace simchair {
+
+// One value a model does not accept: its key relative to the type's table
+// ("insert_thickness", "model.max_depth_fraction") and what is wrong
+// ("got 0, expected a positive number").
+struct ParameterProblem {
+  std::string key;
+  std::string message;
+};
+
+// Every problem of the value, in key order of the file's table; empty: valid.
+std::vector<ParameterProblem> Problems(const RubberMaterial& rubber);
+std::vector<ParameterProblem> Problems(const RubberModelControls& controls);
+// The ring's own keys and its model controls (its rubber is checked as its
+// [rubbers.*] table).
+std::vector<ParameterProblem> Problems(const HoldDownRingParameters& ring);
+std::vector<ParameterProblem> Problems(const GuideRingSteelParameters& steel);
+// With its steel ("steel.*") and cushion ("cushion.*") tables.
+std::vector<ParameterProblem> Problems(const GuideRingParameters& ring);
+
+template <typename T>
+bool IsValid(const T& value) {
+  return Problems(value).empty();
+}
+
+// Throws InputError "<table>.<key>: <message>" for the first problem of the
+// value; `table` is where it sits in the file ("hold_down_ring", "rubbers.nbr").
+template <typename T>
+void Validate(const T& value, const std::string& table);
+
+}  // namespace simchair
