@@ -27,9 +27,9 @@ class PlanarRubberContactModel::IncrementSystem : public NonlinearSystem {
   bool Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K) override {
     for (Eigen::Index i = 0; i < n_free_; ++i) u_(m_.free_dofs_[i]) = x(i);
     if (m_.mixed_) pressures_Pa_ = m_.problem_.material.ShearModulus_Pa() * x.tail(pressures_Pa_.size());
-    return Assemble(m_.problem_, m_.elements_, m_.contact_points_, m_.obstacle_points_, m_.CentreAt(s_), u_, s_,
-                    &m_.global_to_free_,
-                    n_free_, m_.mixed_ ? &pressures_Pa_ : nullptr, r, K, &g_, &m_.tangent_pattern_);
+    return Assemble({m_.problem_, m_.elements_, m_.contact_points_, m_.obstacle_points_}, m_.CentreAt(s_), u_, s_,
+                    {&m_.global_to_free_, n_free_, m_.mixed_ ? &pressures_Pa_ : nullptr},
+                    {r, K, &g_, &m_.tangent_pattern_});
   }
   bool JacobianIsSymmetric() const override {
     return !m_.problem_.indenter || m_.problem_.indenter->contact.friction == 0.0;
@@ -181,8 +181,7 @@ Eigen::Vector2d PlanarRubberContactModel::IndenterCentre() const { return Centre
 
 bool PlanarRubberContactModel::EvaluateFull(const Eigen::VectorXd& u, double s, Eigen::VectorXd* residual,
                                       Eigen::SparseMatrix<double>* tangent) const {
-  return Assemble(problem_, elements_, contact_points_, obstacle_points_, CentreAt(s), u, s, nullptr, u.size(),
-                  nullptr, residual, tangent);
+  return Assemble({problem_, elements_, contact_points_, obstacle_points_}, CentreAt(s), u, s, {}, {residual, tangent});
 }
 
 Eigen::VectorXd PlanarRubberContactModel::TangentPredictor(double s) const {

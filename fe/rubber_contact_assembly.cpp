@@ -143,12 +143,19 @@ T6Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int, 6>&
   return ue;
 }
 
-bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>& elements,
-              const std::vector<ContactPoint>& points, const ObstaclePoints& obstacle_points,
-              const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
-              double s, const std::vector<int>* map, Eigen::Index n_rows, const Eigen::VectorXd* pressures_Pa,
-              Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g,
-              TangentPattern* pattern) {
+bool Assemble(const AssemblyModel& model, const Eigen::Vector2d& centre, const Eigen::VectorXd& u, double s,
+              const AssemblyOptions& options, const AssemblyOutput& out) {
+  const RubberContactProblem& p = model.problem;
+  const std::vector<T6ReferenceData>& elements = model.elements;
+  const std::vector<ContactPoint>& points = model.points;
+  const ObstaclePoints& obstacle_points = model.obstacle_points;
+  const std::vector<int>* map = options.map;
+  const Eigen::Index n_rows = map ? options.n_rows : u.size();
+  const Eigen::VectorXd* pressures_Pa = options.pressures_Pa;
+  Eigen::VectorXd* r = out.residual;
+  Eigen::SparseMatrix<double>* K = out.tangent;
+  std::vector<T6Vector>* g = out.g;
+  TangentPattern* pattern = out.pattern;
   Eigen::VectorXd full = Eigen::VectorXd::Zero(u.size());
   std::vector<Eigen::Triplet<double>> triplets;
   std::size_t n_points = points.size();

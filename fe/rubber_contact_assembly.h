@@ -20,27 +20,47 @@ namespace simchair::rubber_contact {
 T6Coordinates ElementCoordinates(const TriangleMesh6& mesh, const std::array<int, 6>& t);
 T6Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int, 6>& t);
 
-// Assembles R(u, s) and (optionally) K over all DOFs; `map` sends a global DOF
-// to its row/column or -1 (dropped). Contact history is read from `points`.
-// With `pressures_Pa` (one per element) the elements are two-field (u, p)
-// (T6MixedInternalForce): the residual gets elements.size() more rows after
-// the n_rows displacement rows, mu r_p,e (in force units, so that the merit
-// function of the line search weighs them like forces), and K is the tangent
-// with the pressures condensed out element by element,
-//   K_uu + (K / V_e) g_e g_e^T,
-// whose g_e = dv_e/du are returned in *g for the step recovery
-// (PlanarRubberContactModel::IncrementSystem's ReducedResidual and RecoverStep).
-// False: an element is inverted.
 // The contact points of the fixed obstacles (IndenterLoading::obstacles), one
 // vector per obstacle; frictionless.
 using ObstaclePoints = std::vector<std::vector<ContactPoint>>;
 
-bool Assemble(const RubberContactProblem& p, const std::vector<T6ReferenceData>& elements,
-              const std::vector<ContactPoint>& points, const ObstaclePoints& obstacle_points,
-              const Eigen::Vector2d& centre, const Eigen::VectorXd& u,
-              double s, const std::vector<int>* map, Eigen::Index n_rows, const Eigen::VectorXd* pressures_Pa,
-              Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K, std::vector<T6Vector>* g = nullptr,
-              TangentPattern* pattern = nullptr);
+// What is assembled: the problem, its elements' reference data and its
+// contact points with their history (read, not changed).
+struct AssemblyModel {
+  const RubberContactProblem& problem;
+  const std::vector<T6ReferenceData>& elements;
+  const std::vector<ContactPoint>& points;
+  const ObstaclePoints& obstacle_points;
+};
+
+// How: `map` sends a global DOF to its row/column or -1 (dropped; null:
+// every DOF in place, n_rows = u.size()). With `pressures_Pa` (one per
+// element) the elements are two-field (u, p) (T6MixedInternalForce): the
+// residual gets elements.size() more rows after the n_rows displacement rows,
+// mu r_p,e (in force units, so that the merit function of the line search
+// weighs them like forces), and K is the tangent with the pressures condensed
+// out element by element, K_uu + (K / V_e) g_e g_e^T.
+struct AssemblyOptions {
+  const std::vector<int>* map = nullptr;
+  Eigen::Index n_rows = 0;
+  const Eigen::VectorXd* pressures_Pa = nullptr;
+};
+
+// Into what: R (required), K (null: residual only), the elements' g_e =
+// dv_e/du with K (two-field; for PlanarRubberContactModel::IncrementSystem's
+// ReducedResidual and RecoverStep), and the tangent's kept pattern.
+struct AssemblyOutput {
+  Eigen::VectorXd* residual = nullptr;
+  Eigen::SparseMatrix<double>* tangent = nullptr;
+  std::vector<T6Vector>* g = nullptr;
+  TangentPattern* pattern = nullptr;
+};
+
+// Assembles R(u, s) and (optionally) K: the T6 elements, the indenter's
+// contact points at `centre`, the obstacles' and the external forces s f.
+// False: an element is inverted.
+bool Assemble(const AssemblyModel& model, const Eigen::Vector2d& centre, const Eigen::VectorXd& u, double s,
+              const AssemblyOptions& options, const AssemblyOutput& out);
 
 // x_p = sum_i N_i (X_i + u_i): where a contact point is at displacement u.
 inline Eigen::Vector2d ContactPointPosition(const TriangleMesh6& mesh, const ContactPoint& cp,
