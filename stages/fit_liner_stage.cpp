@@ -19,6 +19,7 @@
 #include "core/gnuplot.h"
 #include "core/spring_table.h"
 #include "stages/passage_table_checks.h"
+#include "stages/stage_inputs.h"
 #include "stages/table_contract.h"
 #include "simchair/version.h"
 
@@ -164,14 +165,14 @@ nlohmann::json FitReport(const LinerMomentFit& fit, const Installation& installa
 }  // namespace
 
 const StageDescriptor& FitLinerStage() {
-  static const StageDescriptor stage{
+  static const StageDescriptor stage = WithInputs<FitLinerStageInputs>({
       "fit-liner",
       "liner-fit-1",
       {"rope.tension"},
       {{"liner.pulltest", [](const Installation& i) { return i.liner.pulltest; }},
        {"liner.pulltest_geometry", [](const Installation& i) { return i.liner.pulltest_geometry; }}},
       {},
-      {&LinerMomentContract()}};
+      {&LinerMomentContract()}});
   return stage;
 }
 

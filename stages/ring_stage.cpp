@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/vtk_writer.h"
+#include "stages/stage_inputs.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -61,12 +62,17 @@ std::string PlotScript(const SpringTable& table, int feet) {
 }  // namespace
 
 const StageDescriptor& RingStage() {
-  static const StageDescriptor stage{"ring", "beam-3d-1", {"guide_ring.steel"}, {}, {}, {&GuideRingK1Contract()}};
+  static const StageDescriptor stage =
+      WithInputs<RingStageInputs>({"ring", "beam-3d-1", {"guide_ring.steel"}, {}, {}, {&GuideRingK1Contract()}});
   return stage;
 }
 
+std::string RingStageInputHash(const RingStageInputs& inputs) {
+  return InputHashOf(RingStage(), {}, CanonicalText(inputs), {});
+}
+
 std::string RingStageInputHash(const Installation& installation) {
-  return DeclaredInputHash(RingStage(), installation, {});
+  return RingStageInputHash(RingStageInputs::From(installation));
 }
 
 SpringTable GuideRingK1Table(const GuideRingStiffness& k, const std::string& input_hash) {
@@ -115,6 +121,11 @@ void RunRingStage(const Installation& installation, const std::filesystem::path&
 }
 
 void RunRingStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log,
+                  const RingStageOptions& options) {
+  RunRingStage(RingStageInputs::From(installation), out_dir, log, options);
+}
+
+void RunRingStage(const RingStageInputs& installation, const std::filesystem::path& out_dir, const Log& log,
                   const RingStageOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // gnuplot's start (it loads ~100 shared libraries) costs as much as the

@@ -21,12 +21,14 @@
 #include "core/spring_table.h"
 #include "fe/guide_ring_stiffness.h"
 #include "stages/stage_descriptor.h"
+#include "stages/stage_inputs.h"
 
 namespace simchair {
 
 // Reads [guide_ring.steel]; writes guide_ring_k1.csv.
 const StageDescriptor& RingStage();
-std::string RingStageInputHash(const Installation& installation);  // DeclaredInputHash of RingStage()
+std::string RingStageInputHash(const RingStageInputs& inputs);
+std::string RingStageInputHash(const Installation& installation);  // of RingStageInputs::From(installation)
 
 // The k1 table (columns above) with its metadata.
 SpringTable GuideRingK1Table(const GuideRingStiffness& stiffness, const std::string& input_hash);
@@ -41,6 +43,9 @@ struct RingStageOptions {
 // writes nothing) if the model cannot be solved.
 void RunRingStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log);
 void RunRingStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log,
+                  const RingStageOptions& options);
+// The stage itself: it sees only its inputs value.
+void RunRingStage(const RingStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log,
                   const RingStageOptions& options);
 
 }  // namespace simchair

@@ -89,7 +89,7 @@ double TubeOuterRadius_m(const std::string& ring_section) {
       .outer_radius_m;
 }
 
-IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
+IndentationSetup HoldDownInsertSetup(const HoldDownInsertInputs& hd) {
   const std::string key = "hold_down_ring";
   RequirePositive(hd.insert_thickness_m, key + ".insert_thickness", "a positive thickness in m");
   RequirePositive(hd.insert_width_m, key + ".insert_width", "a positive width in m");
@@ -145,7 +145,7 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& hd) {
   return s;
 }
 
-IndentationSetup GuideRingCushionSetup(const GuideRingParameters& gr, double offset_m) {
+IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& gr, double offset_m) {
   const std::string key = "guide_ring";
   RequirePositive(gr.cushion_thickness_m, key + ".cushion.thickness", "a positive thickness in m");
   RequirePositive(gr.arm_radius_m, key + ".arm_radius", "a positive radius in m");
@@ -216,7 +216,7 @@ const StageDescriptor& RubberStage() {
   // The insert's and the cushion's own geometry, friction, rubber and FE
   // controls; not where the rings sit on the wheel (that acts in combine and
   // simulate), the tube's size from the steel ring's section alone.
-  static const StageDescriptor stage{
+  static const StageDescriptor stage = WithInputs<RubberStageInputs>({
       "rubber",
       "rubber-2d-2",  // 2: issue 26 (penalty, base plane, adaptive rows)
       {"hold_down_ring.head_radius", "hold_down_ring.insert_thickness", "hold_down_ring.insert_width",
@@ -227,11 +227,13 @@ const StageDescriptor& RubberStage() {
       {},
       {&HoldDownInsertContract(), &GuideRingCushionContract()},
       // The FE is elastic: the rubbers' loss factor acts in simulate.
-      {"rubbers.{hold_down_ring.rubber}.loss_factor", "rubbers.{guide_ring.rubber}.loss_factor"}};
+      {"rubbers.{hold_down_ring.rubber}.loss_factor", "rubbers.{guide_ring.rubber}.loss_factor"}});
   return stage;
 }
 
-std::string RubberStageInputHash(const Installation& inst) { return DeclaredInputHash(RubberStage(), inst, {}); }
+std::string RubberStageInputHash(const RubberStageInputs& inputs) {
+  return InputHashOf(RubberStage(), {}, CanonicalText(inputs), {});
+}
 
 namespace {
 
@@ -240,7 +242,7 @@ struct RubberTables {
   SpringTable hold_down_insert, guide_ring_cushion;
 };
 
-RubberTables RubberStageTables(const Installation& inst, const std::string& hash, const IndentationSetup& insert,
+RubberTables RubberStageTables(const RubberStageInputs& inst, const std::string& hash, const IndentationSetup& insert,
                                const IndentationSetup& cushion, const std::vector<double>& offsets,
                                const IndentationCurve& insert_curve,
                                const std::vector<IndentationCurve>& cushion_curves) {
@@ -332,7 +334,7 @@ std::vector<SvgPlot> RubberStagePlots(const RubberTables& t, const std::vector<d
 
 }  // namespace
 
-void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs) {
+void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& out_dir, const Log& log, int jobs) {
   const std::string hash = RubberStageInputHash(inst);
   // Every setup and model built, and so checked, before any is solved or
   // anything is written: input errors first, named with the installation file.

@@ -25,14 +25,17 @@
 #include "core/log.h"
 #include "fe/indentation.h"
 #include "stages/stage_descriptor.h"
+#include "stages/stage_inputs.h"
 
 namespace simchair {
 
 // The tube outer radius from "CHS 114.3x5" (mm) -> 0.05715 m. InputError otherwise.
 double TubeOuterRadius_m(const std::string& ring_section);
 
-IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& p);
+IndentationSetup HoldDownInsertSetup(const HoldDownInsertInputs& p);
+IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& p);  // of HoldDownInsertInputs::From(p)
 // The cushion model for the approach at `offset_m` above the tube centre.
+IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& p, double offset_m);
 IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offset_m);
 
 // RunIndentation (fe/indentation.h) writing <name>_NNN.vtu of each converged
@@ -43,9 +46,13 @@ IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, RubberC
 // Reads the insert's and the cushion's keys and their rubbers; writes
 // hold_down_insert.csv and guide_ring_cushion.csv.
 const StageDescriptor& RubberStage();
-std::string RubberStageInputHash(const Installation& inst);  // DeclaredInputHash of RubberStage()
-// The whole stage; the insert and the cushion offsets run on `jobs` threads
-// (0: all cores), with results independent of the number of threads.
+std::string RubberStageInputHash(const RubberStageInputs& inputs);
+std::string RubberStageInputHash(const Installation& inst);  // of RubberStageInputs::From(inst)
+// The whole stage, on its inputs value alone; the insert and the cushion
+// offsets run on `jobs` threads (0: all cores), with results independent of
+// the number of threads.
+void RunRubberStage(const RubberStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log,
+                    int jobs = 0);
 void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs = 0);
 
 }  // namespace simchair

@@ -17,6 +17,7 @@
 #include "stages/passage_table_checks.h"
 #include "core/table_provenance.h"
 #include "dynamics/section_stress_history.h"
+#include "stages/stage_inputs.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -83,7 +84,7 @@ const StageDescriptor& SimulateStage() {
   // The carrier (bodies, seats, the load case run), the path, the liner's
   // restraints, where the rings sit and how deep their rubber is (the curves
   // come in the tables), the section A-A and the integrator's controls.
-  static const StageDescriptor stage{
+  static const StageDescriptor stage = WithInputs<SimulateStageInputs>({
       "simulate",
       "carrier-3dof-1",
       {"bull_wheel", "liner.torsion_stiffness", "liner.torsion_damping", "liner.rope_torsion_stiffness",
@@ -97,39 +98,15 @@ const StageDescriptor& SimulateStage() {
        "load_cases[id].payload", "simulation"},
       {},
       {},
-      {&SectionCyclesContract()}};
+      {&SectionCyclesContract()}});
   return stage;
 }
 
 std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options) {
   installation.FindLoadCase(options.load_case_id);  // InputError naming the load cases there are
-  std::ostringstream text;
-  text.precision(17);
-  text << "speed_m_per_s " << options.speed_m_per_s << "; hold-down " << (options.hold_down_ring_on ? "on" : "off")
-       << "; guide ring " << (options.guide_ring_on ? "on" : "off");
-  if (!options.refuse_contact_inside_ring_at_entry) text << "; contact inside a ring at the entry allowed";
-  const std::pair<const char*, const std::optional<double>*> overrides[] = {
-      {"lift_m", &options.lift_m},         {"phi0_rad", &options.phi0_rad},
-      {"beta0_rad", &options.beta0_rad},   {"chi0_rad", &options.chi0_rad},
-      {"relative_tolerance", &options.relative_tolerance}, {"absolute_tolerance", &options.absolute_tolerance}};
-  for (const auto& [name, value] : overrides) {
-    text << "; " << name << " ";
-    if (*value) text << **value; else text << "default";
-  }
-  text << "; entry swing phases "
-       << (options.entry_swing_phases ? std::to_string(*options.entry_swing_phases) : std::string("default"))
-       << "; output_interval_s " << options.output_interval_s
-       << (options.full_timeseries ? "; timeseries: every sample" : "; timeseries: every 10 ms")
-       << (options.accept_table_mismatch ? "; tables accepted as they are" : "; tables checked")
-       // The pictures are part of the stage's output: `simchair run` draws them
-       // at the speed closest to rope.speed, so a new nominal speed redraws.
-       << (options.write_plots ? "; plots" : "; no plots");
   StageInputs run;
   run.load_case_id = options.load_case_id;
-  run.options = text.str();
-  run.tables.push_back(options.liner_table);
-  if (options.hold_down_ring_on) run.tables.push_back(options.hold_down_table);
-  if (options.guide_ring_on) run.tables.push_back(options.guide_ring_table);
+  run.options = CanonicalText(options, "options");
   return DeclaredInputHash(SimulateStage(), installation, run);
 }
 

@@ -14,6 +14,7 @@
 #include "core/gnuplot.h"
 #include "core/installation.h"
 #include "core/log.h"
+#include "core/parameter_fields.h"
 #include "core/spring_table.h"
 #include "dynamics/passage_simulation.h"
 #include "dynamics/table_coverage.h"
@@ -33,6 +34,28 @@ struct SimulateOptions : PassageOptions {
   bool accept_table_mismatch = false;  // use ring tables made for other installation values (made_for metadata)
   GnuplotSession* plotter = nullptr;                    // draws them; nullptr: a gnuplot of the run's own
 };
+
+// The options' field list (core/parameter_fields.h): every field that
+// changes what the stage writes is in its input hash, the tables by their
+// contents (a ring's only while it is on). Not in it: the time-series file
+// format (the numbers are the same in each; SimulateStageKey) and the plotter.
+template <class P, class V>
+  requires ParameterOf<P, SimulateOptions>
+void VisitFields(P& p, V&& v) {
+  v("load_case_id", p.load_case_id), v("speed", p.speed_m_per_s);
+  v("hold_down_ring_on", p.hold_down_ring_on), v("guide_ring_on", p.guide_ring_on);
+  v("lift", p.lift_m), v("phi0", p.phi0_rad), v("beta0", p.beta0_rad), v("chi0", p.chi0_rad);
+  v("entry_swing_phases", p.entry_swing_phases), v("output_interval", p.output_interval_s);
+  v("relative_tolerance", p.relative_tolerance), v("absolute_tolerance", p.absolute_tolerance);
+  v("refuse_contact_inside_ring_at_entry", p.refuse_contact_inside_ring_at_entry);
+  v("liner_table", p.liner_table);
+  if (p.hold_down_ring_on) v("hold_down_table", p.hold_down_table);
+  if (p.guide_ring_on) v("guide_ring_table", p.guide_ring_table);
+  v("full_timeseries", p.full_timeseries), v("accept_table_mismatch", p.accept_table_mismatch);
+  // The pictures are part of the stage's output: `simchair run` draws them at
+  // the speed closest to rope.speed, so a new nominal speed redraws.
+  v("write_plots", p.write_plots);
+}
 
 PassageTables ReadPassageTables(const SimulateOptions& options);  // InputError naming the file
 

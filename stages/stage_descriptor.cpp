@@ -1,6 +1,5 @@
 #include "stages/stage_descriptor.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "core/content_hash.h"
@@ -61,17 +60,6 @@ std::vector<std::string> NotRead(const StageDescriptor& stage, const Installatio
   return keys;
 }
 
-// The canonical text of a declared key without the leaves the stage does not read.
-std::string DeclaredText(const std::string& key, const std::vector<std::string>& not_read,
-                         const Installation& installation) {
-  std::vector<std::string> leaves;
-  for (const std::string& n : not_read)
-    if (n.size() > key.size() + 1 && Contains(key, n) && n.find('.', key.size() + 1) == std::string::npos &&
-        std::find(leaves.begin(), leaves.end(), n.substr(key.size() + 1)) == leaves.end())  // two rings, one rubber
-      leaves.push_back(n.substr(key.size() + 1));
-  return leaves.empty() ? installation.CanonicalSection(key) : installation.CanonicalSectionExcept(key, leaves);
-}
-
 }  // namespace
 
 bool RunsPerLoadCase(const StageDescriptor& stage) {
@@ -100,25 +88,26 @@ bool StageReadsKey(const StageDescriptor& stage, const Installation& installatio
   return false;
 }
 
-std::string DeclaredInputHash(const StageDescriptor& stage, const Installation& installation,
-                              const StageInputs& inputs) {
+std::string InputHashOf(const StageDescriptor& stage, const std::vector<std::string>& upstream_hashes,
+                        const std::string& inputs_text, const StageInputs& inputs) {
   ContentHash hash;
   hash.Add("simchair " + stage.name).Add(stage.model_version).Add(kVersion);
-  for (const StageDescriptor* up : stage.upstream) hash.Add(DeclaredInputHash(*up, installation, StageInputs{}));
-  const std::vector<std::string> not_read = NotRead(stage, installation, inputs);
-  for (const std::string& declared : DeclaredKeys(stage, installation, inputs)) {
-    const std::string key = KeyPath(declared);
-    const std::string text = DeclaredText(key, not_read, installation);
-    if (key != declared && text.empty()) continue;  // optional and not given
-    hash.Add(key).Add(text);
-  }
-  for (const InputFileKey& file : stage.files) hash.Add(file.key).AddFile(file.path(installation));
+  for (const std::string& up : upstream_hashes) hash.Add(up);
+  hash.Add(inputs_text);
   for (const fs::path& table : inputs.tables) {
     if (fs::exists(table)) hash.AddFile(table);
     else hash.Add("absent: " + table.filename().string());
   }
   hash.Add(inputs.options);
   return hash.Hex();
+}
+
+std::string DeclaredInputHash(const StageDescriptor& stage, const Installation& installation,
+                              const StageInputs& inputs) {
+  if (!stage.inputs_text) throw std::logic_error("stage " + stage.name + ": no inputs_text");
+  std::vector<std::string> upstream;
+  for (const StageDescriptor* up : stage.upstream) upstream.push_back(DeclaredInputHash(*up, installation, StageInputs{}));
+  return InputHashOf(stage, upstream, stage.inputs_text(installation, inputs), inputs);
 }
 
 }  // namespace simchair

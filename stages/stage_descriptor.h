@@ -2,11 +2,11 @@
 // "Stages and the tables between them"): the installation keys it reads, the
 // files those keys name, the stages whose tables it consumes and the tables
 // it writes. Its input hash -- written into every table it makes, compared
-// by `simchair run` to decide whether to rerun it -- is computed from this
-// declaration and nothing else, so a key a stage reads cannot be left out of
-// its hash; tests/pipeline/stage_key_map_test.cpp changes every key of the
-// reference installation in turn and checks that exactly the stages that
-// declare it rerun.
+// by `simchair run` to decide whether to rerun it -- is computed from the
+// typed value the stage's code takes (stages/stage_inputs.h), so a field a
+// stage reads cannot be left out of its hash; tests/pipeline/stage_key_map_test.cpp
+// changes every key of the reference installation in turn and checks that
+// exactly the stages that declare it rerun.
 #pragma once
 
 #include <filesystem>
@@ -27,6 +27,8 @@ struct InputFileKey {
   std::function<std::filesystem::path(const Installation&)> path;
 };
 
+struct StageInputs;
+
 struct StageDescriptor {
   std::string name;           // "rubber": its folder in a run and its command, `simchair rubber`
   std::string model_version;  // changes when the stage's numerics change although no key did
@@ -45,6 +47,13 @@ struct StageDescriptor {
   // rubber FE reads a rubber's elastic constants, not its loss_factor), in
   // the keys' notation: left out of its hash and of StageReadsKey.
   std::vector<std::string> not_read = {};
+  // The canonical text (core/canonical_text.h) of the stage's typed inputs
+  // value cut from the installation for this run (stages/stage_inputs.h):
+  // what its input hash is made of besides the tables and the options. The
+  // declaration above says which keys that value holds, for `simchair stages
+  // --key` and a sweep's size; tests/pipeline/stage_key_map_test.cpp checks
+  // the two against each other, key by key of the reference.
+  std::function<std::string(const Installation&, const StageInputs&)> inputs_text = {};
 };
 
 // What one run of a stage reads besides its declaration: the load case (for
@@ -71,9 +80,14 @@ bool StageReadsKey(const StageDescriptor& stage, const Installation& installatio
                    const std::string& key);
 
 // ContentHash (hex) of the stage's name and model version, the program
-// version, each upstream stage's hash, each concrete key with its canonical
-// text, each input file's and table's contents and the options.
+// version, each upstream stage's hash, the canonical text of its inputs value
+// (stage.inputs_text: input files by their contents), each table's contents
+// and the options.
 std::string DeclaredInputHash(const StageDescriptor& stage, const Installation& installation,
                               const StageInputs& inputs);
+// The same from its parts: the upstream stages' hashes and the canonical text
+// of the stage's inputs value (for a stage run on its inputs value alone).
+std::string InputHashOf(const StageDescriptor& stage, const std::vector<std::string>& upstream_hashes,
+                        const std::string& inputs_text, const StageInputs& inputs);
 
 }  // namespace simchair

@@ -1,15 +1,19 @@
 // The stage declarations' key syntax (stages/stage_descriptor.h) on a small
 // installation file: a name another key gives, the load case run, a field of
 // every element; a key contains its sub-keys and nothing that merely starts
-// with its name. StageKeyMap (tests/pipeline) checks the real declarations
+// with its name; the hash follows the stage's inputs value (inputs_text), not
+// the file's text. StageKeyMap (tests/pipeline) checks the real declarations
 // key by key on the reference.
 #include "stages/stage_descriptor.h"
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/canonical_text.h"
 #include "core/installation.h"
 
 namespace simchair::stage_descriptor_test {
@@ -59,27 +63,40 @@ TEST(StageDescriptor, AKeyContainsItsSubKeysOnly) {
   EXPECT_FALSE(StageReadsKey(kStage, inst, run, "grip"));                            // the whole holds more
 }
 
-TEST(StageDescriptor, TheHashFollowsTheDeclaredTextAndTheUpstreamStages) {
-  StageInputs run;
-  run.load_case_id = 7;
-  const Installation a = WithSections();
-  const std::string base = DeclaredInputHash(kStage, a, run);
+// A stage whose inputs value is the hanger pin's position.
+StageDescriptor PinStage(const std::string& name, std::vector<const StageDescriptor*> upstream) {
+  StageDescriptor stage{name, "1", {"grip.joint_c"}, {}, std::move(upstream), {}};
+  stage.inputs_text = [](const Installation& inst, const StageInputs&) {
+    return CanonicalText(inst.grip.p_AC_1, "grip.joint_c");
+  };
+  return stage;
+}
+
+TEST(StageDescriptor, TheHashFollowsTheInputsValueTheTablesTheOptionsAndTheUpstreamStages) {
+  const StageDescriptor probe = PinStage("probe", {});
+  Installation a = WithSections();
+  a.grip.p_AC_1 = Eigen::Vector3d(0.1, 0.0, -0.22);
+  const std::string base = DeclaredInputHash(probe, a, {});
   Installation b = a;
-  b.canonical_sections["rubbers.soft"] = "c10 = 1.5";
-  EXPECT_NE(DeclaredInputHash(kStage, b, run), base);
+  b.grip.p_AC_1.z() = -0.23;
+  EXPECT_NE(DeclaredInputHash(probe, b, {}), base);
   Installation c = a;
-  c.canonical_sections["rubbers.hard"] = "c10 = 3.0";  // not read
-  c.canonical_sections["load_cases[0].payload"] = "[2]";  // another load case's
-  EXPECT_EQ(DeclaredInputHash(kStage, c, run), base);
-  StageInputs other = run;
+  c.grip.p_AS_1.z() = -0.05;  // not in its inputs
+  c.canonical_sections["grip.joint_c"] = "[0.2, 0.0, -0.22]";  // the file's text is not what it hashes
+  EXPECT_EQ(DeclaredInputHash(probe, c, {}), base);
+  StageInputs other;
   other.options = "speed 2.8";
-  EXPECT_NE(DeclaredInputHash(kStage, a, other), base);
-  const StageDescriptor upstream{"upstream", "1", {"grip.joint_c"}, {}, {}, {}};
-  const StageDescriptor downstream{"downstream", "1", {}, {}, {&upstream}, {}};
-  Installation d = a;
-  d.canonical_sections["grip.joint_c"] = "[0.2, 0.0, -0.22]";
-  EXPECT_NE(DeclaredInputHash(downstream, d, {}), DeclaredInputHash(downstream, a, {}));
+  EXPECT_NE(DeclaredInputHash(probe, a, other), base);
+  StageInputs table;
+  table.tables = {"no-such-table.csv"};
+  EXPECT_NE(DeclaredInputHash(probe, a, table), base);
+  const StageDescriptor downstream = PinStage("downstream", {&probe});
+  EXPECT_NE(DeclaredInputHash(downstream, b, {}), DeclaredInputHash(downstream, a, {}));
+  EXPECT_EQ(DeclaredInputHash(downstream, a, {}),
+            InputHashOf(downstream, {base}, CanonicalText(a.grip.p_AC_1, "grip.joint_c"), {}));
   EXPECT_TRUE(StageReadsKey(downstream, a, {}, "grip.joint_c[2]"));
+  const StageDescriptor undeclared{"undeclared", "1", {}, {}, {}, {}};
+  EXPECT_THROW(DeclaredInputHash(undeclared, a, {}), std::logic_error);
 }
 
 }  // namespace
