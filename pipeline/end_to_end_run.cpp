@@ -19,6 +19,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "stages/all_stages.h"
 #include "stages/combine_stage.h"
 #include "stages/fit_liner_stage.h"
 #include "core/content_hash.h"
@@ -175,7 +176,7 @@ std::vector<Job> SimulateJobs(const Installation& installation, const RunOptions
       job.options.hold_down_table = HoldDownRingContract().InRun(options.out_dir);
       job.options.guide_ring_table = GuideRingEffectiveOffsetsContract().InRun(options.out_dir);
       job.name = SimulateRunName(id, v);
-      job.dir = options.out_dir / "simulate" / job.name;
+      job.dir = StageFolder(SimulateStage(), options.out_dir) / job.name;
       jobs.push_back(std::move(job));
     }
   }
@@ -304,7 +305,7 @@ std::vector<SummaryRow> WriteRunSummary(const std::vector<Job>& jobs, const std:
   }
   if (fatigue_ran) summary_hash.AddFile(PassageDamageContract().InRun(out));
   SpringTable summary = SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex()));
-  if (fatigue_ran) AppendDamageColumn(out / "fatigue", &summary);
+  if (fatigue_ran) AppendDamageColumn(StageFolder(FatigueStage(), out), &summary);
   WriteSpringTable(out / "summary.csv", summary, kSummarySignificantDigits);
   return rows;
 }
@@ -323,29 +324,31 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   // one start each, on a cold run only.
   GnuplotSession plotter(log, GnuplotSession::Start::kAtFirstPlot);
 
-  outcome.stages.push_back(RunStage("ring", out / "ring", RingStageInputHash(installation), context,
-                                    [&](const fs::path& dir) {
-                                      RunRingStage(installation, dir, log, RingStageOptions{.plotter = &plotter});
-                                    }));
-  outcome.stages.push_back(RunStage("rubber", out / "rubber", RubberStageInputHash(installation), context,
-                                    [&](const fs::path& dir) { RunRubberStage(installation, dir, log, options.jobs); }));
+  // A stage's name and folder come from its declaration (stages/all_stages.h).
+  const auto run_stage = [&](const StageDescriptor& stage, const std::string& input_hash,
+                             const std::function<void(const fs::path&)>& body) {
+    outcome.stages.push_back(RunStage(stage.name, StageFolder(stage, out), input_hash, context, body));
+  };
+  const RingStageInputs ring = RingStageInputs::From(installation);
+  run_stage(RingStage(), RingStageInputHash(ring),
+            [&](const fs::path& dir) { RunRingStage(ring, dir, log, RingStageOptions{.plotter = &plotter}); });
+  const RubberStageInputs rubber = RubberStageInputs::From(installation);
+  run_stage(RubberStage(), RubberStageInputHash(rubber), [&](const fs::path& d) { RunRubberStage(rubber, d, log, options.jobs); });
   const FitLinerOptions fit_liner{.allow_far_tension_extrapolation = options.allow_tension_extrapolation};
-  outcome.stages.push_back(RunStage("fit-liner", out / "fit-liner", FitLinerStageInputHash(installation), context,
-                                    [&](const fs::path& dir) { RunFitLinerStage(installation, dir, log, fit_liner); }));
+  run_stage(FitLinerStage(), FitLinerStageInputHash(installation),
+            [&](const fs::path& dir) { RunFitLinerStage(installation, dir, log, fit_liner); });
   CombineInputs combine_inputs;
   combine_inputs.ring_k1 = GuideRingK1Contract().InRun(out);
   combine_inputs.hold_down_insert = HoldDownInsertContract().InRun(out);
   combine_inputs.guide_ring_cushion = GuideRingCushionContract().InRun(out);
-  outcome.stages.push_back(RunStage("combine", out / "combine", CombineStageInputHash(installation, combine_inputs),
-                                    context, [&](const fs::path& dir) {
-                                      RunCombineStage(installation, combine_inputs, dir, log);
-                                    }));
+  run_stage(CombineStage(), CombineStageInputHash(installation, combine_inputs),
+            [&](const fs::path& dir) { RunCombineStage(installation, combine_inputs, dir, log); });
 
   // Simulate: every load case at every speed, on `jobs` threads. Each run has
   // its own directory and stamp; results are gathered in job order, so the
   // summary does not depend on the thread count.
   const std::vector<Job> jobs = SimulateJobs(installation, options, ids, speeds, format, &plotter);
-  fs::create_directories(out / "simulate");
+  fs::create_directories(StageFolder(SimulateStage(), out));
   std::vector<StageOutcome> simulate_outcomes(jobs.size());
   std::vector<std::string> input_hashes(jobs.size());
   ParallelFor(
@@ -353,9 +356,10 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
       [&](std::size_t i) {
         const Job& job = jobs[i];
         input_hashes[i] = SimulateStageInputHash(installation, job.options);
-        simulate_outcomes[i] =
-            RunStage("simulate/" + job.name, job.dir, SimulateStageKey(input_hashes[i], job.options.timeseries_format),
-                     context, [&](const fs::path& dir) { RunSimulateStage(installation, job.options, dir, log); });
+        simulate_outcomes[i] = RunStage(
+            SimulateStage().name + "/" + job.name, job.dir,
+            SimulateStageKey(input_hashes[i], job.options.timeseries_format), context,
+            [&](const fs::path& dir) { RunSimulateStage(installation, job.options, dir, log); });
       },
       [&](std::size_t done) {
         log.Progress("simulate", std::to_string(done) + "/" + std::to_string(jobs.size()) + " passages");
@@ -370,12 +374,10 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
     cycle_files.push_back({job.options.load_case_id, job.options.speed_m_per_s, job.dir / SectionCyclesContract().file});
   const bool fatigue_ran = installation.fatigue.present && SpectrumSimulated(installation, jobs, ids, speeds, log);
   if (fatigue_ran) {
-    outcome.stages.push_back(RunStage("fatigue", out / "fatigue", FatigueStageInputHash(installation, cycle_files),
-                                      context, [&](const fs::path& dir) {
-                                        RunFatigueStage(installation, cycle_files, dir, plotter, log);
-                                      }));
+    run_stage(FatigueStage(), FatigueStageInputHash(installation, cycle_files),
+              [&](const fs::path& dir) { RunFatigueStage(installation, cycle_files, dir, plotter, log); });
   } else {
-    fs::remove_all(out / "fatigue");  // no stale damage table in the report or summary
+    fs::remove_all(StageFolder(FatigueStage(), out));  // no stale damage table in the report or summary
   }
 
   const std::vector<SummaryRow> rows = WriteRunSummary(jobs, input_hashes, fatigue_ran, out);

@@ -4,6 +4,7 @@
 // leaves them alone).
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,19 @@
 
 namespace simchair {
 
+// Each stage's declaration (beside its code, stages/<name>_stage.cpp).
+const StageDescriptor& RingStage();
+const StageDescriptor& RubberStage();
+const StageDescriptor& FitLinerStage();
+const StageDescriptor& CombineStage();
+const StageDescriptor& SimulateStage();
+const StageDescriptor& FatigueStage();
+
 // ring, rubber, fit-liner, combine, simulate, fatigue.
 const std::vector<const StageDescriptor*>& AllStages();
+
+// Where `simchair run --out run_dir` keeps the stage's files: run_dir / its name.
+std::filesystem::path StageFolder(const StageDescriptor& stage, const std::filesystem::path& run_dir);
 
 // The stages whose tables `stage` reads: its declared upstream, and the
 // producers of the tables it hashes by content instead (simulate reads

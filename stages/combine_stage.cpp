@@ -36,7 +36,7 @@ std::string RerunCommand(const char* command, const Installation& installation, 
 // An upstream table, refused when missing or stale.
 SpringTable ReadUpstreamTable(const fs::path& file, const TableContract& contract, const std::string& expected_hash,
                               const Installation& installation) {
-  const char* command = contract.stage.c_str();
+  const char* command = contract.stage().c_str();
   if (!fs::exists(file)) {
     throw InputError(file.string() + ": not found; run " + RerunCommand(command, installation, file) + " first");
   }

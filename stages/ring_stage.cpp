@@ -78,10 +78,9 @@ std::string RingStageInputHash(const Installation& installation) {
 SpringTable GuideRingK1Table(const GuideRingStiffness& k, const std::string& input_hash) {
   const bool clamped = k.structure.restrained.empty() || k.mesh.support_nodes.empty() ||
                        k.structure.restrained[static_cast<size_t>(kFrameDofsPerNode * k.mesh.support_nodes[0] + 3)];
-  SpringTable table;
-  table.columns = GuideRingK1Contract().columns;
   const Eigen::Index rows = static_cast<Eigen::Index>(k.points.size());
-  table.values.resize(rows, static_cast<Eigen::Index>(table.columns.size()));
+  Eigen::VectorXd theta(rows);
+  Eigen::MatrixXd k2(rows, 4), k3(rows, 9);  // row-major 2x2 (rr rz zr zz), 3x3 (rr rz rt zr ... tt)
   for (Eigen::Index i = 0; i < rows; ++i) {
     const GuideRingStiffnessPoint& p = k.points[static_cast<size_t>(i)];
     // theta in degrees from the load point's index where the load points are
@@ -92,15 +91,20 @@ SpringTable GuideRingK1Table(const GuideRingStiffness& k, const std::string& inp
     const double feet = static_cast<double>(k.mesh.support_nodes.size());
     const double even_deg =
         feet > 0 && rows > 1 ? 180.0 / feet * static_cast<double>(i) / static_cast<double>(rows - 1) : theta_deg;
-    table.values(i, 0) = std::abs(even_deg - theta_deg) < 1e-9 ? even_deg : theta_deg;
-    table.values(i, 1) = p.k1_N_per_m(0, 0);
-    table.values(i, 2) = p.k1_N_per_m(0, 1);
-    table.values(i, 3) = p.k1_N_per_m(1, 0);
-    table.values(i, 4) = p.k1_N_per_m(1, 1);
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) table.values(i, 5 + 3 * a + b) = p.k1_rzt_N_per_m(a, b);
-    }
+    theta(i) = std::abs(even_deg - theta_deg) < 1e-9 ? even_deg : theta_deg;
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) k2(i, 2 * a + b) = p.k1_N_per_m(a, b);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) k3(i, 3 * a + b) = p.k1_rzt_N_per_m(a, b);
   }
+  std::vector<std::pair<std::string, Eigen::VectorXd>> named = {{"theta_deg", theta}};
+  const char* rz[] = {"rr", "rz", "zr", "zz"};
+  for (int c = 0; c < 4; ++c) named.emplace_back(std::string("k_") + rz[c] + "_N_per_m", k2.col(c));
+  const char* rzt = "rzt";
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      named.emplace_back(std::string("k3_") + rzt[a] + rzt[b] + "_N_per_m", k3.col(3 * a + b));
+  SpringTable table = GuideRingK1Contract().TableOf(named);
   if (!table.values.allFinite()) throw SolverError("simchair ring: k1 is not finite");
   table.metadata = NewTableMetadata("simchair ring", input_hash);
   auto& m = table.metadata.entries;

@@ -1,8 +1,10 @@
 #include "stages/table_contract.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "dynamics/section_stress_history.h"
+#include "stages/all_stages.h"
 
 namespace simchair {
 namespace {
@@ -26,8 +28,10 @@ std::vector<std::string> K1Columns() {
 
 }  // namespace
 
+const std::string& TableContract::stage() const { return writer().name; }
+
 std::filesystem::path TableContract::InRun(const std::filesystem::path& out_dir) const {
-  return out_dir / stage / file;
+  return out_dir / stage() / file;
 }
 
 TableReadOptions TableContract::ReadOptions() const {
@@ -45,21 +49,42 @@ void TableContract::CheckWritten(const SpringTable& table) const {
     throw std::logic_error(file + ": written with other columns than its contract (stages/table_contract.h)");
 }
 
+SpringTable TableContract::TableOf(const std::vector<std::pair<std::string, Eigen::VectorXd>>& named_columns) const {
+  if (named_columns.size() != columns.size())
+    throw std::logic_error(file + ": " + std::to_string(named_columns.size()) + " columns given, the contract has " +
+                           std::to_string(columns.size()));
+  SpringTable table;
+  table.columns = columns;
+  const Eigen::Index rows = named_columns.empty() ? 0 : named_columns.front().second.size();
+  table.values.resize(rows, static_cast<Eigen::Index>(columns.size()));
+  std::vector<bool> given(columns.size(), false);
+  for (const auto& [name, values] : named_columns) {
+    const auto at = std::find(columns.begin(), columns.end(), name);
+    if (at == columns.end()) throw std::logic_error(file + ": no column " + name + " in its contract");
+    const std::size_t j = static_cast<std::size_t>(at - columns.begin());
+    if (given[j]) throw std::logic_error(file + ": column " + name + " given twice");
+    if (values.size() != rows) throw std::logic_error(file + ": column " + name + " of another length");
+    given[j] = true;
+    table.values.col(static_cast<Eigen::Index>(j)) = values;
+  }
+  return table;
+}
+
 const TableContract& GuideRingK1Contract() {
-  static const TableContract c{"guide_ring_k1.csv", "ring", K1Columns(),
+  static const TableContract c{"guide_ring_k1.csv", &RingStage, K1Columns(),
                                {"theta_deg", "k_rr_N_per_m", "k_rz_N_per_m", "k_zr_N_per_m", "k_zz_N_per_m"},
                                TableLayout::kCurve};
   return c;
 }
 
 const TableContract& HoldDownInsertContract() {
-  static const TableContract c{"hold_down_insert.csv", "rubber", {"depth_m", "force_N", "contact_width_m"},
+  static const TableContract c{"hold_down_insert.csv", &RubberStage, {"depth_m", "force_N", "contact_width_m"},
                                {"depth_m", "force_N"}, TableLayout::kCurve};
   return c;
 }
 
 const TableContract& GuideRingCushionContract() {
-  static const TableContract c{"guide_ring_cushion.csv", "rubber",
+  static const TableContract c{"guide_ring_cushion.csv", &RubberStage,
                                {"offset_m", "depth_m", "F_h_N", "F_v_N", "F_res_N", "alpha_deg", "contact_width_m"},
                                {"offset_m", "depth_m", "F_h_N", "F_v_N", "F_res_N", "alpha_deg"},
                                TableLayout::kGrid};
@@ -67,44 +92,44 @@ const TableContract& GuideRingCushionContract() {
 }
 
 const TableContract& LinerMomentContract() {
-  static const TableContract c{"liner_moment.csv", "fit-liner", {"phi_rad", "M_Nm", "M_lo_Nm", "M_hi_Nm"},
+  static const TableContract c{"liner_moment.csv", &FitLinerStage, {"phi_rad", "M_Nm", "M_lo_Nm", "M_hi_Nm"},
                                {"phi_rad", "M_Nm"}, TableLayout::kCurve};
   return c;
 }
 
 const TableContract& GuideRingEffectiveContract() {
-  static const TableContract c{"guide_ring_effective.csv", "combine", EffectiveColumns(""),
+  static const TableContract c{"guide_ring_effective.csv", &CombineStage, EffectiveColumns(""),
                                {"depth_m", "F_h_N", "F_v_N"}, TableLayout::kCurve};
   return c;
 }
 
 const TableContract& GuideRingEffectiveGridContract() {
-  static const TableContract c{"guide_ring_effective_grid.csv", "combine", EffectiveColumns("position_deg"),
+  static const TableContract c{"guide_ring_effective_grid.csv", &CombineStage, EffectiveColumns("position_deg"),
                                {"position_deg", "depth_m", "F_h_N", "F_v_N"}, TableLayout::kGrid};
   return c;
 }
 
 const TableContract& GuideRingEffectiveOffsetsContract() {
-  static const TableContract c{"guide_ring_effective_offsets.csv", "combine", EffectiveColumns("offset_m"),
+  static const TableContract c{"guide_ring_effective_offsets.csv", &CombineStage, EffectiveColumns("offset_m"),
                                {"offset_m", "depth_m", "F_h_N", "F_v_N"}, TableLayout::kGrid};
   return c;
 }
 
 const TableContract& HoldDownRingContract() {
-  static const TableContract c{"hold_down_ring.csv", "combine", {"phi_rad", "M_Nm", "depth_m", "force_N"},
+  static const TableContract c{"hold_down_ring.csv", &CombineStage, {"phi_rad", "M_Nm", "depth_m", "force_N"},
                                {"phi_rad", "M_Nm"}, TableLayout::kCurve};
   return c;
 }
 
 const TableContract& SectionCyclesContract() {
-  static const TableContract c{kSectionCyclesFile, "simulate", {"point_index", "range_MPa", "mean_MPa", "count_cycles"},
+  static const TableContract c{kSectionCyclesFile, &SimulateStage, {"point_index", "range_MPa", "mean_MPa", "count_cycles"},
                                {"point_index", "range_MPa", "mean_MPa", "count_cycles"}, TableLayout::kFree,
                                /*more_columns=*/false, /*minimum_rows=*/0};
   return c;
 }
 
 const TableContract& PassageDamageContract() {
-  static const TableContract c{"passage_damage.csv", "fatigue", {"load_case_id", "speed_m_per_s", "damage_per_passage"},
+  static const TableContract c{"passage_damage.csv", &FatigueStage, {"load_case_id", "speed_m_per_s", "damage_per_passage"},
                                {"load_case_id", "speed_m_per_s", "damage_per_passage"}, TableLayout::kFree,
                                /*more_columns=*/true, /*minimum_rows=*/0};
   return c;

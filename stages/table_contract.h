@@ -9,28 +9,40 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/spring_table.h"
 
 namespace simchair {
 
+struct StageDescriptor;
+
 struct TableContract {
   std::string file;                  // "liner_moment.csv"
-  std::string stage;                 // "fit-liner": its folder in a run and `simchair fit-liner`
+  // The stage that writes it (FitLinerStage): its name is the table's folder
+  // in a run and its command, `simchair fit-liner` -- said once, there.
+  const StageDescriptor& (*writer)();
   std::vector<std::string> columns;  // as written, in order; unit in the name
   std::vector<std::string> required; // what its readers use of it
   TableLayout layout = TableLayout::kCurve;
   bool more_columns = false;         // the writer adds columns named by the installation (per stress point)
   Eigen::Index minimum_rows = 2;     // 0: a passage without a cycle writes none
 
-  // out_dir / stage / file: where `simchair run --out out_dir` keeps it.
+  const std::string& stage() const;  // the writer's name: "fit-liner"
+  // out_dir / stage() / file: where `simchair run --out out_dir` keeps it.
   std::filesystem::path InRun(const std::filesystem::path& out_dir) const;
   // TableReadOptions with the required columns and the layout.
   TableReadOptions ReadOptions() const;
   // A logic_error unless `table` has exactly these columns (a programming
   // error in the writer, not bad input).
   void CheckWritten(const SpringTable& table) const;
+  // A table of this contract filled by column name (issue 28): each of its
+  // columns given once, in any order, placed where the contract has it, so
+  // that a writer cannot put a column's values under another's name.
+  // logic_error for a name the contract does not have, one given twice or
+  // left out, or columns of unequal length. Metadata is the caller's.
+  SpringTable TableOf(const std::vector<std::pair<std::string, Eigen::VectorXd>>& named_columns) const;
 };
 
 // `simchair ring`

@@ -46,10 +46,10 @@ namespace fs = std::filesystem;
 
 std::map<std::string, std::string> StageHashes(const Installation& inst) {
   std::map<std::string, std::string> h;
-  h["ring"] = RingStageInputHash(inst);
-  h["rubber"] = RubberStageInputHash(inst);
-  h["fit-liner"] = FitLinerStageInputHash(inst);
-  h["combine"] = CombineStageInputHash(inst, CombineInputs::InDirectory(fs::path(SIMCHAIR_SOURCE_DIR) / "no-such-dir"));
+  h[RingStage().name] = RingStageInputHash(inst);
+  h[RubberStage().name] = RubberStageInputHash(inst);
+  h[FitLinerStage().name] = FitLinerStageInputHash(inst);
+  h[CombineStage().name] = CombineStageInputHash(inst, CombineInputs::InDirectory(fs::path(SIMCHAIR_SOURCE_DIR) / "no-such-dir"));
   const fs::path tables = fs::path(SIMCHAIR_SOURCE_DIR) / "tests/dynamics/reference_tables";
   for (const LoadCase& lc : inst.load_cases) {
     SimulateOptions o;
@@ -58,9 +58,9 @@ std::map<std::string, std::string> StageHashes(const Installation& inst) {
     o.liner_table = tables / "liner_moment.csv";
     o.hold_down_table = tables / "hold_down_ring.csv";
     o.guide_ring_table = tables / "guide_ring_effective_offsets.csv";
-    h["simulate/lc" + std::to_string(lc.id)] = SimulateStageInputHash(inst, o);
+    h[SimulateStage().name + "/lc" + std::to_string(lc.id)] = SimulateStageInputHash(inst, o);
   }
-  h["fatigue"] = FatigueStageInputHash(inst, {});
+  h[FatigueStage().name] = FatigueStageInputHash(inst, {});
   return h;
 }
 

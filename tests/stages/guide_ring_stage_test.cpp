@@ -100,9 +100,16 @@ TEST(RingStage, ThetaColumnEndsAtExactlyHalfASegmentForEveryFeetCount) {
 TEST(RingStage, InputHashFollowsTheSteelSection) {
   Installation a = ReferenceInstallation();
   Installation b = a;
-  b.canonical_sections["guide_ring.steel"] = "radius=2.6;feet=12";
+  b.guide_ring.steel.radius_m = 2.6;
   EXPECT_NE(RingStageInputHash(a), RingStageInputHash(b));
   EXPECT_EQ(RingStageInputHash(a), RingStageInputHash(ReferenceInstallation()));
+  // The hash is of the value the stage takes (stages/stage_inputs.h), not of the file's text.
+  Installation c = a;
+  c.canonical_sections["guide_ring.steel"] = "radius=2.6;feet=12";
+  EXPECT_EQ(RingStageInputHash(a), RingStageInputHash(c));
+  Installation d = a;
+  d.guide_ring.arm_radius_m *= 1.1;  // the cushion's, not the steel ring's
+  EXPECT_EQ(RingStageInputHash(a), RingStageInputHash(d));
 }
 
 TEST(RingStage, BadSectionWritesNothing) {

@@ -1,0 +1,69 @@
+// The stage tables' contracts (stages/table_contract.h): a table is filled by
+// column name, so a writer cannot put one column's values under another's
+// name, and the written table is checked against the contract's names and
+// their positions, so a swapped header fails; each contract's folder is its
+// writer's name.
+#include "stages/table_contract.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "stages/all_stages.h"
+#include "stages/stage_descriptor.h"
+
+namespace simchair::table_contract_test {
+namespace {
+
+Eigen::VectorXd Values(std::initializer_list<double> v) {
+  Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
+  Eigen::Index i = 0;
+  for (const double d : v) x(i++) = d;
+  return x;
+}
+
+TEST(TableContract, ATableFilledByNameHasTheContractsOrder) {
+  const TableContract& c = HoldDownInsertContract();  // depth_m, force_N, contact_width_m
+  const SpringTable t = c.TableOf({{"contact_width_m", Values({0.01, 0.02})},
+                                   {"depth_m", Values({0.001, 0.002})},
+                                   {"force_N", Values({100.0, 250.0})}});
+  EXPECT_EQ(t.columns, c.columns);
+  EXPECT_EQ(t.values(1, 0), 0.002);
+  EXPECT_EQ(t.values(1, 1), 250.0);
+  EXPECT_EQ(t.values(1, 2), 0.02);
+  EXPECT_EQ(t.Column("force_N"), Values({100.0, 250.0}));
+  EXPECT_NO_THROW(c.CheckWritten(t));
+}
+
+TEST(TableContract, AColumnUnknownGivenTwiceMissingOrOfAnotherLengthIsRefused) {
+  const TableContract& c = HoldDownInsertContract();
+  EXPECT_THROW(c.TableOf({{"depth_m", Values({1, 2})}, {"force_N", Values({1, 2})}}), std::logic_error);
+  EXPECT_THROW(c.TableOf({{"depth_m", Values({1, 2})}, {"force_N", Values({1, 2})}, {"F_N", Values({1, 2})}}),
+               std::logic_error);
+  EXPECT_THROW(c.TableOf({{"depth_m", Values({1, 2})}, {"depth_m", Values({1, 2})}, {"force_N", Values({1, 2})}}),
+               std::logic_error);
+  EXPECT_THROW(c.TableOf({{"depth_m", Values({1, 2})}, {"force_N", Values({1})}, {"contact_width_m", Values({1, 2})}}),
+               std::logic_error);
+}
+
+TEST(TableContract, ASwappedColumnFailsTheWrittenCheck) {
+  const TableContract& c = HoldDownInsertContract();
+  SpringTable t = c.TableOf({{"depth_m", Values({1, 2})}, {"force_N", Values({3, 4})},
+                             {"contact_width_m", Values({5, 6})}});
+  std::swap(t.columns[0], t.columns[1]);
+  EXPECT_THROW(c.CheckWritten(t), std::logic_error);
+}
+
+TEST(TableContract, EachTablesFolderIsTheNameOfTheStageThatWritesIt) {
+  for (const StageDescriptor* stage : AllStages())
+    for (const TableContract* table : stage->writes) {
+      EXPECT_EQ(table->stage(), stage->name) << table->file;
+      EXPECT_EQ(table->InRun("/run"), StageFolder(*stage, "/run") / table->file);
+    }
+}
+
+}  // namespace
+}  // namespace simchair::table_contract_test
