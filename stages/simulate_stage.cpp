@@ -24,16 +24,12 @@ namespace simchair {
 
 namespace {
 
-SpringTable ReadTable(const std::filesystem::path& file, const std::vector<std::string>& columns,
-                      const char* option, TableLayout layout = TableLayout::kCurve) {
+SpringTable ReadTable(const std::filesystem::path& file, const TableReadOptions& read, const char* option) {
   if (file.empty()) throw InputError(std::string("no table given for ") + option);
   if (!std::filesystem::exists(file)) {
     throw InputError(file.string() + ": not found (" + option +
                      "; write it with the stage that produces it, or name another file)");
   }
-  TableReadOptions read;
-  read.required_columns = columns;
-  read.layout = layout;
   return ReadSpringTable(file, read);
 }
 
@@ -41,19 +37,20 @@ SpringTable ReadTable(const std::filesystem::path& file, const std::vector<std::
 
 PassageTables ReadPassageTables(const SimulateOptions& options) {
   PassageTables tables;
-  tables.liner = ReadTable(options.liner_table, LinerMomentContract().required, "--liner-table");
+  tables.liner = ReadTable(options.liner_table, LinerMomentContract().ReadOptions(), "--liner-table");
   tables.liner_name = options.liner_table.string();
   CheckLinerTable(*tables.liner, tables.liner_name);
   if (options.hold_down_ring_on) {
-    tables.hold_down = ReadTable(options.hold_down_table, HoldDownRingContract().required, "--hold-down-table");
+    tables.hold_down = ReadTable(options.hold_down_table, HoldDownRingContract().ReadOptions(), "--hold-down-table");
     tables.hold_down_name = options.hold_down_table.string();
     CheckHoldDownTable(*tables.hold_down, tables.hold_down_name);
   }
   if (options.guide_ring_on) {
     // The effective table over (offset, depth) (combine's guide_ring_effective_offsets.csv, a grid) or
     // over depth alone (guide_ring_effective.csv: the same at every offset).
-    tables.guide_ring = ReadTable(options.guide_ring_table, GuideRingEffectiveContract().required,
-                                  "--guide-ring-table", TableLayout::kFree);
+    TableReadOptions either = GuideRingEffectiveContract().ReadOptions();
+    either.layout = TableLayout::kFree;
+    tables.guide_ring = ReadTable(options.guide_ring_table, either, "--guide-ring-table");
     tables.guide_ring_name = options.guide_ring_table.string();
     CheckGuideRingTable(*tables.guide_ring, tables.guide_ring_name);
     CushionForceTable(*tables.guide_ring, tables.guide_ring_name);  // InputError unless a curve or a full grid

@@ -30,6 +30,12 @@ std::vector<std::string> K1Columns() {
 
 const std::string& TableContract::stage() const { return writer().name; }
 
+std::string TableContract::Described() const {
+  std::string text = file + " (";
+  for (std::size_t i = 0; i < columns.size(); ++i) text += (i ? ", " : "") + columns[i];
+  return text + ")";
+}
+
 std::filesystem::path TableContract::InRun(const std::filesystem::path& out_dir) const {
   return out_dir / stage() / file;
 }

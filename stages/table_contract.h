@@ -30,6 +30,7 @@ struct TableContract {
   Eigen::Index minimum_rows = 2;     // 0: a passage without a cycle writes none
 
   const std::string& stage() const;  // the writer's name: "fit-liner"
+  std::string Described() const;     // "liner_moment.csv (phi_rad, M_Nm, M_lo_Nm, M_hi_Nm)", for help texts
   // out_dir / stage() / file: where `simchair run --out out_dir` keeps it.
   std::filesystem::path InRun(const std::filesystem::path& out_dir) const;
   // TableReadOptions with the required columns and the layout.
