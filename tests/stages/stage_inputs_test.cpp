@@ -199,6 +199,17 @@ static_assert(HasCushion<Installation> && HasCushion<RubberStageInputs> && !HasC
 static_assert(std::is_invocable_v<void (*)(const RubberStageInputs&, const fs::path&, const Log&, int),
                                   const RubberStageInputs&, const fs::path&, const Log&, int>);
 
+// C++ cannot list a struct's members, so a field added to the simulate
+// options and forgotten in their field list (stages/simulate_stage.h) would
+// be left out of the hash with every test above green (the key-map test
+// changes the file's keys, not the options): this trips on the size
+// instead. On a new field: add it to VisitFields(SimulateOptions), then
+// update the sizes (x86-64, GCC/Clang).
+static_assert(sizeof(PassageOptions) == 144,
+              "PassageOptions changed: list the new field in VisitFields(SimulateOptions), then update this size");
+static_assert(sizeof(SimulateOptions) == 288,
+              "SimulateOptions changed: list the new field in VisitFields(SimulateOptions), then update this size");
+
 TEST(StageInputs, CanonicalTextWritesEveryLeafWithItsKey) {
   const std::string text = CanonicalText(RingStageInputs::From(Reference()));
   EXPECT_NE(text.find("guide_ring.steel.feet=12\n"), std::string::npos) << text;
