@@ -7,10 +7,10 @@
 // Python setter -- walks these lists instead of keeping a list of its own, so
 // a field added to a struct and to its list is in all of them at once.
 //
-// Fields that are not values of the design are left out, each saying why:
-// `where` (the file and key, for messages), `contact_angle_rad` (derived from
-// the listed fields by the reader), `present`/`described` (the form in which
-// a table was given, which its other fields already show).
+// Fields that are not values of the design are left out: `where` (the file
+// and key, for messages) and `contact_angle_rad` (derived by the reader from
+// listed fields). `described` and `present` are listed: whether section A-A's
+// stresses are computed and whether the fatigue stage runs follow them.
 #pragma once
 
 #include <concepts>
@@ -61,6 +61,7 @@ void VisitFields(P& p, V&& v) {
 template <class P, class V>
   requires ParameterOf<P, GripSectionParameters>
 void VisitFields(P& p, V&& v) {
+  v("described", p.described);
   v("designation", p.designation);
   v("area", p.area_m2);
   v("I_x", p.I_x_m4);
@@ -85,6 +86,7 @@ void VisitFields(P& p, V&& v) {
 template <class P, class V>
   requires ParameterOf<P, FatigueParameters>
 void VisitFields(P& p, V&& v) {
+  v("present", p.present);
   v("delta_sigma_c", p.delta_sigma_C_Pa);
   v("m1", p.m1);
   v("m2", p.m2);
