@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/vtk_writer.h"
+#include "stages/stage_inputs.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -61,21 +62,25 @@ std::string PlotScript(const SpringTable& table, int feet) {
 }  // namespace
 
 const StageDescriptor& RingStage() {
-  static const StageDescriptor stage{"ring", "beam-3d-1", {"guide_ring.steel"}, {}, {}, {&GuideRingK1Contract()}};
+  static const StageDescriptor stage =
+      WithInputs<RingStageInputs>({"ring", "beam-3d-1", {"guide_ring.steel"}, {}, {}, {&GuideRingK1Contract()}});
   return stage;
 }
 
+std::string RingStageInputHash(const RingStageInputs& inputs) {
+  return InputHashOf(RingStage(), {}, CanonicalText(inputs), {});
+}
+
 std::string RingStageInputHash(const Installation& installation) {
-  return DeclaredInputHash(RingStage(), installation, {});
+  return RingStageInputHash(RingStageInputs::From(installation));
 }
 
 SpringTable GuideRingK1Table(const GuideRingStiffness& k, const std::string& input_hash) {
   const bool clamped = k.structure.restrained.empty() || k.mesh.support_nodes.empty() ||
                        k.structure.restrained[static_cast<size_t>(kFrameDofsPerNode * k.mesh.support_nodes[0] + 3)];
-  SpringTable table;
-  table.columns = GuideRingK1Contract().columns;
   const Eigen::Index rows = static_cast<Eigen::Index>(k.points.size());
-  table.values.resize(rows, static_cast<Eigen::Index>(table.columns.size()));
+  Eigen::VectorXd theta(rows);
+  Eigen::MatrixXd k2(rows, 4), k3(rows, 9);  // row-major 2x2 (rr rz zr zz), 3x3 (rr rz rt zr ... tt)
   for (Eigen::Index i = 0; i < rows; ++i) {
     const GuideRingStiffnessPoint& p = k.points[static_cast<size_t>(i)];
     // theta in degrees from the load point's index where the load points are
@@ -86,15 +91,20 @@ SpringTable GuideRingK1Table(const GuideRingStiffness& k, const std::string& inp
     const double feet = static_cast<double>(k.mesh.support_nodes.size());
     const double even_deg =
         feet > 0 && rows > 1 ? 180.0 / feet * static_cast<double>(i) / static_cast<double>(rows - 1) : theta_deg;
-    table.values(i, 0) = std::abs(even_deg - theta_deg) < 1e-9 ? even_deg : theta_deg;
-    table.values(i, 1) = p.k1_N_per_m(0, 0);
-    table.values(i, 2) = p.k1_N_per_m(0, 1);
-    table.values(i, 3) = p.k1_N_per_m(1, 0);
-    table.values(i, 4) = p.k1_N_per_m(1, 1);
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) table.values(i, 5 + 3 * a + b) = p.k1_rzt_N_per_m(a, b);
-    }
+    theta(i) = std::abs(even_deg - theta_deg) < 1e-9 ? even_deg : theta_deg;
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) k2(i, 2 * a + b) = p.k1_N_per_m(a, b);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) k3(i, 3 * a + b) = p.k1_rzt_N_per_m(a, b);
   }
+  std::vector<std::pair<std::string, Eigen::VectorXd>> named = {{"theta_deg", theta}};
+  const char* rz[] = {"rr", "rz", "zr", "zz"};
+  for (int c = 0; c < 4; ++c) named.emplace_back(std::string("k_") + rz[c] + "_N_per_m", k2.col(c));
+  const char* rzt = "rzt";
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      named.emplace_back(std::string("k3_") + rzt[a] + rzt[b] + "_N_per_m", k3.col(3 * a + b));
+  SpringTable table = GuideRingK1Contract().TableOf(named);
   if (!table.values.allFinite()) throw SolverError("simchair ring: k1 is not finite");
   table.metadata = NewTableMetadata("simchair ring", input_hash);
   auto& m = table.metadata.entries;
@@ -115,6 +125,11 @@ void RunRingStage(const Installation& installation, const std::filesystem::path&
 }
 
 void RunRingStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log,
+                  const RingStageOptions& options) {
+  RunRingStage(RingStageInputs::From(installation), out_dir, log, options);
+}
+
+void RunRingStage(const RingStageInputs& installation, const std::filesystem::path& out_dir, const Log& log,
                   const RingStageOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // gnuplot's start (it loads ~100 shared libraries) costs as much as the
