@@ -217,19 +217,21 @@ SpringTable DamageTable(const FatigueParameters& f, const SpectrumAssessment& a,
 
 // passage_damage.csv: every simulated passage, every point.
 SpringTable PassageDamageTable(const SpectrumAssessment& a, const TableMetadata& metadata) {
-  SpringTable per_passage;
-  per_passage.metadata = metadata;
-  per_passage.columns = PassageDamageContract().columns;
-  for (const std::string& name : a.points) per_passage.columns.push_back("damage_" + name);
-  per_passage.values.resize(static_cast<Eigen::Index>(a.passages.size()), static_cast<Eigen::Index>(3 + a.points.size()));
-  for (std::size_t i = 0; i < a.passages.size(); ++i) {
-    const Eigen::Index r = static_cast<Eigen::Index>(i);
-    per_passage.values(r, 0) = a.passages[i].source.load_case_id;
-    per_passage.values(r, 1) = a.passages[i].source.speed_m_per_s;
-    per_passage.values(r, 2) = a.passages[i].damage[a.governing];
-    for (std::size_t p = 0; p < a.points.size(); ++p)
-      per_passage.values(r, static_cast<Eigen::Index>(3 + p)) = a.passages[i].damage[p];
+  const Eigen::Index rows = static_cast<Eigen::Index>(a.passages.size());
+  Eigen::VectorXd load_case(rows), speed(rows), governing(rows);
+  Eigen::MatrixXd at_point(rows, static_cast<Eigen::Index>(a.points.size()));
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const auto& passage = a.passages[static_cast<std::size_t>(r)];
+    load_case(r) = passage.source.load_case_id, speed(r) = passage.source.speed_m_per_s;
+    governing(r) = passage.damage[a.governing];
+    for (std::size_t p = 0; p < a.points.size(); ++p) at_point(r, static_cast<Eigen::Index>(p)) = passage.damage[p];
   }
+  TableContract::NamedColumns per_point;
+  for (std::size_t p = 0; p < a.points.size(); ++p)
+    per_point.emplace_back("damage_" + a.points[p], at_point.col(static_cast<Eigen::Index>(p)));
+  SpringTable per_passage = PassageDamageContract().TableOf(
+      {{"load_case_id", load_case}, {"speed_m_per_s", speed}, {"damage_per_passage", governing}}, per_point);
+  per_passage.metadata = metadata;
   PassageDamageContract().CheckWritten(per_passage);
   return per_passage;
 }

@@ -55,14 +55,16 @@ void TableContract::CheckWritten(const SpringTable& table) const {
     throw std::logic_error(file + ": written with other columns than its contract (stages/table_contract.h)");
 }
 
-SpringTable TableContract::TableOf(const std::vector<std::pair<std::string, Eigen::VectorXd>>& named_columns) const {
+SpringTable TableContract::TableOf(const NamedColumns& named_columns, const NamedColumns& more) const {
+  if (!more.empty() && !more_columns) throw std::logic_error(file + ": more columns than its contract has");
   if (named_columns.size() != columns.size())
     throw std::logic_error(file + ": " + std::to_string(named_columns.size()) + " columns given, the contract has " +
                            std::to_string(columns.size()));
   SpringTable table;
   table.columns = columns;
+  for (const auto& [name, values] : more) table.columns.push_back(name);
   const Eigen::Index rows = named_columns.empty() ? 0 : named_columns.front().second.size();
-  table.values.resize(rows, static_cast<Eigen::Index>(columns.size()));
+  table.values.resize(rows, static_cast<Eigen::Index>(table.columns.size()));
   std::vector<bool> given(columns.size(), false);
   for (const auto& [name, values] : named_columns) {
     const auto at = std::find(columns.begin(), columns.end(), name);
@@ -72,6 +74,13 @@ SpringTable TableContract::TableOf(const std::vector<std::pair<std::string, Eige
     if (values.size() != rows) throw std::logic_error(file + ": column " + name + " of another length");
     given[j] = true;
     table.values.col(static_cast<Eigen::Index>(j)) = values;
+  }
+  for (std::size_t k = 0; k < more.size(); ++k) {
+    const auto& [name, values] = more[k];
+    if (std::count(table.columns.begin(), table.columns.end(), name) != 1)
+      throw std::logic_error(file + ": column " + name + " given twice");
+    if (values.size() != rows) throw std::logic_error(file + ": column " + name + " of another length");
+    table.values.col(static_cast<Eigen::Index>(columns.size() + k)) = values;
   }
   return table;
 }

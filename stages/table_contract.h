@@ -43,7 +43,9 @@ struct TableContract {
   // that a writer cannot put a column's values under another's name.
   // logic_error for a name the contract does not have, one given twice or
   // left out, or columns of unequal length. Metadata is the caller's.
-  SpringTable TableOf(const std::vector<std::pair<std::string, Eigen::VectorXd>>& named_columns) const;
+  // `more` (only where more_columns) follows them, in its order.
+  using NamedColumns = std::vector<std::pair<std::string, Eigen::VectorXd>>;
+  SpringTable TableOf(const NamedColumns& named_columns, const NamedColumns& more = {}) const;
 };
 
 // `simchair ring`

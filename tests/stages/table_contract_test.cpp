@@ -57,6 +57,28 @@ TEST(TableContract, ASwappedColumnFailsTheWrittenCheck) {
   EXPECT_THROW(c.CheckWritten(t), std::logic_error);
 }
 
+TEST(TableContract, MoreColumnsFollowTheContractsOnlyWhereItHasMore) {
+  const TableContract& c = PassageDamageContract();  // load_case_id, speed_m_per_s, damage_per_passage, damage_<point>...
+  ASSERT_TRUE(c.more_columns);
+  const SpringTable t = c.TableOf({{"damage_per_passage", Values({3e-9})}, {"load_case_id", Values({7})},
+                                   {"speed_m_per_s", Values({5.0})}},
+                                  {{"damage_inner", Values({3e-9})}, {"damage_outer", Values({1e-9})}});
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"load_case_id", "speed_m_per_s", "damage_per_passage",
+                                                 "damage_inner", "damage_outer"}));
+  EXPECT_EQ(t.values(0, 0), 7.0);
+  EXPECT_EQ(t.values(0, 2), 3e-9);
+  EXPECT_EQ(t.values(0, 4), 1e-9);
+  EXPECT_NO_THROW(c.CheckWritten(t));
+  const TableContract::NamedColumns three = {
+      {"load_case_id", Values({7})}, {"speed_m_per_s", Values({5.0})}, {"damage_per_passage", Values({3e-9})}};
+  EXPECT_THROW(c.TableOf(three, {{"speed_m_per_s", Values({5.0})}}), std::logic_error);  // a contract column again
+  EXPECT_THROW(c.TableOf(three, {{"damage_a", Values({1, 2})}}), std::logic_error);     // another length
+  EXPECT_THROW(HoldDownInsertContract().TableOf({{"depth_m", Values({1})}, {"force_N", Values({2})},
+                                                 {"contact_width_m", Values({3})}},
+                                                {{"extra", Values({4})}}),
+               std::logic_error);  // a contract without more columns
+}
+
 TEST(TableContract, EachTablesFolderIsTheNameOfTheStageThatWritesIt) {
   for (const StageDescriptor* stage : AllStages())
     for (const TableContract* table : stage->writes) {
