@@ -219,11 +219,14 @@ RubberTables RubberStageTables(const RubberStageInputs& inst, const std::string&
   RubberTables t;
   SpringTable& hd = t.hold_down_insert;
   SpringTable& gc = t.guide_ring_cushion;
-  hd.columns = HoldDownInsertContract().columns;
-  hd.values.resize(static_cast<Eigen::Index>(insert_curve.depth_m.size()), 3);
-  for (size_t i = 0; i < insert_curve.depth_m.size(); ++i)
-    hd.values.row(i) << insert_curve.depth_m[i], -insert_curve.force_N[i].head<2>().dot(insert.approach),
-        insert_curve.contact_width_m[i];
+  const Eigen::Index insert_rows = static_cast<Eigen::Index>(insert_curve.depth_m.size());
+  Eigen::VectorXd depth(insert_rows), force(insert_rows), width(insert_rows);
+  for (Eigen::Index i = 0; i < insert_rows; ++i) {
+    depth(i) = insert_curve.depth_m[i];
+    force(i) = -insert_curve.force_N[i].head<2>().dot(insert.approach);
+    width(i) = insert_curve.contact_width_m[i];
+  }
+  hd = HoldDownInsertContract().TableOf({{"depth_m", depth}, {"force_N", force}, {"contact_width_m", width}});
   hd.metadata = NewTableMetadata("simchair rubber", hash);
   hd.metadata.entries = {
       {"model", "plane strain 2-D section of the insert (half, symmetric), 6-node mean-dilatation triangles, "
@@ -232,18 +235,21 @@ RubberTables RubberStageTables(const RubberStageInputs& inst, const std::string&
       {"friction", Format(inst.hold_down_ring.friction)},
       {"elements", std::to_string(insert_curve.elements)},
   };
-  gc.columns = GuideRingCushionContract().columns;
   const Eigen::Index rows_per = static_cast<Eigen::Index>(cushion_curves.front().depth_m.size());
-  gc.values.resize(rows_per * static_cast<Eigen::Index>(offsets.size()), 7);
+  const Eigen::Index rows = rows_per * static_cast<Eigen::Index>(offsets.size());
+  Eigen::VectorXd offset(rows), c_depth(rows), f_h(rows), f_v(rows), f_res(rows), alpha(rows), c_width(rows);
   for (size_t o = 0; o < offsets.size(); ++o) {
     const auto& c = cushion_curves[o];
     for (Eigen::Index i = 0; i < rows_per; ++i) {
+      const Eigen::Index r = static_cast<Eigen::Index>(o) * rows_per + i;
       const Eigen::Vector2d f = c.force_N[i].head<2>();  // the planar section's
-      const double alpha = f.norm() > 0.0 ? std::atan2(f.x(), f.y()) * 180.0 / std::numbers::pi : 90.0;
-      gc.values.row(static_cast<Eigen::Index>(o) * rows_per + i) << offsets[o], c.depth_m[i], f.x(), f.y(), f.norm(),
-          alpha, c.contact_width_m[i];
+      offset(r) = offsets[o], c_depth(r) = c.depth_m[i], f_h(r) = f.x(), f_v(r) = f.y(), f_res(r) = f.norm();
+      alpha(r) = f.norm() > 0.0 ? std::atan2(f.x(), f.y()) * 180.0 / std::numbers::pi : 90.0;
+      c_width(r) = c.contact_width_m[i];
     }
   }
+  gc = GuideRingCushionContract().TableOf({{"offset_m", offset}, {"depth_m", c_depth}, {"F_h_N", f_h}, {"F_v_N", f_v},
+                                           {"F_res_N", f_res}, {"alpha_deg", alpha}, {"contact_width_m", c_width}});
   gc.metadata = NewTableMetadata("simchair rubber", hash);
   gc.metadata.entries = {
       {"model", "plane strain 2-D section of the ring tube with its cushion bonded on the rigid tube, rigid "
