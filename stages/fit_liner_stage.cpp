@@ -244,14 +244,14 @@ void RunFitLinerStage(const Installation& installation, const std::filesystem::p
                 "] N; the curve is extrapolated in tension (its band says how far to trust it)");
   }
   const TableRange range = MeasuredRange(fit);
-  SpringTable table;
-  table.columns = LinerMomentContract().columns;
-  table.values.resize(kTableRows, 4);
+  Eigen::VectorXd phi(kTableRows), M(kTableRows), M_lo(kTableRows), M_hi(kTableRows);
   for (int i = 0; i < kTableRows; ++i) {
-    const double phi = range.phi_min + (range.phi_max - range.phi_min) * i / (kTableRows - 1);
-    const LinerMomentFit::Value v = fit.MomentWithBand(phi, tension);
-    table.values.row(i) << phi, v.M_Nm, v.lo_Nm, v.hi_Nm;
+    phi(i) = range.phi_min + (range.phi_max - range.phi_min) * i / (kTableRows - 1);
+    const LinerMomentFit::Value v = fit.MomentWithBand(phi(i), tension);
+    M(i) = v.M_Nm, M_lo(i) = v.lo_Nm, M_hi(i) = v.hi_Nm;
   }
+  SpringTable table =
+      LinerMomentContract().TableOf({{"phi_rad", phi}, {"M_Nm", M}, {"M_lo_Nm", M_lo}, {"M_hi_Nm", M_hi}});
   if (!table.values.allFinite()) throw SolverError("fit-liner: the fitted curve is not finite");
   CheckFitOpposesTheSwing(table, fit, tension, test.file_name);
   table.metadata = NewTableMetadata("simchair fit-liner", hash);
