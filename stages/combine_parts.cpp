@@ -126,12 +126,26 @@ EffectiveCurve Combine(const SeriesSpring& spring, const Eigen::VectorXd& arm_de
   return curve;
 }
 
-Eigen::RowVectorXd EffectiveRow(const SeriesSpring::Solution& s) {
-  const double alpha_deg = s.F_res_N() > 0.0 ? s.alpha_rad() / kDegree : 90.0;
-  Eigen::RowVectorXd row(8);
-  row << s.arm_depth_m, s.F_res_N(), alpha_deg, s.F_arm_N(0), s.F_arm_N(1), s.rubber_depth_m, s.u_ring_m(0),
-      s.u_ring_m(1);
-  return row;
+NamedColumns EffectiveColumnsByName(const std::string& grid_column, const std::vector<double>& grid_values,
+                                    const std::vector<EffectiveCurve>& curves) {
+  Eigen::Index rows = 0;
+  for (const EffectiveCurve& c : curves) rows += static_cast<Eigen::Index>(c.points.size());
+  Eigen::VectorXd grid(rows), depth(rows), F_res(rows), alpha(rows), F_h(rows), F_v(rows), rubber(rows), u_r(rows),
+      u_z(rows);
+  Eigen::Index r = 0;
+  for (std::size_t b = 0; b < curves.size(); ++b)
+    for (const SeriesSpring::Solution& s : curves[b].points) {
+      if (!grid_column.empty()) grid(r) = grid_values[b];
+      depth(r) = s.arm_depth_m, F_res(r) = s.F_res_N(), alpha(r) = s.F_res_N() > 0.0 ? s.alpha_rad() / kDegree : 90.0;
+      F_h(r) = s.F_arm_N(0), F_v(r) = s.F_arm_N(1), rubber(r) = s.rubber_depth_m;
+      u_r(r) = s.u_ring_m(0), u_z(r) = s.u_ring_m(1);
+      ++r;
+    }
+  NamedColumns named = {{"depth_m", depth},        {"F_res_N", F_res},         {"alpha_deg", alpha},
+                        {"F_h_N", F_h},            {"F_v_N", F_v},             {"rubber_depth_m", rubber},
+                        {"ring_u_r_m", u_r},       {"ring_u_z_m", u_z}};
+  if (!grid_column.empty()) named.emplace_back(grid_column, grid);
+  return named;
 }
 
 void AddGuideRingMetadata(TableMetadata& metadata) {
@@ -217,18 +231,9 @@ SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& c
     rubber_depth = std::max(rubber_depth, curve.depth_m.maxCoeff());
   }
   const Eigen::VectorXd arm_depth = ArmDepthsWithSteel(rows, depth_max, deepest, rubber_depth);
-  rows = arm_depth.size();
-  SpringTable table;
-  table.columns = GuideRingEffectiveOffsetsContract().columns;
-  const Eigen::Index blocks = static_cast<Eigen::Index>(offsets.size());
-  table.values.resize(rows * blocks, static_cast<Eigen::Index>(table.columns.size()));
-  for (Eigen::Index b = 0; b < blocks; ++b) {
-    const EffectiveCurve curve = Combine(springs[static_cast<std::size_t>(b)], arm_depth);
-    for (Eigen::Index i = 0; i < rows; ++i) {
-      table.values(b * rows + i, 0) = offsets[static_cast<std::size_t>(b)];
-      table.values.block(b * rows + i, 1, 1, 8) = EffectiveRow(curve.points[static_cast<std::size_t>(i)]);
-    }
-  }
+  std::vector<EffectiveCurve> curves;
+  for (const SeriesSpring& spring : springs) curves.push_back(Combine(spring, arm_depth));
+  SpringTable table = GuideRingEffectiveOffsetsContract().TableOf(EffectiveColumnsByName("offset_m", offsets, curves));
   table.metadata = NewTableMetadata("simchair combine", hash);
   AddGuideRingMetadata(table.metadata);
   table.metadata.entries.emplace_back("offset", "approach height of the arm's contact point over the tube centre "

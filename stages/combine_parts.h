@@ -86,8 +86,13 @@ std::string SteelFromDepths(const std::vector<double>& depths_m);
 // The series spring at each arm depth, each solve started from the previous.
 EffectiveCurve Combine(const SeriesSpring& spring, const Eigen::VectorXd& arm_depth_m);
 
-// One row of the effective tables (stages/table_contract.h), after the grid column.
-Eigen::RowVectorXd EffectiveRow(const SeriesSpring::Solution& s);
+using NamedColumns = std::vector<std::pair<std::string, Eigen::VectorXd>>;
+
+// The effective tables' columns by name, for TableContract::TableOf: the
+// curves' rows one block after another, each block under its value of
+// `grid_column` ("position_deg", "offset_m"; none when empty).
+NamedColumns EffectiveColumnsByName(const std::string& grid_column, const std::vector<double>& grid_values,
+                                    const std::vector<EffectiveCurve>& curves);
 
 void AddGuideRingMetadata(TableMetadata& metadata);
 

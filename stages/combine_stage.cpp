@@ -83,13 +83,10 @@ GuideRingTables GuideRingEffectiveTables(const Installation& installation, const
   const Eigen::Index rubber_rows = std::max<Eigen::Index>(kMinimumDepthRows, cushion_curve.depth_m.size());
   const Eigen::VectorXd arm_depth =
       ArmDepthsWithSteel(rubber_rows, arm_depth_max, deepest, cushion_curve.depth_m.maxCoeff());
-  const Eigen::Index rows = arm_depth.size();
 
   SpringTable& effective = t.effective;
-  effective.columns = GuideRingEffectiveContract().columns;
-  effective.values.resize(rows, static_cast<Eigen::Index>(effective.columns.size()));
   const EffectiveCurve here = Combine(spring, arm_depth);
-  for (Eigen::Index i = 0; i < rows; ++i) effective.values.row(i) = EffectiveRow(here.points[i]);
+  effective = GuideRingEffectiveContract().TableOf(EffectiveColumnsByName("", {}, {here}));
   effective.metadata = NewTableMetadata("simchair combine", hash);
   AddGuideRingMetadata(effective.metadata);
   effective.metadata.entries.emplace_back("position_deg", std::to_string(position_deg));
@@ -102,15 +99,13 @@ GuideRingTables GuideRingEffectiveTables(const Installation& installation, const
   AddProvenance(GuideRingTableProvenance(installation), &effective.metadata);
 
   SpringTable& grid = t.grid;
-  grid.columns = GuideRingEffectiveGridContract().columns;
-  grid.values.resize(rows * k1.theta_deg().size(), static_cast<Eigen::Index>(grid.columns.size()));
+  std::vector<double> positions_deg;
+  std::vector<EffectiveCurve> curves;
   for (Eigen::Index p = 0; p < k1.theta_deg().size(); ++p) {
-    const EffectiveCurve curve = Combine(grid_springs[static_cast<std::size_t>(p)], arm_depth);
-    for (Eigen::Index i = 0; i < rows; ++i) {
-      grid.values(p * rows + i, 0) = k1.theta_deg()(p);
-      grid.values.block(p * rows + i, 1, 1, 8) = EffectiveRow(curve.points[i]);
-    }
+    positions_deg.push_back(k1.theta_deg()(p));
+    curves.push_back(Combine(grid_springs[static_cast<std::size_t>(p)], arm_depth));
   }
+  grid = GuideRingEffectiveGridContract().TableOf(EffectiveColumnsByName("position_deg", positions_deg, curves));
   grid.metadata = NewTableMetadata("simchair combine", hash);
   AddGuideRingMetadata(grid.metadata);
   grid.metadata.entries.emplace_back("position", "load position from a foot, 0 .. 180/feet deg (mid-segment)");
@@ -152,10 +147,8 @@ HoldDownRingTables HoldDownRingTable(const Installation& installation, const Com
                       inputs.hold_down_insert.string() + " with hold_down_ring.steel_stiffness");
   const HoldDownRingMoment moment = HoldDownRingMomentFromInsert(
       on_steel.depth_m, on_steel.force_N, hd.lever_m, hd.contact_angle_rad, inputs.hold_down_insert.string());
-  SpringTable hold_down;
-  hold_down.columns = HoldDownRingContract().columns;
-  hold_down.values.resize(moment.phi_rad.size(), 4);
-  hold_down.values << moment.phi_rad, moment.M_Nm, moment.depth_m, moment.force_N;
+  SpringTable hold_down = HoldDownRingContract().TableOf(
+      {{"phi_rad", moment.phi_rad}, {"M_Nm", moment.M_Nm}, {"depth_m", moment.depth_m}, {"force_N", moment.force_N}});
   hold_down.metadata = NewTableMetadata("simchair combine", hash);
   auto& m = hold_down.metadata.entries;
   m.emplace_back("quantity", "moment about +y0 of the hold-down ring on the carrier (paper Figs. 7-9); positive, "
