@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <sstream>
 
@@ -12,7 +13,9 @@
 
 #include "core/error.h"
 #include "core/spring_table.h"
+#include "stages/combine_parts.h"
 #include "stages/ring_stage.h"
+#include "stages/table_contract.h"
 #include "stages/rubber_stage.h"
 
 namespace simchair::combine_stage_test {
@@ -289,6 +292,38 @@ TEST(CombineStage, InputHashFollowsWhatCombineReads) {
   WriteInputs(a, dir);
   EXPECT_NE(CombineStageInputHash(a, inputs), before);
   fs::remove_all(dir);
+}
+
+// Each effective column holds its own quantity (a name swapped in
+// EffectiveColumnsByName would put F_h under F_v): F = (300, 400) N gives
+// F_res 500 N and alpha = atan2(3, 4); blocks stack under their grid value.
+TEST(CombineStage, EffectiveColumnsCarryTheQuantityTheyName) {
+  SeriesSpring::Solution s;
+  s.arm_depth_m = 0.012;
+  s.rubber_depth_m = 0.009;
+  s.u_ring_m = Eigen::Vector2d(1e-3, -2e-4);
+  s.F_arm_N = Eigen::Vector2d(300.0, 400.0);
+  SeriesSpring::Solution none;  // no contact: alpha 90 deg by convention
+  const combine::EffectiveCurve a{{s, none}}, b{{none, s}};
+  const SpringTable t = GuideRingEffectiveGridContract().TableOf(
+      combine::EffectiveColumnsByName("position_deg", {0.0, 11.25}, {a, b}));
+  ASSERT_EQ(t.values.rows(), 4);
+  EXPECT_EQ(t.Column("position_deg"), (Eigen::Vector4d(0.0, 0.0, 11.25, 11.25)));
+  for (const Eigen::Index r : {Eigen::Index{0}, Eigen::Index{3}}) {
+    EXPECT_EQ(t.Column("depth_m")(r), 0.012);
+    EXPECT_EQ(t.Column("rubber_depth_m")(r), 0.009);
+    EXPECT_EQ(t.Column("F_h_N")(r), 300.0);
+    EXPECT_EQ(t.Column("F_v_N")(r), 400.0);
+    EXPECT_NEAR(t.Column("F_res_N")(r), 500.0, 1e-12);
+    EXPECT_NEAR(t.Column("alpha_deg")(r), std::atan2(3.0, 4.0) * 180.0 / std::numbers::pi, 1e-12);
+    EXPECT_EQ(t.Column("ring_u_r_m")(r), 1e-3);
+    EXPECT_EQ(t.Column("ring_u_z_m")(r), -2e-4);
+  }
+  EXPECT_EQ(t.Column("alpha_deg")(1), 90.0);
+  EXPECT_EQ(t.Column("F_res_N")(2), 0.0);
+  const SpringTable here = GuideRingEffectiveContract().TableOf(combine::EffectiveColumnsByName("", {}, {a}));
+  EXPECT_EQ(here.columns, GuideRingEffectiveContract().columns);
+  EXPECT_EQ(here.Column("F_v_N")(0), 400.0);
 }
 
 }  // namespace
