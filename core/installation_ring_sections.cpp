@@ -19,14 +19,6 @@
 namespace simchair::installation_toml {
 namespace {
 
-// The first problem of a value read from the reader's table
-// (core/parameter_checks.h), but those of the keys under `not_yet_read`.
-void FailOnProblems(const TableReader& reader, const std::vector<ParameterProblem>& problems,
-                    const std::string& not_yet_read = "") {
-  for (const ParameterProblem& p : problems)
-    if (not_yet_read.empty() || p.key.rfind(not_yet_read, 0) != 0) reader.Fail(p.key, p.message);
-}
-
 int AnyInteger(TableReader& reader, const std::string& key, int fallback) {
   return reader.IntegerOr(key, fallback, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
 }

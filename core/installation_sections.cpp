@@ -20,6 +20,12 @@ constexpr double kDefaultTransitionLength_m = 0.30;
 
 }  // namespace
 
+void FailOnProblems(const TableReader& reader, const std::vector<ParameterProblem>& problems,
+                    const std::string& not_yet_read) {
+  for (const ParameterProblem& p : problems)
+    if (not_yet_read.empty() || p.key.rfind(not_yet_read, 0) != 0) reader.Fail(p.key, p.message);
+}
+
 void CheckAngle(TableReader& reader, const std::string& key, double value_deg, double lo, double hi) {
   if (value_deg < lo || value_deg > hi)
     reader.Fail(key, "got " + Format(value_deg) + " deg, expected an angle in [" + Format(lo) + ", " +
@@ -45,20 +51,19 @@ GripSectionParameters ReadGripSection(TableReader& t, Eigen::Vector3d* centre) {
     s.designation = t.String("designation");
   } else {
     if (given == nullptr) t.Fail("designation", std::string("missing; expected ") + forms);
-    s.area_m2 = t.Number("area", Sign::kPositive);
-    s.W_x_m3 = t.Number("W_x", Sign::kPositive);
-    s.W_y_m3 = t.Number("W_y", Sign::kPositive);
-    s.W_t_m3 = t.Number("W_t", Sign::kPositive);
-    s.shear_area_x_m2 = t.Number("shear_area_x", Sign::kPositive);
-    s.shear_area_y_m2 = t.Number("shear_area_y", Sign::kPositive);
+    s.area_m2 = t.Number("area");
+    s.W_x_m3 = t.Number("W_x");
+    s.W_y_m3 = t.Number("W_y");
+    s.W_t_m3 = t.Number("W_t");
+    s.shear_area_x_m2 = t.Number("shear_area_x");
+    s.shear_area_y_m2 = t.Number("shear_area_y");
+    // 0 in the value is "not given", so a given 0 is the file's to refuse.
     s.I_x_m4 = t.NumberOr("I_x", 0.0, Sign::kPositive);
     s.I_y_m4 = t.NumberOr("I_y", 0.0, Sign::kPositive);
   }
-  for (const auto& [key, value] : {std::pair{"K_t_normal", &s.K_t_normal}, std::pair{"K_t_shear", &s.K_t_shear}}) {
-    *value = t.NumberOr(key, 1.0);
-    if (!(*value >= 1.0))
-      t.Fail(key, "got " + Format(*value) + ", expected a stress concentration factor >= 1 (default 1)");
-  }
+  s.K_t_normal = t.NumberOr("K_t_normal", 1.0);
+  s.K_t_shear = t.NumberOr("K_t_shear", 1.0);
+  FailOnProblems(t, Problems(s));
   t.Finish();
   return s;
 }
@@ -71,58 +76,40 @@ void ReadInstallationName(TableReader r, Installation* inst) {
 
 // [rope]; a speed outside the usual band is a warning, not an error.
 void ReadRope(TableReader r, const std::string& file_name, Installation* inst) {
-  inst->rope.diameter_m = r.Number("diameter", Sign::kPositive);
-  inst->rope.tension_N = r.Number("tension", Sign::kPositive);
-  inst->rope.speed_m_per_s = r.Number("speed", Sign::kPositive);
-  inst->rope.speeds_m_per_s = r.Numbers("speeds", Sign::kPositive, 1);
+  inst->rope.diameter_m = r.Number("diameter");
+  inst->rope.tension_N = r.Number("tension");
+  inst->rope.speed_m_per_s = r.Number("speed");
+  inst->rope.speeds_m_per_s = r.Numbers("speeds", Sign::kAny, 1);
+  FailOnProblems(r, Problems(inst->rope));
   auto check_speed = [&](const std::string& key, double v) {
     if (std::string warning = CheckRopeSpeed(v, file_name + ": " + r.KeyPath(key)); !warning.empty())
       inst->warnings.push_back(std::move(warning));
   };
   check_speed("speed", inst->rope.speed_m_per_s);
   const std::vector<double>& speeds = inst->rope.speeds_m_per_s;
-  for (std::size_t i = 0; i < speeds.size(); ++i) {
-    check_speed("speeds[" + std::to_string(i) + "]", speeds[i]);
-    // Each speed is one passage folder (simulate/lcN_vV/): twice would be two
-    // passages writing one folder.
-    for (std::size_t j = 0; j < i; ++j)
-      if (speeds[j] == speeds[i])
-        r.Fail("speeds[" + std::to_string(i) + "]", "got " + Format(speeds[i]) + " m/s, also speeds[" +
-                                                        std::to_string(j) + "]; expected each speed once");
-  }
+  for (std::size_t i = 0; i < speeds.size(); ++i) check_speed("speeds[" + std::to_string(i) + "]", speeds[i]);
   r.Finish();
 }
 
 // [bull_wheel] and [bull_wheel.entry] (docs/dynamics.md "Entry and exit").
 void ReadBullWheel(TableReader r, Installation* inst) {
-  inst->bull_wheel.rope_radius_m = r.Number("rope_radius", Sign::kPositive);
+  inst->bull_wheel.rope_radius_m = r.Number("rope_radius");
   const double wrap_deg = r.Number("wrap_angle_deg", Sign::kPositive);
   CheckAngle(r, "wrap_angle_deg", wrap_deg, 1.0, 360.0);
   inst->bull_wheel.wrap_angle_rad = wrap_deg * kDegree;
-  inst->bull_wheel.straight_before_m = r.Number("straight_before", Sign::kNonNegative);
-  inst->bull_wheel.straight_after_m = r.Number("straight_after", Sign::kNonNegative);
+  inst->bull_wheel.straight_before_m = r.Number("straight_before");
+  inst->bull_wheel.straight_after_m = r.Number("straight_after");
   TableReader entry = r.Sub("entry");
-  inst->bull_wheel.entry_lift_m = entry.Number("lift", Sign::kNonNegative);
-  inst->bull_wheel.entry_ramp_length_m = entry.Number("ramp_length", Sign::kPositive);
+  inst->bull_wheel.entry_lift_m = entry.Number("lift");
+  inst->bull_wheel.entry_ramp_length_m = entry.Number("ramp_length");
   const std::string switch_name = entry.Has("switch") ? entry.String("switch") : "momentum";
   if (switch_name == "momentum") inst->bull_wheel.entry_switch = BullWheelParameters::Switch::kMomentum;
   else if (switch_name == "paper") inst->bull_wheel.entry_switch = BullWheelParameters::Switch::kPaper;
   else entry.Fail("switch", "got \"" + switch_name + "\", expected \"momentum\" or \"paper\"");
   // The paper's switch is sudden by definition: without the key its transition is 0.
   const bool paper = inst->bull_wheel.entry_switch == BullWheelParameters::Switch::kPaper;
-  inst->bull_wheel.entry_transition_length_m =
-      entry.NumberOr("transition_length", paper ? 0.0 : kDefaultTransitionLength_m, Sign::kNonNegative);
-  if (paper && inst->bull_wheel.entry_transition_length_m > 0.0)
-    entry.Fail("transition_length", "got " + Format(inst->bull_wheel.entry_transition_length_m) +
-                                        " m with switch = \"paper\": the paper's switch is sudden, expected 0 "
-                                        "(or switch = \"momentum\" for a finite transition)");
-  const double arc_m = inst->bull_wheel.rope_radius_m * inst->bull_wheel.wrap_angle_rad;
-  if (2.0 * inst->bull_wheel.entry_ramp_length_m > arc_m)
-    entry.Fail("ramp_length", "got " + Format(inst->bull_wheel.entry_ramp_length_m) +
-                                  " m, expected at most half the arc on the wheel (" + Format(arc_m / 2) + " m)");
-  if (inst->bull_wheel.entry_transition_length_m > arc_m)
-    entry.Fail("transition_length", "got " + Format(inst->bull_wheel.entry_transition_length_m) +
-                                        " m, expected at most the arc on the wheel (" + Format(arc_m) + " m)");
+  inst->bull_wheel.entry_transition_length_m = entry.NumberOr("transition_length", paper ? 0.0 : kDefaultTransitionLength_m);
+  FailOnProblems(r, Problems(inst->bull_wheel));
   entry.Finish();
   r.Finish();
 }
@@ -136,19 +123,20 @@ void ReadLiner(TableReader r, const std::filesystem::path& base, Installation* i
     if (!std::filesystem::is_regular_file(path))
       r.Fail(key, "the file " + path.string() + " does not exist (paths are relative to the installation file)");
   }
-  inst->liner.torsion_stiffness_Nm_per_rad = r.Number("torsion_stiffness", Sign::kNonNegative);
-  inst->liner.torsion_damping_Nms_per_rad = r.Number("torsion_damping", Sign::kNonNegative);
-  inst->liner.rope_torsion_stiffness_Nm_per_rad = r.Number("rope_torsion_stiffness", Sign::kNonNegative);
-  inst->liner.rope_torsion_damping_Nms_per_rad = r.Number("rope_torsion_damping", Sign::kNonNegative);
-  inst->liner.swing_damping_Nms_per_rad = r.Number("swing_damping", Sign::kNonNegative);
+  inst->liner.torsion_stiffness_Nm_per_rad = r.Number("torsion_stiffness");
+  inst->liner.torsion_damping_Nms_per_rad = r.Number("torsion_damping");
+  inst->liner.rope_torsion_stiffness_Nm_per_rad = r.Number("rope_torsion_stiffness");
+  inst->liner.rope_torsion_damping_Nms_per_rad = r.Number("rope_torsion_damping");
+  inst->liner.swing_damping_Nms_per_rad = r.Number("swing_damping");
+  FailOnProblems(r, Problems(inst->liner));
   r.Finish();
 }
 
 // [grip] (body 1) and its section A-A.
 void ReadGrip(TableReader r, const std::string& file_name, Installation* inst) {
-  inst->grip.mass_kg = r.Number("mass", Sign::kPositive);
+  inst->grip.mass_kg = r.Number("mass");
   inst->grip.p_AG1_1 = r.Vector3("centre_of_mass");
-  inst->grip.I_G1_1 = r.PrincipalInertia("inertia");
+  inst->grip.I_G1_1 = r.Vector3("inertia").asDiagonal();
   inst->grip.p_AC_1 = r.Vector3("joint_c");
   // section_aa: the centre [x, y, z] alone (the original form), or a table
   // with the centre and the section's shape for the stresses.
@@ -158,14 +146,17 @@ void ReadGrip(TableReader r, const std::string& file_name, Installation* inst) {
   } else {
     inst->grip.p_AS_1 = r.Vector3("section_aa");
   }
+  // The section's problems are ReadGripSection's, with its table's path.
+  FailOnProblems(r, Problems(inst->grip));
   r.Finish();
 }
 
 // [hanger_chair] (body 2 without payload).
 void ReadHangerChair(TableReader r, Installation* inst) {
-  inst->hanger_chair.mass_kg = r.Number("mass", Sign::kPositive);
+  inst->hanger_chair.mass_kg = r.Number("mass");
   inst->hanger_chair.p_CG2_2 = r.Vector3("centre_of_mass");
-  inst->hanger_chair.I_G2_2 = r.PrincipalInertia("inertia");
+  inst->hanger_chair.I_G2_2 = r.Vector3("inertia").asDiagonal();
+  FailOnProblems(r, Problems(inst->hanger_chair));
   r.Finish();
 }
 
@@ -174,7 +165,8 @@ void ReadSeats(TableReader r, Installation* inst) {
   inst->seats.lateral_m = r.Numbers("lateral", Sign::kAny, 1);
   inst->seats.height_m = r.Number("height");
   inst->seats.forward_m = r.Number("forward");
-  inst->seats.passenger_inertia_kgm2 = r.PrincipalInertia("passenger_inertia");
+  inst->seats.passenger_inertia_kgm2 = r.Vector3("passenger_inertia").asDiagonal();
+  FailOnProblems(r, Problems(inst->seats));
   r.Finish();
 }
 

@@ -7,11 +7,18 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/installation.h"
 #include "core/installation_toml_reader.h"
+#include "core/parameter_checks.h"
 
 namespace simchair::installation_toml {
+
+// Fails on the first problem of a value read from the reader's table
+// (core/parameter_checks.h), but those of the keys under `not_yet_read`.
+void FailOnProblems(const TableReader& reader, const std::vector<ParameterProblem>& problems,
+                    const std::string& not_yet_read = "");
 
 // The carrier and its path (installation_sections.cpp).
 void CheckAngle(TableReader& reader, const std::string& key, double value_deg, double lo, double hi);

@@ -5,50 +5,11 @@
 #include <string>
 
 #include "core/error.h"
-#include "core/installation_toml_reader.h"
+#include "core/parameter_problem_list.h"
 
 namespace simchair {
-namespace {
-
-std::string ValueText(double v) { return installation_toml::Format(v); }
-
-// The problems of one table, its keys' messages in the reader's words.
-class ProblemList {
- public:
-  explicit ProblemList(std::vector<ParameterProblem>* out) : out_(out) {}
-  void Fail(const std::string& key, const std::string& message) { out_->push_back({key, message}); }
-  bool Finite(const std::string& key, double v) {
-    if (std::isfinite(v)) return true;
-    Fail(key, "got " + ValueText(v) + ", expected a finite number");
-    return false;
-  }
-  bool Positive(const std::string& key, double v) {
-    if (!Finite(key, v)) return false;
-    if (!(v > 0)) Fail(key, "got " + ValueText(v) + ", expected a positive number");
-    return v > 0;
-  }
-  bool NonNegative(const std::string& key, double v) {
-    if (!Finite(key, v)) return false;
-    if (v < 0) Fail(key, "got " + ValueText(v) + ", expected a number >= 0");
-    return v >= 0;
-  }
-  void Negative(const std::string& key, double v) {
-    if (Finite(key, v) && !(v < 0)) Fail(key, "got " + ValueText(v) + ", expected a negative number");
-  }
-  void IntegerIn(const std::string& key, int v, int lo, int hi) {
-    if (v < lo || v > hi)
-      Fail(key, "got " + std::to_string(v) + ", expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-  }
-  // The problems of a nested table, their keys under `prefix`.
-  void Nested(const std::string& prefix, const std::vector<ParameterProblem>& problems) {
-    for (const ParameterProblem& p : problems) Fail(prefix + "." + p.key, p.message);
-  }
-
- private:
-  std::vector<ParameterProblem>* out_;
-};
-
-}  // namespace
+using parameter_checks::ProblemList;
+using parameter_checks::ValueText;
 
 std::vector<ParameterProblem> Problems(const RubberMaterial& rubber) {
   std::vector<ParameterProblem> out;
@@ -147,13 +108,6 @@ std::vector<ParameterProblem> Problems(const GuideRingParameters& ring) {
   }
   c.Nested("cushion.model", Problems(ring.model));
   return out;
-}
-
-template <typename T>
-void Validate(const T& value, const std::string& table) {
-  const std::vector<ParameterProblem> problems = Problems(value);
-  if (problems.empty()) return;
-  throw InputError((table.empty() ? "" : table + ".") + problems.front().key + ": " + problems.front().message);
 }
 
 template void Validate(const RubberMaterial&, const std::string&);

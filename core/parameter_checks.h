@@ -35,6 +35,19 @@ std::vector<ParameterProblem> Problems(const HoldDownRingParameters& ring);
 std::vector<ParameterProblem> Problems(const GuideRingSteelParameters& steel);
 // With its steel ("steel.*") and cushion ("cushion.*") tables.
 std::vector<ParameterProblem> Problems(const GuideRingParameters& ring);
+// The carrier and its path (core/parameter_checks_carrier.cpp). The wheel's
+// wrap angle is checked by the reader, in the file's degrees; its entry keys
+// ("entry.ramp_length") against the arc it gives are checked here.
+std::vector<ParameterProblem> Problems(const RopeParameters& rope);
+std::vector<ParameterProblem> Problems(const BullWheelParameters& wheel);
+// The torsion and swing constants; the pull-test paths are the reader's (files).
+std::vector<ParameterProblem> Problems(const LinerParameters& liner);
+// A described section's properties (0 for one not given) and notch factors.
+std::vector<ParameterProblem> Problems(const GripSectionParameters& section);
+// With its section ("section_aa.*") when described.
+std::vector<ParameterProblem> Problems(const GripParameters& grip);
+std::vector<ParameterProblem> Problems(const HangerChairParameters& hanger_chair);
+std::vector<ParameterProblem> Problems(const SeatParameters& seats);
 
 template <typename T>
 bool IsValid(const T& value) {

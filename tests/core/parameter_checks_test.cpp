@@ -84,5 +84,71 @@ TEST(ParameterChecks, AnOffsetGivenTwiceIsRefusedWhenTheFileIsRead) {
                                                     ": guide_ring.cushion.approach_offsets: offset 0 m given twice");
 }
 
+// The carrier's and its path's types (core/parameter_checks_carrier.cpp).
+TEST(ParameterChecks, TheReferenceCarrierIsValid) {
+  const Installation inst = LoadInstallation(testing::kReferenceInstallation);
+  EXPECT_TRUE(IsValid(inst.rope));
+  EXPECT_TRUE(IsValid(inst.bull_wheel));
+  EXPECT_TRUE(IsValid(inst.liner));
+  EXPECT_TRUE(IsValid(inst.grip));
+  EXPECT_TRUE(IsValid(inst.grip.section_aa));
+  EXPECT_TRUE(IsValid(inst.hanger_chair));
+  EXPECT_TRUE(IsValid(inst.seats));
+}
+
+TEST(ParameterChecks, ACarrierValueIsNamedByItsKey) {
+  const Installation inst = LoadInstallation(testing::kReferenceInstallation);
+  RopeParameters rope = inst.rope;
+  rope.tension_N = -1.0;
+  EXPECT_EQ(ValidateError([&] { Validate(rope, "rope"); }), "rope.tension: got -1, expected a positive number");
+  rope.tension_N = 180e3;
+  rope.speeds_m_per_s = {1.4, 2.6, 1.4};
+  EXPECT_EQ(ValidateError([&] { Validate(rope, "rope"); }),
+            "rope.speeds[2]: got 1.4 m/s, also speeds[0]; expected each speed once");
+  BullWheelParameters wheel = inst.bull_wheel;
+  wheel.entry_ramp_length_m = 4.0;  // the reference's half arc is 3.77 m
+  EXPECT_THAT(ValidateError([&] { Validate(wheel, "bull_wheel"); }),
+              HasSubstr("bull_wheel.entry.ramp_length: got 4 m, expected at most half the arc on the wheel"));
+  wheel = inst.bull_wheel;
+  wheel.entry_switch = BullWheelParameters::Switch::kPaper;
+  EXPECT_THAT(ValidateError([&] { Validate(wheel, "bull_wheel"); }),
+              HasSubstr("bull_wheel.entry.transition_length: got 0.3 m with switch = \"paper\""));
+  LinerParameters liner = inst.liner;
+  liner.swing_damping_Nms_per_rad = -2.0;
+  EXPECT_EQ(ValidateError([&] { Validate(liner, "liner"); }), "liner.swing_damping: got -2, expected a number >= 0");
+  GripParameters grip = inst.grip;
+  grip.section_aa.K_t_shear = 0.5;
+  EXPECT_EQ(ValidateError([&] { Validate(grip, "grip"); }),
+            "grip.section_aa.K_t_shear: got 0.5, expected a stress concentration factor >= 1 (default 1)");
+  grip.section_aa.K_t_shear = 1.3;
+  grip.I_G1_1(2, 2) = 1.0;  // larger than 0.14 + 0.16: no rigid body
+  EXPECT_THAT(ValidateError([&] { Validate(grip, "grip"); }),
+              HasSubstr("grip.inertia: got [0.14, 0.16, 1], expected the principal moments of a physical body"));
+  HangerChairParameters hanger_chair = inst.hanger_chair;
+  hanger_chair.mass_kg = 0.0;
+  EXPECT_EQ(ValidateError([&] { Validate(hanger_chair, "hanger_chair"); }),
+            "hanger_chair.mass: got 0, expected a positive number");
+  SeatParameters seats = inst.seats;
+  seats.lateral_m.clear();
+  EXPECT_EQ(ValidateError([&] { Validate(seats, "seats"); }), "seats.lateral: got 0 values, expected at least 1");
+  seats = inst.seats;
+  seats.height_m = std::numeric_limits<double>::infinity();
+  EXPECT_THAT(ValidateError([&] { Validate(seats, "seats"); }), HasSubstr("seats.height: got inf, expected a finite number"));
+}
+
+TEST(ParameterChecks, TheReaderReportsTheCarrierChecksMessage) {
+  const std::string file = testing::kReferenceInstallation.string() + ": ";
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("diameter = 0.040 ", "diameter = 0.0 ")),
+            file + "rope.diameter: got 0, expected a positive number");
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("speeds = [1.4, 1.8,", "speeds = [1.4, 1.4,")),
+            file + "rope.speeds[1]: got 1.4 m/s, also speeds[0]; expected each speed once");
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("lift = 0.006 ", "lift = -0.006 ")),
+            file + "bull_wheel.entry.lift: got -0.006, expected a number >= 0");
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("K_t_normal = 1.6 ", "K_t_normal = 0.9 ")),
+            file + "grip.section_aa.K_t_normal: got 0.9, expected a stress concentration factor >= 1 (default 1)");
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("mass = 159.13 ", "mass = -1.0 ")),
+            file + "hanger_chair.mass: got -1, expected a positive number");
+}
+
 }  // namespace
 }  // namespace simchair::parameter_checks_test
