@@ -6,6 +6,7 @@
 #include "core/installation_sections.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -21,17 +22,18 @@ void ReadSimulation(TableReader& top, Installation* inst) {
   sim.absolute_tolerance = 1e-10;
   sim.output_interval_s = 1e-3;
   if (auto r = top.OptionalSub("simulation")) {
-    sim.relative_tolerance = r->NumberOr("relative_tolerance", sim.relative_tolerance, Sign::kPositive);
-    sim.absolute_tolerance = r->NumberOr("absolute_tolerance", sim.absolute_tolerance, Sign::kPositive);
-    sim.output_interval_s = r->NumberOr("output_interval", sim.output_interval_s, Sign::kPositive);
+    sim.relative_tolerance = r->NumberOr("relative_tolerance", sim.relative_tolerance);
+    sim.absolute_tolerance = r->NumberOr("absolute_tolerance", sim.absolute_tolerance);
+    sim.output_interval_s = r->NumberOr("output_interval", sim.output_interval_s);
     if (r->Has("initial_state")) {
       const std::string state = r->String("initial_state");
       if (state == "entry") sim.initial_state = SimulationControls::InitialState::kEntry;
       else if (state == "start") sim.initial_state = SimulationControls::InitialState::kStart;
       else r->Fail("initial_state", "got \"" + state + "\", expected \"entry\" or \"start\"");
     }
-    sim.entry_swing_phases =
-        r->IntegerOr("entry_swing_phases", 0, 0, SimulationControls::kMaxEntrySwingPhases);
+    sim.entry_swing_phases = r->IntegerOr("entry_swing_phases", 0, std::numeric_limits<int>::min(),
+                                          std::numeric_limits<int>::max());
+    FailOnProblems(*r, Problems(sim));
     r->Finish();
   }
 }
@@ -49,7 +51,7 @@ void ReadLoadCases(TableReader& top, const std::string& file_name, Installation*
     lc.id = r.Integer("id", 0, 1000000);
     if (!ids.insert(lc.id).second) r.Fail("id", "got " + std::to_string(lc.id) + ", expected a unique id");
     lc.description = r.String("description");
-    lc.total_mass_kg = r.Number("total_mass", Sign::kPositive);
+    lc.total_mass_kg = r.Number("total_mass");
     const double phi0_deg = r.Number("phi0_deg");
     CheckAngle(r, "phi0_deg", phi0_deg, -kMaximumPhi0_deg, kMaximumPhi0_deg);
     lc.phi0_rad = phi0_deg * kDegree;
@@ -62,7 +64,7 @@ void ReadLoadCases(TableReader& top, const std::string& file_name, Installation*
                                          "or { mass = .., at = [x, y, z] }");
       TableReader p(*payload[j].as_table(), item_path, file_name);
       PayloadItem item;
-      item.mass_kg = p.Number("mass", Sign::kPositive);
+      item.mass_kg = p.Number("mass");
       if (p.Has("seat") == p.Has("at"))
         p.Fail("seat", "expected exactly one of 'seat' (index into seats.lateral) and 'at' ([x, y, z] m from A)");
       if (p.Has("seat")) {
@@ -81,6 +83,7 @@ void ReadLoadCases(TableReader& top, const std::string& file_name, Installation*
       mass_sum += item.mass_kg;
       lc.payload.push_back(item);
     }
+    FailOnProblems(r, Problems(lc));
     if (std::abs(mass_sum - lc.total_mass_kg) > 0.01)
       r.Fail("total_mass", "load case " + std::to_string(lc.id) + " (" + lc.description + "): total_mass = " +
                                Format(lc.total_mass_kg) + " kg but grip + hanger_chair + payload = " +
@@ -99,32 +102,21 @@ void ReadSnCurve(TableReader& r, FatigueParameters* f) {
     r.Fail("delta_sigma_c", "expected exactly one of delta_sigma_c (Pa at 2e6 cycles, EN 1993-1-9 detail "
                             "category) and sn_points ([[cycles, range_Pa], ...])");
   if (r.Has("delta_sigma_c")) {
-    f->delta_sigma_C_Pa = r.Number("delta_sigma_c", Sign::kPositive);
-    f->m1 = r.NumberOr("m1", 3.0, Sign::kPositive);
-    f->m2 = r.NumberOr("m2", 5.0, Sign::kPositive);
-    f->knee_cycles = r.NumberOr("knee_cycles", 5e6, Sign::kPositive);
-    f->cutoff_cycles = r.NumberOr("cutoff_cycles", 1e8, Sign::kPositive);
-    if (!(f->knee_cycles >= 2e6))
-      r.Fail("knee_cycles", "got " + Format(f->knee_cycles) + ", expected at least 2e6 (EN 1993-1-9: 5e6)");
-    if (!(f->cutoff_cycles > f->knee_cycles))
-      r.Fail("cutoff_cycles", "got " + Format(f->cutoff_cycles) + ", expected more than knee_cycles = " +
-                                  Format(f->knee_cycles) + " (EN 1993-1-9: 1e8)");
+    f->delta_sigma_C_Pa = r.Number("delta_sigma_c");
+    f->m1 = r.NumberOr("m1", 3.0);
+    f->m2 = r.NumberOr("m2", 5.0);
+    f->knee_cycles = r.NumberOr("knee_cycles", 5e6);
+    f->cutoff_cycles = r.NumberOr("cutoff_cycles", 1e8);
     return;
   }
   const toml::array& points = r.Array("sn_points");
-  if (points.size() < 2)
-    r.Fail("sn_points", "got " + std::to_string(points.size()) + " points, expected at least 2 [cycles, range_Pa]");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string key = "sn_points[" + std::to_string(i) + "]";
     const toml::array* pair = points[i].as_array();
     if (pair == nullptr || pair->size() != 2)
       r.Fail(key, "got " + Describe(points[i]) + ", expected [cycles, range_Pa]");
-    const double n = r.CheckedNumber((*pair)[0], key + "[0]", Sign::kPositive);
-    const double range = r.CheckedNumber((*pair)[1], key + "[1]", Sign::kPositive);
-    if (i > 0 && !(n > f->sn_points.back().first && range < f->sn_points.back().second))
-      r.Fail(key, "got [" + Format(n) + ", " + Format(range) + "], expected more cycles and a smaller range "
-                  "than the point before (a falling S-N curve)");
-    f->sn_points.emplace_back(n, range);
+    f->sn_points.emplace_back(r.CheckedNumber((*pair)[0], key + "[0]", Sign::kAny),
+                              r.CheckedNumber((*pair)[1], key + "[1]", Sign::kAny));
   }
 }
 
@@ -133,8 +125,6 @@ void ReadSnCurve(TableReader& r, FatigueParameters* f) {
 std::vector<FatigueSpectrumEntry> ReadFatigueSpectrum(TableReader& r, const Installation& inst) {
   std::vector<FatigueSpectrumEntry> entries;
   const toml::array& spectrum = r.Array("spectrum");
-  if (spectrum.empty()) r.Fail("spectrum", "got an empty array, expected { load_case, speed, share } items");
-  double sum = 0.0;
   for (std::size_t i = 0; i < spectrum.size(); ++i) {
     const std::string path = "fatigue.spectrum[" + std::to_string(i) + "]";
     if (!spectrum[i].is_table())
@@ -154,20 +144,11 @@ std::vector<FatigueSpectrumEntry> ReadFatigueSpectrum(TableReader& r, const Inst
     // not here: a sweep's grid may set rope.speeds, and `simchair run`
     // skips the fatigue stage with a warning naming the entry when its
     // passage was not simulated.
-    entry.speed_m_per_s = e.Number("speed", Sign::kPositive);
-    entry.share = e.Number("share", Sign::kNonNegative);
-    if (entry.share > 1.0) e.Fail("share", "got " + Format(entry.share) + ", expected a share of passages 0..1");
-    for (const FatigueSpectrumEntry& other : entries)
-      if (other.load_case_id == entry.load_case_id && other.speed_m_per_s == entry.speed_m_per_s)
-        e.Fail("load_case", "load case " + std::to_string(entry.load_case_id) + " at " + Format(entry.speed_m_per_s) +
-                                " m/s is in the spectrum twice; expected each load case and speed once");
+    entry.speed_m_per_s = e.Number("speed");
+    entry.share = e.Number("share");
     e.Finish();
-    sum += entry.share;
     entries.push_back(entry);
   }
-  if (std::abs(sum - 1.0) > 1e-6)
-    r.Fail("spectrum", "the shares sum to " + Format(sum) + ", expected 1 (within 1e-6): every passage has one "
-                       "load case and speed");
   return entries;
 }
 
@@ -183,14 +164,13 @@ FatigueParameters ReadFatigue(TableReader r, const Installation& inst) {
     r.Fail("spectrum", "a fatigue assessment needs the section: write grip.section_aa as a table "
                        "([grip.section_aa] with centre and a designation or explicit properties)");
   ReadSnCurve(r, &f);
-  f.partial_factor = r.NumberOr("partial_factor", 1.0, Sign::kPositive);
-  f.load_factor = r.NumberOr("load_factor", 1.0, Sign::kPositive);
-  f.passages_per_hour = r.Number("passages_per_hour", Sign::kPositive);
-  f.hours_per_year = r.Number("hours_per_year", Sign::kPositive);
-  if (f.hours_per_year > 8784.0)
-    r.Fail("hours_per_year", "got " + Format(f.hours_per_year) + ", expected at most 8784 (a leap year)");
-  f.design_life_years = r.NumberOr("design_life_years", 40.0, Sign::kPositive);
+  f.partial_factor = r.NumberOr("partial_factor", 1.0);
+  f.load_factor = r.NumberOr("load_factor", 1.0);
+  f.passages_per_hour = r.Number("passages_per_hour");
+  f.hours_per_year = r.Number("hours_per_year");
+  f.design_life_years = r.NumberOr("design_life_years", 40.0);
   f.spectrum = ReadFatigueSpectrum(r, inst);
+  FailOnProblems(r, Problems(f));
   r.Finish();
   return f;
 }

@@ -48,6 +48,15 @@ std::vector<ParameterProblem> Problems(const GripSectionParameters& section);
 std::vector<ParameterProblem> Problems(const GripParameters& grip);
 std::vector<ParameterProblem> Problems(const HangerChairParameters& hanger_chair);
 std::vector<ParameterProblem> Problems(const SeatParameters& seats);
+// The run sections (core/parameter_checks_cases.cpp); what needs the file's
+// other tables (a load case's phi0_deg in degrees, its total mass against the
+// bodies, seat indices, unique ids, the spectrum's load-case ids, fatigue's
+// grip.section_aa) is the reader's.
+std::vector<ParameterProblem> Problems(const SimulationControls& simulation);
+// With its payload ("payload[j].mass").
+std::vector<ParameterProblem> Problems(const LoadCase& load_case);
+// Its S-N curve and spectrum ("spectrum[i].share"); none when not present.
+std::vector<ParameterProblem> Problems(const FatigueParameters& fatigue);
 
 template <typename T>
 bool IsValid(const T& value) {

@@ -150,5 +150,56 @@ TEST(ParameterChecks, TheReaderReportsTheCarrierChecksMessage) {
             file + "hanger_chair.mass: got -1, expected a positive number");
 }
 
+// The run sections' types (core/parameter_checks_cases.cpp).
+TEST(ParameterChecks, TheReferenceRunSectionsAreValid) {
+  const Installation inst = LoadInstallation(testing::kReferenceInstallation);
+  EXPECT_TRUE(IsValid(inst.simulation));
+  for (const LoadCase& lc : inst.load_cases) EXPECT_TRUE(IsValid(lc)) << lc.id;
+  EXPECT_TRUE(inst.fatigue.present);
+  EXPECT_TRUE(IsValid(inst.fatigue));
+}
+
+TEST(ParameterChecks, ARunSectionValueIsNamedByItsKey) {
+  const Installation inst = LoadInstallation(testing::kReferenceInstallation);
+  SimulationControls sim = inst.simulation;
+  sim.entry_swing_phases = 361;
+  EXPECT_EQ(ValidateError([&] { Validate(sim, "simulation"); }),
+            "simulation.entry_swing_phases: got 361, expected an integer in 0..360");
+  sim = inst.simulation;
+  sim.output_interval_s = 0.0;
+  EXPECT_EQ(ValidateError([&] { Validate(sim, "simulation"); }),
+            "simulation.output_interval: got 0, expected a positive number");
+  LoadCase lc = inst.load_cases.at(2);
+  lc.payload.at(1).mass_kg = -5.0;
+  EXPECT_EQ(ValidateError([&] { Validate(lc, "load_cases[2]"); }),
+            "load_cases[2].payload[1].mass: got -5, expected a positive number");
+  FatigueParameters fatigue = inst.fatigue;
+  fatigue.hours_per_year = 9000.0;
+  EXPECT_EQ(ValidateError([&] { Validate(fatigue, "fatigue"); }),
+            "fatigue.hours_per_year: got 9000, expected at most 8784 (a leap year)");
+  fatigue = inst.fatigue;
+  fatigue.spectrum.at(1).share = 1.5;
+  EXPECT_EQ(ValidateError([&] { Validate(fatigue, "fatigue"); }),
+            "fatigue.spectrum[1].share: got 1.5, expected a share of passages 0..1");
+  fatigue = inst.fatigue;
+  fatigue.spectrum.at(1).share += 0.1;
+  EXPECT_THAT(ValidateError([&] { Validate(fatigue, "fatigue"); }), HasSubstr("fatigue.spectrum: the shares sum to 1.1"));
+  fatigue = inst.fatigue;
+  fatigue.sn_points = {{1e6, 200e6}, {1e7, 250e6}};
+  EXPECT_THAT(ValidateError([&] { Validate(fatigue, "fatigue"); }),
+              HasSubstr("], expected more cycles and a smaller range than the point before"));
+}
+
+TEST(ParameterChecks, TheReaderReportsTheRunSectionsChecksMessage) {
+  const std::string file = testing::kReferenceInstallation.string() + ": ";
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("entry_swing_phases = 0 ", "entry_swing_phases = -1 ")),
+            file + "simulation.entry_swing_phases: got -1, expected an integer in 0..360");
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("hours_per_year = 1500.0 ", "hours_per_year = 9000.0 ")),
+            file + "fatigue.hours_per_year: got 9000, expected at most 8784 (a leap year)");
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("{ load_case = 3, speed = 2.6, share = 0.10 }",
+                                                "{ load_case = 3, speed = 2.6, share = -0.10 }")),
+            file + "fatigue.spectrum[1].share: got -0.1, expected a number >= 0");
+}
+
 }  // namespace
 }  // namespace simchair::parameter_checks_test
