@@ -110,6 +110,9 @@ void ReadSnCurve(TableReader& r, FatigueParameters* f) {
     return;
   }
   const toml::array& points = r.Array("sn_points");
+  // Empty points are the detail-category form in the value; the file's to refuse.
+  if (points.size() < 2)
+    r.Fail("sn_points", "got " + std::to_string(points.size()) + " points, expected at least 2 [cycles, range_Pa]");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string key = "sn_points[" + std::to_string(i) + "]";
     const toml::array* pair = points[i].as_array();
