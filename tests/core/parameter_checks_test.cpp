@@ -199,6 +199,8 @@ TEST(ParameterChecks, TheReaderReportsTheRunSectionsChecksMessage) {
   EXPECT_EQ(testing::InstallationErrorOf(Edited("{ load_case = 3, speed = 2.6, share = 0.10 }",
                                                 "{ load_case = 3, speed = 2.6, share = -0.10 }")),
             file + "fatigue.spectrum[1].share: got -0.1, expected a number >= 0");
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("delta_sigma_c = 160.0e6 ", "sn_points = [] ")),
+            file + "fatigue.sn_points: got 0 points, expected at least 2 [cycles, range_Pa]");
 }
 
 }  // namespace
