@@ -35,6 +35,28 @@ std::vector<ParameterProblem> Problems(const HoldDownRingParameters& ring);
 std::vector<ParameterProblem> Problems(const GuideRingSteelParameters& steel);
 // With its steel ("steel.*") and cushion ("cushion.*") tables.
 std::vector<ParameterProblem> Problems(const GuideRingParameters& ring);
+// The carrier and its path (core/parameter_checks_carrier.cpp). The wheel's
+// wrap angle is checked by the reader, in the file's degrees; its entry keys
+// ("entry.ramp_length") against the arc it gives are checked here.
+std::vector<ParameterProblem> Problems(const RopeParameters& rope);
+std::vector<ParameterProblem> Problems(const BullWheelParameters& wheel);
+// The torsion and swing constants; the pull-test paths are the reader's (files).
+std::vector<ParameterProblem> Problems(const LinerParameters& liner);
+// A described section's properties (0 for one not given) and notch factors.
+std::vector<ParameterProblem> Problems(const GripSectionParameters& section);
+// With its section ("section_aa.*") when described.
+std::vector<ParameterProblem> Problems(const GripParameters& grip);
+std::vector<ParameterProblem> Problems(const HangerChairParameters& hanger_chair);
+std::vector<ParameterProblem> Problems(const SeatParameters& seats);
+// The run sections (core/parameter_checks_cases.cpp); what needs the file's
+// other tables (a load case's phi0_deg in degrees, its total mass against the
+// bodies, seat indices, unique ids, the spectrum's load-case ids, fatigue's
+// grip.section_aa) is the reader's.
+std::vector<ParameterProblem> Problems(const SimulationControls& simulation);
+// With its payload ("payload[j].mass").
+std::vector<ParameterProblem> Problems(const LoadCase& load_case);
+// Its S-N curve and spectrum ("spectrum[i].share"); none when not present.
+std::vector<ParameterProblem> Problems(const FatigueParameters& fatigue);
 
 template <typename T>
 bool IsValid(const T& value) {
