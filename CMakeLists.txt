@@ -28,7 +28,7 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # libmatio-dev (MAT v7.
 configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/simchair/version.h @ONLY)
 
 # Layers, lowest first; a layer links only the ones before it:
-#   core -> meshes -> fe -> characteristics -> dynamics -> stages -> pipeline
+#   core -> meshes -> fe -> characteristics -> dynamics -> stages -> pipeline -> python
 add_subdirectory(core)
 add_subdirectory(meshes)
 add_subdirectory(fe)
@@ -36,6 +36,15 @@ add_subdirectory(characteristics)
 add_subdirectory(dynamics)
 add_subdirectory(stages)
 add_subdirectory(pipeline)
+# The Python front end (python/, issue 31), the last product layer. Not with
+# SIMCHAIR_SANITIZE: a module built with ASan + UBSan cannot be loaded into
+# Debian's python3, which is not (the sanitizer runtime must come first in
+# the process), so the sanitizer build of CI has neither the module nor its
+# tests. SIMCHAIR_PYTHON=OFF leaves it out of any build.
+option(SIMCHAIR_PYTHON "Build the Python module (pybind11, Debian's python3)" ON)
+if(SIMCHAIR_PYTHON AND NOT SIMCHAIR_SANITIZE AND NOT SIMCHAIR_FUZZ)
+  add_subdirectory(python)
+endif()
 
 # Not BUILD_TESTING: CGAL's CMake config declares that option OFF.
 option(SIMCHAIR_BUILD_TESTS "Build the test suite" ON)

@@ -3,7 +3,9 @@
 // InputError: something the user gave us is wrong (a file, a key, a value, a
 // table). Its message names where (file, key path or line/column), the value
 // and what was expected. SolverError: a numerical method did not converge; the
-// caller stops and writes nothing.
+// caller stops and writes nothing. Cancelled: the caller asked a long
+// computation to stop (Python's Ctrl-C, python/interrupt_poll.h); nothing is
+// written either.
 #pragma once
 
 #include <stdexcept>
@@ -17,6 +19,11 @@ class InputError : public std::runtime_error {
 };
 
 class SolverError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Cancelled : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

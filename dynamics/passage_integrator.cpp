@@ -146,6 +146,8 @@ std::pair<double, double> PassageRun::Advance(Dense& dense, Ode& ode, double t_n
             << " (" << e.what() << ")";
     throw SolverError(message.str());
   }
+  if (settings_.cancel != nullptr && settings_.cancel->load(std::memory_order_relaxed))
+    throw Cancelled("interrupted at t = " + std::to_string(t_now) + " s of the passage");
   if (++result_.statistics.accepted_steps > settings_.max_steps) {
     throw SolverError("more than " + std::to_string(settings_.max_steps) + " steps; the motion is too stiff");
   }

@@ -28,6 +28,8 @@
 // k * output_interval from t = 0.
 #pragma once
 
+#include <atomic>
+
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -68,6 +70,9 @@ struct IntegratorSettings {
   // (the Lagrange reference starts inside a ring on purpose); every passage
   // of an installation (SimulatePassage) has it on.
   bool refuse_contact_inside_ring_at_entry = false;
+  // Set by another thread to stop the passage at its next step with
+  // Cancelled (core/error.h; Ctrl-C from Python). No result depends on it.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // The deepest overlap at the entry a passage accepts (the step force of 0.1 mm

@@ -58,6 +58,7 @@ IntegratorSettings PassageIntegratorSettings(const Installation& installation, c
   settings.output_interval_s = options.output_interval_s > 0.0   ? options.output_interval_s
                                : sim.output_interval_s > 0.0 ? sim.output_interval_s
                                                              : 1e-3;
+  settings.cancel = options.cancel;
   return settings;
 }
 

@@ -36,6 +36,9 @@ struct PassageOptions {
   // lets such a ring push with the step force of the overlap (its "artificial"
   // entry peak, paper "Results", LC5).
   bool refuse_contact_inside_ring_at_entry = true;
+  // Another thread's request to stop (IntegratorSettings::cancel): not an
+  // input of the passage, so in no field list and no hash.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // The spring tables of one passage, already read (the rings' only when

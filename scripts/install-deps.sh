@@ -17,6 +17,7 @@ PACKAGES=(
   libsimbody-dev
   python3-vtk9
   libmatio-dev python3-h5py
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest
   munge slurmctld slurmd slurm-client
   chromium
 )

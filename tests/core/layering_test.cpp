@@ -1,7 +1,7 @@
 // The layers' one-way data flow, checked on the sources: a file in a layer
 // includes only its own layer and the layers before it
-// (core -> meshes -> fe -> characteristics -> dynamics -> stages -> pipeline), and no
-// product layer includes the test-only peers (peers/, last).
+// (core -> meshes -> fe -> characteristics -> dynamics -> stages -> pipeline
+// -> python), and no product layer includes the test-only peers (peers/, last).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 TEST(Layering, NoLayerIncludesAHigherOne) {
   const std::vector<std::string> layers = {"core",     "meshes", "fe",       "characteristics",
-                                           "dynamics", "stages", "pipeline", "peers"};
+                                           "dynamics", "stages", "pipeline", "python", "peers"};
   const std::regex include(R"(#include\s+"([a-z_]+)/)");
   int files = 0;
   for (std::size_t rank = 0; rank < layers.size(); ++rank) {
@@ -45,7 +45,7 @@ TEST(Layering, NoLayerIncludesAHigherOne) {
 // the layers above use the layer's other headers. Tests may include it.
 TEST(Layering, NoLayerIncludesAnotherLayersInternalHeader) {
   const std::vector<std::string> layers = {"core",     "meshes", "fe",       "characteristics",
-                                           "dynamics", "stages", "pipeline", "peers"};
+                                           "dynamics", "stages", "pipeline", "python", "peers"};
   const std::regex marker(R"(^// Internal to ([a-z]+))");
   std::map<std::string, std::string> internal;  // "fe/sparse_solvers.h" -> "fe"
   for (const std::string& layer : layers)

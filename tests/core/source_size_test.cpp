@@ -89,7 +89,8 @@ std::vector<Finding> LongFunctions(const fs::path& file) {
 
 std::vector<fs::path> Sources() {
   std::vector<fs::path> files;
-  for (const char* folder : {"core", "meshes", "fe", "characteristics", "dynamics", "stages", "pipeline", "peers"})
+  for (const char* folder :
+       {"core", "meshes", "fe", "characteristics", "dynamics", "stages", "pipeline", "python", "peers"})
     for (const auto& entry : fs::recursive_directory_iterator(fs::path(SIMCHAIR_SOURCE_DIR) / folder)) {
       const std::string ext = entry.path().extension().string();
       if (ext == ".h" || ext == ".cpp") files.push_back(entry.path());

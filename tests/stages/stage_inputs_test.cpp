@@ -204,10 +204,11 @@ static_assert(std::is_invocable_v<void (*)(const RubberStageInputs&, const fs::p
 // be left out of the hash with every test above green (the key-map test
 // changes the file's keys, not the options): this trips on the size
 // instead. On a new field: add it to VisitFields(SimulateOptions), then
-// update the sizes (x86-64, GCC/Clang).
-static_assert(sizeof(PassageOptions) == 144,
+// update the sizes (x86-64, GCC/Clang). Not listed, on purpose: `cancel`
+// (issue 31: another thread's request to stop; no result depends on it).
+static_assert(sizeof(PassageOptions) == 152,
               "PassageOptions changed: list the new field in VisitFields(SimulateOptions), then update this size");
-static_assert(sizeof(SimulateOptions) == 288,
+static_assert(sizeof(SimulateOptions) == 296,
               "SimulateOptions changed: list the new field in VisitFields(SimulateOptions), then update this size");
 
 TEST(StageInputs, CanonicalTextWritesEveryLeafWithItsKey) {

@@ -1,0 +1,39 @@
+#include "python/passage_call.h"
+
+#include <sstream>
+
+#include "dynamics/section_stress_history.h"
+#include "dynamics/timeseries_table.h"
+
+namespace simchair::python {
+
+std::shared_ptr<const PassageOutcome> RunPassage(const Installation& installation, const SimulateOptions& options) {
+  // As RunSimulateStage (stages/simulate_stage.cpp), in its order.
+  CheckRopeSpeed(options.speed_m_per_s, "--speed");
+  installation.FindLoadCase(options.load_case_id);
+  const PassageTables tables = ReadPassageTables(options);
+  CheckTablesFitInstallation(installation, options, tables);
+  SectionAaCriticalPoints(installation.grip.section_aa);
+  const std::string input_hash = SimulateStageInputHash(installation, options);
+  PassageSimulation simulation = SimulatePassage(installation, options, tables);
+  simulation.summary.input_hash = input_hash;
+
+  auto outcome = std::make_shared<PassageOutcome>();
+  TableMetadata metadata = NewTableMetadata("simchair simulate", input_hash);
+  metadata.entries.push_back({"load_case", std::to_string(simulation.summary.load_case_id)});
+  std::ostringstream speed;
+  speed << simulation.summary.speed_m_per_s;
+  metadata.entries.push_back({"speed_m_per_s", speed.str()});
+  metadata.entries.push_back({"axes", "C, MC: body 1 on body 2 at C, body-1 axes; C2, MC2: body-2 axes; "
+                                      "A, MA: rope on grip at A, body-1 axes; AA: section A-A, normal z1"});
+  SpringTable timeseries = TimeseriesTable(simulation.result, metadata);
+  if (installation.grip.section_aa.described)
+    AppendSectionStressColumns(SectionStressesOver(installation.grip.section_aa, simulation.result), &timeseries);
+  outcome->timeseries = EveryNthRowAndEachColumnsPeak(timeseries, 1);  // every sample, as --full-timeseries
+  ZeroRoundOffComponents(&outcome->timeseries);
+  outcome->summary_json = SummaryJson(simulation.summary);
+  outcome->summary = std::move(simulation.summary);
+  return outcome;
+}
+
+}  // namespace simchair::python
