@@ -20,14 +20,16 @@ struct MessageParts {
 // "<file>: <key>: got <value>, expected <expectation>" -> its parts; the
 // parts a message does not have stay None.
 MessageParts Parse(const std::string& message) {
-  static const std::regex form(R"(^(.*?): ([A-Za-z_][\w.\[\]\-"]*): (?:got (.*?), )?(expected .*)$)");
+  static const std::regex form(R"(^(.*?): ([A-Za-z_][\w.\[\]\-"]*): (.*)$)");
+  static const std::regex got(R"(^got (.*?), expected )");
   MessageParts parts;
   std::smatch m;
-  if (std::regex_match(message, m, form)) {
-    parts.key = py::str(m[2].str());
-    if (m[3].matched) parts.value = py::str(m[3].str());
-    parts.expected = py::str(m[4].str());
-  }
+  if (!std::regex_match(message, m, form)) return parts;
+  parts.key = py::str(m[2].str());
+  const std::string rest = m[3].str();
+  std::smatch g;
+  if (std::regex_search(rest, g, got)) parts.value = py::str(g[1].str());
+  if (const std::size_t at = rest.find("expected "); at != std::string::npos) parts.expected = py::str(rest.substr(at));
   return parts;
 }
 

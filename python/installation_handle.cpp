@@ -5,6 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/user_files.h"
+#include "pipeline/input_checks.h"
 #include "stages/all_stages.h"
 #include "stages/combine_stage.h"
 #include "stages/fatigue_stage.h"
@@ -29,8 +30,15 @@ std::pair<std::string, std::string> SplitLeaf(const std::string& key) {
   return {key.substr(0, dot), key.substr(dot + 1)};
 }
 
+// The reader, then the checks `simchair check` and `run` make before any
+// stage that need a later layer (the sections, the pull-test files); a far
+// tension extrapolation is left to fit_liner, which takes the allowance.
 std::shared_ptr<const Installation> Read(const std::string& text, const fs::path& source) {
-  return std::make_shared<const Installation>(ParseInstallation(text, source));
+  auto installation = std::make_shared<const Installation>(ParseInstallation(text, source));
+  StageInputChecks checks;
+  checks.allow_tension_extrapolation = true;
+  CheckStageInputs(*installation, checks);
+  return installation;
 }
 
 }  // namespace

@@ -3,8 +3,10 @@
 // a key edits a copy of the document and reads it again with the
 // installation reader (core/installation.h), which checks every table with
 // the parameter types' own checks (core/parameter_checks.h) and the checks
-// across tables: a value is accepted or refused exactly as in a file, with
-// the reader's message, and the typed values -- what every stage's inputs
+// across tables, then with the checks `simchair check` adds that need a
+// later layer (pipeline/input_checks.h: the ring's section designations, the
+// pull-test files): a value is accepted or refused exactly as in a file, with
+// the same message, and the typed values -- what every stage's inputs
 // value and input hash are cut from (stages/stage_inputs.h) -- are the ones
 // a file with that value gives.
 #pragma once
