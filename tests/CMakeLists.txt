@@ -110,3 +110,23 @@ foreach(layer core meshes fe characteristics dynamics stages pipeline peers)
       PROPERTIES LABELS "${layer}" TIMEOUT 900)
   endif()
 endforeach()
+
+# The Python front end's pytest files (tests/python/test_*.py; python/, issue
+# 31), one ctest entry per file, label `python`: the package from
+# build/python, Debian's python3. Absent where the module is not built (the
+# sanitizer build: python/CMakeLists.txt). test_threads times two threads
+# against one: RUN_SERIAL, so that CI's -j2 runs nothing beside it.
+if(TARGET _simchair)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${python_tests})
+    get_filename_component(name ${test_file} NAME_WE)
+    add_test(NAME python_${name}
+             COMMAND ${SIMCHAIR_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_${name} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${SIMCHAIR_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;SIMCHAIR_SOURCE_DIR=${PROJECT_SOURCE_DIR};SIMCHAIR_BINARY=$<TARGET_FILE:simchair>")
+    if(name STREQUAL "test_threads")
+      set_tests_properties(python_${name} PROPERTIES RUN_SERIAL TRUE)
+    endif()
+  endforeach()
+endif()
