@@ -29,7 +29,7 @@ std::shared_ptr<const PassageOutcome> RunPassage(const Installation& installatio
   SpringTable timeseries = TimeseriesTable(simulation.result, metadata);
   if (installation.grip.section_aa.described)
     AppendSectionStressColumns(SectionStressesOver(installation.grip.section_aa, simulation.result), &timeseries);
-  outcome->timeseries = EveryNthRowAndEachColumnsPeak(timeseries, 1);  // every sample, as --full-timeseries
+  outcome->timeseries = std::move(timeseries);  // every sample, as --full-timeseries (EveryNthRow... of stride 1)
   ZeroRoundOffComponents(&outcome->timeseries);
   outcome->summary_json = SummaryJson(simulation.summary);
   outcome->summary = std::move(simulation.summary);
