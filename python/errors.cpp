@@ -69,6 +69,8 @@ void RegisterErrors(py::module_& m) {
       SetInputError(e.what(), Parse(e.what()));
     } catch (const SolverError& e) {
       PyErr_SetString(g_solver_error, e.what());
+    } catch (const Cancelled& e) {  // a cancel flag set without a pending signal's exception
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     }
   });
 }

@@ -104,8 +104,8 @@ class Passage:
 
     @property
     def peaks(self):
-        return {p["column"]: p for p in self.summary["peaks"]} if isinstance(self.summary["peaks"], list) \
-            else self.summary["peaks"]
+        """summary.json's peaks by column ("C_abs_N": {"value", "t_s", ...})."""
+        return self.summary["peaks"]
 
     @property
     def contacts(self):
