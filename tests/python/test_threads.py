@@ -7,7 +7,7 @@ import time
 import simchair
 from conftest import REFERENCE, REFERENCE_TABLES
 
-PASSAGES = [(4, 2.6), (5, 2.6), (6, 2.6), (6, 2.8)] * 3  # ~0.5 s a set
+PASSAGES = [(4, 2.6), (5, 2.6), (6, 2.6), (6, 2.8)] * 4  # ~0.7 s a set
 
 
 def passages(inst, results, key):
@@ -34,8 +34,13 @@ def test_two_threads_take_clearly_less_wall_time_than_one_after_the_other():
         import pytest
         pytest.skip("one core: threads cannot overlap")
     inst = simchair.Installation.load(REFERENCE)
+    warm = [threading.Thread(target=passages, args=(inst, {}, k)) for k in "wx"]  # tables cached, arenas made
+    for t in warm:
+        t.start()
+    for t in warm:
+        t.join()
     ratios = []
-    for _ in range(2):  # the best of two trials: the machine is shared
+    for _ in range(3):  # the best of three trials: the machine is shared
         results = {}
         start = time.perf_counter()
         passages(inst, results, "a")
