@@ -11,6 +11,12 @@
 namespace simchair {
 namespace {
 
+// Before each increment: the caller's request to stop (IndentationStepping::cancel).
+void StopIfCancelled(const IndentationSetup& setup) {
+  if (setup.stepping.cancel != nullptr && setup.stepping.cancel->load(std::memory_order_relaxed))
+    throw Cancelled(setup.name + ": interrupted");
+}
+
 std::string Format(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.6g", v);
@@ -81,6 +87,7 @@ IndentationCurve SolveFixedIncrements(const IndentationSetup& setup, Indentation
   const CurveRecorder record(setup, model, observer, &curve);
   record(0);
   for (int i = 1; i <= increments; ++i) {
+    StopIfCancelled(setup);
     IncrementReport r;
     try {
       r = model.AdvanceTo(static_cast<double>(i) / increments, log);
@@ -153,6 +160,7 @@ IndentationCurve SolveAdaptive(const IndentationSetup& setup, IndentationModel& 
   int row = 0;
   IncrementReport attempts;   // since the last row
   while (model.load_factor() < 1.0 - 1e-12) {
+    StopIfCancelled(setup);
     const double s = model.load_factor();
     double limit = std::min(longest, 1.0 - s);
     if (s > 0.0) limit = std::min(limit, TableStepLimit_m(st, curve) / setup.max_depth_m);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -40,6 +41,9 @@ struct IndentationStepping {
   int easy_iterations = 8;                  // grow after at most this many Newton iterations
   int hard_iterations = 20;                 // shrink after more
   double min_step = 1e-4;                   // of the depth: below it the rubber cannot go on
+  // Set by another thread to stop before the next increment with Cancelled
+  // (core/error.h; Ctrl-C from Python, issue 31). No result depends on it.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // One indentation model ready to run: the problem, how far and where.

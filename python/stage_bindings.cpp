@@ -55,10 +55,8 @@ py::dict Ring(const InstallationHandle& h, const fs::path& out, bool plot, bool 
 
 py::dict Rubber(const InstallationHandle& h, const fs::path& out, int jobs, bool verbose) {
   const auto inst = h.shared_installation();
-  {
-    py::gil_scoped_release release;
-    RunRubberStage(*inst, out, LogOf(verbose), jobs);
-  }
+  InterruptPoll poll;  // Ctrl-C: every rubber model stops before its next increment
+  poll.Run([&] { RunRubberStage(*inst, out, LogOf(verbose), jobs, poll.flag()); });
   return Tables(out, {&HoldDownInsertContract(), &GuideRingCushionContract()});
 }
 

@@ -310,7 +310,8 @@ std::vector<SvgPlot> RubberStagePlots(const RubberTables& t, const std::vector<d
 
 }  // namespace
 
-void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& out_dir, const Log& log, int jobs) {
+void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& out_dir, const Log& log, int jobs,
+                    const std::atomic<bool>* cancel) {
   const std::string hash = RubberStageInputHash(inst);
   // Every setup and model built, and so checked, before any is solved or
   // anything is written: input errors first, named with the installation file.
@@ -332,6 +333,8 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
     if (inst.source.empty()) throw;
     throw InputError(inst.source.string() + ": " + e.what());
   }
+  insert.stepping.cancel = cancel;
+  for (IndentationSetup& c : cushions) c.stepping.cancel = cancel;
   std::vector<const IndentationSetup*> setups = {&insert};
   std::vector<int> increments = {inst.hold_down_ring.model.depth_increments};
   for (const auto& c : cushions) setups.push_back(&c), increments.push_back(inst.guide_ring.model.depth_increments);

@@ -18,6 +18,7 @@
 //    ring, the crossing width of arm and tube).
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 
@@ -52,9 +53,12 @@ std::string RubberStageInputHash(const RubberStageInputs& inputs);
 std::string RubberStageInputHash(const Installation& inst);  // of RubberStageInputs::From(inst)
 // The whole stage, on its inputs value alone; the insert and the cushion
 // offsets run on `jobs` threads (0: all cores), with results independent of
-// the number of threads.
+// the number of threads. `cancel` (Ctrl-C from Python, issue 31): set by
+// another thread, every model stops before its next increment with
+// Cancelled (core/error.h) and nothing is written.
 void RunRubberStage(const RubberStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log,
-                    int jobs = 0);
-void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs = 0);
+                    int jobs = 0, const std::atomic<bool>* cancel = nullptr);
+void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs = 0,
+                    const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace simchair

@@ -86,3 +86,21 @@ def test_run_compare_and_sweep(coarse_file, coarse_tables, tmp_path):
     assert lead_in is not None and sorted(set(lead_in)) == [5.0, 8.0]
     at5 = grid["C_abs_N"][(lead_in == 5.0) & (grid["speed_m_per_s"] == 2.6)]
     assert at5[0] == pytest.approx(rows["C_abs_N"][1], rel=1e-9)
+
+
+def test_ctrl_c_stops_the_rubber_stage_and_it_writes_nothing(coarse_file, tmp_path):
+    """SIGINT 0.5 s into the coarse rubber stage (~5 s): KeyboardInterrupt at the models' next increment."""
+    import os
+    import signal
+    import threading
+    import time
+    inst = simchair.Installation.load(coarse_file)
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        simchair.rubber(inst, tmp_path)
+    stopped = time.perf_counter() - start
+    timer.join()
+    assert stopped < 2.5, stopped  # the whole stage takes 4-7 s here
+    assert not (tmp_path / "hold_down_insert.csv").exists() and not (tmp_path / "guide_ring_cushion.csv").exists()
