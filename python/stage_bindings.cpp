@@ -56,7 +56,8 @@ py::dict Ring(const InstallationHandle& h, const fs::path& out, bool plot, bool 
 py::dict Rubber(const InstallationHandle& h, const fs::path& out, int jobs, bool verbose) {
   const auto inst = h.shared_installation();
   InterruptPoll poll;  // Ctrl-C: every rubber model stops before its next increment
-  poll.Run([&] { RunRubberStage(*inst, out, LogOf(verbose), jobs, poll.flag()); });
+  const RubberStageInputs inputs = RubberStageInputs::From(*inst);
+  poll.Run([&] { RunRubberStage(inputs, out, LogOf(verbose), jobs, poll.flag()); });
   return Tables(out, {&HoldDownInsertContract(), &GuideRingCushionContract()});
 }
 

@@ -310,6 +310,10 @@ std::vector<SvgPlot> RubberStagePlots(const RubberTables& t, const std::vector<d
 
 }  // namespace
 
+void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& out_dir, const Log& log, int jobs) {
+  RunRubberStage(inst, out_dir, log, jobs, nullptr);
+}
+
 void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& out_dir, const Log& log, int jobs,
                     const std::atomic<bool>* cancel) {
   const std::string hash = RubberStageInputHash(inst);

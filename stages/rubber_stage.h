@@ -53,12 +53,14 @@ std::string RubberStageInputHash(const RubberStageInputs& inputs);
 std::string RubberStageInputHash(const Installation& inst);  // of RubberStageInputs::From(inst)
 // The whole stage, on its inputs value alone; the insert and the cushion
 // offsets run on `jobs` threads (0: all cores), with results independent of
-// the number of threads. `cancel` (Ctrl-C from Python, issue 31): set by
-// another thread, every model stops before its next increment with
-// Cancelled (core/error.h) and nothing is written.
+// the number of threads.
 void RunRubberStage(const RubberStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log,
-                    int jobs = 0, const std::atomic<bool>* cancel = nullptr);
-void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs = 0,
-                    const std::atomic<bool>* cancel = nullptr);
+                    int jobs = 0);
+void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs = 0);
+// The same, stopped by `cancel` (Ctrl-C from Python, issue 31): set by another
+// thread, every model stops before its next increment with Cancelled
+// (core/error.h) and nothing is written.
+void RunRubberStage(const RubberStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log, int jobs,
+                    const std::atomic<bool>* cancel);
 
 }  // namespace simchair

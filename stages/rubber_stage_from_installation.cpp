@@ -15,9 +15,8 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offs
 
 std::string RubberStageInputHash(const Installation& inst) { return RubberStageInputHash(RubberStageInputs::From(inst)); }
 
-void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs,
-                    const std::atomic<bool>* cancel) {
-  RunRubberStage(RubberStageInputs::From(inst), out_dir, log, jobs, cancel);
+void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs) {
+  RunRubberStage(RubberStageInputs::From(inst), out_dir, log, jobs);
 }
 
 }  // namespace simchair
