@@ -39,6 +39,7 @@
 #include "pipeline/rubber_extension.h"
 #include "stages/parallel_for.h"
 #include "stages/stage_stamp.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 #include "simchair/version.h"
 
@@ -130,88 +131,7 @@ StageOutcome RunStage(const std::string& stage, const fs::path& dir, const std::
 
 }  // namespace
 
-std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
-  // Two decimals where they give the speed back exactly (every speed of the
-  // reference: "lc6_v2.60"), else as many as it takes, so that two distinct
-  // speeds never share a folder (2.601 and 2.604 were both "lc6_v2.60").
-  char name[64];
-  for (int decimals = 2; decimals <= 17; ++decimals) {
-    char speed[40];
-    std::snprintf(speed, sizeof(speed), "%.*f", decimals, speed_m_per_s);
-    std::snprintf(name, sizeof(name), "lc%d_v%s", load_case_id, speed);
-    if (std::strtod(speed, nullptr) == speed_m_per_s) break;
-  }
-  return name;
-}
-
 namespace {
-
-// One passage of a run: its options, its directory and its name.
-struct Job {
-  SimulateOptions options;
-  fs::path dir;
-  std::string name;
-};
-
-// Every load case at every speed, in that order, reading the run's tables.
-std::vector<Job> SimulateJobs(const Installation& installation, const RunOptions& options,
-                              const std::vector<int>& ids, const std::vector<double>& speeds,
-                              TimeseriesFormat format, GnuplotSession* plotter) {
-  // Plots only where the report shows them: the speed closest to the nominal.
-  double plotted_speed = speeds.front();
-  for (const double v : speeds)
-    if (std::abs(v - installation.rope.speed_m_per_s) < std::abs(plotted_speed - installation.rope.speed_m_per_s))
-      plotted_speed = v;
-  std::vector<Job> jobs;
-  for (const int id : ids) {
-    for (const double v : speeds) {
-      Job job;
-      job.options.load_case_id = id;
-      job.options.speed_m_per_s = v;
-      job.options.write_plots = v == plotted_speed;
-      job.options.full_timeseries = options.full_timeseries;
-      job.options.timeseries_format = format;
-      job.options.plotter = plotter;
-      job.options.liner_table = LinerMomentContract().InRun(options.out_dir);
-      job.options.hold_down_table = HoldDownRingContract().InRun(options.out_dir);
-      job.options.guide_ring_table = GuideRingEffectiveOffsetsContract().InRun(options.out_dir);
-      job.name = SimulateRunName(id, v);
-      job.dir = StageFolder(SimulateStage(), options.out_dir) / job.name;
-      jobs.push_back(std::move(job));
-    }
-  }
-  return jobs;
-}
-
-// Whether the run simulated every load case and speed of the fatigue
-// spectrum; a warning naming the first one it left out if not.
-bool SpectrumSimulated(const Installation& installation, const std::vector<Job>& jobs, const std::vector<int>& ids,
-                       const std::vector<double>& speeds, const Log& log) {
-  for (const FatigueSpectrumEntry& e : installation.fatigue.spectrum) {
-    const bool simulated = std::any_of(jobs.begin(), jobs.end(), [&](const Job& job) {
-      return job.options.load_case_id == e.load_case_id && std::abs(job.options.speed_m_per_s - e.speed_m_per_s) <=
-                                                                1e-9 * e.speed_m_per_s;
-    });
-    if (!simulated) {
-      std::ostringstream message;
-      message << installation.fatigue.where << ": stage skipped: the spectrum's load case " << e.load_case_id
-              << " at " << e.speed_m_per_s << " m/s was not simulated in this run (";
-      // Say what left it out: the load case (--load-cases), else the speed.
-      if (std::find(ids.begin(), ids.end(), e.load_case_id) == ids.end()) {
-        message << "load cases";
-        for (const int id : ids) message << ' ' << id;
-      } else {
-        message << "speeds";
-        for (const double v : speeds) message << ' ' << v;
-        message << " m/s";
-      }
-      message << ")";
-      log.Warning(message.str());
-      return false;
-    }
-  }
-  return true;
-}
 
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
                      const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format,
@@ -289,19 +209,19 @@ RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& optio
 }
 
 namespace {
-// out/summary.csv: one row per passage, in job order, with the fatigue
-// damage when the fatigue stage ran; the rows for the report.
-std::vector<SummaryRow> WriteRunSummary(const std::vector<Job>& jobs, const std::vector<std::string>& input_hashes,
-                                        bool fatigue_ran, const fs::path& out) {
+// out/summary.csv: one row per passage (the simulate stage's tasks), in
+// their order, with the fatigue damage when the fatigue stage ran; the rows
+// for the report.
+std::vector<SummaryRow> WriteRunSummary(const std::vector<StageTask>& passages, bool fatigue_ran, const fs::path& out) {
   std::vector<SummaryRow> rows;
   ContentHash summary_hash;
   // The summary's hash is of its inputs (each passage's input hash), not of
   // the summary.json files: those hold compute times, and two correct runs
   // must give the same summary.csv byte for byte.
   summary_hash.Add("simchair run summary");
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    rows.push_back(ReadSummaryRow(jobs[i].dir / "summary.json"));
-    summary_hash.Add(input_hashes[i]);
+  for (const StageTask& passage : passages) {
+    rows.push_back(ReadSummaryRow(passage.dir / "summary.json"));
+    summary_hash.Add(passage.input_hash);
   }
   if (fatigue_ran) summary_hash.AddFile(PassageDamageContract().InRun(out));
   SpringTable summary = SummaryTable(rows, NewTableMetadata("simchair run", summary_hash.Hex()));
@@ -310,7 +230,27 @@ std::vector<SummaryRow> WriteRunSummary(const std::vector<Job>& jobs, const std:
   return rows;
 }
 
-// Long function: the run's stages in their order, each a RunStage call; split, the order would be hidden.
+// The tasks of one stage, side by side on `jobs` threads (a stage's tasks
+// write folders of their own; a passage's progress is counted), in task order.
+std::vector<StageOutcome> RunTasks(const StageDescriptor& stage, const std::vector<StageTask>& tasks, int jobs,
+                                   const StageContext& context) {
+  std::vector<StageOutcome> outcomes(tasks.size());
+  if (tasks.size() == 1) {
+    outcomes[0] = RunStage(tasks[0].name, tasks[0].dir, tasks[0].key, context, tasks[0].write);
+    return outcomes;
+  }
+  ParallelFor(
+      tasks.size(), jobs,
+      [&](std::size_t i) { outcomes[i] = RunStage(tasks[i].name, tasks[i].dir, tasks[i].key, context, tasks[i].write); },
+      [&](std::size_t done) {
+        context.log.Progress(stage.name, std::to_string(done) + "/" + std::to_string(tasks.size()) +
+                                             (RunsPerLoadCase(stage) ? " passages" : " runs"));
+      });
+  return outcomes;
+}
+
+// Every stage of AllStages() in its order: its tasks made when the stages
+// before it have run (their tables are in its hash), then run or reused.
 RunOutcome RunStages(const Installation& installation, const RunOptions& options, const Log& log,
                      const std::vector<int>& ids, const std::vector<double>& speeds, TimeseriesFormat format,
                      const std::vector<std::string>& notes) {
@@ -323,64 +263,30 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   // rubber, fit-liner and combine stages draw with a gnuplot of their own:
   // one start each, on a cold run only.
   GnuplotSession plotter(log, GnuplotSession::Start::kAtFirstPlot);
-
-  // A stage's name and folder come from its declaration (stages/all_stages.h).
-  const auto run_stage = [&](const StageDescriptor& stage, const std::string& input_hash,
-                             const std::function<void(const fs::path&)>& body) {
-    outcome.stages.push_back(RunStage(stage.name, StageFolder(stage, out), input_hash, context, body));
-  };
-  const RingStageInputs ring = RingStageInputs::From(installation);
-  run_stage(RingStage(), RingStageInputHash(ring),
-            [&](const fs::path& dir) { RunRingStage(ring, dir, log, RingStageOptions{.plotter = &plotter}); });
-  const RubberStageInputs rubber = RubberStageInputs::From(installation);
-  run_stage(RubberStage(), RubberStageInputHash(rubber), [&](const fs::path& d) { RunRubberStage(rubber, d, log, options.jobs); });
-  const FitLinerOptions fit_liner{.allow_far_tension_extrapolation = options.allow_tension_extrapolation};
-  run_stage(FitLinerStage(), FitLinerStageInputHash(installation),
-            [&](const fs::path& dir) { RunFitLinerStage(installation, dir, log, fit_liner); });
-  CombineInputs combine_inputs;
-  combine_inputs.ring_k1 = GuideRingK1Contract().InRun(out);
-  combine_inputs.hold_down_insert = HoldDownInsertContract().InRun(out);
-  combine_inputs.guide_ring_cushion = GuideRingCushionContract().InRun(out);
-  run_stage(CombineStage(), CombineStageInputHash(installation, combine_inputs),
-            [&](const fs::path& dir) { RunCombineStage(installation, combine_inputs, dir, log); });
-
-  // Simulate: every load case at every speed, on `jobs` threads. Each run has
-  // its own directory and stamp; results are gathered in job order, so the
-  // summary does not depend on the thread count.
-  const std::vector<Job> jobs = SimulateJobs(installation, options, ids, speeds, format, &plotter);
-  fs::create_directories(StageFolder(SimulateStage(), out));
-  std::vector<StageOutcome> simulate_outcomes(jobs.size());
-  std::vector<std::string> input_hashes(jobs.size());
-  ParallelFor(
-      jobs.size(), options.jobs,
-      [&](std::size_t i) {
-        const Job& job = jobs[i];
-        input_hashes[i] = SimulateStageInputHash(installation, job.options);
-        simulate_outcomes[i] = RunStage(
-            SimulateStage().name + "/" + job.name, job.dir,
-            SimulateStageKey(input_hashes[i], job.options.timeseries_format), context,
-            [&](const fs::path& dir) { RunSimulateStage(installation, job.options, dir, log); });
-      },
-      [&](std::size_t done) {
-        log.Progress("simulate", std::to_string(done) + "/" + std::to_string(jobs.size()) + " passages");
-      });
-  outcome.stages.insert(outcome.stages.end(), simulate_outcomes.begin(), simulate_outcomes.end());
-
-  // Fatigue of section A-A (issue 18): with [fatigue], from every passage's
-  // section cycles; skipped (with a warning) when this run left out a load
-  // case or speed of the spectrum.
-  std::vector<PassageCyclesFile> cycle_files;
-  for (const Job& job : jobs)
-    cycle_files.push_back({job.options.load_case_id, job.options.speed_m_per_s, job.dir / SectionCyclesContract().file});
-  const bool fatigue_ran = installation.fatigue.present && SpectrumSimulated(installation, jobs, ids, speeds, log);
-  if (fatigue_ran) {
-    run_stage(FatigueStage(), FatigueStageInputHash(installation, cycle_files),
-              [&](const fs::path& dir) { RunFatigueStage(installation, cycle_files, dir, plotter, log); });
-  } else {
-    fs::remove_all(StageFolder(FatigueStage(), out));  // no stale damage table in the report or summary
+  const StageRunContext run{.run_dir = out,
+                            .load_case_ids = ids,
+                            .speeds_m_per_s = speeds,
+                            .full_timeseries = options.full_timeseries,
+                            .timeseries_format = format,
+                            .allow_tension_extrapolation = options.allow_tension_extrapolation,
+                            .jobs = options.jobs,
+                            .plotter = &plotter,
+                            .log = &log};
+  std::vector<StageTask> passages;
+  bool fatigue_ran = false;
+  for (const StageDescriptor* stage : AllStages()) {
+    const std::vector<StageTask> tasks = stage->tasks(installation, run);
+    if (tasks.empty()) {
+      fs::remove_all(StageFolder(*stage, out));  // no stale table of an earlier run in the report or summary
+      continue;
+    }
+    const std::vector<StageOutcome> ran = RunTasks(*stage, tasks, options.jobs, context);
+    outcome.stages.insert(outcome.stages.end(), ran.begin(), ran.end());
+    if (stage == &SimulateStage()) passages = tasks;
+    if (stage == &FatigueStage()) fatigue_ran = true;
   }
 
-  const std::vector<SummaryRow> rows = WriteRunSummary(jobs, input_hashes, fatigue_ran, out);
+  const std::vector<SummaryRow> rows = WriteRunSummary(passages, fatigue_ran, out);
   outcome.summary_csv = out / "summary.csv";
   outcome.passages_beyond_curves = PassagesBeyondCurves(rows);
   outcome.summary_rows = rows;

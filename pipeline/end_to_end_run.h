@@ -19,6 +19,7 @@
 #include "core/log.h"
 #include "pipeline/peak_summary.h"
 #include "pipeline/run_directory.h"  // kRunIncompleteFile, CheckRunFinished
+#include "stages/simulate_stage.h"   // SimulateRunName
 
 namespace simchair {
 
@@ -76,7 +77,5 @@ inline constexpr int kExitBeyondCurves = 5;
 // run leaves the marker with its error and the stages that did finish.
 RunOutcome RunEndToEnd(const Installation& installation, const RunOptions& options, const Log& log);
 
-// The directory name of one simulate run, e.g. "lc6_v2.60".
-std::string SimulateRunName(int load_case_id, double speed_m_per_s);
 
 }  // namespace simchair

@@ -12,6 +12,8 @@
 #include "core/gnuplot.h"
 #include "pipeline/end_to_end_run.h"
 #include "simchair/version.h"
+#include "stages/all_stages.h"
+#include "stages/table_contract.h"
 
 namespace simchair {
 namespace {
@@ -257,7 +259,7 @@ std::string TimeHistories(const Installation& installation, const fs::path& run_
         best = r.speed_m_per_s;
     html << "<h3>Load case " << id << " (" << Escape(installation.FindLoadCase(id).description) << "), v = "
          << HtmlNumber(best) << " m/s</h3>\n"
-         << Figures(run_dir / "simulate" / SimulateRunName(id, best));
+         << Figures(StageFolder(SimulateStage(), run_dir) / SimulateRunName(id, best));
   }
 
   return html.str();
@@ -266,7 +268,7 @@ std::string TimeHistories(const Installation& installation, const fs::path& run_
 // A fit used outside the pull test's tensions is said where its curve is
 // shown (fit-liner writes tension_extrapolated into liner_moment.csv).
 std::string TensionExtrapolationNote(const fs::path& run_dir) {
-  const fs::path table = run_dir / "fit-liner" / "liner_moment.csv";
+  const fs::path table = LinerMomentContract().InRun(run_dir);
   std::error_code ec;
   if (!fs::is_regular_file(table, ec)) return "";
   const std::string text = ReadText(table);
@@ -313,16 +315,17 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
     html << "</ul>\n";
   }
   html << Figures(report_dir);
-  if (fs::exists(run_dir / "fatigue" / "section.html"))  // the fatigue stage's damage table and histograms
-    html << ReadText(run_dir / "fatigue" / "section.html") << Figures(run_dir / "fatigue");
+  const fs::path fatigue = StageFolder(FatigueStage(), run_dir);
+  if (fs::exists(fatigue / "section.html"))  // the fatigue stage's damage table and histograms
+    html << ReadText(fatigue / "section.html") << Figures(fatigue);
 
   html << SensitivitySection(installation, run_dir);
   html << "<h2>Characteristic curves</h2>\n";
   html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << TensionExtrapolationNote(run_dir)
-       << Figures(run_dir / "fit-liner");
-  html << "<h3>Guide-ring steel stiffness k1 (Fig. 12)</h3>\n" << Figures(run_dir / "ring");
-  html << "<h3>Rubber contact curves (Figs. 8, 13, 14)</h3>\n" << Figures(run_dir / "rubber");
-  html << "<h3>Effective ring characteristics (Figs. 9, 13)</h3>\n" << Figures(run_dir / "combine");
+       << Figures(StageFolder(FitLinerStage(), run_dir));
+  html << "<h3>Guide-ring steel stiffness k1 (Fig. 12)</h3>\n" << Figures(StageFolder(RingStage(), run_dir));
+  html << "<h3>Rubber contact curves (Figs. 8, 13, 14)</h3>\n" << Figures(StageFolder(RubberStage(), run_dir));
+  html << "<h3>Effective ring characteristics (Figs. 9, 13)</h3>\n" << Figures(StageFolder(CombineStage(), run_dir));
   html << TimeHistories(installation, run_dir, rows, ids);
 
   const std::string input = ReadText(installation.source);

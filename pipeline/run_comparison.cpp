@@ -10,6 +10,8 @@
 #include "core/error.h"
 #include "core/spring_table.h"
 #include "pipeline/end_to_end_run.h"
+#include "stages/all_stages.h"
+#include "stages/table_contract.h"
 
 namespace simchair {
 namespace {
@@ -141,7 +143,7 @@ DesignFacts ReadDesignFacts(const fs::path& run_dir) {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     PassageFacts p;
     p.row = rows[r];
-    p.dir = run_dir / "simulate" / SimulateRunName(p.row.load_case_id, p.row.speed_m_per_s);
+    p.dir = StageFolder(SimulateStage(), run_dir) / SimulateRunName(p.row.load_case_id, p.row.speed_m_per_s);
     p.damage_per_passage = summary.HasColumn("damage_per_passage")
                                ? summary.values(static_cast<Eigen::Index>(r), summary.ColumnIndex("damage_per_passage"))
                                : kNaN;
@@ -149,13 +151,14 @@ DesignFacts ReadDesignFacts(const fs::path& run_dir) {
     d.passages.push_back(std::move(p));
   }
   d.damage_per_year = d.years_to_damage_1 = kNaN;
-  if (fs::exists(run_dir / "fatigue" / "fatigue.json")) {
-    const nlohmann::json f = ReadJson(run_dir / "fatigue" / "fatigue.json");
+  const fs::path fatigue = StageFolder(FatigueStage(), run_dir);
+  if (fs::exists(fatigue / "fatigue.json")) {
+    const nlohmann::json f = ReadJson(fatigue / "fatigue.json");
     d.damage_per_year = f.value("damage_per_year", kNaN);
     const nlohmann::json years = f.value("years_to_damage_1", nlohmann::json());
     d.years_to_damage_1 = years.is_number() ? years.get<double>() : std::numeric_limits<double>::infinity();
   }
-  d.fatigue_governs = FatigueGoverns(run_dir / "fatigue" / "damage.csv");
+  d.fatigue_governs = FatigueGoverns(fatigue / "damage.csv");
   d.inputs = ReadRunInputs(run_dir);
   return d;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "stages/all_stages.h"
 
 namespace simchair {
 
@@ -75,7 +76,7 @@ void AppendInterruptionToMarker(int signal_number) {
 }
 
 void RemoveLeftovers(const fs::path& out, const Log& log) {
-  for (const fs::path& dir : {out, out / "simulate"}) {
+  for (const fs::path& dir : {out, StageFolder(SimulateStage(), out)}) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> leftovers;

@@ -16,10 +16,11 @@ namespace {
 // (docs/performance*.md): ring 0.04 s, rubber 15 s (the frictional contact
 // solves), fit-liner 0.13 s, combine 0.24 s, a passage 0.025 s (30 in
 // 0.7 s), fatigue ~0.1 s. An estimate, not a promise: finer models cost more.
-double StageCost_s(const std::string& stage) {
-  static const std::map<std::string, double> cost = {{"ring", 0.04},    {"rubber", 15.0},    {"fit-liner", 0.13},
-                                                     {"combine", 0.24}, {"simulate", 0.025}, {"fatigue", 0.1}};
-  const auto it = cost.find(stage);
+double StageCost_s(const StageDescriptor& stage) {
+  static const std::map<const StageDescriptor*, double> cost = {
+      {&RingStage(), 0.04},    {&RubberStage(), 15.0},  {&FitLinerStage(), 0.13},
+      {&CombineStage(), 0.24}, {&SimulateStage(), 0.025}, {&FatigueStage(), 0.1}};
+  const auto it = cost.find(&stage);
   return it == cost.end() ? 1.0 : it->second;
 }
 
@@ -39,7 +40,7 @@ SweepSize SizeOfSweep(const Installation& base, const SweepGrid& grid, const Sha
   for (const StageDescriptor* stage : AllStages()) runs[stage->name] = 1;
   for (std::size_t k = 0; k < grid.keys.size(); ++k) {
     std::vector<std::string> rerun;
-    if (grid.keys[k] == "rope.speeds") rerun = {"simulate", "fatigue"};
+    if (grid.keys[k] == "rope.speeds") rerun = {SimulateStage().name, FatigueStage().name};
     else
       for (const StageDescriptor* stage : StagesRerunByKey(base, grid.keys[k])) rerun.push_back(stage->name);
     for (const std::string& name : rerun) runs[name] = std::min(size.points, runs[name] * grid.values[k].size());
@@ -48,7 +49,7 @@ SweepSize SizeOfSweep(const Installation& base, const SweepGrid& grid, const Sha
   for (const StageDescriptor* stage : AllStages()) {
     const std::size_t n = runs[stage->name];
     size.stage_runs.emplace_back(stage->name, n);
-    const double per_run = StageCost_s(stage->name) * (stage->name == "simulate" ? size.passages_per_point : 1.0);
+    const double per_run = StageCost_s(*stage) * (RunsPerLoadCase(*stage) ? size.passages_per_point : 1.0);
     // The shard's part: every distinct run at most once per shard, at least its share.
     size.estimate_s += per_run * std::min(static_cast<double>(size.shard_points),
                                           std::max(1.0, std::ceil(share * static_cast<double>(n))));

@@ -18,10 +18,6 @@ const std::vector<const StageDescriptor*>& AllStages() {
   return stages;
 }
 
-std::filesystem::path StageFolder(const StageDescriptor& stage, const std::filesystem::path& run_dir) {
-  return run_dir / stage.name;
-}
-
 std::vector<const StageDescriptor*> StagesReadFrom(const StageDescriptor& stage) {
   // The tables read by content (a passage's run options name their files;
   // the fatigue stage gets every passage's cycles).

@@ -23,9 +23,6 @@ const StageDescriptor& FatigueStage();
 // ring, rubber, fit-liner, combine, simulate, fatigue.
 const std::vector<const StageDescriptor*>& AllStages();
 
-// Where `simchair run --out run_dir` keeps the stage's files: run_dir / its name.
-std::filesystem::path StageFolder(const StageDescriptor& stage, const std::filesystem::path& run_dir);
-
 // The stages whose tables `stage` reads: its declared upstream, and the
 // producers of the tables it hashes by content instead (simulate reads
 // fit-liner's and combine's, fatigue every passage's of simulate). A change

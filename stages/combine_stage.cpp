@@ -19,6 +19,7 @@
 #include "stages/ring_stage.h"
 #include "stages/rubber_stage.h"
 #include "stages/stage_inputs.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -182,7 +183,7 @@ const StageDescriptor& CombineStage() {
   // The load position between two feet; the hold-down table's phi column is
   // the insert's depth at the nominal contact angle, which the insert's place,
   // the head's lever and the path of A give (core/ring_placement.h).
-  static const StageDescriptor stage = WithInputs<CombineStageInputs>({
+  static const StageDescriptor stage = WithTasks(WithInputs<CombineStageInputs>({
       "combine",
       "series-spring-2",  // 2: issue 26, the curves continued on the steel
       {"guide_ring.position_deg", "guide_ring.steel.feet", "hold_down_ring.lever", "hold_down_ring.insert_radius",
@@ -191,7 +192,7 @@ const StageDescriptor& CombineStage() {
       {},
       {&RingStage(), &RubberStage()},
       {&GuideRingEffectiveContract(), &GuideRingEffectiveGridContract(), &GuideRingEffectiveOffsetsContract(),
-       &HoldDownRingContract()}});
+       &HoldDownRingContract()}}), &CombineStageTasks);
   return stage;
 }
 

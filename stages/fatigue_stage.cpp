@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "simchair/version.h"
 #include "stages/stage_inputs.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -99,13 +100,13 @@ bool SameSpeed(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(s
 const StageDescriptor& FatigueStage() {
   // Besides [fatigue]: what section.html prints beside the numbers, the
   // section's name and notch factor and the load cases' descriptions.
-  static const StageDescriptor stage = WithInputs<FatigueStageInputs>({"fatigue",
+  static const StageDescriptor stage = WithTasks(WithInputs<FatigueStageInputs>({"fatigue",
                                      "miner-1",
                                      {"fatigue", "grip.section_aa.designation", "grip.section_aa.K_t_normal",
                                       "load_cases[*].description"},
                                      {},
                                      {},
-                                     {&PassageDamageContract()}});
+                                     {&PassageDamageContract()}}), &FatigueStageTasks);
   return stage;
 }
 

@@ -20,6 +20,7 @@
 #include "core/spring_table.h"
 #include "stages/passage_table_checks.h"
 #include "stages/stage_inputs.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 #include "simchair/version.h"
 
@@ -165,14 +166,14 @@ nlohmann::json FitReport(const LinerMomentFit& fit, const Installation& installa
 }  // namespace
 
 const StageDescriptor& FitLinerStage() {
-  static const StageDescriptor stage = WithInputs<FitLinerStageInputs>({
+  static const StageDescriptor stage = WithTasks(WithInputs<FitLinerStageInputs>({
       "fit-liner",
       "liner-fit-1",
       {"rope.tension"},
       {{"liner.pulltest", [](const Installation& i) { return i.liner.pulltest; }},
        {"liner.pulltest_geometry", [](const Installation& i) { return i.liner.pulltest_geometry; }}},
       {},
-      {&LinerMomentContract()}});
+      {&LinerMomentContract()}}), &FitLinerStageTasks);
   return stage;
 }
 

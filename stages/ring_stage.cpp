@@ -12,6 +12,7 @@
 #include "core/gnuplot.h"
 #include "core/vtk_writer.h"
 #include "stages/stage_inputs.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -63,7 +64,7 @@ std::string PlotScript(const SpringTable& table, int feet) {
 
 const StageDescriptor& RingStage() {
   static const StageDescriptor stage =
-      WithInputs<RingStageInputs>({"ring", "beam-3d-1", {"guide_ring.steel"}, {}, {}, {&GuideRingK1Contract()}});
+      WithTasks(WithInputs<RingStageInputs>({"ring", "beam-3d-1", {"guide_ring.steel"}, {}, {}, {&GuideRingK1Contract()}}), &RingStageTasks);
   return stage;
 }
 

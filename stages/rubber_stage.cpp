@@ -13,6 +13,7 @@
 #include "core/vtk_writer.h"
 #include "meshes/beam_section.h"
 #include "stages/parallel_for.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -186,7 +187,7 @@ const StageDescriptor& RubberStage() {
   // The insert's and the cushion's own geometry, friction, rubber and FE
   // controls; not where the rings sit on the wheel (that acts in combine and
   // simulate), the tube's size from the steel ring's section alone.
-  static const StageDescriptor stage = WithInputs<RubberStageInputs>({
+  static const StageDescriptor stage = WithTasks(WithInputs<RubberStageInputs>({
       "rubber",
       "rubber-2d-2",  // 2: issue 26 (penalty, base plane, adaptive rows)
       {"hold_down_ring.head_radius", "hold_down_ring.insert_thickness", "hold_down_ring.insert_width",
@@ -197,7 +198,7 @@ const StageDescriptor& RubberStage() {
       {},
       {&HoldDownInsertContract(), &GuideRingCushionContract()},
       // The FE is elastic: the rubbers' loss factor acts in simulate.
-      {"rubbers.{hold_down_ring.rubber}.loss_factor", "rubbers.{guide_ring.rubber}.loss_factor"}});
+      {"rubbers.{hold_down_ring.rubber}.loss_factor", "rubbers.{guide_ring.rubber}.loss_factor"}}), &RubberStageTasks);
   return stage;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -18,6 +20,7 @@
 #include "core/table_provenance.h"
 #include "dynamics/section_stress_history.h"
 #include "stages/stage_inputs.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -81,7 +84,7 @@ const StageDescriptor& SimulateStage() {
   // The carrier (bodies, seats, the load case run), the path, the liner's
   // restraints, where the rings sit and how deep their rubber is (the curves
   // come in the tables), the section A-A and the integrator's controls.
-  static const StageDescriptor stage = WithInputs<SimulateStageInputs>({
+  static const StageDescriptor stage = WithTasks(WithInputs<SimulateStageInputs>({
       "simulate",
       "carrier-3dof-1",
       {"bull_wheel", "liner.torsion_stiffness", "liner.torsion_damping", "liner.rope_torsion_stiffness",
@@ -95,7 +98,7 @@ const StageDescriptor& SimulateStage() {
        "load_cases[id].payload", "simulation"},
       {},
       {},
-      {&SectionCyclesContract()}});
+      {&SectionCyclesContract()}}), &SimulateStageTasks);
   return stage;
 }
 
@@ -201,6 +204,20 @@ void LogTableExcursions(const PassageSummary& summary, const Log& log) {
 }
 
 }  // namespace
+
+std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
+  // Two decimals where they give the speed back exactly (every speed of the
+  // reference: "lc6_v2.60"), else as many as it takes, so that two distinct
+  // speeds never share a folder (2.601 and 2.604 were both "lc6_v2.60").
+  char name[64];
+  for (int decimals = 2; decimals <= 17; ++decimals) {
+    char speed[40];
+    std::snprintf(speed, sizeof(speed), "%.*f", decimals, speed_m_per_s);
+    std::snprintf(name, sizeof(name), "lc%d_v%s", load_case_id, speed);
+    if (std::strtod(speed, nullptr) == speed_m_per_s) break;
+  }
+  return name;
+}
 
 PassageSummary RunSimulateStage(const Installation& installation, const SimulateOptions& options,
                                 const std::filesystem::path& out_dir, const Log& log) {

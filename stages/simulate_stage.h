@@ -77,6 +77,9 @@ std::string SimulateStageInputHash(const Installation& installation, const Simul
 // with the time-series format when it is not csv (the stage's files differ).
 std::string SimulateStageKey(const std::string& input_hash, TimeseriesFormat format);
 
+// The folder of one passage in the simulate stage's, e.g. "lc6_v2.60".
+std::string SimulateRunName(int load_case_id, double speed_m_per_s);
+
 // Reads the tables, simulates, writes out_dir/{timeseries.csv, summary.json,
 // displacements.svg, joint_moment_y.svg, joint_moments.svg} (timeseries.csv.gz
 // or timeseries.mat instead of timeseries.csv with options.timeseries_format).

@@ -6,6 +6,11 @@
 #include "simchair/version.h"
 
 namespace simchair {
+
+std::filesystem::path StageFolder(const StageDescriptor& stage, const std::filesystem::path& run_dir) {
+  return run_dir / stage.name;
+}
+
 namespace {
 
 namespace fs = std::filesystem;

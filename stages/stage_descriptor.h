@@ -28,7 +28,15 @@ struct InputFileKey {
 };
 
 struct StageInputs;
+struct StageTask;
+struct StageRunContext;
 
+// A stage (docs/architecture.md "Adding a stage"): its declaration -- name,
+// keys, files, upstream stages, tables --, its inputs value cut from the
+// installation (inputs_text, stages/stage_inputs.h) and what `simchair run`
+// runs of it (tasks, stages/stage_tasks.h). AllStages() lists them in run
+// order; `simchair run`, `simchair stages`, the key map and the sweep
+// iterate that list and know no stage by name.
 struct StageDescriptor {
   std::string name;           // "rubber": its folder in a run and its command, `simchair rubber`
   std::string model_version;  // changes when the stage's numerics change although no key did
@@ -54,7 +62,14 @@ struct StageDescriptor {
   // --key` and a sweep's size; tests/pipeline/stage_key_map_test.cpp checks
   // the two against each other, key by key of the reference.
   std::function<std::string(const Installation&, const StageInputs&)> inputs_text = {};
+  // The runs of the stage that `simchair run` makes for this installation
+  // and run: one folder each (one, or one per passage for simulate; none for
+  // a stage that has nothing to do in this run, whose folder is removed).
+  std::function<std::vector<StageTask>(const Installation&, const StageRunContext&)> tasks = {};
 };
+
+// Where `simchair run --out run_dir` keeps the stage's files: run_dir / its name.
+std::filesystem::path StageFolder(const StageDescriptor& stage, const std::filesystem::path& run_dir);
 
 // What one run of a stage reads besides its declaration: the load case (for
 // "load_cases[id]"), the table files it was given, and its options in text.
