@@ -84,13 +84,18 @@ TableProvenance GuideRingTableProvenance(const Installation& installation) {
 }
 
 TableProvenance LinerTableProvenance(const Installation& installation) {
+  return LinerTableProvenance(installation.rope.tension_N, installation.liner.pulltest,
+                              installation.liner.pulltest_geometry);
+}
+
+TableProvenance LinerTableProvenance(double rope_tension_N, const std::filesystem::path& pulltest,
+                                     const std::filesystem::path& pulltest_geometry) {
   // fit-liner evaluates the fitted pull test at the installation's rope
   // tension (the liner's righting moment grows with it, paper Eq. 2).
-  TableProvenance p = {{"rope.tension_N", Exact(installation.rope.tension_N)}};
-  const LinerParameters& l = installation.liner;
+  TableProvenance p = {{"rope.tension_N", Exact(rope_tension_N)}};
   std::error_code ec;
-  if (std::filesystem::is_regular_file(l.pulltest, ec) && std::filesystem::is_regular_file(l.pulltest_geometry, ec))
-    p.emplace_back("liner.pull_test", ContentHash().AddFile(l.pulltest).AddFile(l.pulltest_geometry).Hex());
+  if (std::filesystem::is_regular_file(pulltest, ec) && std::filesystem::is_regular_file(pulltest_geometry, ec))
+    p.emplace_back("liner.pull_test", ContentHash().AddFile(pulltest).AddFile(pulltest_geometry).Hex());
   return p;
 }
 

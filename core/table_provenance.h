@@ -34,6 +34,8 @@ TableProvenance GuideRingTableProvenance(const Installation& installation);
 // test is evaluated, and the pull-test files (a hash; left out when they
 // cannot be read, so that a simulate without them still checks the tension).
 TableProvenance LinerTableProvenance(const Installation& installation);
+TableProvenance LinerTableProvenance(double rope_tension_N, const std::filesystem::path& pulltest,
+                                     const std::filesystem::path& pulltest_geometry);
 
 void AddProvenance(const TableProvenance& provenance, TableMetadata* metadata);
 

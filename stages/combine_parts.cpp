@@ -216,7 +216,7 @@ std::string HoldDownScript(const HoldDownRingMoment& m, double lever_m, double c
 // the same arm depths in every block (up to the shallowest block's limit).
 SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& cushion_table, const std::string& name,
                                  Eigen::Index rows, double position_deg, const std::string& hash,
-                                 const Installation& installation) {
+                                 const TableProvenance& made_for) {
   std::vector<double> offsets, steel_from;
   std::vector<SeriesSpring> springs;
   double depth_max = std::numeric_limits<double>::infinity(), deepest = 0.0, rubber_depth = 0.0;
@@ -248,7 +248,7 @@ SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& c
   table.metadata.entries.emplace_back("out_of_range_note", "depth < 0 is no contact (zero force); beyond the last "
                                                            "depth the steel's line continues; beyond the end offsets "
                                                            "the end blocks' line");
-  AddProvenance(GuideRingTableProvenance(installation), &table.metadata);
+  AddProvenance(made_for, &table.metadata);
   return table;
 }
 

@@ -19,6 +19,7 @@
 #include "core/interpolation.h"
 #include "core/log.h"
 #include "core/spring_table.h"
+#include "core/table_provenance.h"
 
 namespace simchair::combine {
 
@@ -100,7 +101,7 @@ void AddGuideRingMetadata(TableMetadata& metadata);
 // of the cushion table: guide_ring_effective_offsets.csv.
 SpringTable EffectiveOverOffsets(const Eigen::Matrix2d& k1, const SpringTable& cushion_table, const std::string& name,
                                  Eigen::Index rows, double position_deg, const std::string& hash,
-                                 const Installation& installation);
+                                 const TableProvenance& made_for);
 
 // The pictures: the guide ring's characteristic beside its parts (Fig. 13),
 // the hold-down ring's insert and moment (Fig. 9).

@@ -29,23 +29,23 @@ namespace fs = std::filesystem;
 using namespace combine;
 constexpr int kMinimumDepthRows = 41;
 
-std::string RerunCommand(const char* command, const Installation& installation, const fs::path& table) {
+std::string RerunCommand(const char* command, const fs::path& source, const fs::path& table) {
   const fs::path dir = table.parent_path().empty() ? fs::path(".") : table.parent_path();
-  return std::string("`simchair ") + command + " " + installation.source.string() + " --out " + dir.string() + "`";
+  return std::string("`simchair ") + command + " " + source.string() + " --out " + dir.string() + "`";
 }
 
 // An upstream table, refused when missing or stale.
 SpringTable ReadUpstreamTable(const fs::path& file, const TableContract& contract, const std::string& expected_hash,
-                              const Installation& installation) {
+                              const fs::path& source) {
   const char* command = contract.stage().c_str();
   if (!fs::exists(file)) {
-    throw InputError(file.string() + ": not found; run " + RerunCommand(command, installation, file) + " first");
+    throw InputError(file.string() + ": not found; run " + RerunCommand(command, source, file) + " first");
   }
   SpringTable table = ReadSpringTable(file, contract.ReadOptions());
   if (table.metadata.input_hash != expected_hash) {
     throw InputError(file.string() + ": stale (its input_hash is '" + table.metadata.input_hash +
                      "', the current installation gives '" + expected_hash + "'); rerun " +
-                     RerunCommand(command, installation, file));
+                     RerunCommand(command, source, file));
   }
   return table;
 }
@@ -59,19 +59,19 @@ struct GuideRingTables {
   double position_deg = 0.0;
 };
 
-GuideRingTables GuideRingEffectiveTables(const Installation& installation, const CombineInputs& inputs,
+GuideRingTables GuideRingEffectiveTables(const CombineStageInputs& inputs, const CombineUpstream& upstream,
+                                         const CombineInputs& tables,
                                          const SpringTable& k1_table, const SpringTable& cushion_table,
                                          const std::string& hash, const Log& log) {
   // Guide ring.
-  const int feet = installation.guide_ring.steel.feet;
-  if (feet < 1) throw InputError("guide_ring.steel.feet = " + std::to_string(feet) + "; expected at least 1");
-  const K1Table k1(k1_table, inputs.ring_k1.string());
+  const int feet = inputs.guide_ring_feet;  // at least 1: core/parameter_checks.cpp
+  const K1Table k1(k1_table, tables.ring_k1.string());
   GuideRingTables t;
-  const double position_deg = t.position_deg = HalfSegmentPosition_deg(installation.guide_ring.position_rad, feet);
+  const double position_deg = t.position_deg = HalfSegmentPosition_deg(inputs.guide_ring_position_rad, feet);
   const Eigen::Matrix2d k1_here = k1.At(position_deg);
-  const CushionCurve cushion_curve = CushionAtOffsetZero(cushion_table, inputs.guide_ring_cushion.string(), log);
+  const CushionCurve cushion_curve = CushionAtOffsetZero(cushion_table, tables.guide_ring_cushion.string(), log);
   const CushionCharacteristic cushion(cushion_curve.depth_m, cushion_curve.F_res_N, cushion_curve.alpha_rad,
-                                      inputs.guide_ring_cushion.string() + " at offset 0");
+                                      tables.guide_ring_cushion.string() + " at offset 0");
   // Past the cushion's deepest computed depth, on the steel (k1 alone; series_spring.h).
   const SeriesSpring spring = SeriesSpring(k1_here, cushion).WithSteelPastRubber();
   std::vector<SeriesSpring> grid_springs;
@@ -97,7 +97,7 @@ GuideRingTables GuideRingEffectiveTables(const Installation& installation, const
                                                                "steel_from_depth_m the rubber is locked and the force "
                                                                "rises with the steel ring k1 alone, a line that also "
                                                                "continues beyond the last depth");
-  AddProvenance(GuideRingTableProvenance(installation), &effective.metadata);
+  AddProvenance(upstream.guide_ring_made_for, &effective.metadata);
 
   SpringTable& grid = t.grid;
   std::vector<double> positions_deg;
@@ -110,12 +110,12 @@ GuideRingTables GuideRingEffectiveTables(const Installation& installation, const
   grid.metadata = NewTableMetadata("simchair combine", hash);
   AddGuideRingMetadata(grid.metadata);
   grid.metadata.entries.emplace_back("position", "load position from a foot, 0 .. 180/feet deg (mid-segment)");
-  AddProvenance(GuideRingTableProvenance(installation), &grid.metadata);
+  AddProvenance(upstream.guide_ring_made_for, &grid.metadata);
 
   // The same at the load position over every approach offset of the cushion
   // FE: the table simulate uses (docs/dynamics.md "Rings").
-  t.offsets = EffectiveOverOffsets(k1_here, cushion_table, inputs.guide_ring_cushion.string(), rubber_rows,
-                                   position_deg, hash, installation);
+  t.offsets = EffectiveOverOffsets(k1_here, cushion_table, tables.guide_ring_cushion.string(), rubber_rows,
+                                   position_deg, hash, upstream.guide_ring_made_for);
 
   t.script = GuideRingScript(cushion_curve, effective, position_deg, k1_here);
   t.last = here.points.back();
@@ -129,9 +129,9 @@ struct HoldDownRingTables {
   HoldDownRingMoment moment;
 };
 
-HoldDownRingTables HoldDownRingTable(const Installation& installation, const CombineInputs& inputs,
-                                     const SpringTable& insert_table, const std::string& hash) {
-  const HoldDownRingParameters& hd = installation.hold_down_ring;
+HoldDownRingTables HoldDownRingTable(const CombineStageInputs& hd, const CombineUpstream& upstream,
+                                     const CombineInputs& tables, const SpringTable& insert_table,
+                                     const std::string& hash) {
   Eigen::VectorXd insert_force = insert_table.Column("force_N");
   const double force_scale = insert_force.cwiseAbs().maxCoeff();
   for (Eigen::Index i = 0; i < insert_force.size(); ++i) {
@@ -145,9 +145,9 @@ HoldDownRingTables HoldDownRingTable(const Installation& installation, const Com
   // to as far again as the rubber went (the same line continues beyond).
   const RubberCurveOnSteel on_steel =
       ContinueOnSteel(insert_depth, insert_force, hd.steel_stiffness_N_per_m, insert_depth.maxCoeff(), 8,
-                      inputs.hold_down_insert.string() + " with hold_down_ring.steel_stiffness");
+                      tables.hold_down_insert.string() + " with hold_down_ring.steel_stiffness");
   const HoldDownRingMoment moment = HoldDownRingMomentFromInsert(
-      on_steel.depth_m, on_steel.force_N, hd.lever_m, hd.contact_angle_rad, inputs.hold_down_insert.string());
+      on_steel.depth_m, on_steel.force_N, hd.lever_m, hd.contact_angle_rad, tables.hold_down_insert.string());
   SpringTable hold_down = HoldDownRingContract().TableOf(
       {{"phi_rad", moment.phi_rad}, {"M_Nm", moment.M_Nm}, {"depth_m", moment.depth_m}, {"force_N", moment.force_N}});
   hold_down.metadata = NewTableMetadata("simchair combine", hash);
@@ -168,7 +168,7 @@ HoldDownRingTables HoldDownRingTable(const Installation& installation, const Com
   m.emplace_back("out_of_range", "linear_extension");
   m.emplace_back("out_of_range_note", "phi above the contact angle is no contact (M = 0); below the deepest "
                                       "penetration the steel's line continues");
-  AddProvenance(HoldDownTableProvenance(installation), &hold_down.metadata);
+  AddProvenance(upstream.hold_down_made_for, &hold_down.metadata);
 
   return {hold_down, moment};
 }
@@ -196,34 +196,49 @@ const StageDescriptor& CombineStage() {
   return stage;
 }
 
-std::string CombineStageInputHash(const Installation& installation, const CombineInputs& inputs) {
-  StageInputs run;
-  run.tables = {inputs.ring_k1, inputs.hold_down_insert, inputs.guide_ring_cushion};
-  return DeclaredInputHash(CombineStage(), installation, run);
+CombineUpstream CombineUpstream::From(const Installation& installation) {
+  return {RingStageInputHash(installation), RubberStageInputHash(installation),
+          HoldDownTableProvenance(installation), GuideRingTableProvenance(installation)};
 }
 
-void RunCombineStage(const Installation& installation, const CombineInputs& inputs, const fs::path& out_dir,
+std::string CombineStageInputHash(const CombineStageInputs& inputs, const CombineUpstream& upstream,
+                                  const CombineInputs& tables) {
+  StageInputs run;
+  run.tables = {tables.ring_k1, tables.hold_down_insert, tables.guide_ring_cushion};
+  return InputHashOf(CombineStage(), {upstream.ring_hash, upstream.rubber_hash}, CanonicalText(inputs), run);
+}
+
+std::string CombineStageInputHash(const Installation& installation, const CombineInputs& tables) {
+  return CombineStageInputHash(CombineStageInputs::From(installation), CombineUpstream::From(installation), tables);
+}
+
+void RunCombineStage(const Installation& installation, const CombineInputs& tables, const fs::path& out_dir,
                      const Log& log) {
+  RunCombineStage(CombineStageInputs::From(installation), CombineUpstream::From(installation), tables, out_dir, log);
+}
+
+void RunCombineStage(const CombineStageInputs& inputs, const CombineUpstream& upstream, const CombineInputs& tables,
+                     const fs::path& out_dir, const Log& log) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string hash = CombineStageInputHash(installation, inputs);
-  const std::string ring_hash = RingStageInputHash(installation);
-  const std::string rubber_hash = RubberStageInputHash(installation);
+  const std::string hash = CombineStageInputHash(inputs, upstream, tables);
+  const std::string& ring_hash = upstream.ring_hash;
+  const std::string& rubber_hash = upstream.rubber_hash;
 
-  const SpringTable k1_table = ReadUpstreamTable(inputs.ring_k1, GuideRingK1Contract(), ring_hash, installation);
+  const SpringTable k1_table = ReadUpstreamTable(tables.ring_k1, GuideRingK1Contract(), ring_hash, inputs.source);
   const SpringTable insert_table =
-      ReadUpstreamTable(inputs.hold_down_insert, HoldDownInsertContract(), rubber_hash, installation);
+      ReadUpstreamTable(tables.hold_down_insert, HoldDownInsertContract(), rubber_hash, inputs.source);
   const SpringTable cushion_table =
-      ReadUpstreamTable(inputs.guide_ring_cushion, GuideRingCushionContract(), rubber_hash, installation);
+      ReadUpstreamTable(tables.guide_ring_cushion, GuideRingCushionContract(), rubber_hash, inputs.source);
 
-  const GuideRingTables guide = GuideRingEffectiveTables(installation, inputs, k1_table, cushion_table, hash, log);
+  const GuideRingTables guide = GuideRingEffectiveTables(inputs, upstream, tables, k1_table, cushion_table, hash, log);
   const SpringTable& effective = guide.effective;
   const SpringTable& grid = guide.grid;
   const SpringTable& offsets = guide.offsets;
   const double position_deg = guide.position_deg;
-  const HoldDownRingTables hold_down_ring = HoldDownRingTable(installation, inputs, insert_table, hash);
+  const HoldDownRingTables hold_down_ring = HoldDownRingTable(inputs, upstream, tables, insert_table, hash);
   const SpringTable& hold_down = hold_down_ring.table;
   const HoldDownRingMoment& moment = hold_down_ring.moment;
-  const HoldDownRingParameters& hd = installation.hold_down_ring;
+  const CombineStageInputs& hd = inputs;
   for (const SpringTable* t : std::initializer_list<const SpringTable*>{&effective, &grid, &offsets, &hold_down}) {
     if (!t->values.allFinite()) throw SolverError("combine: a result is not finite");
   }

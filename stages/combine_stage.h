@@ -30,7 +30,9 @@
 
 #include "core/installation.h"
 #include "core/log.h"
+#include "core/table_provenance.h"
 #include "stages/stage_descriptor.h"
+#include "stages/stage_inputs.h"
 
 namespace simchair {
 
@@ -49,6 +51,24 @@ const StageDescriptor& CombineStage();
 // marker when absent).
 std::string CombineStageInputHash(const Installation& installation, const CombineInputs& inputs);
 
+// What the stage knows of the stages before it, cut from the installation
+// beside its inputs value: the input hashes the ring's and rubber's tables
+// must carry (a stale table is refused) and what the tables it writes say
+// they were made for (core/table_provenance.h). Not in its own hash: they
+// follow from the upstream stages' inputs, whose tables' contents -- their
+// input_hash lines with them -- are in it.
+struct CombineUpstream {
+  std::string ring_hash, rubber_hash;
+  TableProvenance hold_down_made_for, guide_ring_made_for;
+  static CombineUpstream From(const Installation& installation);
+};
+std::string CombineStageInputHash(const CombineStageInputs& inputs, const CombineUpstream& upstream,
+                                  const CombineInputs& tables);
+
+// Runs on its inputs value and upstream alone (stages/stage_inputs.h); the
+// installation's form cuts both and runs on them.
+void RunCombineStage(const CombineStageInputs& inputs, const CombineUpstream& upstream, const CombineInputs& tables,
+                     const std::filesystem::path& out_dir, const Log& log);
 void RunCombineStage(const Installation& installation, const CombineInputs& inputs,
                      const std::filesystem::path& out_dir, const Log& log);
 

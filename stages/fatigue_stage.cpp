@@ -103,7 +103,7 @@ const StageDescriptor& FatigueStage() {
   static const StageDescriptor stage = WithTasks(WithInputs<FatigueStageInputs>({"fatigue",
                                      "miner-1",
                                      {"fatigue", "grip.section_aa.designation", "grip.section_aa.K_t_normal",
-                                      "load_cases[*].description"},
+                                      "load_cases[*].id", "load_cases[*].description"},
                                      {},
                                      {},
                                      {&PassageDamageContract()}}), &FatigueStageTasks);
@@ -111,6 +111,10 @@ const StageDescriptor& FatigueStage() {
 }
 
 std::string FatigueStageInputHash(const Installation& installation, const std::vector<PassageCyclesFile>& passages) {
+  return FatigueStageInputHash(FatigueStageInputs::From(installation), passages);
+}
+
+std::string FatigueStageInputHash(const FatigueStageInputs& inputs, const std::vector<PassageCyclesFile>& passages) {
   StageInputs run;
   std::ostringstream text;
   text.precision(17);
@@ -119,7 +123,7 @@ std::string FatigueStageInputHash(const Installation& installation, const std::v
     run.tables.push_back(p.file);
   }
   run.options = text.str();
-  return DeclaredInputHash(FatigueStage(), installation, run);
+  return InputHashOf(FatigueStage(), {}, CanonicalText(inputs), run);
 }
 
 namespace {
@@ -300,14 +304,14 @@ std::vector<SvgPlot> RainflowPlots(const FatigueParameters& f, const SpectrumAss
 }
 
 // section.html, the report's fatigue section.
-std::string SectionHtml(const Installation& installation, const SpectrumAssessment& a) {
-  const FatigueParameters& f = installation.fatigue;
+std::string SectionHtml(const FatigueStageInputs& inputs, const SpectrumAssessment& a) {
+  const FatigueParameters& f = inputs.fatigue;
   std::ostringstream rows_html;
   for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
     const FatigueSpectrumEntry& e = f.spectrum[k];
     const EntryDamage d = EntryDamageAt(a, e, k);
     rows_html << "<tr><td>" << e.load_case_id << "</td><td style=\"text-align:left\">"
-              << Escape(installation.FindLoadCase(e.load_case_id).description) << "</td><td>" << G(e.speed_m_per_s)
+              << Escape(inputs.LoadCaseDescription(e.load_case_id)) << "</td><td>" << G(e.speed_m_per_s)
               << "</td><td>" << G(e.share) << "</td><td>" << G(a.passages_per_year * e.share) << "</td><td>"
               << G(d.per_passage) << "</td><td>" << G(d.per_year) << "</td><td>" << G(100.0 * d.fraction, 3)
               << "</td><td>" << (d.per_year > 0.0 ? G(1.0 / d.per_year) : "never") << "</td><td>" << G(d.max_range)
@@ -315,10 +319,10 @@ std::string SectionHtml(const Installation& installation, const SpectrumAssessme
   }
   std::ostringstream html;
   html << "<h2>Fatigue of section A-A</h2>\n<p>Normal stress at the critical points of A-A (section "
-       << Escape(a.passages.front().points.empty() ? "" : installation.grip.section_aa.designation.empty()
+       << Escape(a.passages.front().points.empty() ? "" : inputs.section_designation.empty()
                                                              ? std::string("explicit properties")
-                                                             : installation.grip.section_aa.designation)
-       << ", K_t = " << G(installation.grip.section_aa.K_t_normal) << "), rainflow-counted per passage (ASTM "
+                                                             : inputs.section_designation)
+       << ", K_t = " << G(inputs.section_K_t_normal) << "), rainflow-counted per passage (ASTM "
        << "E1049-85), damage by Miner's rule on " << Escape(CurveText(f)) << "; gamma_Ff = " << G(f.load_factor)
        << ", gamma_Mf = " << G(f.partial_factor) << "; " << G(f.passages_per_hour) << " passages/h x "
        << G(f.hours_per_year) << " h/a = " << G(a.passages_per_year) << " passages a year. Governing point: <b>"
@@ -342,15 +346,20 @@ std::string SectionHtml(const Installation& installation, const SpectrumAssessme
 
 void RunFatigueStage(const Installation& installation, const std::vector<PassageCyclesFile>& sources,
                      const fs::path& out_dir, GnuplotSession& plotter, const Log& log) {
-  const FatigueParameters& f = installation.fatigue;
+  RunFatigueStage(FatigueStageInputs::From(installation), sources, out_dir, plotter, log);
+}
+
+void RunFatigueStage(const FatigueStageInputs& inputs, const std::vector<PassageCyclesFile>& sources,
+                     const fs::path& out_dir, GnuplotSession& plotter, const Log& log) {
+  const FatigueParameters& f = inputs.fatigue;
   const SpectrumAssessment a = AssessSpectrum(f, sources);
-  const SpringTable damage = DamageTable(f, a, FatigueStageInputHash(installation, sources));
+  const SpringTable damage = DamageTable(f, a, FatigueStageInputHash(inputs, sources));
   WriteSpringTable(out_dir / "damage.csv", damage);
   WriteSpringTable(out_dir / PassageDamageContract().file, PassageDamageTable(a, damage.metadata));
   WriteFileAtomically(out_dir / "fatigue.json", FatigueJson(f, a).dump(2) + "\n");
   const std::vector<SvgPlot> plots = RainflowPlots(f, a, out_dir);
   if (!plots.empty()) plotter.Render(plots);
-  WriteFileAtomically(out_dir / "section.html", SectionHtml(installation, a));
+  WriteFileAtomically(out_dir / "section.html", SectionHtml(inputs, a));
   log.Info("fatigue: damage per year " + G(a.total_per_year) + " at point " + a.points[a.governing] + ", " +
            (std::isfinite(a.years) ? G(a.years) + " years to D = 1" : std::string("no damaging cycle")));
 }

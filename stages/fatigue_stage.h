@@ -43,10 +43,16 @@ struct PassageCyclesFile {
 // Reads [fatigue], the section's name and notch factor, the load cases'
 // descriptions and every passage's section_cycles.csv; writes the damage tables.
 const StageDescriptor& FatigueStage();
+struct FatigueStageInputs;
+std::string FatigueStageInputHash(const FatigueStageInputs& inputs, const std::vector<PassageCyclesFile>& passages);
 std::string FatigueStageInputHash(const Installation& installation, const std::vector<PassageCyclesFile>& passages);
 
 // InputError naming the file or key for unreadable tables or a spectrum entry
 // that was not simulated.
+// Runs on its inputs value alone (stages/stage_inputs.h); the installation's
+// form cuts that value and runs on it.
+void RunFatigueStage(const FatigueStageInputs& inputs, const std::vector<PassageCyclesFile>& passages,
+                     const std::filesystem::path& out_dir, GnuplotSession& plotter, const Log& log);
 void RunFatigueStage(const Installation& installation, const std::vector<PassageCyclesFile>& passages,
                      const std::filesystem::path& out_dir, GnuplotSession& plotter, const Log& log);
 

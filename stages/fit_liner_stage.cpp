@@ -93,7 +93,7 @@ std::string PlotScript(const LinerMomentFit& fit, const SpringTable& table, doub
   return s.str();
 }
 
-nlohmann::json FitReport(const LinerMomentFit& fit, const Installation& installation, const std::string& hash,
+nlohmann::json FitReport(const LinerMomentFit& fit, const FitLinerStageInputs& inputs, const std::string& hash,
                          const PullTest& test) {
   using nlohmann::json;
   json j;
@@ -101,13 +101,13 @@ nlohmann::json FitReport(const LinerMomentFit& fit, const Installation& installa
   j["version"] = kVersion;
   j["input_hash"] = hash;
   j["pulltest"] = test.file_name;
-  j["pulltest_geometry"] = installation.liner.pulltest_geometry.string();
+  j["pulltest_geometry"] = inputs.pulltest_geometry.string();
   j["equation"] = "paper Eq. (2); M = righting moment of the liner on the grip about +y0, negative for phi > 0";
   j["points"] = fit.samples().size();
   j["model_form"] = fit.chosen().name;
   j["formula"] = fit.chosen().formula;
   j["tension_reference_N"] = fit.tension_reference_N();
-  j["installation_rope_tension_N"] = installation.rope.tension_N;
+  j["installation_rope_tension_N"] = inputs.rope_tension_N;
   j["measured_tension_range_N"] = {fit.tension_min_N(), fit.tension_max_N()};
   j["measured_phi_range_rad"] = {fit.phi_min_rad(), fit.phi_max_rad()};
   const std::vector<std::string> names = fit.model().parameter_names();
@@ -177,23 +177,31 @@ const StageDescriptor& FitLinerStage() {
   return stage;
 }
 
+std::string FitLinerStageInputHash(const FitLinerStageInputs& inputs) {
+  return InputHashOf(FitLinerStage(), {}, CanonicalText(inputs), {});
+}
+
 std::string FitLinerStageInputHash(const Installation& installation) {
-  return DeclaredInputHash(FitLinerStage(), installation, {});
+  return FitLinerStageInputHash(FitLinerStageInputs::From(installation));
 }
 
 void CheckLinerTensionRange(const Installation& installation, bool allow_far_extrapolation) {
-  const PullTest test = ReadPullTest(installation.liner.pulltest, 12);
+  CheckLinerTensionRange(FitLinerStageInputs::From(installation), allow_far_extrapolation);
+}
+
+void CheckLinerTensionRange(const FitLinerStageInputs& inputs, bool allow_far_extrapolation) {
+  const PullTest test = ReadPullTest(inputs.pulltest, 12);
   double lo = 0.0, hi = 0.0;
   for (const auto& [series, tension_N] : test.Series()) {
     lo = lo == 0.0 ? tension_N : std::min(lo, tension_N);
     hi = std::max(hi, tension_N);
   }
-  const double tension = installation.rope.tension_N;
+  const double tension = inputs.rope_tension_N;
   if (allow_far_extrapolation || (tension >= lo / kFarTensionExtrapolationFactor &&
                                   tension <= hi * kFarTensionExtrapolationFactor))
     return;
   std::ostringstream message;
-  message << installation.source.string() << ": rope.tension = " << tension << " N lies far outside the tensions of "
+  message << inputs.source.string() << ": rope.tension = " << tension << " N lies far outside the tensions of "
           << "the pull test " << test.file_name << " (" << lo << " .. " << hi << " N): its fit would be extrapolated "
           << "to " << tension / (tension > hi ? hi : lo) << " times the nearest measured tension; expected a pull test "
           << "at the installation's tension (within " << lo / kFarTensionExtrapolationFactor << " .. "
@@ -222,16 +230,18 @@ void CheckFitOpposesTheSwing(const SpringTable& table, const LinerMomentFit& fit
 
 void RunFitLinerStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log,
                       const FitLinerOptions& options) {
+  RunFitLinerStage(FitLinerStageInputs::From(installation), out_dir, log, options);
+}
+
+void RunFitLinerStage(const FitLinerStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log,
+                      const FitLinerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string hash = FitLinerStageInputHash(installation);
-  const double tension = installation.rope.tension_N;
-  if (!(tension > 0.0)) {
-    throw InputError("rope.tension = " + std::to_string(tension) + " N; expected a positive rope tension");
-  }
-  CheckLinerTensionRange(installation, options.allow_far_tension_extrapolation);
-  const PullTest test = ReadPullTest(installation.liner.pulltest, 12);
+  const std::string hash = FitLinerStageInputHash(inputs);
+  const double tension = inputs.rope_tension_N;  // positive: core/parameter_checks.cpp
+  CheckLinerTensionRange(inputs, options.allow_far_tension_extrapolation);
+  const PullTest test = ReadPullTest(inputs.pulltest, 12);
   for (const std::string& warning : test.warnings) log.Warning("fit-liner: " + warning);
-  const PullTestGeometry geometry = ReadPullTestGeometry(installation.liner.pulltest_geometry);
+  const PullTestGeometry geometry = ReadPullTestGeometry(inputs.pulltest_geometry);
   std::vector<LinerMomentSample> samples;
   for (const PullTestPoint& p : test.points) {
     samples.push_back({p.phi_rad, p.rope_tension_N, LinerMomentFromPullTest(geometry, p), p.series, p.line});
@@ -266,8 +276,8 @@ void RunFitLinerStage(const Installation& installation, const std::filesystem::p
   m.emplace_back("out_of_range_note", "beyond the measured phi range the curve continues with its end slope "
                                       "(not validated by the pull test)");
   if (extrapolated) m.emplace_back("tension_extrapolated", "yes: rope.tension outside the pull test's tensions");
-  AddProvenance(LinerTableProvenance(installation), &table.metadata);
-  const std::string json = FitReport(fit, installation, hash, test).dump(2) + "\n";
+  AddProvenance(LinerTableProvenance(inputs.rope_tension_N, inputs.pulltest, inputs.pulltest_geometry), &table.metadata);
+  const std::string json = FitReport(fit, inputs, hash, test).dump(2) + "\n";
   const std::string script = PlotScript(fit, table, tension);
 
   LinerMomentContract().CheckWritten(table);

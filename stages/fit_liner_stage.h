@@ -23,7 +23,9 @@ namespace simchair {
 // Reads rope.tension and the pull-test CSV and geometry TOML that [liner]
 // names; writes liner_moment.csv.
 const StageDescriptor& FitLinerStage();
-std::string FitLinerStageInputHash(const Installation& installation);  // DeclaredInputHash of FitLinerStage()
+struct FitLinerStageInputs;
+std::string FitLinerStageInputHash(const FitLinerStageInputs& inputs);
+std::string FitLinerStageInputHash(const Installation& installation);  // of FitLinerStageInputs::From(installation)
 
 struct FitLinerOptions {
   // Fit although rope.tension lies far outside the pull test's tensions
@@ -40,6 +42,7 @@ inline constexpr double kFarTensionExtrapolationFactor = 1.25;
 // InputError naming the pull-test file, its tensions and rope.tension when
 // the fit would be extrapolated far in tension (above), unless allowed.
 // Needs no fit: `check` and `run` make it before any stage.
+void CheckLinerTensionRange(const FitLinerStageInputs& inputs, bool allow_far_extrapolation);
 void CheckLinerTensionRange(const Installation& installation, bool allow_far_extrapolation);
 
 // InputError for bad data (file, line, column, value), for a tension far
@@ -47,6 +50,10 @@ void CheckLinerTensionRange(const Installation& installation, bool allow_far_ext
 // that is no righting moment (M > 0 for phi > 0: a pull test whose F_pull
 // sign is flipped), naming the pull-test file; SolverError (nothing written)
 // when the fit does not converge.
+// Runs on its inputs value alone (stages/stage_inputs.h); the installation's
+// form cuts that value and runs on it.
+void RunFitLinerStage(const FitLinerStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log,
+                      const FitLinerOptions& options = {});
 void RunFitLinerStage(const Installation& installation, const std::filesystem::path& out_dir, const Log& log,
                       const FitLinerOptions& options = {});
 

@@ -1,5 +1,7 @@
 #include "stages/stage_inputs.h"
 
+#include "core/error.h"
+
 namespace simchair {
 
 RingStageInputs RingStageInputs::From(const Installation& installation) {
@@ -55,6 +57,8 @@ CombineStageInputs CombineStageInputs::From(const Installation& installation) {
   c.p_AC_1 = installation.grip.p_AC_1;
   c.rope_radius_m = installation.bull_wheel.rope_radius_m;
   c.entry_lift_m = installation.bull_wheel.entry_lift_m;
+  c.contact_angle_rad = hd.contact_angle_rad;
+  c.source = installation.source;
   return c;
 }
 
@@ -85,8 +89,17 @@ FatigueStageInputs FatigueStageInputs::From(const Installation& installation) {
   f.fatigue = installation.fatigue;
   f.section_designation = installation.grip.section_aa.designation;
   f.section_K_t_normal = installation.grip.section_aa.K_t_normal;
-  for (const LoadCase& lc : installation.load_cases) f.load_case_descriptions.push_back(lc.description);
+  for (const LoadCase& lc : installation.load_cases) {
+    f.load_case_ids.push_back(lc.id);
+    f.load_case_descriptions.push_back(lc.description);
+  }
   return f;
+}
+
+std::string FatigueStageInputs::LoadCaseDescription(int load_case_id) const {
+  for (std::size_t i = 0; i < load_case_ids.size(); ++i)
+    if (load_case_ids[i] == load_case_id) return load_case_descriptions[i];
+  throw InputError("fatigue: load case " + std::to_string(load_case_id) + " is not among the installation's");
 }
 
 }  // namespace simchair

@@ -92,6 +92,10 @@ struct CombineStageInputs {
   double steel_stiffness_N_per_m = 0.0;
   Eigen::Vector3d p_AC_1 = Eigen::Vector3d::Zero();
   double rope_radius_m = 0.0, entry_lift_m = 0.0;
+  // Not in the hash (not a field): the nominal contact angle the reader
+  // derives from the fields above (core/ring_placement.h), and the file.
+  double contact_angle_rad = 0.0;
+  std::filesystem::path source;
   static CombineStageInputs From(const Installation& installation);
 };
 
@@ -137,7 +141,9 @@ struct FatigueStageInputs {
   FatigueParameters fatigue;
   std::string section_designation;
   double section_K_t_normal = 1.0;
-  std::vector<std::string> load_case_descriptions;
+  std::vector<int> load_case_ids;                  // every load case's, in the file's order
+  std::vector<std::string> load_case_descriptions;  // of the same
+  std::string LoadCaseDescription(int load_case_id) const;  // InputError for an id not there
   static FatigueStageInputs From(const Installation& installation);
 };
 
@@ -215,7 +221,8 @@ void VisitFields(P& p, V&& v) {
 template <class P, class V> requires ParameterOf<P, FatigueStageInputs>
 void VisitFields(P& p, V&& v) {
   v("fatigue", p.fatigue), v("grip.section_aa.designation", p.section_designation);
-  v("grip.section_aa.K_t_normal", p.section_K_t_normal), v("load_cases.description", p.load_case_descriptions);
+  v("grip.section_aa.K_t_normal", p.section_K_t_normal), v("load_cases.id", p.load_case_ids);
+  v("load_cases.description", p.load_case_descriptions);
 }
 
 // The stage's declaration with its inputs_text: the canonical text of

@@ -70,11 +70,11 @@ std::vector<StageTask> RubberStageTasks(const Installation& installation, const 
 }
 
 std::vector<StageTask> FitLinerStageTasks(const Installation& installation, const StageRunContext& run) {
+  const FitLinerStageInputs inputs = FitLinerStageInputs::From(installation);
   const FitLinerOptions options{.allow_far_tension_extrapolation = run.allow_tension_extrapolation};
-  return OneTask(FitLinerStage(), run, FitLinerStageInputHash(installation),
-                 [&installation, options, &run](const fs::path& dir) {
-                   RunFitLinerStage(installation, dir, *run.log, options);
-                 });
+  return OneTask(FitLinerStage(), run, FitLinerStageInputHash(inputs), [inputs, options, &run](const fs::path& dir) {
+    RunFitLinerStage(inputs, dir, *run.log, options);
+  });
 }
 
 std::vector<StageTask> CombineStageTasks(const Installation& installation, const StageRunContext& run) {
@@ -82,9 +82,11 @@ std::vector<StageTask> CombineStageTasks(const Installation& installation, const
   tables.ring_k1 = GuideRingK1Contract().InRun(run.run_dir);
   tables.hold_down_insert = HoldDownInsertContract().InRun(run.run_dir);
   tables.guide_ring_cushion = GuideRingCushionContract().InRun(run.run_dir);
-  return OneTask(CombineStage(), run, CombineStageInputHash(installation, tables),
-                 [&installation, tables, &run](const fs::path& dir) {
-                   RunCombineStage(installation, tables, dir, *run.log);
+  const CombineStageInputs inputs = CombineStageInputs::From(installation);
+  const CombineUpstream upstream = CombineUpstream::From(installation);
+  return OneTask(CombineStage(), run, CombineStageInputHash(inputs, upstream, tables),
+                 [inputs, upstream, tables, &run](const fs::path& dir) {
+                   RunCombineStage(inputs, upstream, tables, dir, *run.log);
                  });
 }
 
@@ -132,10 +134,10 @@ std::vector<StageTask> FatigueStageTasks(const Installation& installation, const
     for (const double v : run.speeds_m_per_s)
       cycles.push_back({id, v, StageFolder(SimulateStage(), run.run_dir) / SimulateRunName(id, v) /
                                    SectionCyclesContract().file});
-  return OneTask(FatigueStage(), run, FatigueStageInputHash(installation, cycles),
-                 [&installation, cycles, &run](const fs::path& dir) {
-                   RunFatigueStage(installation, cycles, dir, *run.plotter, *run.log);
-                 });
+  const FatigueStageInputs inputs = FatigueStageInputs::From(installation);
+  return OneTask(FatigueStage(), run, FatigueStageInputHash(inputs, cycles), [inputs, cycles, &run](const fs::path& dir) {
+    RunFatigueStage(inputs, cycles, dir, *run.plotter, *run.log);
+  });
 }
 
 }  // namespace simchair
