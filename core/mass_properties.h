@@ -26,9 +26,12 @@ Eigen::Matrix3d ShiftInertia(const Eigen::Matrix3d& I_G, double mass_kg, const E
 // Sum of bodies given about a common origin (p_OG and I_O used; I_G recomputed).
 MassProperties Combine(const MassProperties& a, const MassProperties& b);
 
-MassProperties GripMassProperties(const Installation& installation);  // origin A, body-1 axes
-MassProperties CarrierBody2MassProperties(const Installation& installation,
-                                          const LoadCase& load_case);  // origin C, body-2 axes
+MassProperties GripMassProperties(const GripParameters& grip);  // origin A, body-1 axes
+MassProperties GripMassProperties(const Installation& installation);
+// Hanger and chair with the payload of a load case; origin C, body-2 axes.
+MassProperties CarrierBody2MassProperties(const GripParameters& grip, const HangerChairParameters& hanger_chair,
+                                          const SeatParameters& seats, const std::vector<PayloadItem>& payload);
+MassProperties CarrierBody2MassProperties(const Installation& installation, const LoadCase& load_case);
 
 // Static pose on the straight rope (no wheel, no restraint): chi puts body 2's
 // centre of mass under C; phi puts the whole carrier's centre of mass under A.
@@ -38,6 +41,8 @@ struct StaticPose {
   Eigen::Vector3d p_AG_total = Eigen::Vector3d::Zero();  // whole carrier, at zero angles
   double total_mass_kg = 0.0;
 };
+StaticPose StaticPoseOnStraightRope(const GripParameters& grip, const HangerChairParameters& hanger_chair,
+                                    const SeatParameters& seats, const std::vector<PayloadItem>& payload);
 StaticPose StaticPoseOnStraightRope(const Installation& installation, const LoadCase& load_case);
 
 }  // namespace simchair

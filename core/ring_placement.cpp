@@ -9,15 +9,23 @@
 
 namespace simchair {
 
-Eigen::Vector3d HangerHeadPoint_1(const GripParameters& grip, const HoldDownRingParameters& ring) {
+Eigen::Vector3d HangerHeadPoint_1(const GripParameters& grip, double lever_m) {
   const Eigen::Vector3d& p_AC_1 = grip.p_AC_1;
   const double distance_AC = p_AC_1.norm();
   if (!(distance_AC > 0.0)) throw InputError("grip.joint_c: the hanger pin C must not coincide with A");
-  return ring.lever_m / distance_AC * p_AC_1;
+  return lever_m / distance_AC * p_AC_1;
+}
+
+Eigen::Vector3d HangerArmPoint_1(const GripParameters& grip, double contact_height_m) {
+  return {grip.p_AC_1.x(), 0.0, contact_height_m};
+}
+
+Eigen::Vector3d HangerHeadPoint_1(const GripParameters& grip, const HoldDownRingParameters& ring) {
+  return HangerHeadPoint_1(grip, ring.lever_m);
 }
 
 Eigen::Vector3d HangerArmPoint_1(const GripParameters& grip, const GuideRingParameters& ring) {
-  return {grip.p_AC_1.x(), 0.0, ring.contact_height_m};
+  return HangerArmPoint_1(grip, ring.contact_height_m);
 }
 
 Eigen::Vector3d HangerHeadPoint_1(const Installation& installation) {
@@ -50,7 +58,11 @@ CushionApproach CushionApproachAt(const Eigen::Vector2d& tube_rz, double reach_m
 Eigen::Vector2d TubeCentre_rz(const GuideRingParameters& ring) { return {ring.steel.radius_m, ring.steel.height_m}; }
 
 double CushionReach_m(const GuideRingParameters& ring, double tube_outer_radius_m) {
-  return tube_outer_radius_m + ring.cushion_thickness_m + ring.arm_radius_m;
+  return CushionReach_m(tube_outer_radius_m, ring.cushion_thickness_m, ring.arm_radius_m);
+}
+
+double CushionReach_m(double tube_outer_radius_m, double cushion_thickness_m, double arm_radius_m) {
+  return tube_outer_radius_m + cushion_thickness_m + arm_radius_m;
 }
 
 Eigen::Vector2d NominalPosition_rz(const Installation& installation, const Eigen::Vector3d& p_AX_1, double phi_rad) {

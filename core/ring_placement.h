@@ -37,6 +37,8 @@ namespace simchair {
 // The hanger head's contact point H and the hanger arm's contact point P from
 // A, body-1 axes, with all angles zero (chair at rest): H on the line A-C at
 // `lever`, P on the arm taken vertical below C at `contact_height`.
+Eigen::Vector3d HangerHeadPoint_1(const GripParameters& grip, double lever_m);
+Eigen::Vector3d HangerArmPoint_1(const GripParameters& grip, double contact_height_m);
 Eigen::Vector3d HangerHeadPoint_1(const GripParameters& grip, const HoldDownRingParameters& ring);
 Eigen::Vector3d HangerArmPoint_1(const GripParameters& grip, const GuideRingParameters& ring);
 Eigen::Vector3d HangerHeadPoint_1(const Installation& installation);
@@ -57,6 +59,7 @@ struct CushionApproach {
 CushionApproach CushionApproachAt(const Eigen::Vector2d& tube_rz, double reach_m, const Eigen::Vector2d& rz);
 Eigen::Vector2d TubeCentre_rz(const GuideRingParameters& ring);
 double CushionReach_m(const GuideRingParameters& ring, double tube_outer_radius_m);
+double CushionReach_m(double tube_outer_radius_m, double cushion_thickness_m, double arm_radius_m);
 
 // (r, z) of a body-1 point p_AX_1 in the nominal state at side swing phi.
 Eigen::Vector2d NominalPosition_rz(const Installation& installation, const Eigen::Vector3d& p_AX_1, double phi_rad);

@@ -47,15 +47,15 @@ Eigen::Vector3d GeneralizedAppliedForces(const AppliedLoads& loads, const Carrie
          k.P.J_0.transpose() * loads.F_P_0;
 }
 
-CarrierGeometry CarrierGeometryFrom(const GripParameters& grip, const HoldDownRingParameters& hold_down_ring,
-                                    const GuideRingParameters& guide_ring, const Eigen::Vector3d& p_CG2_2) {
+CarrierGeometry CarrierGeometryFrom(const GripParameters& grip, double hold_down_lever_m,
+                                    double guide_ring_contact_height_m, const Eigen::Vector3d& p_CG2_2) {
   CarrierGeometry g;
   g.p_AG1_1 = grip.p_AG1_1;
   g.p_AC_1 = grip.p_AC_1;
   g.p_AS_1 = grip.p_AS_1;
   g.p_CG2_2 = p_CG2_2;
-  g.p_CH_2 = HangerHeadPoint_1(grip, hold_down_ring) - g.p_AC_1;
-  g.p_CP_2 = HangerArmPoint_1(grip, guide_ring) - g.p_AC_1;
+  g.p_CH_2 = HangerHeadPoint_1(grip, hold_down_lever_m) - g.p_AC_1;
+  g.p_CP_2 = HangerArmPoint_1(grip, guide_ring_contact_height_m) - g.p_AC_1;
   return g;
 }
 

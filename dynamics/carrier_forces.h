@@ -135,7 +135,7 @@ AppliedLoads EvaluateAppliedLoads(const CarrierForceModel& model, const Accompan
 Eigen::Vector3d GeneralizedAppliedForces(const AppliedLoads& loads, const CarrierKinematics& kinematics);
 
 // Geometry of the contact points (core HangerHeadPoint_1, HangerArmPoint_1).
-CarrierGeometry CarrierGeometryFrom(const GripParameters& grip, const HoldDownRingParameters& hold_down_ring,
-                                    const GuideRingParameters& guide_ring, const Eigen::Vector3d& p_CG2_2);
+CarrierGeometry CarrierGeometryFrom(const GripParameters& grip, double hold_down_lever_m,
+                                    double guide_ring_contact_height_m, const Eigen::Vector3d& p_CG2_2);
 
 }  // namespace simchair

@@ -7,11 +7,11 @@
 
 namespace simchair {
 
-GuideRingCushion GuideRingCushionFrom(const GuideRingParameters& ring, double tube_outer_radius_m,
+GuideRingCushion GuideRingCushionFrom(const PassageParameters::GuideRing& ring, double tube_outer_radius_m,
                                       const BullWheelParameters& wheel, double speed_m_per_s) {
   GuideRingCushion c;
-  c.tube_rz = TubeCentre_rz(ring);
-  c.reach_m = CushionReach_m(ring, tube_outer_radius_m);
+  c.tube_rz = {ring.steel_radius_m, ring.steel_height_m};  // core/ring_placement.h TubeCentre_rz
+  c.reach_m = CushionReach_m(tube_outer_radius_m, ring.cushion_thickness_m, ring.arm_radius_m);
   c.lead_in = {ring.lead_in_angle_rad, c.reach_m, wheel.rope_radius_m, wheel.straight_before_m, speed_m_per_s};
   return c;
 }

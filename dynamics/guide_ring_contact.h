@@ -20,6 +20,7 @@
 
 #include "core/installation_parameters.h"
 #include "dynamics/bull_wheel_path.h"
+#include "dynamics/passage_parameters.h"
 #include "dynamics/ring_lead_in.h"
 
 namespace simchair {
@@ -33,7 +34,7 @@ struct GuideRingCushion {
 };
 
 // tube_outer_radius_m from guide_ring.steel.ring_section (fe TubeOuterRadius_m).
-GuideRingCushion GuideRingCushionFrom(const GuideRingParameters& ring, double tube_outer_radius_m,
+GuideRingCushion GuideRingCushionFrom(const PassageParameters::GuideRing& ring, double tube_outer_radius_m,
                                       const BullWheelParameters& wheel, double speed_m_per_s);
 
 struct GuideRingContact {

@@ -12,9 +12,9 @@
 
 namespace simchair {
 
-HoldDownInsert HoldDownInsertFrom(const HoldDownRingParameters& ring, const BullWheelParameters& wheel) {
+HoldDownInsert HoldDownInsertFrom(const PassageParameters::HoldDownRing& ring, const BullWheelParameters& wheel) {
   HoldDownInsert insert;
-  insert.point_rz = InsertPoint_rz(ring);
+  insert.point_rz = {ring.insert_radius_m, ring.insert_height_m};  // core/ring_placement.h InsertPoint_rz
   insert.normal_rad = ring.insert_normal_rad;
   insert.lead_in_rad = ring.lead_in_angle_rad;
   insert.clearance_m = ring.insert_thickness_m;

@@ -30,6 +30,7 @@
 #include "core/installation_parameters.h"
 #include "core/spring_table.h"
 #include "dynamics/bull_wheel_path.h"
+#include "dynamics/passage_parameters.h"
 #include "dynamics/ring_lead_in.h"
 #include "dynamics/spring_characteristic.h"
 
@@ -45,7 +46,7 @@ struct HoldDownInsert {
   double speed_m_per_s = 0.0;                           // s', for the lead-in's rate
 };
 
-HoldDownInsert HoldDownInsertFrom(const HoldDownRingParameters& ring, const BullWheelParameters& wheel);
+HoldDownInsert HoldDownInsertFrom(const PassageParameters::HoldDownRing& ring, const BullWheelParameters& wheel);
 
 // The insert's retraction along its normal at wheel angle theta after entry.
 double LeadInRetraction_m(const HoldDownInsert& insert, double wheel_angle_rad);

@@ -48,9 +48,9 @@ std::string PassageName(int load_case_id, double speed_m_per_s) {
 
 }  // namespace
 
-IntegratorSettings PassageIntegratorSettings(const Installation& installation, const PassageOptions& options) {
+IntegratorSettings PassageIntegratorSettings(const PassageParameters& parameters, const PassageOptions& options) {
   IntegratorSettings settings;
-  const SimulationControls& sim = installation.simulation;
+  const SimulationControls& sim = parameters.simulation;
   settings.relative_tolerance = options.relative_tolerance.value_or(
       sim.relative_tolerance > 0.0 ? sim.relative_tolerance : kDefaultRelativeTolerance);
   settings.absolute_tolerance = options.absolute_tolerance.value_or(
@@ -61,41 +61,41 @@ IntegratorSettings PassageIntegratorSettings(const Installation& installation, c
   return settings;
 }
 
-CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
-                               const PassageOptions& options, const PassageTables& tables) {
-  const MassProperties grip = GripMassProperties(installation);
-  const MassProperties body2 = CarrierBody2MassProperties(installation, load_case);
+CarrierModel BuildCarrierModel(const PassageParameters& p, const PassageOptions& options,
+                               const PassageTables& tables) {
+  const MassProperties grip = GripMassProperties(p.grip);
+  const MassProperties body2 = CarrierBody2MassProperties(p.grip, p.hanger_chair, p.seats, p.load_case.payload);
   CarrierModel model;
   model.mass.grip_mass_kg = grip.mass_kg;
   model.mass.I_G1_1 = grip.I_G;
   model.mass.body2_mass_kg = body2.mass_kg;
   model.mass.I_G2_2 = body2.I_G;
-  model.geometry = CarrierGeometryFrom(installation.grip, installation.hold_down_ring, installation.guide_ring, body2.p_OG);
+  model.geometry = CarrierGeometryFrom(p.grip, p.hold_down_ring.lever_m, p.guide_ring.contact_height_m, body2.p_OG);
   model.geometry.p_AG1_1 = grip.p_OG;
 
   CarrierForceModel& f = model.forces;
   f.grip_mass_kg = grip.mass_kg;
   f.body2_mass_kg = body2.mass_kg;
-  const LinerParameters& liner = installation.liner;
+  const PassageParameters::Liner& liner = p.liner;
   f.restraints.torsion_stiffness_Nm_per_rad = liner.torsion_stiffness_Nm_per_rad;
   f.restraints.torsion_damping_Nms_per_rad = liner.torsion_damping_Nms_per_rad;
   f.restraints.rope_torsion_stiffness_Nm_per_rad = liner.rope_torsion_stiffness_Nm_per_rad;
   f.restraints.rope_torsion_damping_Nms_per_rad = liner.rope_torsion_damping_Nms_per_rad;
   f.restraints.swing_damping_Nms_per_rad = liner.swing_damping_Nms_per_rad;
   if (tables.liner) f.liner.emplace(*tables.liner, "phi_rad", "M_Nm", tables.liner_name);
-  f.hold_down_insert = HoldDownInsertFrom(installation.hold_down_ring, installation.bull_wheel);
+  f.hold_down_insert = HoldDownInsertFrom(p.hold_down_ring, p.bull_wheel);
   f.hold_down_insert.speed_m_per_s = options.speed_m_per_s;
-  f.hold_down_damping_s_per_m = HuntCrossleyDamping_s_per_m(installation.hold_down_ring.rubber.loss_factor);
-  f.guide_ring_damping_s_per_m = HuntCrossleyDamping_s_per_m(installation.guide_ring.rubber.loss_factor);
+  f.hold_down_damping_s_per_m = HuntCrossleyDamping_s_per_m(p.hold_down_ring.rubber.loss_factor);
+  f.guide_ring_damping_s_per_m = HuntCrossleyDamping_s_per_m(p.guide_ring.rubber.loss_factor);
   if (options.hold_down_ring_on && tables.hold_down) {
-    f.hold_down = HoldDownInsertCurve(*tables.hold_down, tables.hold_down_name, installation.hold_down_ring.lever_m);
+    f.hold_down = HoldDownInsertCurve(*tables.hold_down, tables.hold_down_name, p.hold_down_ring.lever_m);
     f.hold_down_steel_from_depth_m = HoldDownSteelFromDepth_m(*tables.hold_down, tables.hold_down_name);
   }
   f.guide_ring_cushion =
-      GuideRingCushionFrom(installation.guide_ring, CircularTubeDimensionsOf(installation.guide_ring.steel.ring_section,
-                                                               "guide_ring.steel.ring_section (the rubber cushion model)")
-                                          .outer_radius_m,
-                           installation.bull_wheel, options.speed_m_per_s);
+      GuideRingCushionFrom(p.guide_ring, CircularTubeDimensionsOf(p.guide_ring.steel_ring_section,
+                                                                  "guide_ring.steel.ring_section (the rubber cushion model)")
+                                             .outer_radius_m,
+                           p.bull_wheel, options.speed_m_per_s);
   if (options.guide_ring_on && tables.guide_ring) f.guide_ring.emplace(*tables.guide_ring, tables.guide_ring_name);
   return model;
 }
@@ -103,15 +103,15 @@ CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase&
 namespace {
 
 // The instant and kind of the initial state.
-double InitialStateInstant_s(const Installation& installation, const BullWheelPath& path) {
-  if (installation.simulation.initial_state == SimulationControls::InitialState::kStart) return 0.0;
+double InitialStateInstant_s(const PassageParameters& parameters, const BullWheelPath& path) {
+  if (parameters.simulation.initial_state == SimulationControls::InitialState::kStart) return 0.0;
   const double t = path.t_arrival_s();
   if (t < 0.0) {
     std::ostringstream message;
-    message << installation.source.string() << ": bull_wheel.straight_before = "
-            << installation.bull_wheel.straight_before_m
+    message << parameters.source.string() << ": bull_wheel.straight_before = "
+            << parameters.bull_wheel.straight_before_m
             << " m: expected at least half the entry transition (bull_wheel.entry.transition_length / 2 = "
-            << 0.5 * installation.bull_wheel.entry_transition_length_m
+            << 0.5 * parameters.bull_wheel.entry_transition_length_m
             << " m) for [simulation] initial_state = \"entry\", which holds phi0 where the transition begins";
     throw InputError(message.str());
   }
@@ -123,15 +123,16 @@ double InitialStateInstant_s(const Installation& installation, const BullWheelPa
 // passage's peaks over `phases` phases of the free swing on the straight
 // before entry. Phase 0 is the passage already summarised in *summary (its
 // integrator statistics get the further phases' too).
-EntrySwingEnvelope EntrySwingEnvelopeOf(const Installation& installation, const LoadCase& load_case,
-                                        const CarrierModel& model, const BullWheelPath& path,
+EntrySwingEnvelope EntrySwingEnvelopeOf(const PassageParameters& parameters, const CarrierModel& model, const BullWheelPath& path,
                                         const Eigen::Vector3d& q0, double t_initial, int phases,
                                         const IntegratorSettings& settings, PassageSummary* summary) {
   const double phi0 = q0(0);
   // Phase 0 is the passage in *summary; phases 1 .. N-1 start from the free swing.
   // A chair entering at (numerically) its rest angle does not swing: every
   // phase is then the entry state itself.
-  const double phi_rest = StaticPoseOnStraightRope(installation, load_case).phi_rad;
+  const double phi_rest =
+      StaticPoseOnStraightRope(parameters.grip, parameters.hanger_chair, parameters.seats, parameters.load_case.payload)
+          .phi_rad;
   constexpr double kNoSwing_rad = 1e-6;
   FreeSwing swing;
   if (std::abs(phi0 - phi_rest) > kNoSwing_rad) {
@@ -157,7 +158,7 @@ EntrySwingEnvelope EntrySwingEnvelopeOf(const Installation& installation, const 
     // From the arrival on: the approach of phase k is the same free swing
     // whose loads phase 0's phase 1 already holds (no ring, no liner).
     std::ostringstream name;
-    name << PassageName(load_case.id, summary->speed_m_per_s) << ", entry-swing phase " << k << " of " << phases
+    name << PassageName(parameters.load_case.id, summary->speed_m_per_s) << ", entry-swing phase " << k << " of " << phases
          << " (" << 360.0 * k / phases << " deg, phi = " << swing.q[k](0) * 180.0 / M_PI << " deg at the arrival)";
     const PassageResult result = NamedPassage(name.str(), [&] {
       return IntegratePassage(model, path,
@@ -177,36 +178,36 @@ EntrySwingEnvelope EntrySwingEnvelopeOf(const Installation& installation, const 
 
 }  // namespace
 
-void CheckPassageInputs(const Installation& installation, const PassageOptions& options) {
+void CheckPassageInputs(const PassageParameters& parameters, const PassageOptions& options) {
   // The modelled range (core/installation.h); the warning band is the caller's.
   CheckRopeSpeed(options.speed_m_per_s, "passage speed");
-  const LoadCase& load_case = installation.FindLoadCase(options.load_case_id);
-  const BullWheelPath path(PathParametersFrom(installation.bull_wheel, options.speed_m_per_s, options.lift_m));
-  InitialStateInstant_s(installation, path);
-  const int phases = options.entry_swing_phases.value_or(installation.simulation.entry_swing_phases);
+  const PassageParameters::Case& load_case = parameters.load_case;
+  const BullWheelPath path(PathParametersFrom(parameters.bull_wheel, options.speed_m_per_s, options.lift_m));
+  InitialStateInstant_s(parameters, path);
+  const int phases = options.entry_swing_phases.value_or(parameters.simulation.entry_swing_phases);
   if (phases < 0 || phases > SimulationControls::kMaxEntrySwingPhases) {
     throw InputError("entry swing phases = " + std::to_string(phases) + ": expected 0 (off) .. " +
                      std::to_string(SimulationControls::kMaxEntrySwingPhases));
   }
-  CheckTimeseriesRows(path.duration_s(), PassageIntegratorSettings(installation, options).output_interval_s,
+  CheckTimeseriesRows(path.duration_s(), PassageIntegratorSettings(parameters, options).output_interval_s,
                       load_case.id, options.speed_m_per_s);
 }
 
-PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
+PassageSimulation SimulatePassage(const PassageParameters& parameters, const PassageOptions& options,
                                   const PassageTables& tables) {
   const auto start = std::chrono::steady_clock::now();
-  CheckPassageInputs(installation, options);
-  const LoadCase& load_case = installation.FindLoadCase(options.load_case_id);
-  const CarrierModel model = BuildCarrierModel(installation, load_case, options, tables);
-  const BullWheelPath path(PathParametersFrom(installation.bull_wheel, options.speed_m_per_s, options.lift_m));
+  CheckPassageInputs(parameters, options);
+  const PassageParameters::Case& load_case = parameters.load_case;
+  const CarrierModel model = BuildCarrierModel(parameters, options, tables);
+  const BullWheelPath path(PathParametersFrom(parameters.bull_wheel, options.speed_m_per_s, options.lift_m));
   const double phi0 = options.phi0_rad.value_or(load_case.phi0_rad);
   const double beta0 = options.beta0_rad.value_or(0.0);
   const double chi0 = options.chi0_rad.value_or(StaticChi_rad(model.geometry, phi0, beta0));
-  IntegratorSettings settings = PassageIntegratorSettings(installation, options);
+  IntegratorSettings settings = PassageIntegratorSettings(parameters, options);
   settings.refuse_contact_inside_ring_at_entry = options.refuse_contact_inside_ring_at_entry;
-  settings.sudden_switch = installation.bull_wheel.entry_switch;
-  const double t_initial = InitialStateInstant_s(installation, path);
-  const int phases = options.entry_swing_phases.value_or(installation.simulation.entry_swing_phases);
+  settings.sudden_switch = parameters.bull_wheel.entry_switch;
+  const double t_initial = InitialStateInstant_s(parameters, path);
+  const int phases = options.entry_swing_phases.value_or(parameters.simulation.entry_swing_phases);
   const Eigen::Vector3d q0(phi0, beta0, chi0);
 
   PassageSimulation simulation;
@@ -222,7 +223,7 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
   summary.q0 = q0;
   summary.t_initial_s = t_initial;
   summary.initial_state =
-      installation.simulation.initial_state == SimulationControls::InitialState::kStart ? "start" : "entry";
+      parameters.simulation.initial_state == SimulationControls::InitialState::kStart ? "start" : "entry";
   summary.transition_length_m = path.parameters().transition_length_m;
   summary.entry_switch = summary.transition_length_m > 0.0                                ? "transition"
                          : settings.sudden_switch == BullWheelParameters::Switch::kPaper ? "paper"
@@ -235,10 +236,28 @@ PassageSimulation SimulatePassage(const Installation& installation, const Passag
   summary.absolute_tolerance = settings.absolute_tolerance;
   if (phases > 0) {
     summary.envelope =
-        EntrySwingEnvelopeOf(installation, load_case, model, path, q0, t_initial, phases, settings, &summary);
+        EntrySwingEnvelopeOf(parameters, model, path, q0, t_initial, phases, settings, &summary);
   }
   summary.compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return simulation;
+}
+
+IntegratorSettings PassageIntegratorSettings(const Installation& installation, const PassageOptions& options) {
+  return PassageIntegratorSettings(PassageParameters::From(installation, options.load_case_id), options);
+}
+
+CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
+                               const PassageOptions& options, const PassageTables& tables) {
+  return BuildCarrierModel(PassageParameters::From(installation, load_case), options, tables);
+}
+
+void CheckPassageInputs(const Installation& installation, const PassageOptions& options) {
+  CheckPassageInputs(PassageParameters::From(installation, options.load_case_id), options);
+}
+
+PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
+                                  const PassageTables& tables) {
+  return SimulatePassage(PassageParameters::From(installation, options.load_case_id), options, tables);
 }
 
 }  // namespace simchair

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/installation.h"
+#include "dynamics/passage_parameters.h"
 #include "core/spring_table.h"
 #include "dynamics/passage_integrator.h"
 #include "dynamics/passage_summary.h"
@@ -55,20 +56,29 @@ struct PassageSimulation {
 
 // The integrator's tolerances and sample interval: the options' overrides,
 // else [simulation]'s, else the defaults (passage_integrator.h; 1 ms).
-IntegratorSettings PassageIntegratorSettings(const Installation& installation, const PassageOptions& options);
+IntegratorSettings PassageIntegratorSettings(const PassageParameters& parameters, const PassageOptions& options);
 
-// Carrier model of a load case with the given tables (tests build tables by hand).
-CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
-                               const PassageOptions& options, const PassageTables& tables);
+// Carrier model of the load case run with the given tables (tests build tables by hand).
+CarrierModel BuildCarrierModel(const PassageParameters& parameters, const PassageOptions& options,
+                               const PassageTables& tables);
 
 // The checks of a passage that need no table, made by SimulatePassage before
 // it integrates and by `simchair check` and `simchair run` before any stage:
 // InputError for a speed outside the modelled range, an unknown load case, an
 // initial state the path cannot hold, entry-swing phases out of range or a
 // time series past kMaximumTimeseriesRows.
-void CheckPassageInputs(const Installation& installation, const PassageOptions& options);
+void CheckPassageInputs(const PassageParameters& parameters, const PassageOptions& options);
 
 // InputError as CheckPassageInputs, or for a table the model cannot use.
+PassageSimulation SimulatePassage(const PassageParameters& parameters, const PassageOptions& options,
+                                  const PassageTables& tables);
+
+// The same on the installation: its parameters of options.load_case_id cut
+// (PassageParameters::From, an InputError naming the load cases there are).
+IntegratorSettings PassageIntegratorSettings(const Installation& installation, const PassageOptions& options);
+CarrierModel BuildCarrierModel(const Installation& installation, const LoadCase& load_case,
+                               const PassageOptions& options, const PassageTables& tables);
+void CheckPassageInputs(const Installation& installation, const PassageOptions& options);
 PassageSimulation SimulatePassage(const Installation& installation, const PassageOptions& options,
                                   const PassageTables& tables);
 

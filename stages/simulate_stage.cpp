@@ -61,23 +61,33 @@ PassageTables ReadPassageTables(const SimulateOptions& options) {
   return tables;
 }
 
+SimulateUpstream SimulateUpstream::From(const Installation& installation) {
+  return {LinerTableProvenance(installation), HoldDownTableProvenance(installation),
+          GuideRingTableProvenance(installation), installation.source};
+}
+
 void CheckTablesFitInstallation(const Installation& installation, const SimulateOptions& options,
+                                const PassageTables& tables) {
+  CheckTablesFitInstallation(SimulateUpstream::From(installation), options, tables);
+}
+
+void CheckTablesFitInstallation(const SimulateUpstream& upstream, const SimulateOptions& options,
                                 const PassageTables& tables) {
   if (options.accept_table_mismatch) return;
   auto check = [&](const std::optional<SpringTable>& table, const std::string& name, const TableProvenance& expected) {
     if (!table) return;
     const std::vector<std::string> mismatches = ProvenanceMismatches(table->metadata, expected);
     if (mismatches.empty()) return;
-    std::string message = name + ": made for other installation values than " + installation.source.string() + ":";
+    std::string message = name + ": made for other installation values than " + upstream.source.string() + ":";
     for (const std::string& m : mismatches) message += "\n  " + m;
     message += "\nrerun `simchair fit-liner` / `simchair combine` (or `simchair run`) for this installation, or pass "
                "--accept-table-mismatch "
                "to use the table on purpose";
     throw InputError(message);
   };
-  check(tables.liner, tables.liner_name, LinerTableProvenance(installation));
-  check(tables.hold_down, tables.hold_down_name, HoldDownTableProvenance(installation));
-  check(tables.guide_ring, tables.guide_ring_name, GuideRingTableProvenance(installation));
+  check(tables.liner, tables.liner_name, upstream.liner_made_for);
+  check(tables.hold_down, tables.hold_down_name, upstream.hold_down_made_for);
+  check(tables.guide_ring, tables.guide_ring_name, upstream.guide_ring_made_for);
 }
 
 const StageDescriptor& SimulateStage() {
@@ -102,12 +112,18 @@ const StageDescriptor& SimulateStage() {
   return stage;
 }
 
-std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options) {
-  installation.FindLoadCase(options.load_case_id);  // InputError naming the load cases there are
+std::string SimulateStageInputHash(const SimulateStageInputs& inputs, const SimulateOptions& options) {
+  if (inputs.load_case.id != options.load_case_id)
+    throw std::logic_error("simulate: the inputs are of load case " + std::to_string(inputs.load_case.id) +
+                           ", the options run " + std::to_string(options.load_case_id));
   StageInputs run;
   run.load_case_id = options.load_case_id;
   run.options = CanonicalText(options, "options");
-  return DeclaredInputHash(SimulateStage(), installation, run);
+  return InputHashOf(SimulateStage(), {}, CanonicalText(inputs), run);
+}
+
+std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options) {
+  return SimulateStageInputHash(SimulateStageInputs::From(installation, options.load_case_id), options);
 }
 
 std::string SimulateStageKey(const std::string& input_hash, TimeseriesFormat format) {
@@ -221,16 +237,21 @@ std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
 
 PassageSummary RunSimulateStage(const Installation& installation, const SimulateOptions& options,
                                 const std::filesystem::path& out_dir, const Log& log) {
+  return RunSimulateStage(SimulateStageInputs::From(installation, options.load_case_id),
+                          SimulateUpstream::From(installation), options, out_dir, log);
+}
+
+PassageSummary RunSimulateStage(const SimulateStageInputs& inputs, const SimulateUpstream& upstream,
+                                const SimulateOptions& options, const std::filesystem::path& out_dir, const Log& log) {
   CheckRopeSpeed(options.speed_m_per_s, "--speed");
-  installation.FindLoadCase(options.load_case_id);
   const PassageTables tables = ReadPassageTables(options);
-  CheckTablesFitInstallation(installation, options, tables);
-  SectionAaCriticalPoints(installation.grip.section_aa);  // a bad section is an InputError before the passage
+  CheckTablesFitInstallation(upstream, options, tables);
+  SectionAaCriticalPoints(inputs.grip.section_aa);  // a bad section is an InputError before the passage
   // A gnuplot of our own starts now, so that its start-up overlaps the passage.
   std::optional<GnuplotSession> own_plotter;
   if (options.write_plots && options.plotter == nullptr) own_plotter.emplace(log);
-  const std::string input_hash = SimulateStageInputHash(installation, options);
-  PassageSimulation simulation = SimulatePassage(installation, options, tables);
+  const std::string input_hash = SimulateStageInputHash(inputs, options);
+  PassageSimulation simulation = SimulatePassage(inputs, options, tables);
   simulation.summary.input_hash = input_hash;
   const PassageSummary& summary = simulation.summary;
 
@@ -245,7 +266,7 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   metadata.entries.push_back({"significant_digits", std::to_string(kTimeseriesSignificantDigits)});
   // Every sample on request; by default one per kWrittenTimeseriesInterval_s
   // (the peaks in summary.json are of every sample and event either way).
-  const double sample_interval_s = PassageIntegratorSettings(installation, options).output_interval_s;
+  const double sample_interval_s = PassageIntegratorSettings(inputs, options).output_interval_s;
   const std::size_t stride =
       options.full_timeseries
           ? 1
@@ -259,8 +280,8 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   // kept must hold each stress column's peak as well.
   SpringTable timeseries = TimeseriesTable(simulation.result, metadata);
   std::optional<SectionStressHistory> stresses;  // with a described section: stresses and their cycles
-  if (installation.grip.section_aa.described) {
-    stresses = SectionStressesOver(installation.grip.section_aa, simulation.result);
+  if (inputs.grip.section_aa.described) {
+    stresses = SectionStressesOver(inputs.grip.section_aa, simulation.result);
     AppendSectionStressColumns(*stresses, &timeseries);
   }
   SpringTable written = EveryNthRowAndEachColumnsPeak(timeseries, stride);

@@ -15,10 +15,13 @@
 #include "core/installation.h"
 #include "core/log.h"
 #include "core/parameter_fields.h"
+#include "core/table_provenance.h"
+#include "dynamics/passage_parameters.h"
 #include "core/spring_table.h"
 #include "dynamics/passage_simulation.h"
 #include "dynamics/table_coverage.h"
 #include "stages/stage_descriptor.h"
+#include "stages/stage_inputs.h"
 #include "stages/timeseries_file.h"
 #include "dynamics/timeseries_table.h"
 
@@ -65,6 +68,18 @@ PassageTables ReadPassageTables(const SimulateOptions& options);  // InputError 
 void CheckTablesFitInstallation(const Installation& installation, const SimulateOptions& options,
                                 const PassageTables& tables);
 
+// What the stage knows of the stages whose tables it reads, cut from the
+// installation beside its inputs value: what those tables must say they were
+// made for (core/table_provenance.h), and the file, for the message. Not in
+// its hash: a mismatch refuses the tables, it changes no number.
+struct SimulateUpstream {
+  TableProvenance liner_made_for, hold_down_made_for, guide_ring_made_for;
+  std::filesystem::path source;
+  static SimulateUpstream From(const Installation& installation);
+};
+void CheckTablesFitInstallation(const SimulateUpstream& upstream, const SimulateOptions& options,
+                                const PassageTables& tables);
+
 
 // Reads the carrier, the path, the rings' places and the load case run, and
 // the three tables; writes the time series, summary.json, section_cycles.csv.
@@ -72,6 +87,7 @@ const StageDescriptor& SimulateStage();
 // DeclaredInputHash of SimulateStage() for this load case, with the tables'
 // contents and the options: the input_hash of its tables and summary.json.
 // The time-series file format is not in it (the numbers are the same in each).
+std::string SimulateStageInputHash(const SimulateStageInputs& inputs, const SimulateOptions& options);
 std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options);
 // The key `simchair run` keeps the stage under (stage.json): the input hash,
 // with the time-series format when it is not csv (the stage's files differ).
@@ -83,6 +99,10 @@ std::string SimulateRunName(int load_case_id, double speed_m_per_s);
 // Reads the tables, simulates, writes out_dir/{timeseries.csv, summary.json,
 // displacements.svg, joint_moment_y.svg, joint_moments.svg} (timeseries.csv.gz
 // or timeseries.mat instead of timeseries.csv with options.timeseries_format).
+// Runs on its inputs value and upstream alone (stages/stage_inputs.h); the
+// installation's form cuts both for options.load_case_id and runs on them.
+PassageSummary RunSimulateStage(const SimulateStageInputs& inputs, const SimulateUpstream& upstream,
+                                const SimulateOptions& options, const std::filesystem::path& out_dir, const Log& log);
 PassageSummary RunSimulateStage(const Installation& installation, const SimulateOptions& options,
                                 const std::filesystem::path& out_dir, const Log& log);
 

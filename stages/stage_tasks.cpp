@@ -92,8 +92,10 @@ std::vector<StageTask> CombineStageTasks(const Installation& installation, const
 
 std::vector<StageTask> SimulateStageTasks(const Installation& installation, const StageRunContext& run) {
   const double plotted_speed = PlottedSpeed(installation, run.speeds_m_per_s);
+  const SimulateUpstream upstream = SimulateUpstream::From(installation);
   std::vector<StageTask> tasks;
   for (const int id : run.load_case_ids) {
+    const SimulateStageInputs inputs = SimulateStageInputs::From(installation, id);
     for (const double v : run.speeds_m_per_s) {
       SimulateOptions options;
       options.load_case_id = id;
@@ -106,11 +108,11 @@ std::vector<StageTask> SimulateStageTasks(const Installation& installation, cons
       options.hold_down_table = HoldDownRingContract().InRun(run.run_dir);
       options.guide_ring_table = GuideRingEffectiveOffsetsContract().InRun(run.run_dir);
       const std::string name = SimulateRunName(id, v);
-      const std::string hash = SimulateStageInputHash(installation, options);
+      const std::string hash = SimulateStageInputHash(inputs, options);
       tasks.push_back({SimulateStage().name + "/" + name, StageFolder(SimulateStage(), run.run_dir) / name, hash,
                        SimulateStageKey(hash, options.timeseries_format),
-                       [&installation, options, &run](const fs::path& dir) {
-                         RunSimulateStage(installation, options, dir, *run.log);
+                       [inputs, upstream, options, &run](const fs::path& dir) {
+                         RunSimulateStage(inputs, upstream, options, dir, *run.log);
                        }});
     }
   }
