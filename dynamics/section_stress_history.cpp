@@ -60,9 +60,8 @@ void AppendSectionStressColumns(const SectionStressHistory& history, SpringTable
   timeseries->values.col(first + 2 * m) = history.von_mises_MPa.rowwise().maxCoeff();
 }
 
-SpringTable SectionCycleTable(const SectionStressHistory& history, const TableMetadata& metadata) {
-  SpringTable table;
-  table.metadata = metadata;
+SectionCycles SectionCyclesOf(const SectionStressHistory& history) {
+  SectionCycles cycles;
   std::string names;
   for (std::size_t p = 0; p < history.points.size(); ++p) {
     // Appended piece by piece: `"x" + std::string` trips GCC 12's false -Wrestrict (bug 105329).
@@ -71,22 +70,27 @@ SpringTable SectionCycleTable(const SectionStressHistory& history, const TableMe
     names += '=';
     names += history.points[p].name;
   }
-  table.metadata.entries.push_back({"points", names});
-  table.metadata.entries.push_back({"section", history.section.description});
-  table.metadata.entries.push_back({"counting", "ASTM E1049-85 5.4.4 rainflow of sigma_AA_<point>_MPa, residue as "
-                                                "half cycles; equal cycles merged"});
-  table.columns = {"point_index", "range_MPa", "mean_MPa", "count_cycles"};
+  cycles.metadata.push_back({"points", names});
+  cycles.metadata.push_back({"section", history.section.description});
+  cycles.metadata.push_back({"counting", "ASTM E1049-85 5.4.4 rainflow of sigma_AA_<point>_MPa, residue as "
+                                         "half cycles; equal cycles merged"});
   std::vector<std::vector<RainflowCycle>> merged;
   Eigen::Index rows = 0;
-  for (const std::vector<RainflowCycle>& cycles : history.sigma_cycles) {
-    merged.push_back(MergeEqualCycles(cycles));
+  for (const std::vector<RainflowCycle>& point_cycles : history.sigma_cycles) {
+    merged.push_back(MergeEqualCycles(point_cycles));
     rows += static_cast<Eigen::Index>(merged.back().size());
   }
-  table.values.resize(rows, 4);
+  for (Eigen::VectorXd* column : {&cycles.point_index, &cycles.range_MPa, &cycles.mean_MPa, &cycles.count_cycles})
+    column->resize(rows);
   Eigen::Index r = 0;
-  for (std::size_t p = 0; p < merged.size(); ++p)
-    for (const RainflowCycle& c : merged[p]) table.values.row(r++) << static_cast<double>(p), c.range, c.mean, c.count;
-  return table;
+  for (std::size_t p = 0; p < merged.size(); ++p) {
+    for (const RainflowCycle& c : merged[p]) {
+      cycles.point_index(r) = static_cast<double>(p);
+      cycles.range_MPa(r) = c.range, cycles.mean_MPa(r) = c.mean, cycles.count_cycles(r) = c.count;
+      ++r;
+    }
+  }
+  return cycles;
 }
 
 }  // namespace simchair

@@ -42,10 +42,16 @@ SectionStressHistory SectionStressesOver(const GripSectionParameters& section, c
 // time series' text is most of a passage's cost (docs/performance.md).
 void AppendSectionStressColumns(const SectionStressHistory& history, SpringTable* timeseries);
 
-// section_cycles.csv: point_index (into the metadata's `points`), range_MPa,
-// mean_MPa, count_cycles; equal cycles of a point merged, ranges descending.
+// What section_cycles.csv holds (the simulate stage writes it through its
+// contract, stages/table_contract.h): every point's rainflow cycles, equal
+// cycles of a point merged, ranges descending; a row per merged cycle.
 inline constexpr const char* kSectionCyclesFile = "section_cycles.csv";
-SpringTable SectionCycleTable(const SectionStressHistory& history, const TableMetadata& metadata);
+struct SectionCycles {
+  Eigen::VectorXd point_index;   // into `points`
+  Eigen::VectorXd range_MPa, mean_MPa, count_cycles;
+  std::vector<std::pair<std::string, std::string>> metadata;  // points (index=name), section, counting
+};
+SectionCycles SectionCyclesOf(const SectionStressHistory& history);
 
 
 }  // namespace simchair

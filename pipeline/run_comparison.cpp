@@ -76,11 +76,7 @@ void ReadPassageDetails(PassageFacts* p) {
 // The spectrum entry of fatigue/damage.csv with the largest share of the yearly damage.
 std::string FatigueGoverns(const fs::path& damage_csv) {
   if (!fs::exists(damage_csv)) return "";
-  TableReadOptions options;
-  options.layout = TableLayout::kFree;
-  options.minimum_rows = 1;
-  options.required_columns = {"load_case_id", "speed_m_per_s", "damage_fraction"};
-  const SpringTable t = ReadSpringTable(damage_csv, options);
+  const SpringTable t = ReadSpringTable(damage_csv, SpectrumDamageContract().ReadOptions());
   Eigen::Index best = 0;
   t.Column("damage_fraction").maxCoeff(&best);
   SummaryRow row;
@@ -158,7 +154,7 @@ DesignFacts ReadDesignFacts(const fs::path& run_dir) {
     const nlohmann::json years = f.value("years_to_damage_1", nlohmann::json());
     d.years_to_damage_1 = years.is_number() ? years.get<double>() : std::numeric_limits<double>::infinity();
   }
-  d.fatigue_governs = FatigueGoverns(fatigue / "damage.csv");
+  d.fatigue_governs = FatigueGoverns(SpectrumDamageContract().InRun(run_dir));
   d.inputs = ReadRunInputs(run_dir);
   return d;
 }

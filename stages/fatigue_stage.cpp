@@ -106,7 +106,7 @@ const StageDescriptor& FatigueStage() {
                                       "load_cases[*].id", "load_cases[*].description"},
                                      {},
                                      {},
-                                     {&PassageDamageContract()}}), &FatigueStageTasks);
+                                     {&SpectrumDamageContract(), &PassageDamageContract()}}), &FatigueStageTasks);
   return stage;
 }
 
@@ -208,16 +208,22 @@ SpringTable DamageTable(const FatigueParameters& f, const SpectrumAssessment& a,
   damage.metadata.entries.push_back({"governing_point", a.points[a.governing] + " (sigma_AA_" + a.points[a.governing] + "_MPa)"});
   damage.metadata.entries.push_back({"total_damage_per_year", G(a.total_per_year, 6)});
   damage.metadata.entries.push_back({"years_to_damage_1", std::isfinite(a.years) ? G(a.years, 6) : "never (no damaging cycle)"});
-  damage.columns = {"load_case_id", "speed_m_per_s", "share", "passages_per_year", "damage_per_passage",
-                    "damage_per_year", "damage_fraction", "max_range_MPa"};
-  damage.values.resize(static_cast<Eigen::Index>(f.spectrum.size()), 8);
-  for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
-    const FatigueSpectrumEntry& e = f.spectrum[k];
-    const EntryDamage d = EntryDamageAt(a, e, k);
-    damage.values.row(static_cast<Eigen::Index>(k)) << e.load_case_id, e.speed_m_per_s, e.share,
-        a.passages_per_year * e.share, d.per_passage, d.per_year, d.fraction, d.max_range;
+  const Eigen::Index rows = static_cast<Eigen::Index>(f.spectrum.size());
+  Eigen::VectorXd id(rows), speed(rows), share(rows), passages(rows), per_passage(rows), per_year(rows),
+      fraction(rows), max_range(rows);
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    const FatigueSpectrumEntry& e = f.spectrum[static_cast<std::size_t>(k)];
+    const EntryDamage d = EntryDamageAt(a, e, static_cast<std::size_t>(k));
+    id(k) = e.load_case_id, speed(k) = e.speed_m_per_s, share(k) = e.share;
+    passages(k) = a.passages_per_year * e.share, per_passage(k) = d.per_passage, per_year(k) = d.per_year;
+    fraction(k) = d.fraction, max_range(k) = d.max_range;
   }
-  return damage;
+  SpringTable table = SpectrumDamageContract().TableOf(
+      {{"load_case_id", id}, {"speed_m_per_s", speed}, {"share", share}, {"passages_per_year", passages},
+       {"damage_per_passage", per_passage}, {"damage_per_year", per_year}, {"damage_fraction", fraction},
+       {"max_range_MPa", max_range}});
+  table.metadata = std::move(damage.metadata);
+  return table;
 }
 
 // passage_damage.csv: every simulated passage, every point.
@@ -354,7 +360,8 @@ void RunFatigueStage(const FatigueStageInputs& inputs, const std::vector<Passage
   const FatigueParameters& f = inputs.fatigue;
   const SpectrumAssessment a = AssessSpectrum(f, sources);
   const SpringTable damage = DamageTable(f, a, FatigueStageInputHash(inputs, sources));
-  WriteSpringTable(out_dir / "damage.csv", damage);
+  SpectrumDamageContract().CheckWritten(damage);
+  WriteSpringTable(out_dir / SpectrumDamageContract().file, damage);
   WriteSpringTable(out_dir / PassageDamageContract().file, PassageDamageTable(a, damage.metadata));
   WriteFileAtomically(out_dir / "fatigue.json", FatigueJson(f, a).dump(2) + "\n");
   const std::vector<SvgPlot> plots = RainflowPlots(f, a, out_dir);

@@ -288,7 +288,13 @@ PassageSummary RunSimulateStage(const SimulateStageInputs& inputs, const Simulat
   ZeroRoundOffComponents(&written);
   WriteTimeseriesFile(out_dir, written, options.timeseries_format, kTimeseriesSignificantDigits);
   if (stresses) {
-    const SpringTable cycles = SectionCycleTable(*stresses, NewTableMetadata("simchair simulate", input_hash));
+    const SectionCycles c = SectionCyclesOf(*stresses);
+    SpringTable cycles = SectionCyclesContract().TableOf({{"point_index", c.point_index},
+                                                          {"range_MPa", c.range_MPa},
+                                                          {"mean_MPa", c.mean_MPa},
+                                                          {"count_cycles", c.count_cycles}});
+    cycles.metadata = NewTableMetadata("simchair simulate", input_hash);
+    cycles.metadata.entries.insert(cycles.metadata.entries.end(), c.metadata.begin(), c.metadata.end());
     SectionCyclesContract().CheckWritten(cycles);
     WriteSpringTable(out_dir / SectionCyclesContract().file, cycles);
   }

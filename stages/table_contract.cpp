@@ -143,6 +143,15 @@ const TableContract& SectionCyclesContract() {
   return c;
 }
 
+const TableContract& SpectrumDamageContract() {
+  static const TableContract c{"damage.csv", &FatigueStage,
+                               {"load_case_id", "speed_m_per_s", "share", "passages_per_year", "damage_per_passage",
+                                "damage_per_year", "damage_fraction", "max_range_MPa"},
+                               {"load_case_id", "speed_m_per_s", "damage_fraction"}, TableLayout::kFree,
+                               /*more_columns=*/false, /*minimum_rows=*/1};
+  return c;
+}
+
 const TableContract& PassageDamageContract() {
   static const TableContract c{"passage_damage.csv", &FatigueStage, {"load_case_id", "speed_m_per_s", "damage_per_passage"},
                                {"load_case_id", "speed_m_per_s", "damage_per_passage"}, TableLayout::kFree,

@@ -63,5 +63,6 @@ const TableContract& HoldDownRingContract();            // hold_down_ring.csv
 // `simchair simulate` (per passage) and the fatigue stage of `simchair run`
 const TableContract& SectionCyclesContract();           // section_cycles.csv
 const TableContract& PassageDamageContract();           // fatigue/passage_damage.csv
+const TableContract& SpectrumDamageContract();          // fatigue/damage.csv
 
 }  // namespace simchair
