@@ -187,17 +187,55 @@ TEST(StageInputs, EveryFieldOfEveryStagesInputsMovesItsHashAndNoOtherStages) {
   fs::remove_all(scratch);
 }
 
-// A stage that read a value outside its inputs would not compile: the rubber
-// stage runs on RubberStageInputs, which has the insert's geometry but not
-// where the ring sits on the wheel; the ring stage's has the steel ring only.
+// A stage that read a value outside its inputs would not compile: every
+// stage's code runs on its inputs value (and, for combine and simulate, what
+// it knows of its upstream: hashes and made_for values, no parameter), and a
+// value holds only what its stage reads. The rubber stage's has the insert's
+// geometry but not where the ring sits on the wheel; the ring stage's the
+// steel ring only; fit-liner's neither ring; combine's no rubber and no rope
+// tension; the passage's (simulate's) no rubber elastic constants, no FE
+// controls and no pull test; fatigue's no carrier.
 template <class T>
 concept HasInsertPlace = requires(const T& t) { t.hold_down_ring.insert_radius_m; };
 template <class T>
 concept HasCushion = requires(const T& t) { t.guide_ring.cushion_thickness_m; };
+template <class T>
+concept HasHeadRadius = requires(const T& t) { t.hold_down_ring.head_radius_m; };
+template <class T>
+concept HasRubberModulus = requires(const T& t) { t.hold_down_ring.rubber.c10_Pa; };
+template <class T>
+concept HasRopeTension = requires(const T& t) { t.rope.tension_N; } || requires(const T& t) { t.rope_tension_N; };
+template <class T>
+concept HasPullTest = requires(const T& t) { t.liner.pulltest; } || requires(const T& t) { t.pulltest; };
+template <class T>
+concept HasCarrier = requires(const T& t) { t.hanger_chair.mass_kg; };
 static_assert(HasInsertPlace<Installation> && !HasInsertPlace<RubberStageInputs>);
 static_assert(HasCushion<Installation> && HasCushion<RubberStageInputs> && !HasCushion<RingStageInputs>);
-static_assert(std::is_invocable_v<void (*)(const RubberStageInputs&, const fs::path&, const Log&, int),
-                                  const RubberStageInputs&, const fs::path&, const Log&, int>);
+static_assert(!HasInsertPlace<FitLinerStageInputs> && !HasCushion<FitLinerStageInputs>);
+static_assert(!HasRubberModulus<CombineStageInputs> && !HasRopeTension<CombineStageInputs>);
+static_assert(HasInsertPlace<SimulateStageInputs> && !HasHeadRadius<SimulateStageInputs> &&
+              !HasRubberModulus<SimulateStageInputs> && !HasPullTest<SimulateStageInputs>);
+static_assert(HasRopeTension<Installation> && HasPullTest<Installation> && HasCarrier<Installation> &&
+              HasCarrier<SimulateStageInputs> && !HasCarrier<FatigueStageInputs>);
+// The typed entry points `simchair run` calls (stages/stage_tasks.cpp): each
+// cast compiles only if the stage has that overload.
+[[maybe_unused]] constexpr auto kRunRubber =
+    static_cast<void (*)(const RubberStageInputs&, const fs::path&, const Log&, int)>(&RunRubberStage);
+[[maybe_unused]] constexpr auto kRunFitLiner = static_cast<void (*)(
+    const FitLinerStageInputs&, const fs::path&, const Log&, const FitLinerOptions&)>(&RunFitLinerStage);
+[[maybe_unused]] constexpr auto kRunCombine = static_cast<void (*)(
+    const CombineStageInputs&, const CombineUpstream&, const CombineInputs&, const fs::path&, const Log&)>(
+    &RunCombineStage);
+[[maybe_unused]] constexpr auto kRunSimulate = static_cast<PassageSummary (*)(
+    const SimulateStageInputs&, const SimulateUpstream&, const SimulateOptions&, const fs::path&, const Log&)>(
+    &RunSimulateStage);
+[[maybe_unused]] constexpr auto kRunFatigue = static_cast<void (*)(
+    const FatigueStageInputs&, const std::vector<PassageCyclesFile>&, const fs::path&, GnuplotSession&, const Log&)>(
+    &RunFatigueStage);
+// The passage itself is built from its parameters alone (dynamics/passage_simulation.h).
+[[maybe_unused]] constexpr auto kSimulatePassage =
+    static_cast<PassageSimulation (*)(const PassageParameters&, const PassageOptions&, const PassageTables&)>(
+        &SimulatePassage);
 
 // C++ cannot list a struct's members, so a field added to the simulate
 // options and forgotten in their field list (stages/simulate_stage.h) would
