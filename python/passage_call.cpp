@@ -8,14 +8,16 @@
 namespace simchair::python {
 
 std::shared_ptr<const PassageOutcome> RunPassage(const Installation& installation, const SimulateOptions& options) {
-  // As RunSimulateStage (stages/simulate_stage.cpp), in its order.
+  // As RunSimulateStage (stages/simulate_stage.cpp), in its order, on the
+  // stage's inputs value and upstream cut from the installation.
   CheckRopeSpeed(options.speed_m_per_s, "--speed");
-  installation.FindLoadCase(options.load_case_id);
+  const SimulateStageInputs inputs = SimulateStageInputs::From(installation, options.load_case_id);
+  const SimulateUpstream upstream = SimulateUpstream::From(installation);
   const PassageTables tables = ReadPassageTables(options);
-  CheckTablesFitInstallation(installation, options, tables);
-  SectionAaCriticalPoints(installation.grip.section_aa);
-  const std::string input_hash = SimulateStageInputHash(installation, options);
-  PassageSimulation simulation = SimulatePassage(installation, options, tables);
+  CheckTablesFitInstallation(upstream, options, tables);
+  SectionAaCriticalPoints(inputs.grip.section_aa);
+  const std::string input_hash = SimulateStageInputHash(inputs, options);
+  PassageSimulation simulation = SimulatePassage(inputs, options, tables);
   simulation.summary.input_hash = input_hash;
 
   auto outcome = std::make_shared<PassageOutcome>();
@@ -27,8 +29,8 @@ std::shared_ptr<const PassageOutcome> RunPassage(const Installation& installatio
   metadata.entries.push_back({"axes", "C, MC: body 1 on body 2 at C, body-1 axes; C2, MC2: body-2 axes; "
                                       "A, MA: rope on grip at A, body-1 axes; AA: section A-A, normal z1"});
   SpringTable timeseries = TimeseriesTable(simulation.result, metadata);
-  if (installation.grip.section_aa.described)
-    AppendSectionStressColumns(SectionStressesOver(installation.grip.section_aa, simulation.result), &timeseries);
+  if (inputs.grip.section_aa.described)
+    AppendSectionStressColumns(SectionStressesOver(inputs.grip.section_aa, simulation.result), &timeseries);
   outcome->timeseries = std::move(timeseries);  // every sample, as --full-timeseries (EveryNthRow... of stride 1)
   ZeroRoundOffComponents(&outcome->timeseries);
   outcome->summary_json = SummaryJson(simulation.summary);

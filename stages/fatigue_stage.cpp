@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "simchair/version.h"
 #include "stages/stage_inputs.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -99,17 +100,21 @@ bool SameSpeed(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(s
 const StageDescriptor& FatigueStage() {
   // Besides [fatigue]: what section.html prints beside the numbers, the
   // section's name and notch factor and the load cases' descriptions.
-  static const StageDescriptor stage = WithInputs<FatigueStageInputs>({"fatigue",
+  static const StageDescriptor stage = WithTasks(WithInputs<FatigueStageInputs>({"fatigue",
                                      "miner-1",
                                      {"fatigue", "grip.section_aa.designation", "grip.section_aa.K_t_normal",
-                                      "load_cases[*].description"},
+                                      "load_cases[*].id", "load_cases[*].description"},
                                      {},
                                      {},
-                                     {&PassageDamageContract()}});
+                                     {&SpectrumDamageContract(), &PassageDamageContract()}}), &FatigueStageTasks);
   return stage;
 }
 
 std::string FatigueStageInputHash(const Installation& installation, const std::vector<PassageCyclesFile>& passages) {
+  return FatigueStageInputHash(FatigueStageInputs::From(installation), passages);
+}
+
+std::string FatigueStageInputHash(const FatigueStageInputs& inputs, const std::vector<PassageCyclesFile>& passages) {
   StageInputs run;
   std::ostringstream text;
   text.precision(17);
@@ -118,7 +123,7 @@ std::string FatigueStageInputHash(const Installation& installation, const std::v
     run.tables.push_back(p.file);
   }
   run.options = text.str();
-  return DeclaredInputHash(FatigueStage(), installation, run);
+  return InputHashOf(FatigueStage(), {}, CanonicalText(inputs), run);
 }
 
 namespace {
@@ -203,16 +208,22 @@ SpringTable DamageTable(const FatigueParameters& f, const SpectrumAssessment& a,
   damage.metadata.entries.push_back({"governing_point", a.points[a.governing] + " (sigma_AA_" + a.points[a.governing] + "_MPa)"});
   damage.metadata.entries.push_back({"total_damage_per_year", G(a.total_per_year, 6)});
   damage.metadata.entries.push_back({"years_to_damage_1", std::isfinite(a.years) ? G(a.years, 6) : "never (no damaging cycle)"});
-  damage.columns = {"load_case_id", "speed_m_per_s", "share", "passages_per_year", "damage_per_passage",
-                    "damage_per_year", "damage_fraction", "max_range_MPa"};
-  damage.values.resize(static_cast<Eigen::Index>(f.spectrum.size()), 8);
-  for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
-    const FatigueSpectrumEntry& e = f.spectrum[k];
-    const EntryDamage d = EntryDamageAt(a, e, k);
-    damage.values.row(static_cast<Eigen::Index>(k)) << e.load_case_id, e.speed_m_per_s, e.share,
-        a.passages_per_year * e.share, d.per_passage, d.per_year, d.fraction, d.max_range;
+  const Eigen::Index rows = static_cast<Eigen::Index>(f.spectrum.size());
+  Eigen::VectorXd id(rows), speed(rows), share(rows), passages(rows), per_passage(rows), per_year(rows),
+      fraction(rows), max_range(rows);
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    const FatigueSpectrumEntry& e = f.spectrum[static_cast<std::size_t>(k)];
+    const EntryDamage d = EntryDamageAt(a, e, static_cast<std::size_t>(k));
+    id(k) = e.load_case_id, speed(k) = e.speed_m_per_s, share(k) = e.share;
+    passages(k) = a.passages_per_year * e.share, per_passage(k) = d.per_passage, per_year(k) = d.per_year;
+    fraction(k) = d.fraction, max_range(k) = d.max_range;
   }
-  return damage;
+  SpringTable table = SpectrumDamageContract().TableOf(
+      {{"load_case_id", id}, {"speed_m_per_s", speed}, {"share", share}, {"passages_per_year", passages},
+       {"damage_per_passage", per_passage}, {"damage_per_year", per_year}, {"damage_fraction", fraction},
+       {"max_range_MPa", max_range}});
+  table.metadata = std::move(damage.metadata);
+  return table;
 }
 
 // passage_damage.csv: every simulated passage, every point.
@@ -299,14 +310,14 @@ std::vector<SvgPlot> RainflowPlots(const FatigueParameters& f, const SpectrumAss
 }
 
 // section.html, the report's fatigue section.
-std::string SectionHtml(const Installation& installation, const SpectrumAssessment& a) {
-  const FatigueParameters& f = installation.fatigue;
+std::string SectionHtml(const FatigueStageInputs& inputs, const SpectrumAssessment& a) {
+  const FatigueParameters& f = inputs.fatigue;
   std::ostringstream rows_html;
   for (std::size_t k = 0; k < f.spectrum.size(); ++k) {
     const FatigueSpectrumEntry& e = f.spectrum[k];
     const EntryDamage d = EntryDamageAt(a, e, k);
     rows_html << "<tr><td>" << e.load_case_id << "</td><td style=\"text-align:left\">"
-              << Escape(installation.FindLoadCase(e.load_case_id).description) << "</td><td>" << G(e.speed_m_per_s)
+              << Escape(inputs.LoadCaseDescription(e.load_case_id)) << "</td><td>" << G(e.speed_m_per_s)
               << "</td><td>" << G(e.share) << "</td><td>" << G(a.passages_per_year * e.share) << "</td><td>"
               << G(d.per_passage) << "</td><td>" << G(d.per_year) << "</td><td>" << G(100.0 * d.fraction, 3)
               << "</td><td>" << (d.per_year > 0.0 ? G(1.0 / d.per_year) : "never") << "</td><td>" << G(d.max_range)
@@ -314,10 +325,10 @@ std::string SectionHtml(const Installation& installation, const SpectrumAssessme
   }
   std::ostringstream html;
   html << "<h2>Fatigue of section A-A</h2>\n<p>Normal stress at the critical points of A-A (section "
-       << Escape(a.passages.front().points.empty() ? "" : installation.grip.section_aa.designation.empty()
+       << Escape(a.passages.front().points.empty() ? "" : inputs.section_designation.empty()
                                                              ? std::string("explicit properties")
-                                                             : installation.grip.section_aa.designation)
-       << ", K_t = " << G(installation.grip.section_aa.K_t_normal) << "), rainflow-counted per passage (ASTM "
+                                                             : inputs.section_designation)
+       << ", K_t = " << G(inputs.section_K_t_normal) << "), rainflow-counted per passage (ASTM "
        << "E1049-85), damage by Miner's rule on " << Escape(CurveText(f)) << "; gamma_Ff = " << G(f.load_factor)
        << ", gamma_Mf = " << G(f.partial_factor) << "; " << G(f.passages_per_hour) << " passages/h x "
        << G(f.hours_per_year) << " h/a = " << G(a.passages_per_year) << " passages a year. Governing point: <b>"
@@ -341,15 +352,21 @@ std::string SectionHtml(const Installation& installation, const SpectrumAssessme
 
 void RunFatigueStage(const Installation& installation, const std::vector<PassageCyclesFile>& sources,
                      const fs::path& out_dir, GnuplotSession& plotter, const Log& log) {
-  const FatigueParameters& f = installation.fatigue;
+  RunFatigueStage(FatigueStageInputs::From(installation), sources, out_dir, plotter, log);
+}
+
+void RunFatigueStage(const FatigueStageInputs& inputs, const std::vector<PassageCyclesFile>& sources,
+                     const fs::path& out_dir, GnuplotSession& plotter, const Log& log) {
+  const FatigueParameters& f = inputs.fatigue;
   const SpectrumAssessment a = AssessSpectrum(f, sources);
-  const SpringTable damage = DamageTable(f, a, FatigueStageInputHash(installation, sources));
-  WriteSpringTable(out_dir / "damage.csv", damage);
+  const SpringTable damage = DamageTable(f, a, FatigueStageInputHash(inputs, sources));
+  SpectrumDamageContract().CheckWritten(damage);
+  WriteSpringTable(out_dir / SpectrumDamageContract().file, damage);
   WriteSpringTable(out_dir / PassageDamageContract().file, PassageDamageTable(a, damage.metadata));
   WriteFileAtomically(out_dir / "fatigue.json", FatigueJson(f, a).dump(2) + "\n");
   const std::vector<SvgPlot> plots = RainflowPlots(f, a, out_dir);
   if (!plots.empty()) plotter.Render(plots);
-  WriteFileAtomically(out_dir / "section.html", SectionHtml(installation, a));
+  WriteFileAtomically(out_dir / "section.html", SectionHtml(inputs, a));
   log.Info("fatigue: damage per year " + G(a.total_per_year) + " at point " + a.points[a.governing] + ", " +
            (std::isfinite(a.years) ? G(a.years) + " years to D = 1" : std::string("no damaging cycle")));
 }

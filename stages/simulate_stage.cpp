@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -18,6 +20,7 @@
 #include "core/table_provenance.h"
 #include "dynamics/section_stress_history.h"
 #include "stages/stage_inputs.h"
+#include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 
 namespace simchair {
@@ -58,30 +61,40 @@ PassageTables ReadPassageTables(const SimulateOptions& options) {
   return tables;
 }
 
+SimulateUpstream SimulateUpstream::From(const Installation& installation) {
+  return {LinerTableProvenance(installation), HoldDownTableProvenance(installation),
+          GuideRingTableProvenance(installation), installation.source};
+}
+
 void CheckTablesFitInstallation(const Installation& installation, const SimulateOptions& options,
+                                const PassageTables& tables) {
+  CheckTablesFitInstallation(SimulateUpstream::From(installation), options, tables);
+}
+
+void CheckTablesFitInstallation(const SimulateUpstream& upstream, const SimulateOptions& options,
                                 const PassageTables& tables) {
   if (options.accept_table_mismatch) return;
   auto check = [&](const std::optional<SpringTable>& table, const std::string& name, const TableProvenance& expected) {
     if (!table) return;
     const std::vector<std::string> mismatches = ProvenanceMismatches(table->metadata, expected);
     if (mismatches.empty()) return;
-    std::string message = name + ": made for other installation values than " + installation.source.string() + ":";
+    std::string message = name + ": made for other installation values than " + upstream.source.string() + ":";
     for (const std::string& m : mismatches) message += "\n  " + m;
     message += "\nrerun `simchair fit-liner` / `simchair combine` (or `simchair run`) for this installation, or pass "
                "--accept-table-mismatch "
                "to use the table on purpose";
     throw InputError(message);
   };
-  check(tables.liner, tables.liner_name, LinerTableProvenance(installation));
-  check(tables.hold_down, tables.hold_down_name, HoldDownTableProvenance(installation));
-  check(tables.guide_ring, tables.guide_ring_name, GuideRingTableProvenance(installation));
+  check(tables.liner, tables.liner_name, upstream.liner_made_for);
+  check(tables.hold_down, tables.hold_down_name, upstream.hold_down_made_for);
+  check(tables.guide_ring, tables.guide_ring_name, upstream.guide_ring_made_for);
 }
 
 const StageDescriptor& SimulateStage() {
   // The carrier (bodies, seats, the load case run), the path, the liner's
   // restraints, where the rings sit and how deep their rubber is (the curves
   // come in the tables), the section A-A and the integrator's controls.
-  static const StageDescriptor stage = WithInputs<SimulateStageInputs>({
+  static const StageDescriptor stage = WithTasks(WithInputs<SimulateStageInputs>({
       "simulate",
       "carrier-3dof-1",
       {"bull_wheel", "liner.torsion_stiffness", "liner.torsion_damping", "liner.rope_torsion_stiffness",
@@ -95,16 +108,22 @@ const StageDescriptor& SimulateStage() {
        "load_cases[id].payload", "simulation"},
       {},
       {},
-      {&SectionCyclesContract()}});
+      {&SectionCyclesContract()}}), &SimulateStageTasks);
   return stage;
 }
 
-std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options) {
-  installation.FindLoadCase(options.load_case_id);  // InputError naming the load cases there are
+std::string SimulateStageInputHash(const SimulateStageInputs& inputs, const SimulateOptions& options) {
+  if (inputs.load_case.id != options.load_case_id)
+    throw std::logic_error("simulate: the inputs are of load case " + std::to_string(inputs.load_case.id) +
+                           ", the options run " + std::to_string(options.load_case_id));
   StageInputs run;
   run.load_case_id = options.load_case_id;
   run.options = CanonicalText(options, "options");
-  return DeclaredInputHash(SimulateStage(), installation, run);
+  return InputHashOf(SimulateStage(), {}, CanonicalText(inputs), run);
+}
+
+std::string SimulateStageInputHash(const Installation& installation, const SimulateOptions& options) {
+  return SimulateStageInputHash(SimulateStageInputs::From(installation, options.load_case_id), options);
 }
 
 std::string SimulateStageKey(const std::string& input_hash, TimeseriesFormat format) {
@@ -202,18 +221,37 @@ void LogTableExcursions(const PassageSummary& summary, const Log& log) {
 
 }  // namespace
 
+std::string SimulateRunName(int load_case_id, double speed_m_per_s) {
+  // Two decimals where they give the speed back exactly (every speed of the
+  // reference: "lc6_v2.60"), else as many as it takes, so that two distinct
+  // speeds never share a folder (2.601 and 2.604 were both "lc6_v2.60").
+  char name[64];
+  for (int decimals = 2; decimals <= 17; ++decimals) {
+    char speed[40];
+    std::snprintf(speed, sizeof(speed), "%.*f", decimals, speed_m_per_s);
+    std::snprintf(name, sizeof(name), "lc%d_v%s", load_case_id, speed);
+    if (std::strtod(speed, nullptr) == speed_m_per_s) break;
+  }
+  return name;
+}
+
 PassageSummary RunSimulateStage(const Installation& installation, const SimulateOptions& options,
                                 const std::filesystem::path& out_dir, const Log& log) {
+  return RunSimulateStage(SimulateStageInputs::From(installation, options.load_case_id),
+                          SimulateUpstream::From(installation), options, out_dir, log);
+}
+
+PassageSummary RunSimulateStage(const SimulateStageInputs& inputs, const SimulateUpstream& upstream,
+                                const SimulateOptions& options, const std::filesystem::path& out_dir, const Log& log) {
   CheckRopeSpeed(options.speed_m_per_s, "--speed");
-  installation.FindLoadCase(options.load_case_id);
   const PassageTables tables = ReadPassageTables(options);
-  CheckTablesFitInstallation(installation, options, tables);
-  SectionAaCriticalPoints(installation.grip.section_aa);  // a bad section is an InputError before the passage
+  CheckTablesFitInstallation(upstream, options, tables);
+  SectionAaCriticalPoints(inputs.grip.section_aa);  // a bad section is an InputError before the passage
   // A gnuplot of our own starts now, so that its start-up overlaps the passage.
   std::optional<GnuplotSession> own_plotter;
   if (options.write_plots && options.plotter == nullptr) own_plotter.emplace(log);
-  const std::string input_hash = SimulateStageInputHash(installation, options);
-  PassageSimulation simulation = SimulatePassage(installation, options, tables);
+  const std::string input_hash = SimulateStageInputHash(inputs, options);
+  PassageSimulation simulation = SimulatePassage(inputs, options, tables);
   simulation.summary.input_hash = input_hash;
   const PassageSummary& summary = simulation.summary;
 
@@ -228,7 +266,7 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   metadata.entries.push_back({"significant_digits", std::to_string(kTimeseriesSignificantDigits)});
   // Every sample on request; by default one per kWrittenTimeseriesInterval_s
   // (the peaks in summary.json are of every sample and event either way).
-  const double sample_interval_s = PassageIntegratorSettings(installation, options).output_interval_s;
+  const double sample_interval_s = PassageIntegratorSettings(inputs, options).output_interval_s;
   const std::size_t stride =
       options.full_timeseries
           ? 1
@@ -242,15 +280,21 @@ PassageSummary RunSimulateStage(const Installation& installation, const Simulate
   // kept must hold each stress column's peak as well.
   SpringTable timeseries = TimeseriesTable(simulation.result, metadata);
   std::optional<SectionStressHistory> stresses;  // with a described section: stresses and their cycles
-  if (installation.grip.section_aa.described) {
-    stresses = SectionStressesOver(installation.grip.section_aa, simulation.result);
+  if (inputs.grip.section_aa.described) {
+    stresses = SectionStressesOver(inputs.grip.section_aa, simulation.result);
     AppendSectionStressColumns(*stresses, &timeseries);
   }
   SpringTable written = EveryNthRowAndEachColumnsPeak(timeseries, stride);
   ZeroRoundOffComponents(&written);
   WriteTimeseriesFile(out_dir, written, options.timeseries_format, kTimeseriesSignificantDigits);
   if (stresses) {
-    const SpringTable cycles = SectionCycleTable(*stresses, NewTableMetadata("simchair simulate", input_hash));
+    const SectionCycles c = SectionCyclesOf(*stresses);
+    SpringTable cycles = SectionCyclesContract().TableOf({{"point_index", c.point_index},
+                                                          {"range_MPa", c.range_MPa},
+                                                          {"mean_MPa", c.mean_MPa},
+                                                          {"count_cycles", c.count_cycles}});
+    cycles.metadata = NewTableMetadata("simchair simulate", input_hash);
+    cycles.metadata.entries.insert(cycles.metadata.entries.end(), c.metadata.begin(), c.metadata.end());
     SectionCyclesContract().CheckWritten(cycles);
     WriteSpringTable(out_dir / SectionCyclesContract().file, cycles);
   }

@@ -1,5 +1,7 @@
 #include "stages/stage_inputs.h"
 
+#include "core/error.h"
+
 namespace simchair {
 
 RingStageInputs RingStageInputs::From(const Installation& installation) {
@@ -55,29 +57,9 @@ CombineStageInputs CombineStageInputs::From(const Installation& installation) {
   c.p_AC_1 = installation.grip.p_AC_1;
   c.rope_radius_m = installation.bull_wheel.rope_radius_m;
   c.entry_lift_m = installation.bull_wheel.entry_lift_m;
+  c.contact_angle_rad = hd.contact_angle_rad;
+  c.source = installation.source;
   return c;
-}
-
-SimulateStageInputs SimulateStageInputs::From(const Installation& installation, int load_case_id) {
-  const Installation& in = installation;
-  const LoadCase& lc = in.FindLoadCase(load_case_id);  // InputError naming the load cases there are
-  SimulateStageInputs s;
-  s.bull_wheel = in.bull_wheel;
-  s.liner = {in.liner.torsion_stiffness_Nm_per_rad, in.liner.torsion_damping_Nms_per_rad,
-             in.liner.rope_torsion_stiffness_Nm_per_rad, in.liner.rope_torsion_damping_Nms_per_rad,
-             in.liner.swing_damping_Nms_per_rad};
-  s.grip = in.grip;
-  s.hanger_chair = in.hanger_chair;
-  s.seats = in.seats;
-  const HoldDownRingParameters& hd = in.hold_down_ring;
-  s.hold_down_ring = {hd.lever_m,           hd.insert_radius_m,    hd.insert_height_m, hd.insert_normal_rad,
-                      hd.lead_in_angle_rad, hd.insert_thickness_m, {hd.rubber.name, hd.rubber.loss_factor}};
-  const GuideRingParameters& gr = in.guide_ring;
-  s.guide_ring = {gr.contact_height_m, gr.lead_in_angle_rad, gr.arm_radius_m,        gr.cushion_thickness_m,
-                  gr.steel.radius_m,   gr.steel.height_m,    gr.steel.ring_section, {gr.rubber.name, gr.rubber.loss_factor}};
-  s.load_case = {lc.id, lc.total_mass_kg, lc.phi0_rad, lc.payload};
-  s.simulation = in.simulation;
-  return s;
 }
 
 FatigueStageInputs FatigueStageInputs::From(const Installation& installation) {
@@ -85,8 +67,17 @@ FatigueStageInputs FatigueStageInputs::From(const Installation& installation) {
   f.fatigue = installation.fatigue;
   f.section_designation = installation.grip.section_aa.designation;
   f.section_K_t_normal = installation.grip.section_aa.K_t_normal;
-  for (const LoadCase& lc : installation.load_cases) f.load_case_descriptions.push_back(lc.description);
+  for (const LoadCase& lc : installation.load_cases) {
+    f.load_case_ids.push_back(lc.id);
+    f.load_case_descriptions.push_back(lc.description);
+  }
   return f;
+}
+
+std::string FatigueStageInputs::LoadCaseDescription(int load_case_id) const {
+  for (std::size_t i = 0; i < load_case_ids.size(); ++i)
+    if (load_case_ids[i] == load_case_id) return load_case_descriptions[i];
+  throw InputError("fatigue: load case " + std::to_string(load_case_id) + " is not among the installation's");
 }
 
 }  // namespace simchair
