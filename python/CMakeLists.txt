@@ -14,6 +14,12 @@ file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # NO_EXTRAS: without pybind11's LTO and strip (the layers are not LTO objects; a
 # quicker link on the shared two cores).
 pybind11_add_module(_simchair MODULE NO_EXTRAS ${sources})
+# The static layers' symbols kept inside the module (--exclude-libs): not
+# exported, so that the linker binds their calls directly as in the
+# executable (exported, every call between them went through the PLT: the
+# passage ran ~6 % slower than from the CLI, docs/python.md "Overhead"), and
+# no other extension module's Eigen, Ceres or CGAL symbols can interpose.
+target_link_options(_simchair PRIVATE -Wl,--exclude-libs,ALL)
 target_link_libraries(_simchair PRIVATE simchair_pipeline tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                       simchair_warnings)
 set(SIMCHAIR_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
