@@ -18,6 +18,7 @@
 //    ring, the crossing width of arm and tube).
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 
@@ -56,5 +57,10 @@ std::string RubberStageInputHash(const Installation& inst);  // of RubberStageIn
 void RunRubberStage(const RubberStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log,
                     int jobs = 0);
 void RunRubberStage(const Installation& inst, const std::filesystem::path& out_dir, const Log& log, int jobs = 0);
+// The same, stopped by `cancel` (Ctrl-C from Python, issue 31): set by another
+// thread, every model stops before its next increment with Cancelled
+// (core/error.h) and nothing is written.
+void RunRubberStage(const RubberStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log, int jobs,
+                    const std::atomic<bool>* cancel);
 
 }  // namespace simchair
