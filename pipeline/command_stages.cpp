@@ -29,7 +29,8 @@ StageInputs InputsFor(const StageDescriptor& stage, const Installation& installa
 // Whether the stage's own declaration (keys, files) reads `key`, as
 // StageReadsKey without the upstream stages.
 bool DeclarationReads(const StageDescriptor& stage, const Installation& installation, const std::string& key) {
-  auto contains = [&](const std::string& declared) {
+  auto contains = [&](std::string declared) {
+    if (declared.ends_with('?')) declared.pop_back();  // an optional key (stages/stage_descriptor.h)
     return key.compare(0, declared.size(), declared) == 0 &&
            (key.size() == declared.size() || key[declared.size()] == '.' || key[declared.size()] == '[');
   };

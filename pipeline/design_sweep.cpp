@@ -227,7 +227,7 @@ void CheckSameSweep(const SpringTable& a, const fs::path& a_file, const SpringTa
 }  // namespace
 
 fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardSpec& shard, const fs::path& out_dir,
-                  int jobs, const Log& log) {
+                  int jobs, const Log& log, const std::atomic<bool>* cancel) {
   const std::size_t points = grid.PointCount();
   std::vector<std::vector<double>> rows;
   SpringTable table;
@@ -255,6 +255,9 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
     const fs::path point_file = point_dir / "installation.toml";
     WriteFileAtomically(point_file, text);
     const Installation inst = LoadInstallation(point_file);
+    if (cancel != nullptr && cancel->load(std::memory_order_relaxed))
+      throw Cancelled("sweep: stopped before point " + std::to_string(i + 1) + " of " + std::to_string(points) +
+                      " (interrupted)");
     log.Progress("sweep", "point " + std::to_string(i + 1) + " of " + std::to_string(points));
     RunOptions options;
     options.out_dir = point_dir / "run";
@@ -262,6 +265,7 @@ fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardS
     options.load_case_ids = grid.load_case_ids;
     options.write_report = false;
     options.stage_cache_dir = out_dir / "cache";
+    options.cancel = cancel;
     options.speeds_set_by_sweep_grid =
         std::find(grid.keys.begin(), grid.keys.end(), "rope.speeds") != grid.keys.end();
     const RunOutcome outcome = RunEndToEnd(inst, options, log);

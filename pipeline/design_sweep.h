@@ -13,6 +13,7 @@
 //   load_cases = [6]
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -50,8 +51,11 @@ void CheckSweepGrid(const std::filesystem::path& base_file, const SweepGrid& gri
 
 // Runs this shard's points; writes DIR/shard-K-of-N.csv (or DIR/sweep.csv when
 // N = 1). Stage results are shared between points through DIR/cache.
+// `cancel`: another thread's request to stop (Ctrl-C from Python), as
+// RunOptions::cancel, checked before each point as well.
 std::filesystem::path RunSweep(const std::filesystem::path& base_file, const SweepGrid& grid, const ShardSpec& shard,
-                               const std::filesystem::path& out_dir, int jobs, const Log& log);
+                               const std::filesystem::path& out_dir, int jobs, const Log& log,
+                               const std::atomic<bool>* cancel = nullptr);
 
 // Joins DIR/shard-*-of-N.csv into DIR/sweep.csv; InputError naming a missing shard.
 std::filesystem::path MergeSweepShards(const std::filesystem::path& out_dir);

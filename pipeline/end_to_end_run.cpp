@@ -58,6 +58,7 @@ struct StageContext {
   bool force = false;
   fs::path cache;  // empty: no shared cache
   const Log& log;
+  const std::atomic<bool>* cancel = nullptr;  // RunOptions::cancel
 };
 
 // `to` with the files of `from`, as hard links (a sweep's 20 points held 20
@@ -81,6 +82,8 @@ void LinkOrCopyTree(const fs::path& from, const fs::path& to) {
 StageOutcome RunStage(const std::string& stage, const fs::path& dir, const std::string& input_hash,
                       const StageContext& context, const std::function<void(const fs::path&)>& body) {
   const Log& log = context.log;
+  if (context.cancel != nullptr && context.cancel->load(std::memory_order_relaxed))
+    throw Cancelled("stage " + stage + ": stopped before it ran (interrupted)");
   if (!context.force && StageIsCurrent(dir, input_hash)) {
     log.Verbose("stage " + stage + ": reused (inputs unchanged, hash " + input_hash + ")");
     return {stage, true, 0.0};
@@ -257,7 +260,7 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
   const auto start = std::chrono::steady_clock::now();
   const fs::path& out = options.out_dir;
   RunOutcome outcome;
-  const StageContext context{options.force, options.stage_cache_dir, log};
+  const StageContext context{options.force, options.stage_cache_dir, log, options.cancel};
   // One gnuplot for the ring, passage and report pictures of the run (a start
   // costs ~30 ms, a plot a few), started only if something is drawn. The
   // rubber, fit-liner and combine stages draw with a gnuplot of their own:
@@ -271,7 +274,8 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
                             .allow_tension_extrapolation = options.allow_tension_extrapolation,
                             .jobs = options.jobs,
                             .plotter = &plotter,
-                            .log = &log};
+                            .log = &log,
+                            .cancel = options.cancel};
   std::vector<StageTask> passages;
   bool fatigue_ran = false;
   for (const StageDescriptor* stage : AllStages()) {

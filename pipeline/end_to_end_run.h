@@ -11,6 +11,7 @@
 // old one only when the stage has succeeded.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ struct RunOptions {
   // Optional content-addressed store of stage results shared between runs
   // (a sweep's points): CACHE/<stage>/<input hash>/.
   std::filesystem::path stage_cache_dir;
+  // Another thread's request to stop (Ctrl-C from Python, issue 31): the run
+  // stops at its next rubber increment, passage step or stage with Cancelled
+  // (core/error.h), the stage running then writes nothing and the directory
+  // keeps its run-incomplete marker.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct StageOutcome {

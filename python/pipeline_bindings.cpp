@@ -12,6 +12,7 @@
 #include "pipeline/design_compare.h"
 #include "pipeline/design_sweep.h"
 #include "pipeline/end_to_end_run.h"
+#include "python/interrupt_poll.h"
 
 namespace simchair::python {
 namespace py = pybind11;
@@ -33,12 +34,12 @@ py::dict Run(const fs::path& installation_file, const fs::path& out, const py::d
   o.allow_tension_extrapolation = a["allow_tension_extrapolation"].cast<bool>();
   o.extend_rubber_curves = a["extend_rubber_curves"].cast<bool>();
   const bool verbose = a["verbose"].cast<bool>();
-  RunOutcome outcome;
-  {
-    py::gil_scoped_release release;
+  InterruptPoll poll;  // Ctrl-C: the run stops at its next rubber increment, passage step or stage
+  o.cancel = poll.flag();
+  const RunOutcome outcome = poll.Run([&] {
     const Installation installation = LoadInstallation(installation_file);
-    outcome = RunEndToEnd(installation, o, LogOf(verbose));
-  }
+    return RunEndToEnd(installation, o, LogOf(verbose));
+  });
   py::list stages;
   for (const StageOutcome& s : outcome.stages) stages.append(py::make_tuple(s.stage, s.reused, s.elapsed_s));
   py::dict result;
@@ -57,8 +58,8 @@ fs::path Sweep(const fs::path& installation_file, const std::vector<std::string>
   grid.keys = keys;
   grid.values = values;
   grid.load_case_ids = load_cases;
-  py::gil_scoped_release release;
-  return RunSweep(installation_file, grid, ShardSpec{1, 1}, out, jobs, LogOf(verbose));
+  InterruptPoll poll;  // Ctrl-C: as run's, and before each point
+  return poll.Run([&] { return RunSweep(installation_file, grid, ShardSpec{1, 1}, out, jobs, LogOf(verbose), poll.flag()); });
 }
 
 std::string Compare(const fs::path& a, const fs::path& b, const fs::path& out, bool common_only, bool verbose) {

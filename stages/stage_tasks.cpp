@@ -66,7 +66,7 @@ std::vector<StageTask> RingStageTasks(const Installation& installation, const St
 std::vector<StageTask> RubberStageTasks(const Installation& installation, const StageRunContext& run) {
   const RubberStageInputs inputs = RubberStageInputs::From(installation);
   return OneTask(RubberStage(), run, RubberStageInputHash(inputs),
-                 [inputs, &run](const fs::path& dir) { RunRubberStage(inputs, dir, *run.log, run.jobs); });
+                 [inputs, &run](const fs::path& dir) { RunRubberStage(inputs, dir, *run.log, run.jobs, run.cancel); });
 }
 
 std::vector<StageTask> FitLinerStageTasks(const Installation& installation, const StageRunContext& run) {
@@ -104,6 +104,7 @@ std::vector<StageTask> SimulateStageTasks(const Installation& installation, cons
       options.full_timeseries = run.full_timeseries;
       options.timeseries_format = run.timeseries_format;
       options.plotter = run.plotter;
+      options.cancel = run.cancel;
       options.liner_table = LinerMomentContract().InRun(run.run_dir);
       options.hold_down_table = HoldDownRingContract().InRun(run.run_dir);
       options.guide_ring_table = GuideRingEffectiveOffsetsContract().InRun(run.run_dir);

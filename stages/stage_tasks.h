@@ -8,6 +8,7 @@
 // side; it knows no stage by name.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -41,6 +42,11 @@ struct StageRunContext {
   int jobs = 0;                         // threads of a stage's own (the rubber models); 0: one per core
   GnuplotSession* plotter = nullptr;    // the run's gnuplot for the ring's, passages' and fatigue's pictures
   const Log* log = nullptr;
+  // Another thread's request to stop (Ctrl-C from Python, issue 31): the
+  // rubber models stop before their next increment, a passage at its next
+  // step, the run before its next task (core/error.h Cancelled). Not in any
+  // hash: it changes no number, a stopped task writes nothing.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // The stages' tasks, as their declarations hold them.

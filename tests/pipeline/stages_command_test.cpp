@@ -46,6 +46,9 @@ TEST(StagesCommand, NamesEveryStageAKeyReruns) {
   EXPECT_EQ(r.output, "liner.swing_damping -> simulate fatigue\n  (read by simulate" + downstream);
   r = RunSimchair("stages " + kReference + " --key liner.pulltest");
   EXPECT_EQ(r.output, "liner.pulltest -> fit-liner simulate fatigue\n  (read by fit-liner" + downstream);
+  // An optional key ("...loss_factor?" in simulate's declaration) is read too.
+  r = RunSimchair("stages " + kReference + " --key rubbers.guide_ring_rubber.loss_factor");
+  EXPECT_EQ(r.output, "rubbers.guide_ring_rubber.loss_factor -> simulate fatigue\n  (read by simulate" + downstream);
   r = RunSimchair("stages " + kReference + " --key 'load_cases[2].description'");
   EXPECT_EQ(r.output, "load_cases[2].description -> fatigue\n");
   r = RunSimchair("stages " + kReference + " --key rope.diameter");
