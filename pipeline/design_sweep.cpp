@@ -226,25 +226,35 @@ void CheckSameSweep(const SpringTable& a, const fs::path& a_file, const SpringTa
 
 }  // namespace
 
+namespace {
+
+// sweep.csv's columns: the point, its grid values, the passage, then its
+// validity (issue 27): whether the row's peaks came from computed curves
+// only, each peak's own flag, and which table the passage left, how far and
+// how long (summary.csv's columns of the same names).
+std::vector<std::string> SweepColumns(const SweepGrid& grid) {
+  std::vector<std::string> columns = {"point_index"};
+  for (const std::string& key : grid.keys) columns.push_back(key);
+  columns.push_back("load_case_id");
+  columns.push_back("speed_m_per_s");
+  columns.push_back("within_curves");
+  for (const std::string& name : SummaryPeakNames()) columns.push_back(name);
+  for (const std::string& name : SummaryPeakNames()) columns.push_back(name + "_within_curves");
+  for (const std::string& t : SummaryTableNames()) {
+    columns.push_back(t + (t == "liner" ? "_beyond_rad" : "_beyond_m"));
+    columns.push_back(t + "_beyond_time_s");
+  }
+  return columns;
+}
+
+}  // namespace
+
 fs::path RunSweep(const fs::path& base_file, const SweepGrid& grid, const ShardSpec& shard, const fs::path& out_dir,
                   int jobs, const Log& log, const std::atomic<bool>* cancel) {
   const std::size_t points = grid.PointCount();
   std::vector<std::vector<double>> rows;
   SpringTable table;
-  table.columns = {"point_index"};
-  for (const std::string& key : grid.keys) table.columns.push_back(key);
-  table.columns.push_back("load_case_id");
-  table.columns.push_back("speed_m_per_s");
-  // Validity (issue 27): whether the row's peaks came from computed curves
-  // only, each peak's own flag, and which table the passage left, how far and
-  // how long (summary.csv's columns of the same names).
-  table.columns.push_back("within_curves");
-  for (const std::string& name : SummaryPeakNames()) table.columns.push_back(name);
-  for (const std::string& name : SummaryPeakNames()) table.columns.push_back(name + "_within_curves");
-  for (const std::string& t : SummaryTableNames()) {
-    table.columns.push_back(t + (t == "liner" ? "_beyond_rad" : "_beyond_m"));
-    table.columns.push_back(t + "_beyond_time_s");
-  }
+  table.columns = SweepColumns(grid);
   std::size_t rows_beyond = 0;
   ContentHash hash;
   hash.AddFile(base_file);
