@@ -1,0 +1,153 @@
+#include "fe/solid_element.h"
+
+#include <ceres/jet.h>
+
+#include <Eigen/LU>
+#include <cmath>
+
+namespace simchair {
+namespace {
+
+// The Gauss points' F, J and v_e = sum w J; false when some J <= 0.
+bool Kinematics(const Wedge15ReferenceData& d, const Wedge15Vector& u,
+                std::array<Eigen::Matrix3d, kWedge15GaussPoints>* F, double* v) {
+  *v = 0.0;
+  for (int g = 0; g < kWedge15GaussPoints; ++g) {
+    (*F)[g] = Wedge15DeformationGradient(d, g, u);
+    const double J = (*F)[g].determinant();
+    if (!(J > 0.0)) return false;
+    *v += d.weight[g] * J;
+  }
+  return true;
+}
+
+// p at Gauss point g: the given two-field pressure, the condensed U'(theta_e),
+// or (plain displacement element) U'(J_g).
+double PressureAt(const Wedge15ReferenceData& d, const HyperelasticMaterial& m, const double* pressure_Pa,
+                  double v, const Eigen::Matrix3d& F) {
+  if (pressure_Pa) return *pressure_Pa;
+  if (d.mean_dilatation) return VolumetricStress(m, v / d.volume);
+  return VolumetricStress(m, F.determinant());
+}
+
+// f_a,i += w P_iJ dN_a/dX_J.
+void AddForce(const Eigen::Matrix<double, 15, 3>& dN_dX, double w, const Eigen::Matrix3d& P, Wedge15Vector* f) {
+  Eigen::Map<Eigen::Matrix<double, 3, 15>> F(f->data());
+  F.noalias() += w * P * dN_dX.transpose();
+}
+
+// A = dP/dF at fixed p (rows: P_iJ, columns: F_kL, column-major index i + 3 J).
+Eigen::Matrix<double, 9, 9> MaterialTangent(const HyperelasticMaterial& m, const Eigen::Matrix3d& F, double p,
+                                            Eigen::Matrix3d* P) {
+  using Jet = ceres::Jet<double, 9>;
+  Eigen::Matrix<Jet, 3, 3> Fj;
+  for (int k = 0; k < 9; ++k) Fj(k % 3, k / 3) = Jet(F(k % 3, k / 3), k);
+  const Eigen::Matrix<Jet, 3, 3> Pj = IsochoricFirstPiola(m, Fj) + Jet(p) * Cofactor3(Fj);
+  Eigen::Matrix<double, 9, 9> A;
+  for (int k = 0; k < 9; ++k) {
+    (*P)(k % 3, k / 3) = Pj(k % 3, k / 3).a;
+    A.row(k) = Pj(k % 3, k / 3).v.transpose();
+  }
+  return A;
+}
+
+}  // namespace
+
+bool MakeWedge15ReferenceData(const Wedge15Coordinates& X, Wedge15ReferenceData* d) {
+  const auto rule = Wedge15GaussRule();
+  d->volume = 0.0;
+  Wedge15Shape N;
+  Wedge15ShapeDerivatives dN;
+  for (int g = 0; g < kWedge15GaussPoints; ++g) {
+    Wedge15ShapeFunctions(rule[g].xi, rule[g].eta, rule[g].zeta, &N, &dN);
+    const Eigen::Matrix3d J0 = X.transpose() * dN;   // dX_i / dxi_j
+    const double det = J0.determinant();
+    if (!(det > 0.0)) return false;
+    d->dN_dX[g] = dN * J0.inverse();
+    d->weight[g] = rule[g].weight * det;
+    d->volume += d->weight[g];
+  }
+  return true;
+}
+
+bool Wedge15InternalForce(const Wedge15ReferenceData& d, const HyperelasticMaterial& m, const Wedge15Vector& u,
+                          const double* pressure_Pa, Wedge15Vector* f, double* volume) {
+  std::array<Eigen::Matrix3d, kWedge15GaussPoints> F;
+  double v = 0.0;
+  if (!Kinematics(d, u, &F, &v)) return false;
+  if (volume) *volume = v;
+  f->setZero();
+  for (int g = 0; g < kWedge15GaussPoints; ++g) {
+    const double p = PressureAt(d, m, pressure_Pa, v, F[g]);
+    AddForce(d.dN_dX[g], d.weight[g], IsochoricFirstPiola<double>(m, F[g]) + p * Cofactor3<double>(F[g]), f);
+  }
+  return true;
+}
+
+bool Wedge15ForceAndTangent(const Wedge15ReferenceData& d, const HyperelasticMaterial& m, const Wedge15Vector& u,
+                            const double* pressure_Pa, Wedge15Tangent* t) {
+  std::array<Eigen::Matrix3d, kWedge15GaussPoints> F;
+  if (!Kinematics(d, u, &F, &t->volume)) return false;
+  t->f.setZero();
+  t->K.setZero();
+  t->g.setZero();
+  Eigen::Matrix<double, 9, 45> B;   // dF_kL / du_(b,j): F_kL += u_bk dN_b/dX_L
+  for (int g = 0; g < kWedge15GaussPoints; ++g) {
+    const double w = d.weight[g];
+    const double p = PressureAt(d, m, pressure_Pa, t->volume, F[g]);
+    Eigen::Matrix3d P;
+    const Eigen::Matrix<double, 9, 9> A = MaterialTangent(m, F[g], p, &P);
+    AddForce(d.dN_dX[g], w, P, &t->f);
+    AddForce(d.dN_dX[g], w, Cofactor3<double>(F[g]), &t->g);
+    B.setZero();
+    for (int b = 0; b < kWedge15Nodes; ++b)
+      for (int k = 0; k < 3; ++k)
+        for (int L = 0; L < 3; ++L) B(k + 3 * L, 3 * b + k) = d.dN_dX[g](b, L);
+    t->K.noalias() += w * B.transpose() * A * B;
+    if (!pressure_Pa && !d.mean_dilatation) {
+      // Plain element: p_g = K (J_g - 1) adds K w^2/w (cof:dN)(cof:dN)^T per point.
+      Wedge15Vector gg = Wedge15Vector::Zero();
+      AddForce(d.dN_dX[g], 1.0, Cofactor3<double>(F[g]), &gg);
+      t->K.noalias() += w * m.bulk_modulus_Pa * gg * gg.transpose();
+    }
+  }
+  if (!pressure_Pa && d.mean_dilatation) t->K.noalias() += (m.bulk_modulus_Pa / d.volume) * t->g * t->g.transpose();
+  return true;
+}
+
+double Wedge15StrainEnergy(const Wedge15ReferenceData& d, const HyperelasticMaterial& m, const Wedge15Vector& u) {
+  double energy = 0.0, v = 0.0;
+  for (int g = 0; g < kWedge15GaussPoints; ++g) {
+    const Eigen::Matrix3d F = Wedge15DeformationGradient(d, g, u);
+    const double J = F.determinant();
+    energy += d.weight[g] * IsochoricStrainEnergy(m, F);
+    v += d.weight[g] * J;
+    if (!d.mean_dilatation) energy += d.weight[g] * 0.5 * m.bulk_modulus_Pa * (J - 1.0) * (J - 1.0);
+  }
+  if (!d.mean_dilatation) return energy;
+  const double theta = v / d.volume;
+  return energy + d.volume * 0.5 * m.bulk_modulus_Pa * (theta - 1.0) * (theta - 1.0);
+}
+
+Wedge15StressResult Wedge15Stresses(const Wedge15ReferenceData& d, const HyperelasticMaterial& m,
+                                    const Wedge15Vector& u) {
+  std::array<Eigen::Matrix3d, kWedge15GaussPoints> F;
+  Wedge15StressResult r;
+  double v = 0.0;
+  if (!Kinematics(d, u, &F, &v)) return r;
+  r.dilatation = v / d.volume;
+  double vm = 0.0, pr = 0.0;
+  for (int g = 0; g < kWedge15GaussPoints; ++g) {
+    const double J = F[g].determinant();
+    const double p = PressureAt(d, m, nullptr, v, F[g]);
+    const Eigen::Matrix3d P = IsochoricFirstPiola<double>(m, F[g]) + p * Cofactor3<double>(F[g]);
+    const Eigen::Matrix3d sigma = P * F[g].transpose() / J;
+    vm += d.weight[g] * VonMises_Pa(sigma);
+    pr += d.weight[g] * (-sigma.trace() / 3.0);
+  }
+  r.von_mises_Pa = vm / d.volume;
+  r.pressure_Pa = pr / d.volume;
+  return r;
+}
+
+}  // namespace simchair
