@@ -1,0 +1,48 @@
+// The rigid hanger head pressed into the 3-D insert segment (paper Figs. 7-8)
+// and the steel beside the insert, as signed distance functions phi(x) (> 0
+// outside the steel, < 0 inside) with the outward unit normal n = grad phi,
+// templated so that the contact tangent is an exact derivative
+// (solid_contact.h); the 3-D counterpart of rigid_indenter.h.
+//   capsule: a cylinder of `radius` with hemispherical ends, its straight
+//            length `length` along `axis` (installation key
+//            [hold_down_ring] head_length; 0: a sphere):
+//            phi = |x - closest point of the axis segment| - radius;
+//   flat:    the steel is {x : (x - centre) . face_normal < 0}.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+namespace simchair {
+
+struct RigidHead {
+  enum class Shape { kCapsule, kFlat };
+  Shape shape = Shape::kCapsule;
+  double radius_m = 0.0;
+  double length_m = 0.0;                                      // straight part (0: sphere)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();            // unit, along the straight part
+  Eigen::Vector3d face_normal = Eigen::Vector3d::UnitY();     // flat: unit, from the steel into the rubber
+
+  template <typename T>
+  T SignedDistance(const Eigen::Matrix<T, 3, 1>& x, const Eigen::Vector3d& centre, Eigen::Matrix<T, 3, 1>* n) const {
+    using std::sqrt;
+    const Eigen::Matrix<T, 3, 1> d = x - centre.cast<T>();
+    if (shape == Shape::kFlat) {
+      *n = face_normal.cast<T>();
+      return d.dot(face_normal.cast<T>());
+    }
+    // Closest point of the axis segment [-L/2, L/2] (a clamp: phi is C1
+    // across the ends of the straight part, the normal continuous).
+    T t = d.dot(axis.cast<T>());
+    const T half = T(0.5 * length_m);
+    if (t > half) t = half;
+    if (t < -half) t = -half;
+    const Eigen::Matrix<T, 3, 1> r = d - t * axis.cast<T>();
+    const T distance = sqrt(r.squaredNorm());
+    *n = r / distance;
+    return distance - T(radius_m);
+  }
+};
+
+}  // namespace simchair
