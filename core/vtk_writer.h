@@ -13,7 +13,7 @@
 namespace simchair {
 
 // VTK cell type ids used here.
-enum class VtkCellType : int { kLine = 3, kTriangle = 5, kQuadraticTriangle = 22 };
+enum class VtkCellType : int { kLine = 3, kTriangle = 5, kQuadraticTriangle = 22, kQuadraticWedge = 26 };
 
 // How a field's values are stored in the binary encoding (ASCII is always
 // the shortest round-trip text of the double).

@@ -94,6 +94,8 @@ void AssembleContact(const RubberContactProblem& p, const RigidIndenter& indente
   }
 }
 
+}  // namespace
+
 // K from the triplets through the kept pattern, or (first call, or the
 // pattern changed) by setFromTriplets, recording the pattern.
 void TangentFromTriplets(const std::vector<Eigen::Triplet<double>>& triplets, Eigen::Index n_rows,
@@ -128,8 +130,6 @@ void TangentFromTriplets(const std::vector<Eigen::Triplet<double>>& triplets, Ei
     pattern->column[k] = c;
   }
 }
-
-}  // namespace
 
 T6Coordinates ElementCoordinates(const TriangleMesh6& mesh, const std::array<int, 6>& t) {
   T6Coordinates X;

@@ -56,6 +56,12 @@ struct AssemblyOutput {
   TangentPattern* pattern = nullptr;
 };
 
+// K from the triplets through the kept pattern, or (first call, or the
+// pattern changed) by setFromTriplets, recording it (also the 3-D segment
+// model's assembly, segment_contact_assembly.h).
+void TangentFromTriplets(const std::vector<Eigen::Triplet<double>>& triplets, Eigen::Index n_rows,
+                         TangentPattern* pattern, Eigen::SparseMatrix<double>* K);
+
 // Assembles R(u, s) and (optionally) K: the T6 elements, the indenter's
 // contact points at `centre`, the obstacles' and the external forces s f.
 // False: an element is inverted.
