@@ -22,24 +22,30 @@ void Quad8ShapeFunctions(double r, double s, std::array<double, 8>* N, std::arra
 std::vector<SurfacePoint> MakeSurfacePoints(const std::vector<std::array<int, 8>>& faces,
                                             const std::vector<Eigen::Vector3d>& nodes_m,
                                             const Eigen::Vector3d& head_centre_m) {
+  // Along the face's r (a section edge of the swept surface) the 2-D
+  // contact's 4-point Gauss-Legendre rule, along s (the sweep) 3 points.
+  const double ga = std::sqrt(3.0 / 7.0 - 2.0 / 7.0 * std::sqrt(6.0 / 5.0));
+  const double gb = std::sqrt(3.0 / 7.0 + 2.0 / 7.0 * std::sqrt(6.0 / 5.0));
+  const double wa = (18.0 + std::sqrt(30.0)) / 36.0, wb = (18.0 - std::sqrt(30.0)) / 36.0;
+  const double rs[4] = {-gb, -ga, ga, gb}, wr[4] = {wb, wa, wa, wb};
   const double g = std::sqrt(0.6);
   const double xs[3] = {-g, 0.0, g}, ws[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
   std::vector<SurfacePoint> points;
   points.reserve(faces.size() * kSurfacePointsPerFace);
   std::array<std::array<double, 2>, 8> dN;
   for (const auto& f : faces) {
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 3; ++j) {
         SurfacePoint sp;
         sp.nodes = f;
-        Quad8ShapeFunctions(xs[i], xs[j], &sp.N, &dN);
+        Quad8ShapeFunctions(rs[i], xs[j], &sp.N, &dN);
         Eigen::Vector3d X = Eigen::Vector3d::Zero(), dr = X, ds = X;
         for (int a = 0; a < 8; ++a) {
           X += sp.N[a] * nodes_m[f[a]];
           dr += dN[a][0] * nodes_m[f[a]];
           ds += dN[a][1] * nodes_m[f[a]];
         }
-        sp.weight = ws[i] * ws[j] * dr.cross(ds).norm();
+        sp.weight = wr[i] * ws[j] * dr.cross(ds).norm();
         sp.position_m = X;
         sp.head_centre_m = head_centre_m;
         points.push_back(sp);

@@ -1,10 +1,12 @@
 // 3-D contact of the insert segment's free surface with the rigid head
 // (rigid_head.h) and the steel beside it: the 2-D contact of
 // frictional_contact.h on surfaces (paper: "3-D friction contact", Fig. 8).
-// Integrated at the 3 x 3 Gauss points of each 8-node quad face of the
-// reference surface (points against an analytic surface; the face's corner
-// nodes of a serendipity quad carry negative consistent areas, so lumping to
-// the nodes would pull them), each with its own history:
+// Integrated at 4 x 3 Gauss points of each 8-node quad face of the
+// reference surface, 4 along the section's edge (the 2-D contact's rule, so
+// that a z-invariant state gives the 2-D forces to round-off) and 3 along
+// the sweep: points against an analytic surface (the corner nodes of a
+// serendipity quad carry negative consistent areas, so lumping to the nodes
+// would pull them). Each point has its own history:
 //   gap       g = phi(x)                              (< 0: penetration)
 //   pressure  p = < lambda - eps_N g >, softplus-smoothed  (lambda: AL multiplier)
 //   slip      dg = (x - x_n) - (c - c_n),  dg_T = (I - n n^T) dg
@@ -23,7 +25,7 @@
 
 namespace simchair {
 
-inline constexpr int kSurfacePointsPerFace = 9;
+inline constexpr int kSurfacePointsPerFace = 12;
 
 struct SurfacePoint {
   std::array<int, 8> nodes;                    // the face's: corners 0-3, mid-sides 01 12 23 30

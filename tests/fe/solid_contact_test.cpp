@@ -77,7 +77,7 @@ TEST(SurfacePoints, WeightsIntegrateTheFaceArea) {
   Face f;
   for (auto& x : f.nodes) x.y() = 0.0;   // flat 5 mm x 4 mm
   const auto points = MakeSurfacePoints({f.ids}, f.nodes, Eigen::Vector3d::Zero());
-  ASSERT_EQ(points.size(), 9u);
+  ASSERT_EQ(points.size(), 12u);
   double area = 0.0;
   for (const auto& p : points) {
     area += p.weight;
