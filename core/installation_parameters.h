@@ -146,9 +146,14 @@ struct RubberModelControls {
   int depth_increments = 0;                 // requested increments (cut back automatically)
   static constexpr int kMinimumDepthIncrements = 2, kMaximumDepthIncrements = 10000;
   // Key dimension: which indentation model (fe/indentation_model.h) -- 2, the
-  // planar section; the only one there is until issue 30's 3-D model.
+  // planar section; 3, the hold-down insert's 3-D segment (issue 30; the
+  // cushion stays 2-D).
   int dimension = kPlanarDimension;
-  static constexpr int kPlanarDimension = 2;
+  static constexpr int kPlanarDimension = 2, kSolidDimension = 3;
+  // Key segment_deg: the 3-D insert's segment of the ring (deg), modelled as
+  // its half by the symmetry plane through the head's centre (the paper's 5 deg).
+  double segment_deg = kDefaultSegmentDeg;
+  static constexpr double kDefaultSegmentDeg = 5.0, kMaximumSegmentDeg = 30.0;
   std::vector<Eigen::Vector2d> profile_m;   // optional user cross-section polygon; empty = generated
 };
 
@@ -173,6 +178,10 @@ struct HoldDownRingParameters {
   double insert_width_m = 0.0;
   double contact_length_m = 0.0;            // effective length of the 2-D section model
   double friction = 0.0;                    // Coulomb coefficient, rubber on steel
+  // Key head_length, m: the head's straight length along the ring (the 3-D
+  // insert model's; 0: a sphere of head_radius, > 0: a cylinder with
+  // hemispherical ends). At most the segment's arc at insert_radius.
+  double head_length_m = 0.0;
   // Key steel_stiffness, N/m: the ring's steel behind the insert under the
   // head, along the insert's normal -- what the force rises with once the
   // head has pressed the insert to its deepest computed depth (issue 26,

@@ -61,6 +61,7 @@ RubberModelControls ReadModelControls(std::optional<TableReader> reader, double 
   controls.max_depth_fraction = reader->NumberOr("max_depth_fraction", controls.max_depth_fraction);
   controls.depth_increments = AnyInteger(*reader, "depth_increments", controls.depth_increments);
   controls.dimension = AnyInteger(*reader, "dimension", controls.dimension);
+  controls.segment_deg = reader->NumberOr("segment_deg", controls.segment_deg);
   if (reader->Has("profile")) {
     const toml::array& points = reader->Array("profile");
     if (points.empty()) reader->Fail("profile", "got 0 points, expected a polygon of at least 3 [x, y] points (m)");
@@ -134,6 +135,7 @@ void ReadHoldDownRing(TableReader r, const std::string& file_name, Installation*
   h.insert_width_m = r.Number("insert_width");
   h.contact_length_m = r.Number("contact_length");
   h.friction = r.Number("friction");
+  h.head_length_m = r.NumberOr("head_length", h.head_length_m);
   h.steel_stiffness_N_per_m = r.NumberOr("steel_stiffness", h.steel_stiffness_N_per_m);
   h.rubber = RubberNamed(r, "rubber", *inst);
   FailOnProblems(r, Problems(h), "model.");  // the thickness first: the model's defaults come from it

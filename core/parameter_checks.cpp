@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "core/error.h"
@@ -37,10 +38,14 @@ std::vector<ParameterProblem> Problems(const RubberModelControls& controls) {
                                      ", expected a fraction of the rubber thickness below 0.9");
   c.IntegerIn("depth_increments", controls.depth_increments, RubberModelControls::kMinimumDepthIncrements,
               RubberModelControls::kMaximumDepthIncrements);
-  if (controls.dimension != RubberModelControls::kPlanarDimension)
+  if (controls.dimension != RubberModelControls::kPlanarDimension &&
+      controls.dimension != RubberModelControls::kSolidDimension)
     c.Fail("dimension", "got " + std::to_string(controls.dimension) +
-                            ", expected 2 (the 2-D plane-strain section model; a 3-D model is issue 30's, "
-                            "not yet available)");
+                            ", expected 2 (the 2-D plane-strain section model) or 3 (the hold-down insert's 3-D "
+                            "segment)");
+  if (c.Positive("segment_deg", controls.segment_deg) && controls.segment_deg > RubberModelControls::kMaximumSegmentDeg)
+    c.Fail("segment_deg", "got " + ValueText(controls.segment_deg) +
+                              " deg, expected the 3-D insert's segment of the ring, above 0 and at most 30 deg");
   if (!controls.profile_m.empty() && controls.profile_m.size() < 3)
     c.Fail("profile", "got " + std::to_string(controls.profile_m.size()) +
                           " points, expected a polygon of at least 3 [x, y] points (m)");
@@ -67,6 +72,11 @@ std::vector<ParameterProblem> Problems(const HoldDownRingParameters& ring) {
     c.Fail("steel_stiffness", "got " + ValueText(k) + " N/m, expected the ring's steel behind "
            "the insert, 1e6 .. 1e11 N/m (reference 4e7 N/m, data/reference/SOURCE.md)");
   c.Nested("model", Problems(ring.model));
+  // The head's straight part fits on the segment: its arc at the insert's radius.
+  const double arc_m = ring.insert_radius_m * ring.model.segment_deg * std::numbers::pi / 180.0;
+  if (c.Finite("head_length", ring.head_length_m) && !(ring.head_length_m >= 0.0 && ring.head_length_m <= arc_m))
+    c.Fail("head_length", "got " + ValueText(ring.head_length_m) + " m, expected the head's straight length along "
+           "the ring, 0 (a sphere) up to the segment's arc insert_radius x segment_deg = " + ValueText(arc_m) + " m");
   return out;
 }
 
@@ -107,6 +117,9 @@ std::vector<ParameterProblem> Problems(const GuideRingParameters& ring) {
       c.Fail("cushion.approach_offsets", "offset " + ValueText(offsets[i]) + " m given twice");
   }
   c.Nested("cushion.model", Problems(ring.model));
+  if (ring.model.dimension == RubberModelControls::kSolidDimension)
+    c.Fail("cushion.model.dimension", "got 3, expected 2 (the cushion is a 2-D section; the 3-D model is the "
+                                      "hold-down insert's)");
   return out;
 }
 

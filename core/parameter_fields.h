@@ -148,6 +148,7 @@ void VisitFields(P& p, V&& v) {
   v("max_depth_fraction", p.max_depth_fraction);
   v("depth_increments", p.depth_increments);
   v("dimension", p.dimension);
+  v("segment_deg", p.segment_deg);
   v("profile", p.profile_m);
 }
 
@@ -164,6 +165,7 @@ void VisitFields(P& p, V&& v) {
   v("insert_width", p.insert_width_m);
   v("contact_length", p.contact_length_m);
   v("friction", p.friction);
+  v("head_length", p.head_length_m);
   v("steel_stiffness", p.steel_stiffness_N_per_m);
   v("rubber", p.rubber);
   v("model", p.model);

@@ -1,7 +1,8 @@
 // [hold_down_ring.model] dimension and [guide_ring.cushion.model] dimension
 // (issue 28): which indentation model the rubber stage builds
-// (fe/indentation_model.h). Default and only accepted value 2, the planar
-// section; 3 is refused with a clear error until issue 30 adds the 3-D model.
+// (fe/indentation_model.h). Default 2, the planar section; 3 the hold-down
+// insert's 3-D segment (issue 30), refused for the cushion, which stays 2-D;
+// with it the keys segment_deg and [hold_down_ring] head_length.
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
@@ -46,17 +47,38 @@ TEST(InstallationModelDimension, ReadsTwo) {
   EXPECT_EQ(cushion.guide_ring.model.dimension, 2);
 }
 
-TEST(InstallationModelDimension, RefusesThreeAsIssue30s) {
-  EXPECT_THAT(testing::InstallationErrorOf(WithInsertDimension("3")),
-              AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("hold_down_ring.model.dimension"),
-                    HasSubstr("got 3"), HasSubstr("expected 2"), HasSubstr("issue 30")));
+TEST(InstallationModelDimension, ReadsThreeForTheInsertAndRefusesItForTheCushion) {
+  const Installation inst = ParseInstallation(WithInsertDimension("3"), testing::kReferenceInstallation);
+  EXPECT_EQ(inst.hold_down_ring.model.dimension, 3);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.model.segment_deg, 5.0);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.head_length_m, 0.0);
   EXPECT_THAT(testing::InstallationErrorOf(WithCushionDimension("3")),
-              AllOf(HasSubstr("guide_ring.cushion.model.dimension"), HasSubstr("got 3"), HasSubstr("issue 30")));
+              AllOf(HasSubstr("guide_ring.cushion.model.dimension"), HasSubstr("got 3"), HasSubstr("expected 2")));
+}
+
+TEST(InstallationModelDimension, SegmentAndHeadLengthAreReadAndChecked) {
+  const Installation inst = ParseInstallation(
+      WithLines("[hold_down_ring.model]", "dimension = 3\nsegment_deg = 4.0"), testing::kReferenceInstallation);
+  EXPECT_DOUBLE_EQ(inst.hold_down_ring.model.segment_deg, 4.0);
+  for (const char* bad : {"0.0", "-1.0", "30.5"})
+    EXPECT_THAT(testing::InstallationErrorOf(WithLines("[hold_down_ring.model]", std::string("segment_deg = ") + bad)),
+                AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("hold_down_ring.model.segment_deg"),
+                      HasSubstr(std::string("got ") + (bad[0] == '0' ? "0" : bad[0] == '-' ? "-1" : "30.5"))));
+  const std::string anchor = "friction = 0.5                # rubber on steel                   (assumed)";
+  const Installation capsule = ParseInstallation(WithLines(anchor, "head_length = 0.05"), testing::kReferenceInstallation);
+  EXPECT_DOUBLE_EQ(capsule.hold_down_ring.head_length_m, 0.05);
+  // The segment's arc at the reference's insert radius 2.4986 m over 5 deg: 0.218 m.
+  for (const char* bad : {"-0.01", "0.25"})
+    EXPECT_THAT(testing::InstallationErrorOf(WithLines(anchor, std::string("head_length = ") + bad)),
+                AllOf(HasSubstr("hold_down_ring.head_length"), HasSubstr(std::string("got ") + bad),
+                      HasSubstr("0.218")));
 }
 
 TEST(InstallationModelDimension, RefusesOtherValuesAndTypes) {
   EXPECT_THAT(testing::InstallationErrorOf(WithInsertDimension("1")),
               AllOf(HasSubstr("hold_down_ring.model.dimension"), HasSubstr("got 1"), HasSubstr("expected 2")));
+  EXPECT_THAT(testing::InstallationErrorOf(WithInsertDimension("4")),
+              AllOf(HasSubstr("hold_down_ring.model.dimension"), HasSubstr("got 4"), HasSubstr("or 3")));
   EXPECT_THAT(testing::InstallationErrorOf(WithInsertDimension("2.0")),
               AllOf(HasSubstr("hold_down_ring.model.dimension"), HasSubstr("expected an integer")));
 }

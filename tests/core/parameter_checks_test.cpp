@@ -61,9 +61,9 @@ TEST(ParameterChecks, ValidateNamesTheTableTheKeyAndTheValue) {
   EXPECT_EQ(ValidateError([&] { Validate(ring, "hold_down_ring"); }),
             "hold_down_ring.model.depth_increments: got 1, expected an integer in 2..10000");
   ring.model.depth_increments = 10;
-  ring.model.dimension = 3;
+  ring.model.dimension = 4;
   EXPECT_THAT(ValidateError([&] { Validate(ring, "hold_down_ring"); }),
-              HasSubstr("hold_down_ring.model.dimension: got 3, expected 2"));
+              HasSubstr("hold_down_ring.model.dimension: got 4, expected 2 (the 2-D plane-strain section model) or 3"));
 }
 
 // The reader's message is the check's, after the file's name.
