@@ -29,8 +29,11 @@ std::unique_ptr<IndentationModel> MakeIndentationModel(const IndentationSetup& s
                                                        const Log& log) {
   if (dimension == kPlanarIndentationDimension)
     return std::make_unique<PlanarRubberContactModel>(PlanarProblem(setup, log));
+  if (dimension == kSolidIndentationDimension)
+    return std::make_unique<SegmentRubberContactModel>(
+        SegmentProblemFromSection(PlanarProblem(setup, log), setup.segment));
   throw InputError(setup.name + ": model dimension " + std::to_string(dimension) +
-                   ": expected 2 (the planar section model; a 3-D model is issue 30's)");
+                   ": expected 2 (the planar section model) or 3 (the 3-D segment)");
 }
 
 PlanarRubberContactModel PlanarIndentationModel(const IndentationSetup& setup, const Log& log) {
@@ -47,8 +50,11 @@ class CurveRecorder {
       : setup_(setup), model_(model), observer_(observer), curve_(curve) {}
   void operator()(int i) const {
     curve_->depth_m.push_back(model_.load_factor() * setup_.max_depth_m);
-    Eigen::Vector3d f = model_.IndenterForce_N() * setup_.effective_length_m * (setup_.half_model ? 2.0 : 1.0);
+    // A solid: mirrored about the segment's symmetry plane (z cancels).
+    const double length = model_.dimension() == kSolidIndentationDimension ? 2.0 : setup_.effective_length_m;
+    Eigen::Vector3d f = model_.IndenterForce_N() * length * (setup_.half_model ? 2.0 : 1.0);
     if (setup_.half_model) f.x() = 0.0;  // the halves' x forces cancel
+    if (model_.dimension() == kSolidIndentationDimension) f.z() = 0.0;
     curve_->force_N.push_back(f);
     const Eigen::Vector3d approach(setup_.approach.x(), setup_.approach.y(), 0.0);
     curve_->contact_width_m.push_back(model_.ContactWidth_m(approach, setup_.half_model));

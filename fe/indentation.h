@@ -19,6 +19,7 @@
 #include "core/log.h"
 #include "fe/indentation_model.h"
 #include "fe/planar_rubber_contact_model.h"
+#include "fe/segment_problem.h"
 
 namespace simchair {
 
@@ -52,6 +53,10 @@ struct IndentationSetup {
   bool half_model = false;               // symmetric half: forces and width doubled
   IndentationStepping stepping;
   double rubber_thickness_m = 0.0;       // for the error message of a stop (depth / thickness)
+  // Dimension 3 (the hold-down insert): the section swept over the half
+  // segment, mirrored about its symmetry plane in the curve (forces x 2 and
+  // x half_model's 2, no effective length).
+  SegmentOptions segment;
 };
 
 struct IndentationCurve {
@@ -68,10 +73,11 @@ struct IndentationCurve {
 using IndentationObserver = std::function<void(int increment, double depth_m, const IndentationModel& model)>;
 
 // The model of `dimension` (the installation's [*.model] dimension): 2, the
-// planar section of setup.problem. Constructing it checks its mesh and that
+// planar section of setup.problem; 3, its 3-D segment (setup.segment,
+// SegmentProblemFromSection). Constructing it checks its mesh and that
 // the indenter starts clear of the rubber (InputError); verbose logging turns
-// on Newton's own log. Any other dimension: InputError (3 is issue 30's).
-inline constexpr int kPlanarIndentationDimension = 2;
+// on Newton's own log. Any other dimension: InputError.
+inline constexpr int kPlanarIndentationDimension = 2, kSolidIndentationDimension = 3;
 std::unique_ptr<IndentationModel> MakeIndentationModel(const IndentationSetup& setup, int dimension,
                                                        const Log& log);
 PlanarRubberContactModel PlanarIndentationModel(const IndentationSetup& setup, const Log& log);

@@ -3,9 +3,10 @@
 // factor s in [0, 1] (the depth s x the setup's max depth), advanced from one
 // converged state to the next. The implementations: the 2-D section of the
 // hold-down ring's insert (paper Fig. 8) and of the guide ring's cushion
-// (Fig. 14), plane strain or axisymmetric (planar_rubber_contact_model.h); a
-// 3-D insert is issue 30's. Forces are 3-vectors in the model's axes, z = 0
-// for a planar model, so that the curve and its tables need not know which.
+// (Fig. 14), plane strain or axisymmetric (planar_rubber_contact_model.h),
+// and the insert's 3-D segment (segment_rubber_contact_model.h, issue 30).
+// Forces are 3-vectors in the model's axes, z = 0 for a planar model, so that
+// the curve and its tables need not know which.
 #pragma once
 
 #include <Eigen/Core>
@@ -60,6 +61,9 @@ class IndentationModel {
   virtual double Volume() const = 0;            // current (a planar model's: area per m, or volume)
   virtual double ReferenceVolume() const = 0;
   virtual int elements() const = 0;
+  // 2: a planar section (forces per metre, times the setup's effective
+  // length); 3: a solid (forces of the model itself).
+  virtual int dimension() const = 0;
 };
 
 }  // namespace simchair

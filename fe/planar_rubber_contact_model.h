@@ -104,6 +104,7 @@ class PlanarRubberContactModel final : public IndentationModel {
   // The in-plane principal stretches; position z = 0.
   ElementDistortion MostDistortedElement() const override;
   int elements() const override { return static_cast<int>(elements_.size()); }
+  int dimension() const override { return 2; }
   const RubberContactProblem& problem() const { return problem_; }
 
   // Global residual and tangent at displacement u and load factor s over all

@@ -90,6 +90,7 @@ class SegmentRubberContactModel final : public IndentationModel {
   double Volume() const override;
   double ReferenceVolume() const override;
   int elements() const override { return static_cast<int>(elements_.size()); }
+  int dimension() const override { return 3; }
   int dofs() const { return static_cast<int>(free_dofs_.size()); }
   const SegmentRubberProblem& problem() const { return problem_; }
 

@@ -1,7 +1,8 @@
 // The indentation-model interface (fe/indentation_model.h, issue 28): the
 // planar model through it gives the curve it gives as itself, bit for bit,
 // with the force's z zero; the observer sees the model through it; the
-// factory refuses a dimension it has no model for (3 is issue 30's).
+// factory makes the 3-D segment for dimension 3 (issue 30), whose curve is
+// the whole head's, and refuses a dimension it has no model for.
 #include "fe/indentation.h"
 
 #include <gtest/gtest.h>
@@ -49,9 +50,34 @@ TEST(IndentationModel, ThePlanarModelThroughTheInterfaceGivesItsOwnCurve) {
   EXPECT_GT(b.contact_width_m.back(), b.contact_width_m[1]);
 }
 
+TEST(IndentationModel, DimensionThreeIsTheSegmentWithTheWholeHeadsForce) {
+  HoldDownRingParameters hd = testing::CoarseReferenceInsert();
+  hd.model.max_depth_fraction = 0.08;   // 2 mm in two rows: a quick test
+  IndentationSetup setup = HoldDownInsertSetup(hd);
+  setup.stepping.adaptive = false;
+  setup.segment.sweep.half_length_m = 0.012;
+  setup.segment.sweep.layer_size_m = 0.012;
+  setup.segment.sweep.contact_layer_size_m = 0.006;
+  setup.segment.sweep.contact_length_m = 0.005;
+  const std::unique_ptr<IndentationModel> model = MakeIndentationModel(setup, 3, Log(Log::Level::kQuiet));
+  ASSERT_EQ(model->dimension(), 3);
+  const auto& solid = dynamic_cast<const SegmentRubberContactModel&>(*model);
+  const IndentationCurve c = SolveIndentation(setup, *model, 2, Log(Log::Level::kQuiet));
+  ASSERT_EQ(c.depth_m.size(), 3u);
+  // Both halves of the section and of the segment: 4 x the quarter's force.
+  EXPECT_NEAR(c.force_N.back().y(), 4.0 * solid.IndenterForce_N().y(), 1e-12 * c.force_N.back().y());
+  EXPECT_GT(c.force_N.back().y(), 0.0);
+  EXPECT_EQ(c.force_N.back().x(), 0.0);
+  EXPECT_EQ(c.force_N.back().z(), 0.0);
+  EXPECT_EQ(c.elements, model->elements());
+  // A sphere presses less than the plane strain section x contact_length (80 mm) would.
+  const IndentationCurve planar = RunIndentation(setup, 2, Log(Log::Level::kQuiet));
+  EXPECT_LT(c.force_N.back().y(), planar.force_N.back().y());
+}
+
 TEST(IndentationModel, TheFactoryRefusesADimensionWithoutAModel) {
   const IndentationSetup setup = HoldDownInsertSetup(testing::CoarseReferenceInsert());
-  for (int dimension : {1, 3}) {
+  for (int dimension : {1, 4}) {
     try {
       MakeIndentationModel(setup, dimension, Log(Log::Level::kQuiet));
       FAIL() << "expected InputError for dimension " << dimension;
@@ -59,7 +85,7 @@ TEST(IndentationModel, TheFactoryRefusesADimensionWithoutAModel) {
       const std::string m = e.what();
       EXPECT_NE(m.find("hold_down_insert: model dimension " + std::to_string(dimension)), std::string::npos) << m;
       EXPECT_NE(m.find("expected 2"), std::string::npos) << m;
-      EXPECT_NE(m.find("issue 30"), std::string::npos) << m;
+      EXPECT_NE(m.find("or 3 (the 3-D segment)"), std::string::npos) << m;
     }
   }
 }
