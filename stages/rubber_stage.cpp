@@ -106,6 +106,11 @@ IndentationSetup HoldDownInsertSetup(const HoldDownInsertInputs& hd) {
   sizing.contact_centre_m = Eigen::Vector2d(centre_x, top);
   sizing.contact_radius_m = 1.3 * a_max + sizing.contact_element_size_m;
   p.mesh = MeshRubberSection(profile, sizing);
+  // The 3-D segment (dimension 3): half the arc, layers as the section's
+  // elements, straight (the ring's radius ~ 100 x the head's; issue 30).
+  s.segment.sweep = {0.0, 0.5 * hd.segment_arc_m, sizing.element_size_m, sizing.contact_element_size_m,
+                     sizing.contact_radius_m + 0.5 * hd.head_length_m, sizing.grading};
+  s.segment.head_length_m = hd.head_length_m;
   AddCircularIndenter(hd.head_radius_m, Eigen::Vector2d(centre_x, top + hd.head_radius_m), hd.friction,
                       sizing.contact_element_size_m, top - base_y, &s);
   // The steel the insert is bonded on goes on beside it (the ring's RHS and
@@ -189,8 +194,8 @@ const StageDescriptor& RubberStage() {
   static const StageDescriptor stage = WithInputs<RubberStageInputs>({
       "rubber",
       "rubber-2d-2",  // 2: issue 26 (penalty, base plane, adaptive rows)
-      {"hold_down_ring.head_radius", "hold_down_ring.insert_thickness", "hold_down_ring.insert_width",
-       "hold_down_ring.contact_length", "hold_down_ring.friction", "hold_down_ring.rubber", "hold_down_ring.model",
+      {"hold_down_ring.head_radius", "hold_down_ring.head_length", "hold_down_ring.insert_thickness",
+       "hold_down_ring.insert_width", "hold_down_ring.contact_length", "hold_down_ring.friction", "hold_down_ring.rubber", "hold_down_ring.model",
        "rubbers.{hold_down_ring.rubber}", "guide_ring.arm_radius", "guide_ring.friction", "guide_ring.rubber",
        "guide_ring.cushion", "guide_ring.steel.ring_section", "rubbers.{guide_ring.rubber}"},
       {},
@@ -229,8 +234,11 @@ RubberTables RubberStageTables(const RubberStageInputs& inst, const std::string&
   hd = HoldDownInsertContract().TableOf({{"depth_m", depth}, {"force_N", force}, {"contact_width_m", width}});
   hd.metadata = NewTableMetadata("simchair rubber", hash);
   hd.metadata.entries = {
-      {"model", "plane strain 2-D section of the insert (half, symmetric), 6-node mean-dilatation triangles, "
-                "rigid circular hanger head; force = per-metre force x contact_length"},
+      {"model", inst.hold_down_ring.model.dimension == kSolidIndentationDimension
+                    ? "3-D segment of the insert (a quarter by its two symmetry planes), 15-node mean-dilatation "
+                      "wedges, rigid sphere or capsule head (head_length); force = the whole head's"
+                    : "plane strain 2-D section of the insert (half, symmetric), 6-node mean-dilatation triangles, "
+                      "rigid circular hanger head; force = per-metre force x contact_length"},
       {"contact_length_m", Format(inst.hold_down_ring.contact_length_m)},
       {"friction", Format(inst.hold_down_ring.friction)},
       {"elements", std::to_string(insert_curve.elements)},
@@ -315,7 +323,8 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
   // Every setup and model built, and so checked, before any is solved or
   // anything is written: input errors first, named with the installation file.
   std::vector<double> offsets = inst.guide_ring.approach_offsets_m;  // sorted: the cushion table's order
-  IndentationSetup insert;
+  IndentationSetup insert, insert_2d;   // insert_2d: the 3-D insert's calibration (rubber_stage_calibration.cpp)
+  const bool solid = inst.hold_down_ring.model.dimension == kSolidIndentationDimension;
   std::vector<IndentationSetup> cushions;
   std::vector<std::unique_ptr<IndentationModel>> models;
   try {
@@ -328,6 +337,8 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
     models.reserve(1 + cushions.size());
     models.push_back(MakeIndentationModel(insert, inst.hold_down_ring.model.dimension, log));
     for (const IndentationSetup& c : cushions) models.push_back(MakeIndentationModel(c, inst.guide_ring.model.dimension, log));
+    insert_2d = insert, insert_2d.name += "_2d";
+    if (solid) models.push_back(MakeIndentationModel(insert_2d, kPlanarIndentationDimension, log));
   } catch (const InputError& e) {
     if (inst.source.empty()) throw;
     throw InputError(inst.source.string() + ": " + e.what());
@@ -335,6 +346,7 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
   std::vector<const IndentationSetup*> setups = {&insert};
   std::vector<int> increments = {inst.hold_down_ring.model.depth_increments};
   for (const auto& c : cushions) setups.push_back(&c), increments.push_back(inst.guide_ring.model.depth_increments);
+  if (solid) setups.push_back(&insert_2d), increments.push_back(increments.front());
   // Solve everything into memory, VTK into a scratch directory renamed at the
   // end, so that a SolverError leaves no partial output.
   const std::filesystem::path vtk_tmp = out_dir / ".rubber_vtk.tmp";
@@ -357,7 +369,7 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
   // The cushion table is a grid (one block per offset, the same depths).
   const RubberTables tables = RubberStageTables(
       inst, hash, insert, cushions.front(), offsets, curves.front(),
-      OnCommonRows(std::vector<IndentationCurve>(curves.begin() + 1, curves.end())));
+      OnCommonRows(std::vector<IndentationCurve>(curves.begin() + 1, curves.end() - (solid ? 1 : 0))));
   std::filesystem::create_directories(out_dir);
   for (const auto& entry : std::filesystem::directory_iterator(vtk_tmp)) {
     const auto target = out_dir / entry.path().filename();
@@ -366,6 +378,7 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
   std::filesystem::remove_all(vtk_tmp);
   WriteSpringTable(out_dir / HoldDownInsertContract().file, tables.hold_down_insert);
   WriteSpringTable(out_dir / GuideRingCushionContract().file, tables.guide_ring_cushion);
+  if (solid) WriteInsertCalibration(out_dir, hash, insert_2d, curves.back(), curves.front());
   RenderSvgPlots(RubberStagePlots(tables, offsets, out_dir), log);
 }
 

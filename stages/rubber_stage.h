@@ -45,6 +45,15 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offs
 IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
                                           const Log& log, const std::filesystem::path& vtk_dir);
 
+// With [hold_down_ring.model] dimension = 3 (issue 30): the 2-D curve of
+// `planar` beside the 3-D one and L_eff = F_3D / (F_2D per metre) per depth,
+// hold_down_insert_2d.csv (rubber_stage_calibration.cpp).
+struct TableContract;
+const TableContract& HoldDownInsertCalibrationContract();
+void WriteInsertCalibration(const std::filesystem::path& out_dir, const std::string& hash,
+                            const IndentationSetup& planar, const IndentationCurve& curve_2d,
+                            const IndentationCurve& curve_3d);
+
 // Reads the insert's and the cushion's keys and their rubbers; writes
 // hold_down_insert.csv and guide_ring_cushion.csv.
 const StageDescriptor& RubberStage();

@@ -1,5 +1,7 @@
 #include "stages/stage_inputs.h"
 
+#include <numbers>
+
 namespace simchair {
 
 RingStageInputs RingStageInputs::From(const Installation& installation) {
@@ -21,8 +23,10 @@ ElasticRubber::operator RubberMaterial() const {
 }
 
 HoldDownInsertInputs HoldDownInsertInputs::From(const HoldDownRingParameters& hd) {
+  const bool solid = hd.model.dimension == RubberModelControls::kSolidDimension;
   return {hd.head_radius_m, hd.insert_thickness_m,         hd.insert_width_m, hd.contact_length_m,
-          hd.friction,      ElasticRubber::From(hd.rubber), hd.model};
+          hd.friction,      ElasticRubber::From(hd.rubber), hd.model,
+          hd.head_length_m, solid ? hd.insert_radius_m * hd.model.segment_deg * std::numbers::pi / 180.0 : 0.0};
 }
 
 GuideRingCushionInputs GuideRingCushionInputs::From(const GuideRingParameters& gr) {

@@ -55,6 +55,10 @@ struct HoldDownInsertInputs {
   double friction = 0.0;
   ElasticRubber rubber;
   RubberModelControls model;
+  // The 3-D segment's (model.dimension = 3): the head's straight length and
+  // the segment's arc at the insert's radius (0 for the 2-D model, whose
+  // curve does not depend on where the insert sits).
+  double head_length_m = 0.0, segment_arc_m = 0.0;
   static HoldDownInsertInputs From(const HoldDownRingParameters& hold_down_ring);
 };
 struct GuideRingCushionInputs {
@@ -155,6 +159,7 @@ template <class P, class V> requires ParameterOf<P, HoldDownInsertInputs>
 void VisitFields(P& p, V&& v) {
   v("head_radius", p.head_radius_m), v("insert_thickness", p.insert_thickness_m), v("insert_width", p.insert_width_m);
   v("contact_length", p.contact_length_m), v("friction", p.friction), v("rubber", p.rubber), v("model", p.model);
+  v("head_length", p.head_length_m), v("segment_arc", p.segment_arc_m);
 }
 template <class P, class V> requires ParameterOf<P, GuideRingCushionInputs>
 void VisitFields(P& p, V&& v) {
