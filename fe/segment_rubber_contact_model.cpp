@@ -106,6 +106,7 @@ SegmentRubberContactModel::SegmentRubberContactModel(SegmentRubberProblem proble
     free_dofs_.push_back(g);
   }
   u_ = Eigen::VectorXd::Zero(n_dofs);
+  linear_solver_.set_multifrontal_lu(true);
   pressures_Pa_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(elements_.size()));
   previous_pressures_Pa_ = pressures_Pa_;
   // Default tolerances from the model's scales (as the planar model's): force
@@ -206,6 +207,7 @@ Eigen::VectorXd SegmentRubberContactModel::TangentPredictor(double s) const {
   Eigen::SparseMatrix<double> Kff(free_dofs_.size(), free_dofs_.size());
   Kff.setFromTriplets(t.begin(), t.end());
   SparseDirectSolver solver;
+  solver.set_multifrontal_lu(true);
   const bool symmetric = !problem_.head || problem_.head->contact.friction == 0.0;
   if (!solver.Solve(Kff, symmetric, rhs, &x)) x.setZero();
   return x;

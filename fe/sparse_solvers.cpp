@@ -135,12 +135,14 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
     }
   }
   // KLU reads the values through non-const pointers (it does not write them).
-  const bool klu_analysed = impl_->klu.analysed();
-  const bool klu_solved = impl_->klu.Solve(const_cast<Eigen::SparseMatrix<double>&>(A), b, x);
-  if (!klu_analysed && impl_->klu.analysed()) ++analyses_;
-  if (klu_solved) {
-    last_method_ = Method::kKlu;
-    return true;
+  if (!multifrontal_lu_) {
+    const bool klu_analysed = impl_->klu.analysed();
+    const bool klu_solved = impl_->klu.Solve(const_cast<Eigen::SparseMatrix<double>&>(A), b, x);
+    if (!klu_analysed && impl_->klu.analysed()) ++analyses_;
+    if (klu_solved) {
+      last_method_ = Method::kKlu;
+      return true;
+    }
   }
   if (!impl_->umfpack_analysed) {
     impl_->umfpack.analyzePattern(A);

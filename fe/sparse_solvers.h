@@ -38,6 +38,10 @@ class SparseDirectSolver {
   // Returns false when A is singular. `symmetric` chooses CHOLMOD first.
   bool Solve(const Eigen::SparseMatrix<double>& A, bool symmetric, const Eigen::VectorXd& b, Eigen::VectorXd* x);
   Method last_method() const { return last_method_; }
+  // Unsymmetric systems by UMFPACK directly, not KLU first: KLU's left-looking
+  // LU without supernodes suits the 2-D sections' fill, not a 3-D mesh's
+  // (the 3-D segment spent 97 % of its time in klu_refactor).
+  void set_multifrontal_lu(bool on) { multifrontal_lu_ = on; }
   int analyses() const { return analyses_; }   // symbolic analyses done so far (for the tests)
 
  private:
@@ -45,6 +49,7 @@ class SparseDirectSolver {
   bool SamePattern(const Eigen::SparseMatrix<double>& A) const;
   std::unique_ptr<Impl> impl_;
   Method last_method_ = Method::kCholmod;
+  bool multifrontal_lu_ = false;
   int analyses_ = 0;
 };
 

@@ -46,6 +46,21 @@ TEST(SparseDirectSolver, EachPathSolvesToRoundOff) {
   EXPECT_LT(RelativeError(unsym, b, x), 1e-12);
 }
 
+TEST(SparseDirectSolver, MultifrontalLuSolvesUnsymmetricSystemsByUmfpack) {
+  const int n = 60;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  Eigen::VectorXd x;
+  SparseDirectSolver solver;
+  solver.set_multifrontal_lu(true);   // the 3-D segment model's choice
+  const Eigen::SparseMatrix<double> unsym = Band(n, 3.0, 0.4);
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_TRUE(solver.Solve(unsym, false, b, &x));
+    EXPECT_EQ(solver.last_method(), SparseDirectSolver::Method::kUmfpack);
+    EXPECT_LT(RelativeError(unsym, b, x), 1e-12);
+  }
+  EXPECT_EQ(solver.analyses(), 1);
+}
+
 TEST(SparseDirectSolver, AnalysesOncePerPatternAndRefactorisesNewValues) {
   const int n = 80;
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(n);
