@@ -29,7 +29,7 @@ void WriteInsertCalibration(const std::filesystem::path& out_dir, const std::str
   auto normal_force = [&](const Eigen::Vector3d& f) { return -f.head<2>().dot(planar.approach); };
   for (Eigen::Index i = 0; i < n; ++i) {
     depth(i) = curve_2d.depth_m[i];
-    per_m(i) = normal_force(curve_2d.force_N[i]) / planar.effective_length_m;   // the curve's is x contact_length
+    per_m(i) = normal_force(curve_2d.force_N[i]) / planar.effective_length_m + 0.0;   // x contact_length; no -0
     const auto& d3 = curve_3d.depth_m;
     const std::size_t k = std::min<std::size_t>(
         std::max<std::ptrdiff_t>(std::lower_bound(d3.begin(), d3.end(), depth(i)) - d3.begin(), 1), d3.size() - 1);
