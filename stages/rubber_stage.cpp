@@ -349,7 +349,7 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
     if (inst.source.empty()) throw;
     throw InputError(inst.source.string() + ": " + e.what());
   }
-  insert.stepping.cancel = cancel;
+  insert.stepping.cancel = insert_2d.stepping.cancel = cancel;
   for (IndentationSetup& c : cushions) c.stepping.cancel = cancel;
   std::vector<const IndentationSetup*> setups = {&insert};
   std::vector<int> increments = {inst.hold_down_ring.model.depth_increments};
