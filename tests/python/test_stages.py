@@ -1,6 +1,7 @@
 """ring, rubber, fit_liner, combine, run, sweep and compare from Python, on the reference
 (the quick stages) and on its coarse variant (conftest.coarse_text: the chain in seconds);
 each checked against the command's own files or its definition."""
+import pathlib
 import shutil
 import subprocess
 
@@ -124,3 +125,31 @@ def test_ctrl_c_stops_a_run_and_its_directory_says_so(coarse_file, tmp_path):
     assert not (tmp_path / "run" / "summary.csv").exists()
     assert not (tmp_path / "run" / "rubber").exists()  # the stage stopped writes nothing
     assert (tmp_path / "run" / "run-incomplete.txt").exists()
+
+
+def test_the_stages_and_run_on_the_reference_itself(reference, tmp_path):
+    """The reference itself (the tests above use its coarse variant, for speed): `run`, then ring,
+    rubber, fit_liner and combine from Python, every table equal number for number to the run's
+    (the stages as `simchair run` runs them); compare of the run with itself finds no input that
+    differs; a sweep of one point is the run's passage. About 40 s: two reference rubber stages."""
+    r = simchair.run(reference, tmp_path / "run", load_cases=[6], speeds=[2.8], report=False,
+                     extend_rubber_curves=False)
+    assert len(r.summary) == 1 and r.summary["load_case_id"][0] == 6
+    run = pathlib.Path(r.out)
+    flat = tmp_path / "flat"
+    made = {**simchair.ring(reference, flat), **simchair.rubber(reference, flat)}
+    made.update(simchair.combine(reference, flat))
+    made.update(simchair.fit_liner(reference))
+    stage_of = {"guide_ring_k1": "ring", "hold_down_insert": "rubber", "guide_ring_cushion": "rubber",
+                "liner_moment": "fit-liner"}
+    assert {"hold_down_ring", "guide_ring_effective_offsets"} <= set(made)
+    for name, table in made.items():
+        ran = simchair.read_table(run / stage_of.get(name, "combine") / (name + ".csv"))
+        assert table.columns == ran.columns, name
+        assert np.array_equal(table.array(), ran.array()), name  # the same numbers, as written
+    text = simchair.compare(run, run)
+    assert "no input differs" in text.lower(), text
+    grid = simchair.sweep(reference, {"hold_down_ring.lead_in_angle_deg": [reference.get(
+        "hold_down_ring.lead_in_angle_deg")]}, tmp_path / "sweep", load_cases=[6])
+    at = grid["speed_m_per_s"] == 2.8
+    assert grid["C_abs_N"][at][0] == pytest.approx(r.summary["C_abs_N"][0], rel=1e-12)
