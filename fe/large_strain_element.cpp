@@ -89,21 +89,75 @@ bool T6ForceAndTangent(const T6ReferenceData& d, const HyperelasticMaterial& m, 
   return true;
 }
 
+namespace {
+
+// The deformation-gradient components a planar element has (F_13 = F_31 =
+// F_23 = F_32 = 0): F_11, F_12, F_21, F_22 and, axisymmetric, F_33 (plane
+// strain: F_33 = 1, not a variable).
+constexpr std::array<std::array<int, 2>, 5> kPlanarFIndex = {{{0, 0}, {0, 1}, {1, 0}, {1, 1}, {2, 2}}};
+
+// dF_alpha/du at Gauss point g, the NF components above by the element's 12
+// displacements: F_iJ = delta_iJ + sum_a u_a,i dN_a/dX_J and, axisymmetric,
+// F_33 = 1 + sum_a N_a u_a,r / R.
+template <int NF>
+Eigen::Matrix<double, NF, kT6Dofs> PlanarFGradient(const T6ReferenceData& d, int g) {
+  Eigen::Matrix<double, NF, kT6Dofs> B = Eigen::Matrix<double, NF, kT6Dofs>::Zero();
+  for (int a = 0; a < kT6Nodes; ++a) {
+    for (int alpha = 0; alpha < 4; ++alpha) B(alpha, 2 * a + kPlanarFIndex[alpha][0]) = d.dN_dX[g](a, kPlanarFIndex[alpha][1]);
+    if constexpr (NF == 5) B(4, 2 * a) = d.N[g](a) / d.radius[g];
+  }
+  return B;
+}
+
+// The chain rule through F instead of automatic differentiation in all 12
+// displacements: the material's P(F) = P_iso(F) + p cof(F) and its
+// derivative A = dP/dF by forward-mode differentiation in the NF components
+// of a planar F (ceres::Jet<NF>), then, with B = dF/du (PlanarFGradient),
+//   f_u = sum_g w_g B^T P,  K_uu = sum_g w_g B^T A B,  g = sum_g w_g B^T cof(F),
+// the same exact derivative as differentiating T6MixedInternalForce in u
+// (tests/fe/large_strain_element_test.cpp checks both) at about half the cost
+// (the element kernels were a third of the rubber stage).
+template <int NF>
+bool MixedForceAndTangentThroughF(const T6ReferenceData& d, const HyperelasticMaterial& m, const T6Vector& u,
+                                  double p_Pa, T6MixedTangent* t) {
+  using Jet = ceres::Jet<double, NF>;
+  t->f_u.setZero();
+  t->K_uu.setZero();
+  t->g.setZero();
+  t->volume = 0.0;
+  for (int g = 0; g < kT6GaussPoints; ++g) {
+    const Eigen::Matrix3d F = T6DeformationGradient(d, g, u);
+    const double J = Determinant3(F);
+    if (!(J > 0.0)) return false;
+    Eigen::Matrix<Jet, 3, 3> Fj = F.cast<Jet>();
+    for (int alpha = 0; alpha < NF; ++alpha) Fj(kPlanarFIndex[alpha][0], kPlanarFIndex[alpha][1]).v(alpha) = 1.0;
+    const Eigen::Matrix<Jet, 3, 3> P = IsochoricFirstPiola(m, Fj) + Jet(p_Pa) * Cofactor3(Fj);
+    const Eigen::Matrix3d cof = Cofactor3(F);
+    Eigen::Matrix<double, NF, 1> P_alpha, cof_alpha;
+    Eigen::Matrix<double, NF, NF> A;
+    for (int alpha = 0; alpha < NF; ++alpha) {
+      const Jet& P_a = P(kPlanarFIndex[alpha][0], kPlanarFIndex[alpha][1]);
+      P_alpha(alpha) = P_a.a;
+      A.row(alpha) = P_a.v.transpose();
+      cof_alpha(alpha) = cof(kPlanarFIndex[alpha][0], kPlanarFIndex[alpha][1]);
+    }
+    const double w = d.weight[g];
+    const Eigen::Matrix<double, NF, kT6Dofs> B = PlanarFGradient<NF>(d, g);
+    const Eigen::Matrix<double, NF, kT6Dofs> wAB = (w * A).lazyProduct(B);
+    t->K_uu.noalias() += B.transpose().lazyProduct(wAB);
+    t->f_u.noalias() += B.transpose().lazyProduct(w * P_alpha);
+    t->g.noalias() += B.transpose().lazyProduct(w * cof_alpha);
+    t->volume += w * J;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool T6MixedForceAndTangent(const T6ReferenceData& d, const HyperelasticMaterial& m, const T6Vector& u, double p_Pa,
                             T6MixedTangent* t) {
-  using Jet = ceres::Jet<double, kT6Dofs>;
-  Eigen::Matrix<Jet, 12, 1> uj;
-  for (int i = 0; i < kT6Dofs; ++i) uj(i) = Jet(u(i), i);
-  Eigen::Matrix<Jet, 12, 1> fj;
-  Jet v;
-  if (!T6MixedInternalForce(d, m, uj, p_Pa, &fj, &v)) return false;
-  for (int i = 0; i < kT6Dofs; ++i) {
-    t->f_u(i) = fj(i).a;
-    t->K_uu.row(i) = fj(i).v.transpose();
-  }
-  t->g = v.v;
-  t->volume = v.a;
-  return true;
+  if (d.kinematics == PlanarKinematics::kAxisymmetric) return MixedForceAndTangentThroughF<5>(d, m, u, p_Pa, t);
+  return MixedForceAndTangentThroughF<4>(d, m, u, p_Pa, t);
 }
 
 T6StressResult T6Stresses(const T6ReferenceData& d, const HyperelasticMaterial& m, const T6Vector& u) {

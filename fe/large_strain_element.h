@@ -18,8 +18,10 @@
 //
 // Internal force f_a,i = sum_g w_g [P_iJ dN_a/dX_J + (axisym, i = r) P_33 N_a / R]
 // with P = P_iso(F) + U'(theta_e) cof(F). It is the exact gradient of Pi_e; the
-// tangent is its exact derivative by forward-mode automatic differentiation
-// (ceres::Jet), so Newton's method converges quadratically.
+// tangent is its exact derivative (forward-mode automatic differentiation,
+// ceres::Jet: in the 12 displacements for T6ForceAndTangent; for the
+// two-field element the solver uses, in the planar F's 4 or 5 components,
+// then K = sum_g w_g B^T (dP/dF) B), so Newton's method converges quadratically.
 #pragma once
 
 #include <Eigen/Core>

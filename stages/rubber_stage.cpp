@@ -11,8 +11,9 @@
 #include "core/gnuplot.h"
 #include "core/spring_table.h"
 #include "core/vtk_writer.h"
+#include "fe/indentation_mirror.h"
 #include "meshes/beam_section.h"
-#include "stages/parallel_for.h"
+#include "stages/rubber_stage_models.h"
 #include "stages/stage_tasks.h"
 #include "stages/table_contract.h"
 
@@ -172,19 +173,35 @@ IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& gr, double 
 
 IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
                                           const Log& log, const std::filesystem::path& vtk_dir) {
+  return RunIndentationWritingVtk(setup, model, increments, log, vtk_dir, {});
+}
+
+IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
+                                          const Log& log, const std::filesystem::path& vtk_dir,
+                                          const std::vector<std::string>& mirror_names) {
   // A picture at the first state past each 1/increments of the depth (every row: 13 MB more).
   std::vector<PvdEntry> pvd;
+  std::vector<std::vector<PvdEntry>> mirror_pvd(mirror_names.size());
   double next_m = 0.0;
   const IndentationCurve curve = SolveIndentation(setup, model, increments, log, [&](int, double depth_m,
                                                                                      const IndentationModel& state) {
     if (depth_m < next_m - 1e-9 * setup.max_depth_m) return;
     while (next_m <= depth_m + 1e-9 * setup.max_depth_m) next_m += setup.max_depth_m / increments;
-    char name[256];
-    std::snprintf(name, sizeof name, "%s_%03zu.vtu", setup.name.c_str(), pvd.size());
-    WriteVtu(vtk_dir / name, state.DeformedGrid());
-    pvd.push_back({depth_m, name});
+    const VtkUnstructuredGrid grid = state.DeformedGrid();
+    auto write = [&](const std::string& model_name, const VtkUnstructuredGrid& g, std::vector<PvdEntry>* entries) {
+      char name[256];
+      std::snprintf(name, sizeof name, "%s_%03zu.vtu", model_name.c_str(), entries->size());
+      WriteVtu(vtk_dir / name, g);
+      entries->push_back({depth_m, name});
+    };
+    write(setup.name, grid, &pvd);
+    if (!mirror_names.empty()) {
+      const VtkUnstructuredGrid mirrored = MirroredAcrossXAxis(grid);
+      for (size_t k = 0; k < mirror_names.size(); ++k) write(mirror_names[k], mirrored, &mirror_pvd[k]);
+    }
   });
   WritePvd(vtk_dir / (setup.name + ".pvd"), pvd);
+  for (size_t k = 0; k < mirror_names.size(); ++k) WritePvd(vtk_dir / (mirror_names[k] + ".pvd"), mirror_pvd[k]);
   return curve;
 }
 
@@ -194,7 +211,7 @@ const StageDescriptor& RubberStage() {
   // simulate), the tube's size from the steel ring's section alone.
   static const StageDescriptor stage = WithTasks(WithInputs<RubberStageInputs>({
       "rubber",
-      "rubber-2d-2",  // 2: issue 26 (penalty, base plane, adaptive rows)
+      "rubber-2d-3",  // 2: issue 26 (penalty, base plane, adaptive rows); 3: +e cushion offsets as mirrors of -e
       {"hold_down_ring.head_radius", "hold_down_ring.head_length", "hold_down_ring.insert_thickness",
        "hold_down_ring.insert_width", "hold_down_ring.contact_length", "hold_down_ring.friction", "hold_down_ring.rubber", "hold_down_ring.model",
        "rubbers.{hold_down_ring.rubber}", "guide_ring.arm_radius", "guide_ring.friction", "guide_ring.rubber",
@@ -328,56 +345,29 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
   const std::string hash = RubberStageInputHash(inst);
   // Every setup and model built, and so checked, before any is solved or
   // anything is written: input errors first, named with the installation file.
-  std::vector<double> offsets = inst.guide_ring.approach_offsets_m;  // sorted: the cushion table's order
-  IndentationSetup insert, insert_2d;   // insert_2d: the 3-D insert's calibration (rubber_stage_calibration.cpp)
-  const bool solid = inst.hold_down_ring.model.dimension == kSolidIndentationDimension;
-  std::vector<IndentationSetup> cushions;
-  std::vector<std::unique_ptr<IndentationModel>> models;
+  std::unique_ptr<RubberStageModels> models;
   try {
-    insert = HoldDownInsertSetup(inst.hold_down_ring);
-    std::sort(offsets.begin(), offsets.end());
-    for (size_t i = 0; i < offsets.size(); ++i) {
-      cushions.push_back(GuideRingCushionSetup(inst.guide_ring, offsets[i]));
-      cushions.back().name = "guide_ring_cushion_offset_" + std::to_string(i);
-    }
-    models.reserve(1 + cushions.size());
-    models.push_back(MakeIndentationModel(insert, inst.hold_down_ring.model.dimension, log));
-    for (const IndentationSetup& c : cushions) models.push_back(MakeIndentationModel(c, inst.guide_ring.model.dimension, log));
-    insert_2d = insert, insert_2d.name += "_2d";
-    if (solid) models.push_back(MakeIndentationModel(insert_2d, kPlanarIndentationDimension, log));
+    models = std::make_unique<RubberStageModels>(inst, log, cancel);
   } catch (const InputError& e) {
     if (inst.source.empty()) throw;
     throw InputError(inst.source.string() + ": " + e.what());
   }
-  insert.stepping.cancel = insert_2d.stepping.cancel = cancel;
-  for (IndentationSetup& c : cushions) c.stepping.cancel = cancel;
-  std::vector<const IndentationSetup*> setups = {&insert};
-  std::vector<int> increments = {inst.hold_down_ring.model.depth_increments};
-  for (const auto& c : cushions) setups.push_back(&c), increments.push_back(inst.guide_ring.model.depth_increments);
-  if (solid) setups.push_back(&insert_2d), increments.push_back(increments.front());
   // Solve everything into memory, VTK into a scratch directory renamed at the
   // end, so that a SolverError leaves no partial output.
   const std::filesystem::path vtk_tmp = out_dir / ".rubber_vtk.tmp";
   std::filesystem::remove_all(vtk_tmp);
   std::filesystem::create_directories(vtk_tmp);
-  // The insert and each cushion offset are independent models: solved on
-  // `jobs` threads, each model deterministic, so the tables do not depend on
-  // the number of threads.
-  std::vector<IndentationCurve> curves(models.size());
+  RubberStageModels::Curves curves;
   try {
-    ParallelFor(models.size(), jobs, [&](std::size_t i) {
-      log.Info("rubber: " + setups[i]->name + ", " + std::to_string(setups[i]->problem.mesh.triangles.size()) +
-               " elements");
-      curves[i] = RunIndentationWritingVtk(*setups[i], *models[i], increments[i], log, vtk_tmp);
-    });
+    curves = models->Solve(log, jobs, vtk_tmp);
   } catch (...) {
     std::filesystem::remove_all(vtk_tmp);
     throw;
   }
   // The cushion table is a grid (one block per offset, the same depths).
-  const RubberTables tables = RubberStageTables(
-      inst, hash, insert, cushions.front(), offsets, curves.front(),
-      OnCommonRows(std::vector<IndentationCurve>(curves.begin() + 1, curves.end() - (solid ? 1 : 0))));
+  const std::vector<double>& offsets = models->offsets();
+  const RubberTables tables = RubberStageTables(inst, hash, models->insert(), models->first_cushion(), offsets,
+                                                curves.insert, OnCommonRows(curves.cushions));
   std::filesystem::create_directories(out_dir);
   for (const auto& entry : std::filesystem::directory_iterator(vtk_tmp)) {
     const auto target = out_dir / entry.path().filename();
@@ -386,7 +376,7 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
   std::filesystem::remove_all(vtk_tmp);
   WriteSpringTable(out_dir / HoldDownInsertContract().file, tables.hold_down_insert);
   WriteSpringTable(out_dir / GuideRingCushionContract().file, tables.guide_ring_cushion);
-  if (solid) WriteInsertCalibration(out_dir, hash, insert_2d, curves.back(), curves.front());
+  if (models->solid()) WriteInsertCalibration(out_dir, hash, models->insert_2d(), curves.insert_2d, curves.insert);
   RenderSvgPlots(RubberStagePlots(tables, offsets, out_dir), log);
 }
 

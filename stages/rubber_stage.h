@@ -45,6 +45,11 @@ IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offs
 // state into vtk_dir and, when the run is complete, <name>.pvd.
 IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
                                           const Log& log, const std::filesystem::path& vtk_dir);
+// The same, also writing the mirror image (fe/indentation_mirror.h) of each
+// state as <mirror_name>_NNN.vtu and its .pvd, for every name given.
+IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
+                                          const Log& log, const std::filesystem::path& vtk_dir,
+                                          const std::vector<std::string>& mirror_names);
 
 // With [hold_down_ring.model] dimension = 3 (issue 30): the 2-D curve of
 // `planar` beside the 3-D one and L_eff = F_3D / (F_2D per metre) per depth,

@@ -5,6 +5,7 @@
 #include "fe/large_strain_element.h"
 #include "tests/support/finite_difference.h"
 
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,6 +105,20 @@ TEST_P(MixedElementTest, DerivativesMatchCentralDifferencesAndCondenseToMeanDila
   EXPECT_LT((t.K_uu - K_fd).norm(), 1e-6 * t.K_uu.norm());
   EXPECT_LT((t.g - g_fd).norm(), 1e-6 * t.g.norm());
   EXPECT_LT((t.K_uu - t.K_uu.transpose()).norm(), 1e-10 * t.K_uu.norm());
+
+  // The tangent is formed by the chain rule through F (Jet over the planar
+  // F's components): it is the derivative that automatic differentiation of
+  // the whole element in its 12 displacements gives, to round-off.
+  using Jet12 = ceres::Jet<double, kT6Dofs>;
+  Eigen::Matrix<Jet12, 12, 1> uj, fj;
+  for (int i = 0; i < kT6Dofs; ++i) uj(i) = Jet12(u(i), i);
+  Jet12 vj;
+  ASSERT_TRUE(T6MixedInternalForce(d, m, uj, p, &fj, &vj));
+  T6Matrix K_ad;
+  for (int i = 0; i < kT6Dofs; ++i) K_ad.row(i) = fj(i).v.transpose();
+  EXPECT_LT((t.K_uu - K_ad).norm(), 1e-12 * K_ad.norm());
+  EXPECT_LT((t.g - vj.v).norm(), 1e-12 * vj.v.norm());
+  EXPECT_NEAR(t.volume, vj.a, 1e-14 * d.volume);
 
   // At the consistent pressure the force is the mean-dilatation element's and
   // the condensed tangent is its tangent.

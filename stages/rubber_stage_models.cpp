@@ -1,0 +1,82 @@
+#include "stages/rubber_stage_models.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fe/indentation_mirror.h"
+#include "stages/parallel_for.h"
+#include "stages/rubber_stage.h"
+
+namespace simchair {
+
+std::vector<int> CushionMirrors(const GuideRingCushionInputs& gr, const std::vector<double>& offsets) {
+  std::vector<int> mirror_of(offsets.size(), -1);
+  if (!gr.model.profile_m.empty()) return mirror_of;
+  const double scale = TubeOuterRadius_m(gr.steel.ring_section) + gr.cushion_thickness_m;
+  for (size_t i = 0; i < offsets.size(); ++i) {
+    if (offsets[i] <= 0.0) continue;
+    for (size_t j = 0; j < i; ++j)
+      if (mirror_of[j] < 0 && std::abs(offsets[i] + offsets[j]) <= 1e-12 * scale) {
+        mirror_of[i] = static_cast<int>(j);
+        break;
+      }
+  }
+  return mirror_of;
+}
+
+RubberStageModels::RubberStageModels(const RubberStageInputs& inst, const Log& log, const std::atomic<bool>* cancel)
+    : offsets_(inst.guide_ring.approach_offsets_m),
+      solid_(inst.hold_down_ring.model.dimension == kSolidIndentationDimension) {
+  insert_ = HoldDownInsertSetup(inst.hold_down_ring);
+  insert_.stepping.cancel = cancel;
+  insert_2d_ = insert_, insert_2d_.name += "_2d";
+  std::sort(offsets_.begin(), offsets_.end());
+  const std::vector<int> mirror_of = CushionMirrors(inst.guide_ring, offsets_);
+  for (size_t i = 0; i < offsets_.size(); ++i) {
+    cushions_.push_back(GuideRingCushionSetup(inst.guide_ring, offsets_[i]));
+    cushions_.back().name = "guide_ring_cushion_offset_" + std::to_string(i);
+    cushions_.back().stepping.cancel = cancel;
+  }
+  Add(insert_, inst.hold_down_ring.model.dimension, inst.hold_down_ring.model.depth_increments, log);
+  cushion_model_.resize(offsets_.size());
+  mirrored_.assign(offsets_.size(), false);
+  for (size_t i = 0; i < offsets_.size(); ++i) {
+    if (mirror_of[i] >= 0) continue;
+    cushion_model_[i] = models_.size();
+    Add(cushions_[i], inst.guide_ring.model.dimension, inst.guide_ring.model.depth_increments, log);
+  }
+  for (size_t i = 0; i < offsets_.size(); ++i) {
+    if (mirror_of[i] < 0) continue;
+    cushion_model_[i] = cushion_model_[static_cast<size_t>(mirror_of[i])];
+    mirrored_[i] = true;
+    mirror_names_[cushion_model_[i]].push_back(cushions_[i].name);
+  }
+  if (solid_) Add(insert_2d_, kPlanarIndentationDimension, inst.hold_down_ring.model.depth_increments, log);
+}
+
+void RubberStageModels::Add(const IndentationSetup& setup, int dimension, int increments, const Log& log) {
+  models_.push_back(MakeIndentationModel(setup, dimension, log));
+  setups_.push_back(&setup);
+  increments_.push_back(increments);
+  mirror_names_.emplace_back();
+}
+
+RubberStageModels::Curves RubberStageModels::Solve(const Log& log, int jobs, const std::filesystem::path& vtk_dir) {
+  std::vector<IndentationCurve> curves(models_.size());
+  ParallelFor(models_.size(), jobs, [&](std::size_t i) {
+    std::string what = setups_[i]->name + ", " + std::to_string(setups_[i]->problem.mesh.triangles.size()) + " elements";
+    for (const std::string& m : mirror_names_[i]) what += "; " + m + " its mirror image";
+    log.Info("rubber: " + what);
+    curves[i] = RunIndentationWritingVtk(*setups_[i], *models_[i], increments_[i], log, vtk_dir, mirror_names_[i]);
+  });
+  Curves c;
+  c.insert = curves.front();
+  for (size_t i = 0; i < offsets_.size(); ++i) {
+    const IndentationCurve& own = curves[cushion_model_[i]];
+    c.cushions.push_back(mirrored_[i] ? MirroredAcrossXAxis(own) : own);
+  }
+  if (solid_) c.insert_2d = curves.back();
+  return c;
+}
+
+}  // namespace simchair
