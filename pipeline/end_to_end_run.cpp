@@ -275,7 +275,8 @@ RunOutcome RunStages(const Installation& installation, const RunOptions& options
                             .jobs = options.jobs,
                             .plotter = &plotter,
                             .log = &log,
-                            .cancel = options.cancel};
+                            .cancel = options.cancel,
+                            .stage_cache_dir = options.stage_cache_dir};
   std::vector<StageTask> passages;
   bool fatigue_ran = false;
   for (const StageDescriptor* stage : AllStages()) {

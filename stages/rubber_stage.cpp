@@ -342,6 +342,11 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
 
 void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& out_dir, const Log& log, int jobs,
                     const std::atomic<bool>* cancel) {
+  RunRubberStage(inst, out_dir, log, jobs, cancel, {});
+}
+
+void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& out_dir, const Log& log, int jobs,
+                    const std::atomic<bool>* cancel, const std::filesystem::path& fe_cache_dir) {
   const std::string hash = RubberStageInputHash(inst);
   // Every setup and model built, and so checked, before any is solved or
   // anything is written: input errors first, named with the installation file.
@@ -359,7 +364,7 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
   std::filesystem::create_directories(vtk_tmp);
   RubberStageModels::Curves curves;
   try {
-    curves = models->Solve(log, jobs, vtk_tmp);
+    curves = models->Solve(log, jobs, vtk_tmp, fe_cache_dir);
   } catch (...) {
     std::filesystem::remove_all(vtk_tmp);
     throw;

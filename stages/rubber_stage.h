@@ -76,5 +76,10 @@ void RunRubberStage(const Installation& inst, const std::filesystem::path& out_d
 // (core/error.h) and nothing is written.
 void RunRubberStage(const RubberStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log, int jobs,
                     const std::atomic<bool>* cancel);
+// ... and with a store of FE solutions shared between runs (a sweep's or a
+// study's, stages/rubber_fe_cache.h): a run whose inputs differ from a stored
+// one's only in the effective lengths is not solved again.
+void RunRubberStage(const RubberStageInputs& inputs, const std::filesystem::path& out_dir, const Log& log, int jobs,
+                    const std::atomic<bool>* cancel, const std::filesystem::path& fe_cache_dir);
 
 }  // namespace simchair

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "fe/indentation_mirror.h"
+#include "stages/rubber_fe_cache.h"
 #include "stages/parallel_for.h"
 #include "stages/rubber_stage.h"
 
@@ -52,23 +54,58 @@ RubberStageModels::RubberStageModels(const RubberStageInputs& inst, const Log& l
     mirror_names_[cushion_model_[i]].push_back(cushions_[i].name);
   }
   if (solid_) Add(insert_2d_, kPlanarIndentationDimension, inst.hold_down_ring.model.depth_increments, log);
+  RubberStageInputs fe = inst;
+  fe.hold_down_ring.contact_length_m = 0.0;
+  fe.guide_ring.cushion_contact_length_m = 0.0;
+  fe_key_ = RubberStageInputHash(fe);
 }
 
 void RubberStageModels::Add(const IndentationSetup& setup, int dimension, int increments, const Log& log) {
   models_.push_back(MakeIndentationModel(setup, dimension, log));
+  dimensions_.push_back(dimension);
   setups_.push_back(&setup);
   increments_.push_back(increments);
   mirror_names_.emplace_back();
 }
 
-RubberStageModels::Curves RubberStageModels::Solve(const Log& log, int jobs, const std::filesystem::path& vtk_dir) {
+std::vector<IndentationCurve> RubberStageModels::SolvePerMetre(const Log& log, int jobs,
+                                                               const std::filesystem::path& vtk_dir) {
   std::vector<IndentationCurve> curves(models_.size());
   ParallelFor(models_.size(), jobs, [&](std::size_t i) {
     std::string what = setups_[i]->name + ", " + std::to_string(setups_[i]->problem.mesh.triangles.size()) + " elements";
     for (const std::string& m : mirror_names_[i]) what += "; " + m + " its mirror image";
     log.Info("rubber: " + what);
-    curves[i] = RunIndentationWritingVtk(*setups_[i], *models_[i], increments_[i], log, vtk_dir, mirror_names_[i]);
+    IndentationSetup per_metre = *setups_[i];
+    per_metre.effective_length_m = 1.0;
+    curves[i] = RunIndentationWritingVtk(per_metre, *models_[i], increments_[i], log, vtk_dir, mirror_names_[i]);
   });
+  return curves;
+}
+
+RubberStageModels::Curves RubberStageModels::Solve(const Log& log, int jobs, const std::filesystem::path& vtk_dir,
+                                                   const std::filesystem::path& fe_cache_dir) {
+  std::vector<std::string> names;
+  for (const IndentationSetup* s : setups_) names.push_back(s->name);
+  std::vector<IndentationCurve> curves;
+  std::optional<RubberFeSolution> cached;
+  if (!fe_cache_dir.empty()) cached = LoadRubberFeSolution(fe_cache_dir, fe_key_, vtk_dir);
+  if (cached && cached->model_names == names) {
+    log.Info("rubber: the FE solution of these inputs (all but the effective lengths) from " +
+             (fe_cache_dir / fe_key_).string());
+    curves = cached->curves;
+  } else {
+    curves = SolvePerMetre(log, jobs, vtk_dir);
+    if (!fe_cache_dir.empty()) {
+      std::filesystem::create_directories(fe_cache_dir);
+      StoreRubberFeSolution(fe_cache_dir, fe_key_, {names, curves}, vtk_dir);
+    }
+  }
+  // The planar models' force per metre times the setup's effective length
+  // (exactly the product the curve recorder formed before: its other factor,
+  // 2 for a half model, is a power of two); the 3-D segment's is the head's.
+  for (size_t i = 0; i < curves.size(); ++i)
+    if (dimensions_[i] == kPlanarIndentationDimension)
+      for (Eigen::Vector3d& f : curves[i].force_N) f *= setups_[i]->effective_length_m;
   Curves c;
   c.insert = curves.front();
   for (size_t i = 0; i < offsets_.size(); ++i) {

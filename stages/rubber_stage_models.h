@@ -34,8 +34,11 @@ class RubberStageModels {
     IndentationCurve insert_2d;               // the 3-D insert's calibration (empty otherwise)
   };
   // Solves the models on `jobs` threads (each model deterministic: the curves
-  // do not depend on the threads), their pictures into vtk_dir.
-  Curves Solve(const Log& log, int jobs, const std::filesystem::path& vtk_dir);
+  // do not depend on the threads), their pictures into vtk_dir. With a
+  // fe_cache_dir (stages/rubber_fe_cache.h), a solution there for the same
+  // inputs but the effective lengths is taken instead, and a new one stored.
+  Curves Solve(const Log& log, int jobs, const std::filesystem::path& vtk_dir,
+               const std::filesystem::path& fe_cache_dir = {});
 
   const std::vector<double>& offsets() const { return offsets_; }   // sorted: the cushion table's order
   const IndentationSetup& insert() const { return insert_; }
@@ -45,6 +48,9 @@ class RubberStageModels {
 
  private:
   void Add(const IndentationSetup& setup, int dimension, int increments, const Log& log);
+  std::vector<IndentationCurve> SolvePerMetre(const Log& log, int jobs, const std::filesystem::path& vtk_dir);
+
+  std::string fe_key_;   // the stage's input hash with both effective lengths set to 0
 
   std::vector<double> offsets_;
   IndentationSetup insert_, insert_2d_;
@@ -53,6 +59,7 @@ class RubberStageModels {
   // The models solved, and per model: its setup, requested increments and
   // the offsets written as its mirror image.
   std::vector<std::unique_ptr<IndentationModel>> models_;
+  std::vector<int> dimensions_;
   std::vector<const IndentationSetup*> setups_;
   std::vector<int> increments_;
   std::vector<std::vector<std::string>> mirror_names_;

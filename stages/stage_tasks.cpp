@@ -66,7 +66,10 @@ std::vector<StageTask> RingStageTasks(const Installation& installation, const St
 std::vector<StageTask> RubberStageTasks(const Installation& installation, const StageRunContext& run) {
   const RubberStageInputs inputs = RubberStageInputs::From(installation);
   return OneTask(RubberStage(), run, RubberStageInputHash(inputs),
-                 [inputs, &run](const fs::path& dir) { RunRubberStage(inputs, dir, *run.log, run.jobs, run.cancel); });
+                 [inputs, &run](const fs::path& dir) {
+                   const fs::path fe_cache = run.stage_cache_dir.empty() ? fs::path() : run.stage_cache_dir / "rubber-fe";
+                   RunRubberStage(inputs, dir, *run.log, run.jobs, run.cancel, fe_cache);
+                 });
 }
 
 std::vector<StageTask> FitLinerStageTasks(const Installation& installation, const StageRunContext& run) {

@@ -47,6 +47,10 @@ struct StageRunContext {
   // step, the run before its next task (core/error.h Cancelled). Not in any
   // hash: it changes no number, a stopped task writes nothing.
   const std::atomic<bool>* cancel = nullptr;
+  // A sweep's or study's store of stage results (CACHE/<stage>/<hash>/), or
+  // empty; the rubber stage keeps its FE solutions in CACHE/rubber-fe/
+  // (stages/rubber_fe_cache.h). Not in any hash: it changes no number.
+  std::filesystem::path stage_cache_dir;
 };
 
 // The stages' tasks, as their declarations hold them.

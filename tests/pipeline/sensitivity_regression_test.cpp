@@ -42,6 +42,7 @@ const char* kStudy = R"(
 inputs = [
   { key = "liner.swing_damping", low = 500.0, high = 3000.0 },
   { name = "hold-down rubber shear modulus", keys = ["rubbers.hold_down_rubber.c10", "rubbers.hold_down_rubber.c01"], factor = [0.8, 1.2] },
+  { key = "hold_down_ring.contact_length", factor = [0.5, 2.0] },
 ]
 )";
 
@@ -116,7 +117,7 @@ void ExpectLevelEqualsItsOwnRun(const fs::path& root, const std::string& level, 
 
 TEST_F(Sensitivity, ALevelReadBySimulateAloneEqualsARunOfTheModifiedFile) {
   const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
-  ASSERT_EQ(rows.size(), 5u);
+  ASSERT_EQ(rows.size(), 7u);
   EXPECT_EQ(rows[1].input, "liner.swing_damping");
   EXPECT_EQ(rows[1].level, "500");
   ExpectLevelEqualsItsOwnRun(root_, "1-low", rows[1]);
@@ -133,12 +134,34 @@ TEST_F(Sensitivity, ALevelReadBySimulateAloneEqualsARunOfTheModifiedFile) {
 
 TEST_F(Sensitivity, ALevelUpstreamOfTheRubberStageEqualsARunOfTheModifiedFile) {
   const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
-  ASSERT_EQ(rows.size(), 5u);
+  ASSERT_EQ(rows.size(), 7u);
   EXPECT_EQ(rows[4].input, "hold-down rubber shear modulus");
   EXPECT_EQ(rows[4].level, "x1.2");
   ExpectLevelEqualsItsOwnRun(root_, "2-high", rows[4]);
   const std::string level = ReadTextFile(root_ / "study" / "sensitivity" / "levels" / "2-high" / "installation.toml");
   EXPECT_THAT(level, AllOf(HasSubstr("c10 = 660000"), HasSubstr("c01 = 168000")));
+}
+
+// The contact length scales the insert's force per metre (stages/rubber_fe_cache.h):
+// its levels rerun the rubber stage from the study's FE store, not the FE,
+// and still equal a `simchair run` of the modified file, which solves it.
+TEST_F(Sensitivity, AContactLengthLevelTakesTheFeSolutionFromTheStoreAndEqualsARunOfTheModifiedFile) {
+  const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(rows[6].input, "hold_down_ring.contact_length");
+  EXPECT_EQ(rows[6].level, "x2");
+  ExpectLevelEqualsItsOwnRun(root_, "3-high", rows[6]);
+  EXPECT_THAT(study_.output, HasSubstr("rubber: the FE solution of these inputs (all but the effective lengths) from"));
+  // One FE solution per distinct FE problem: the file's (also its contact
+  // length levels') and the two modulus levels'.
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(root_ / "study" / "sensitivity" / "cache" / "rubber-fe"))
+    entries += e.is_directory() && e.path().filename().string()[0] != '.';
+  EXPECT_EQ(entries, 3);
+  // A longer contact, larger insert forces: the level's rubber table is the file's x2.
+  const fs::path base_table = root_ / "study" / "rubber" / "hold_down_insert.csv";
+  const fs::path level_table = root_ / "study" / "sensitivity" / "levels" / "3-high" / "run" / "rubber" / "hold_down_insert.csv";
+  EXPECT_NE(ReadTextFile(base_table), ReadTextFile(level_table));
 }
 
 TEST_F(Sensitivity, TheRunsReportShowsWhatTheLoadsDependOn) {
@@ -190,23 +213,23 @@ TEST_F(Sensitivity, BadEntriesAreRefusedBeforeAnythingRunsNamingThem) {
 }
 
 // --slurm writes the job array (one task per run: the file as it is and the
-// four levels) and the study script; --level K runs one of them (here every
+// six levels) and the study script; --level K runs one of them (here every
 // stage is current, so it reuses them) and refuses a K the plan has not.
 TEST_F(Sensitivity, SlurmScriptsRunOneTaskPerRunAndTheStudyAfterwards) {
   const fs::path out = root_ / "study";
   const auto r = RunSimchair(Concat("sensitivity ", file_, " --out ", out, " --slurm --cpus-per-task 2"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string array = ReadTextFile(out / "sensitivity" / "slurm" / "levels-array.sh");
-  EXPECT_THAT(array, AllOf(HasSubstr("#SBATCH --array=0-4\n"), HasSubstr("#SBATCH --cpus-per-task=2\n"),
+  EXPECT_THAT(array, AllOf(HasSubstr("#SBATCH --array=0-6\n"), HasSubstr("#SBATCH --cpus-per-task=2\n"),
                            HasSubstr("--level \"${SLURM_ARRAY_TASK_ID}\"")));
   EXPECT_THAT(ReadTextFile(out / "sensitivity" / "slurm" / "study.sh"),
               AllOf(HasSubstr(" sensitivity "), Not(HasSubstr("--level"))));
   const auto level = RunSimchair(Concat("sensitivity ", file_, " --out ", out, " --level 3"));
   EXPECT_EQ(level.exit_code, 0) << level.output;
   EXPECT_THAT(level.output, HasSubstr("nothing changed: every stage reused"));
-  const auto bad = RunSimchair(Concat("sensitivity ", file_, " --out ", out, " --level 5"));
+  const auto bad = RunSimchair(Concat("sensitivity ", file_, " --out ", out, " --level 7"));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
-  EXPECT_THAT(bad.output, HasSubstr("--level: got 5, expected 0 (the file as it is) .. 4 (the levels)"));
+  EXPECT_THAT(bad.output, HasSubstr("--level: got 7, expected 0 (the file as it is) .. 6 (the levels)"));
 }
 
 }  // namespace
