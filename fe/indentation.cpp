@@ -61,6 +61,7 @@ class CurveRecorder {
     Eigen::Vector3d f = model_.IndenterForce_N() * length * (setup_.half_model ? 2.0 : 1.0);
     if (setup_.half_model) f.x() = 0.0;  // the halves' x forces cancel
     if (model_.dimension() == kSolidIndentationDimension) f.z() = 0.0;
+    f.head<2>() = (setup_.R_section_model * f.head<2>()).eval();
     curve_->force_N.push_back(f);
     const Eigen::Vector3d approach(setup_.approach.x(), setup_.approach.y(), 0.0);
     curve_->contact_width_m.push_back(model_.ContactWidth_m(approach, setup_.half_model));

@@ -55,6 +55,10 @@ struct IndentationSetup {
   Eigen::Vector2d approach = Eigen::Vector2d(0.0, -1.0);  // unit, direction the indenter moves
   double effective_length_m = 1.0;       // plane strain: force per metre times this
   bool half_model = false;               // symmetric half: forces and width doubled
+  // Rotates the model's axes into the section's, in which the curve's forces
+  // (and the pictures) are given: a model set up turned, e.g. the cushion's
+  // symmetric half with its symmetry line on x = 0 (stages/rubber_stage.cpp).
+  Eigen::Matrix2d R_section_model = Eigen::Matrix2d::Identity();
   IndentationStepping stepping;
   double rubber_thickness_m = 0.0;       // for the error message of a stop (depth / thickness)
   // Dimension 3 (the hold-down insert): the section swept over the half

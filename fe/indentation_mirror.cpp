@@ -25,20 +25,25 @@ std::vector<int> Reversed(const std::vector<int>& c, VtkCellType type) {
   throw std::logic_error("MirroredAcrossXAxis: a planar grid has no wedges");
 }
 
-void NegateY(std::vector<VtkField>* fields) {
+void Transform(std::vector<VtkField>* fields, const Eigen::Matrix2d& Q) {
   for (VtkField& f : *fields)
-    if (f.values.cols() == 3) f.values.col(1) = -f.values.col(1);
+    if (f.values.cols() == 3) f.values.leftCols<2>() = (f.values.leftCols<2>() * Q.transpose()).eval();
 }
 
 }  // namespace
 
-VtkUnstructuredGrid MirroredAcrossXAxis(const VtkUnstructuredGrid& grid) {
+VtkUnstructuredGrid TransformedInPlane(const VtkUnstructuredGrid& grid, const Eigen::Matrix2d& Q) {
   VtkUnstructuredGrid m = grid;
-  m.points.col(1) = -m.points.col(1);
-  for (size_t i = 0; i < m.cells.size(); ++i) m.cells[i] = Reversed(grid.cells[i], grid.cell_types[i]);
-  NegateY(&m.point_data);
-  NegateY(&m.cell_data);
+  m.points.leftCols<2>() = (grid.points.leftCols<2>() * Q.transpose()).eval();
+  if (Q.determinant() < 0.0)
+    for (size_t i = 0; i < m.cells.size(); ++i) m.cells[i] = Reversed(grid.cells[i], grid.cell_types[i]);
+  Transform(&m.point_data, Q);
+  Transform(&m.cell_data, Q);
   return m;
+}
+
+VtkUnstructuredGrid MirroredAcrossXAxis(const VtkUnstructuredGrid& grid) {
+  return TransformedInPlane(grid, Eigen::Vector2d(1.0, -1.0).asDiagonal());
 }
 
 }  // namespace simchair

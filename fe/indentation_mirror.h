@@ -22,4 +22,8 @@ IndentationCurve MirroredAcrossXAxis(const IndentationCurve& curve);
 // counter-clockwise (VTK's orientation), scalar fields kept.
 VtkUnstructuredGrid MirroredAcrossXAxis(const VtkUnstructuredGrid& grid);
 
+// The same for any orthogonal map Q of the plane (z kept): a rotation keeps
+// the cells' order, a reflection (det Q < 0) reverses it.
+VtkUnstructuredGrid TransformedInPlane(const VtkUnstructuredGrid& grid, const Eigen::Matrix2d& Q);
+
 }  // namespace simchair

@@ -6,12 +6,12 @@
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/gnuplot.h"
 #include "core/spring_table.h"
 #include "core/vtk_writer.h"
-#include "fe/indentation_mirror.h"
 #include "meshes/beam_section.h"
 #include "stages/rubber_stage_models.h"
 #include "stages/stage_tasks.h"
@@ -128,21 +128,36 @@ IndentationSetup HoldDownInsertSetup(const HoldDownInsertInputs& hd) {
 }
 
 IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& gr, double offset_m) {
+  return GuideRingCushionSetup(gr, offset_m, false);
+}
+
+IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& gr, double offset_m, bool symmetric_half) {
   const std::string key = "guide_ring";
   const double ri = TubeOuterRadius_m(gr.steel.ring_section);
   const double ro = ri + gr.cushion_thickness_m;
   if (!(std::abs(offset_m) < 0.9 * ro))
     throw InputError(key + ".cushion.approach_offsets: offset " + Format(offset_m) +
                      " m misses the cushion (expected |offset| < 0.9 x its outer radius " + Format(ro) + " m)");
+  if (symmetric_half && (offset_m != 0.0 || !gr.model.profile_m.empty()))
+    throw std::logic_error("GuideRingCushionSetup: a symmetric half only of the generated section at offset 0");
   IndentationSetup s;
   s.name = "guide_ring_cushion";
   s.effective_length_m = gr.cushion_contact_length_m;  // guide_ring.cushion.contact_length
-  s.approach = Eigen::Vector2d(-1.0, 0.0);
+  // The symmetric half (offset 0 of the generated section, symmetric about the
+  // tube's horizontal axis): its upper half turned by -90 deg, so that the
+  // symmetry line is x = 0 as the half models' (fe/indentation.h; forces and
+  // pictures turned back by R_section_model). Half the elements, the same
+  // problem: IndentationMirror.CushionSymmetricHalf... (tests/stages/rubber_stage_mirror_test.cpp).
+  const Eigen::Matrix2d R_model_section =
+      symmetric_half ? (Eigen::Matrix2d() << 0.0, 1.0, -1.0, 0.0).finished() : Eigen::Matrix2d::Identity();
+  s.R_section_model = R_model_section.transpose();
+  s.half_model = symmetric_half;
+  s.approach = R_model_section * Eigen::Vector2d(-1.0, 0.0);
   RubberContactProblem& p = s.problem;
   p.material = HyperelasticMaterialFrom(gr.rubber, "rubbers." + gr.rubber.name);
   p.kinematics = PlanarKinematics::kPlaneStrain;
   const double rc = ro + gr.arm_radius_m;
-  const Eigen::Vector2d start(std::sqrt(rc * rc - offset_m * offset_m), offset_m);
+  const Eigen::Vector2d start = R_model_section * Eigen::Vector2d(std::sqrt(rc * rc - offset_m * offset_m), offset_m);
   const Eigen::Vector2d first_contact = ro * start.normalized();
   s.max_depth_m = gr.model.max_depth_fraction * gr.cushion_thickness_m;
   const double r_eff = ro * gr.arm_radius_m / (ro + gr.arm_radius_m);
@@ -158,8 +173,13 @@ IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& gr, double 
     // direction); the far side carries nothing, being bonded to the tube.
     const double theta0 = std::atan2(first_contact.y(), first_contact.x());
     const double half = 100.0 * std::numbers::pi / 180.0;
-    profile = AnnularSectorProfile(ri, gr.cushion_thickness_m, theta0 - half, theta0 + half,
-                                   [&sizing](const Eigen::Vector2d& x) { return sizing.SizeAt(x); });
+    const auto size_at = [&sizing](const Eigen::Vector2d& x) { return sizing.SizeAt(x); };
+    if (symmetric_half) {
+      profile = AnnularSectorProfile(ri, gr.cushion_thickness_m, theta0, theta0 + half, size_at);
+      profile.edge_kinds.back() = ProfileEdgeKind::kSymmetry;  // the cut end on x = 0 (the symmetry line)
+    } else {
+      profile = AnnularSectorProfile(ri, gr.cushion_thickness_m, theta0 - half, theta0 + half, size_at);
+    }
   } else {
     auto on_tube = [](const Eigen::Vector2d& x, const void* c) {
       return std::abs(x.norm() - *static_cast<const double*>(c)) <= 1e-6 * *static_cast<const double*>(c);
@@ -169,40 +189,6 @@ IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& gr, double 
   p.mesh = MeshRubberSection(profile, sizing);
   AddCircularIndenter(gr.arm_radius_m, start, gr.friction, sizing.contact_element_size_m, gr.cushion_thickness_m, &s);
   return s;
-}
-
-IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
-                                          const Log& log, const std::filesystem::path& vtk_dir) {
-  return RunIndentationWritingVtk(setup, model, increments, log, vtk_dir, {});
-}
-
-IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
-                                          const Log& log, const std::filesystem::path& vtk_dir,
-                                          const std::vector<std::string>& mirror_names) {
-  // A picture at the first state past each 1/increments of the depth (every row: 13 MB more).
-  std::vector<PvdEntry> pvd;
-  std::vector<std::vector<PvdEntry>> mirror_pvd(mirror_names.size());
-  double next_m = 0.0;
-  const IndentationCurve curve = SolveIndentation(setup, model, increments, log, [&](int, double depth_m,
-                                                                                     const IndentationModel& state) {
-    if (depth_m < next_m - 1e-9 * setup.max_depth_m) return;
-    while (next_m <= depth_m + 1e-9 * setup.max_depth_m) next_m += setup.max_depth_m / increments;
-    const VtkUnstructuredGrid grid = state.DeformedGrid();
-    auto write = [&](const std::string& model_name, const VtkUnstructuredGrid& g, std::vector<PvdEntry>* entries) {
-      char name[256];
-      std::snprintf(name, sizeof name, "%s_%03zu.vtu", model_name.c_str(), entries->size());
-      WriteVtu(vtk_dir / name, g);
-      entries->push_back({depth_m, name});
-    };
-    write(setup.name, grid, &pvd);
-    if (!mirror_names.empty()) {
-      const VtkUnstructuredGrid mirrored = MirroredAcrossXAxis(grid);
-      for (size_t k = 0; k < mirror_names.size(); ++k) write(mirror_names[k], mirrored, &mirror_pvd[k]);
-    }
-  });
-  WritePvd(vtk_dir / (setup.name + ".pvd"), pvd);
-  for (size_t k = 0; k < mirror_names.size(); ++k) WritePvd(vtk_dir / (mirror_names[k] + ".pvd"), mirror_pvd[k]);
-  return curve;
 }
 
 const StageDescriptor& RubberStage() {
@@ -246,7 +232,7 @@ RubberTables RubberStageTables(const RubberStageInputs& inst, const std::string&
   Eigen::VectorXd depth(insert_rows), force(insert_rows), width(insert_rows);
   for (Eigen::Index i = 0; i < insert_rows; ++i) {
     depth(i) = insert_curve.depth_m[i];
-    force(i) = -insert_curve.force_N[i].head<2>().dot(insert.approach);
+    force(i) = -insert_curve.force_N[i].head<2>().dot(insert.approach) + 0.0;  // + 0: no "-0" in the undeformed row
     width(i) = insert_curve.contact_width_m[i];
   }
   hd = HoldDownInsertContract().TableOf({{"depth_m", depth}, {"force_N", force}, {"contact_width_m", width}});

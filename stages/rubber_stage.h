@@ -40,6 +40,10 @@ IndentationSetup HoldDownInsertSetup(const HoldDownRingParameters& p);  // of Ho
 // The cushion model for the approach at `offset_m` above the tube centre.
 IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& p, double offset_m);
 IndentationSetup GuideRingCushionSetup(const GuideRingParameters& p, double offset_m);
+// Offset 0 of the generated section as its symmetric half (the stage's model
+// there: half the elements), turned so that its symmetry line is x = 0; its
+// curve is the whole cushion's, in the section's axes.
+IndentationSetup GuideRingCushionSetup(const GuideRingCushionInputs& p, double offset_m, bool symmetric_half);
 
 // RunIndentation (fe/indentation.h) writing <name>_NNN.vtu of each converged
 // state into vtk_dir and, when the run is complete, <name>.pvd.

@@ -2,14 +2,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "fe/indentation_mirror.h"
 #include "stages/rubber_fe_cache.h"
+#include "core/vtk_writer.h"
 #include "stages/parallel_for.h"
 #include "stages/rubber_stage.h"
 
 namespace simchair {
+
+IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
+                                          const Log& log, const std::filesystem::path& vtk_dir) {
+  return RunIndentationWritingVtk(setup, model, increments, log, vtk_dir, {});
+}
+
+IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, IndentationModel& model, int increments,
+                                          const Log& log, const std::filesystem::path& vtk_dir,
+                                          const std::vector<std::string>& mirror_names) {
+  // A picture at the first state past each 1/increments of the depth (every row: 13 MB more).
+  std::vector<PvdEntry> pvd;
+  std::vector<std::vector<PvdEntry>> mirror_pvd(mirror_names.size());
+  double next_m = 0.0;
+  const IndentationCurve curve = SolveIndentation(setup, model, increments, log, [&](int, double depth_m,
+                                                                                     const IndentationModel& state) {
+    if (depth_m < next_m - 1e-9 * setup.max_depth_m) return;
+    while (next_m <= depth_m + 1e-9 * setup.max_depth_m) next_m += setup.max_depth_m / increments;
+    const VtkUnstructuredGrid grid = setup.R_section_model.isIdentity(0.0)
+                                         ? state.DeformedGrid()
+                                         : TransformedInPlane(state.DeformedGrid(), setup.R_section_model);
+    auto write = [&](const std::string& model_name, const VtkUnstructuredGrid& g, std::vector<PvdEntry>* entries) {
+      char name[256];
+      std::snprintf(name, sizeof name, "%s_%03zu.vtu", model_name.c_str(), entries->size());
+      WriteVtu(vtk_dir / name, g);
+      entries->push_back({depth_m, name});
+    };
+    write(setup.name, grid, &pvd);
+    if (!mirror_names.empty()) {
+      const VtkUnstructuredGrid mirrored = MirroredAcrossXAxis(grid);
+      for (size_t k = 0; k < mirror_names.size(); ++k) write(mirror_names[k], mirrored, &mirror_pvd[k]);
+    }
+  });
+  WritePvd(vtk_dir / (setup.name + ".pvd"), pvd);
+  for (size_t k = 0; k < mirror_names.size(); ++k) WritePvd(vtk_dir / (mirror_names[k] + ".pvd"), mirror_pvd[k]);
+  return curve;
+}
 
 std::vector<int> CushionMirrors(const GuideRingCushionInputs& gr, const std::vector<double>& offsets) {
   std::vector<int> mirror_of(offsets.size(), -1);
@@ -35,7 +73,9 @@ RubberStageModels::RubberStageModels(const RubberStageInputs& inst, const Log& l
   std::sort(offsets_.begin(), offsets_.end());
   const std::vector<int> mirror_of = CushionMirrors(inst.guide_ring, offsets_);
   for (size_t i = 0; i < offsets_.size(); ++i) {
-    cushions_.push_back(GuideRingCushionSetup(inst.guide_ring, offsets_[i]));
+    // Offset 0 of the generated section is its own mirror image: its half.
+    const bool half = offsets_[i] == 0.0 && inst.guide_ring.model.profile_m.empty();
+    cushions_.push_back(GuideRingCushionSetup(inst.guide_ring, offsets_[i], half));
     cushions_.back().name = "guide_ring_cushion_offset_" + std::to_string(i);
     cushions_.back().stepping.cancel = cancel;
   }

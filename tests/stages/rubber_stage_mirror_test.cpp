@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 
@@ -106,6 +107,53 @@ TEST(IndentationMirror, CushionAtPlusOffsetIsTheMirrorOfMinusOffsetWithFriction)
   // contact elements are half as long); a broken symmetry (a sector not
   // centred on the contact, friction's sign) is tens of %.
   EXPECT_LT(worst, 0.02);
+}
+
+TEST(IndentationMirror, RotationKeepsTheCellsOrderAndTurnsVectors) {
+  VtkUnstructuredGrid g;
+  g.points.resize(3, 3);
+  g.points << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  g.cells = {{0, 1, 2}};
+  g.cell_types = {VtkCellType::kTriangle};
+  g.point_data.push_back({"displacement_m", Eigen::MatrixXd::Zero(3, 3)});
+  g.point_data[0].values.row(1) << 0.5, 0.0, 0.25;
+  const Eigen::Matrix2d R = (Eigen::Matrix2d() << 0.0, -1.0, 1.0, 0.0).finished();  // +90 deg
+  const VtkUnstructuredGrid m = TransformedInPlane(g, R);
+  EXPECT_EQ(m.cells[0], g.cells[0]);
+  EXPECT_TRUE(m.points.row(1).isApprox(Eigen::RowVector3d(0.0, 1.0, 0.0)));
+  EXPECT_TRUE(m.point_data[0].values.row(1).isApprox(Eigen::RowVector3d(0.0, 0.5, 0.25)));
+}
+
+// Offset 0 of the generated section is symmetric about the tube's horizontal
+// axis: the stage solves its half (turned so that the symmetry line is
+// x = 0). Against the whole section solved on its own mesh, with friction.
+TEST(IndentationMirror, CushionSymmetricHalfAtOffsetZeroIsTheWholeSection) {
+  GuideRingParameters gr = CoarseCushion();
+  gr.model.contact_element_size_m = Reference().guide_ring.model.contact_element_size_m;  // the reference's contact zone
+  const GuideRingCushionInputs in = GuideRingCushionInputs::From(gr);
+  const Log quiet(Log::Level::kQuiet);
+  const IndentationSetup half_setup = GuideRingCushionSetup(in, 0.0, true);
+  const IndentationSetup whole_setup = GuideRingCushionSetup(in, 0.0, false);
+  EXPECT_TRUE(half_setup.half_model);
+  EXPECT_LT(half_setup.problem.mesh.triangles.size(), 0.6 * whole_setup.problem.mesh.triangles.size());
+  const IndentationCurve half = RunIndentation(half_setup, gr.model.depth_increments, quiet);
+  const IndentationCurve whole = RunIndentation(whole_setup, gr.model.depth_increments, quiet);
+  ASSERT_GE(half.depth_m.size(), 4u);
+  double worst = 0.0;
+  for (size_t i = 1; i < half.depth_m.size(); ++i) {
+    EXPECT_EQ(half.force_N[i].y(), 0.0);                  // the halves' vertical forces cancel
+    EXPECT_GT(half.force_N[i].x(), 0.0) << "pushes the arm away from the tube, in the section's axes";
+    if (half.depth_m[i] < 0.1 * half.depth_m.back()) continue;
+    const Eigen::Vector3d f = ForceAt(whole, half.depth_m[i]);
+    EXPECT_LT(std::abs(f.y()), 0.01 * f.x()) << "the whole section's vertical force is its mesh's asymmetry";
+    worst = std::max(worst, std::abs(half.force_N[i].x() / f.x() - 1.0));
+  }
+  std::printf("symmetric half against the whole section: worst %.3f %% past 10 %% of the depth\n", 100.0 * worst);
+  // Measured 0.29 % with the reference's contact elements (1.7 % with the
+  // coarse ones: the two meshes' discretisations); 0.25 % on the reference's
+  // whole mesh past its first row. A wrong symmetry condition or a force not
+  // turned back is tens of %.
+  EXPECT_LT(worst, 0.01);
 }
 
 SpringTable RunCushionTable(const GuideRingParameters& gr, const std::filesystem::path& dir) {
