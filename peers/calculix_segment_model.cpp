@@ -134,7 +134,7 @@ void WriteHead(const SegmentRubberProblem& p, const CalculixSegmentOptions& o, d
         id[{layer, i, j}] = next;
         out << next++ << ", " << x.x() << ", " << x.y() << ", " << x.z() << "\n";
       }
-  out << "*ELEMENT, TYPE=C3D20, ELSET=STEEL\n";
+  out << "*ELEMENT, TYPE=C3D20R, ELSET=STEEL\n";
   int e = first_element;
   for (int i = 0; i < 2 * bricks[0]; i += 2)
     for (int j = 0; j < 2 * bricks[1]; j += 2) {

@@ -10,7 +10,8 @@
 //  - supports: every prescribed DOF of the problem (bonded face, the symmetry
 //    planes X = 0 and Z = 0) as a zero *BOUNDARY;
 //  - head (a sphere, head_length = 0): a thin spherical cap of 20-node bricks
-//    C3D20 facing the rubber (a gnomonic grid about the approach direction,
+//    C3D20R (reduced integration: every node is driven, so its stiffness does
+//    not matter; 8 points instead of 27 saved 8 % of ccx's time) facing the rubber (a gnomonic grid about the approach direction,
 //    mid-side nodes on the sphere, bricks of the contact faces' smallest edge,
 //    only over the angles where the rubber's contact faces are, two bricks
 //    beyond the symmetry planes); EVERY node of it is driven by *BOUNDARY
@@ -18,7 +19,7 @@
 //    rigid and the rubber's force on it is minus the total of their RF;
 //  - contact: *CONTACT PAIR, TYPE=SURFACE TO SURFACE, slave = the rubber's
 //    free faces (the head's contact faces of the problem, C3D15 faces 3-5),
-//    master = the cap's outer face (C3D20 face 2); linear penalty
+//    master = the cap's outer face (C3D20R face 2); linear penalty
 //    PRESSURE-OVERCLOSURE=LINEAR with the problem's own normal penalty
 //    (pure penalty: ccx has no augmentation); optional *FRICTION with the
 //    problem's mu and its tangential penalty as the stick slope;
