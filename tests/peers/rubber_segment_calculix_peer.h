@@ -1,7 +1,9 @@
-// Support for the two CalculiX peer programs of the 3-D insert segment
+// Support for the three CalculiX peer programs of the 3-D insert segment
 // (tests/peers/rubber_segment_calculix_peer_test.cpp frictionless,
-// rubber_segment_calculix_friction_peer_test.cpp with mu = 0.5), split so that
-// ctest runs their ccx models in parallel and each stays under 90 s.
+// rubber_segment_calculix_friction_peer_test.cpp with mu = 0.5,
+// rubber_segment_calculix_compressible_peer_test.cpp frictionless at
+// K = 10 mu), split so that ctest runs their ccx models in parallel and each
+// stays under 90 s.
 //
 // The reference insert's section, coarse (element size t/2, contact size
 // t/4: 92 triangles), swept straight over a 1.2 deg segment (half arc 26.2 mm
@@ -48,9 +50,12 @@ inline double Seconds(std::chrono::steady_clock::time_point since) {
 
 // Both curves (force along the approach, whole head), the differences
 // F_simchair / F_ccx - 1 per depth; prints the table for docs/rubber-model.md.
-inline std::vector<double> CompareSegment(bool friction, const std::string& label) {
+// bulk_over_shear > 0 replaces the rubber's K/mu (725 in the reference).
+inline std::vector<double> CompareSegment(bool friction, const std::string& label, double bulk_over_shear = 0.0) {
   IndentationSetup setup = SegmentSetup();
   if (!friction) setup.problem.indenter->contact.friction = 0.0;
+  HyperelasticMaterial& rubber = setup.problem.material;
+  if (bulk_over_shear > 0.0) rubber.bulk_modulus_Pa = bulk_over_shear * rubber.ShearModulus_Pa();
   const Log quiet(Log::Level::kQuiet);
   auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<IndentationModel> model = MakeIndentationModel(setup, kSolidIndentationDimension, quiet);
