@@ -367,8 +367,10 @@ void RunRubberStage(const RubberStageInputs& inst, const std::filesystem::path& 
   std::filesystem::remove_all(vtk_tmp);
   WriteSpringTable(out_dir / HoldDownInsertContract().file, tables.hold_down_insert);
   WriteSpringTable(out_dir / GuideRingCushionContract().file, tables.guide_ring_cushion);
-  if (models->solid()) WriteInsertCalibration(out_dir, hash, models->insert_2d(), curves.insert_2d, curves.insert);
-  RenderSvgPlots(RubberStagePlots(tables, offsets, out_dir), log);
+  std::vector<SvgPlot> plots = RubberStagePlots(tables, offsets, out_dir);
+  if (models->solid())
+    plots.push_back(WriteInsertCalibration(out_dir, hash, models->insert_2d(), curves.insert_2d, curves.insert));
+  RenderSvgPlots(plots, log);
 }
 
 }  // namespace simchair

@@ -22,7 +22,9 @@
 #include <filesystem>
 #include <string>
 
+#include "core/gnuplot.h"
 #include "core/installation.h"
+#include "core/spring_table.h"
 #include "core/log.h"
 #include "fe/indentation.h"
 #include "stages/stage_descriptor.h"
@@ -60,9 +62,13 @@ IndentationCurve RunIndentationWritingVtk(const IndentationSetup& setup, Indenta
 // hold_down_insert_2d.csv (rubber_stage_calibration.cpp).
 struct TableContract;
 const TableContract& HoldDownInsertCalibrationContract();
-void WriteInsertCalibration(const std::filesystem::path& out_dir, const std::string& hash,
-                            const IndentationSetup& planar, const IndentationCurve& curve_2d,
-                            const IndentationCurve& curve_3d);
+SvgPlot WriteInsertCalibration(const std::filesystem::path& out_dir, const std::string& hash,
+                               const IndentationSetup& planar, const IndentationCurve& curve_2d,
+                               const IndentationCurve& curve_3d);
+// Its picture, hold_down_insert_calibration.svg (the report shows it): F_3D,
+// the 2-D curve x contact_length and L_eff over the depth.
+SvgPlot InsertCalibrationPlot(const SpringTable& calibration, double contact_length_m,
+                              const std::filesystem::path& out_dir);
 
 // Reads the insert's and the cushion's keys and their rubbers; writes
 // hold_down_insert.csv and guide_ring_cushion.csv.

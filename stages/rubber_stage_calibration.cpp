@@ -7,8 +7,10 @@
 // linearly at the 2-D rows.
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/error.h"
+#include "core/gnuplot.h"
 #include "stages/rubber_stage.h"
 #include "stages/table_contract.h"
 
@@ -21,9 +23,9 @@ const TableContract& HoldDownInsertCalibrationContract() {
   return c;
 }
 
-void WriteInsertCalibration(const std::filesystem::path& out_dir, const std::string& hash,
-                            const IndentationSetup& planar, const IndentationCurve& curve_2d,
-                            const IndentationCurve& curve_3d) {
+SvgPlot WriteInsertCalibration(const std::filesystem::path& out_dir, const std::string& hash,
+                               const IndentationSetup& planar, const IndentationCurve& curve_2d,
+                               const IndentationCurve& curve_3d) {
   const Eigen::Index n = static_cast<Eigen::Index>(curve_2d.depth_m.size());
   Eigen::VectorXd depth(n), per_m(n), f3(n), l_eff(n);
   auto normal_force = [&](const Eigen::Vector3d& f) { return -f.head<2>().dot(planar.approach); };
@@ -45,6 +47,24 @@ void WriteInsertCalibration(const std::filesystem::path& out_dir, const std::str
   for (Eigen::Index i = 0; i < table.values.size(); ++i)
     if (!std::isfinite(table.values.data()[i])) throw SolverError("rubber: a calibration value is not finite");
   WriteSpringTable(out_dir / HoldDownInsertCalibrationContract().file, table);
+  return InsertCalibrationPlot(table, planar.effective_length_m, out_dir);
+}
+
+SvgPlot InsertCalibrationPlot(const SpringTable& calibration, double contact_length_m,
+                              const std::filesystem::path& out_dir) {
+  std::vector<std::vector<double>> rows;
+  const Eigen::VectorXd d = calibration.Column("depth_m"), per_m = calibration.Column("force_per_m_N_per_m"),
+                        f3 = calibration.Column("force_3d_N"), l = calibration.Column("L_eff_m");
+  for (Eigen::Index i = 0; i < d.size(); ++i) rows.push_back({d(i) * 1e3, f3(i), per_m(i) * contact_length_m, l(i) * 1e3});
+  std::ostringstream p;
+  p << "set title 'hold-down ring insert: 3-D segment against the 2-D section (issue 30)'\n"
+       "set xlabel 'depth [mm]'\nset ylabel 'force [N]'\nset y2label 'L_{eff} = F_{3D} / F_{2D} per metre [mm]'\n"
+       "set ytics nomirror\nset y2tics\nset grid\nset key top left\n"
+    << GnuplotDataBlock("c", rows)
+    << "plot $c using 1:2 with linespoints lw 2 title 'F_{3D} (whole head)', $c using 1:3 with lines dt 2 title "
+       "'F_{2D} x contact\\_length = "
+    << contact_length_m * 1e3 << " mm', $c using 1:4 axes x1y2 with lines lw 2 dt 4 title 'L_{eff}'\n";
+  return {out_dir / "hold_down_insert_calibration.svg", p.str()};
 }
 
 }  // namespace simchair
