@@ -57,9 +57,10 @@ bool IsPicture(const fs::path& p) { return p.extension() == ".vtu" || p.extensio
 
 }  // namespace
 
-std::optional<RubberFeSolution> LoadRubberFeSolution(const fs::path& cache_dir, const std::string& key,
-                                                     const fs::path& vtk_dir) {
-  const fs::path entry = cache_dir / key;
+namespace {
+
+// The entry's curves, or nullopt when it is absent or damaged.
+std::optional<RubberFeSolution> ReadCurves(const fs::path& entry) {
   std::ifstream list(entry / "models.txt");
   if (!list) return std::nullopt;
   RubberFeSolution s;
@@ -72,12 +73,26 @@ std::optional<RubberFeSolution> LoadRubberFeSolution(const fs::path& cache_dir, 
       s.curves.push_back(CurveOf(ReadSpringTable(entry / (name + ".curve.csv"), options)));
       s.model_names.push_back(name);
     }
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (s.model_names.empty()) return std::nullopt;
+  return s;
+}
+
+}  // namespace
+
+std::optional<RubberFeSolution> LoadRubberFeSolution(const fs::path& cache_dir, const std::string& key,
+                                                     const fs::path& vtk_dir) {
+  const fs::path entry = cache_dir / key;
+  std::optional<RubberFeSolution> s = ReadCurves(entry);
+  if (!s) return std::nullopt;
+  try {
     for (const auto& f : fs::directory_iterator(entry))
       if (IsPicture(f.path())) fs::copy_file(f.path(), vtk_dir / f.path().filename(), fs::copy_options::overwrite_existing);
   } catch (const std::exception&) {
     return std::nullopt;   // a damaged entry: solve again
   }
-  if (s.model_names.empty()) return std::nullopt;
   return s;
 }
 
@@ -100,7 +115,12 @@ void StoreRubberFeSolution(const fs::path& cache_dir, const std::string& key, co
   for (const auto& f : fs::directory_iterator(vtk_dir))
     if (IsPicture(f.path())) fs::copy_file(f.path(), tmp / f.path().filename());
   std::error_code ec;
-  fs::rename(tmp, cache_dir / key, ec);   // fails if another run stored the key first: keep theirs
+  // An entry there that LoadRubberFeSolution could not read (damaged by hand)
+  // is replaced; a complete one, stored by another run meanwhile, is kept
+  // (the rename fails onto a non-empty directory) and this copy dropped.
+  if (fs::exists(cache_dir / key) && !ReadCurves(cache_dir / key))
+    fs::remove_all(cache_dir / key, ec);
+  fs::rename(tmp, cache_dir / key, ec);
   if (ec) fs::remove_all(tmp);
 }
 

@@ -84,6 +84,12 @@ TEST(RubberFeCache, ALengthChangeTakesTheStoredSolutionAndWritesWhatAFreshSolveW
       if (f.path().extension() == ".csv") fs::remove(f.path());
   RunRubberStage(longer, dir / "after_damage", quiet, 2, nullptr, dir / "cache");
   ExpectSameTables(dir / "after_damage", dir / "fresh");
+  // ... and the damaged entry replaced: the next run takes it from the store again.
+  EXPECT_EQ(Entries(dir / "cache"), 2);
+  int readable = 0;
+  for (const auto& e : fs::directory_iterator(dir / "cache"))
+    readable += std::filesystem::exists(e.path() / "guide_ring_cushion_offset_0.curve.csv");
+  EXPECT_EQ(readable, 1) << "the entry solved again is complete (the other one, friction 0.7, stays damaged)";
   fs::remove_all(dir);
 }
 
