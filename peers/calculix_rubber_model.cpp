@@ -1,4 +1,5 @@
 #include "peers/calculix_rubber_model.h"
+#include "peers/calculix_dat_forces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -182,30 +183,14 @@ CalculixIndentationCurve ParseCalculixIndentation(std::string_view dat_text, con
   const double thickness = CalculixThickness_m(setup, options);
   const double factor = setup.effective_length_m / thickness * (setup.half_model ? 2.0 : 1.0);
   CalculixIndentationCurve curve;
-  std::istringstream in{std::string(dat_text)};
-  std::string line;
-  while (std::getline(in, line)) {
-    // " total force (fx,fy,fz) for set INDENTER and time  0.1000000E+00", a blank line, "  fx fy fz".
-    if (line.find("total force") == std::string::npos || line.find("INDENTER") == std::string::npos) continue;
-    const size_t at = line.find("time");
-    if (at == std::string::npos) throw SolverError("ccx .dat: no time in \"" + line + "\"");
-    const double t = std::strtod(line.c_str() + at + 4, nullptr);
-    std::string values;
-    while (std::getline(in, values) && values.find_first_not_of(" \t\r") == std::string::npos) {
-    }
-    std::istringstream v(values);
-    double fx = NAN, fy = NAN, fz = NAN;
-    v >> fx >> fy >> fz;
-    if (!std::isfinite(fx) || !std::isfinite(fy) || !(t > 0.0))
-      throw SolverError("ccx .dat: cannot read the indenter force \"" + values + "\" at time " + std::to_string(t));
-    curve.time.push_back(t);
-    curve.depth_m.push_back(t * setup.max_depth_m);
+  for (const CalculixTotalForce& f : ParseCalculixTotalForces(dat_text, "INDENTER")) {
+    curve.time.push_back(f.time);
+    curve.depth_m.push_back(f.time * setup.max_depth_m);
     // RF holds the indenter on its path: the rubber's force on it is -RF.
-    Eigen::Vector2d f(-fx * factor, -fy * factor);
-    if (setup.half_model) f.x() = 0.0;
-    curve.force_N.push_back(f);
+    Eigen::Vector2d force(-f.force_N.x() * factor, -f.force_N.y() * factor);
+    if (setup.half_model) force.x() = 0.0;
+    curve.force_N.push_back(force);
   }
-  if (curve.time.empty()) throw SolverError("ccx .dat: no indenter force block");
   return curve;
 }
 

@@ -1,4 +1,5 @@
 #include "peers/calculix_segment_model.h"
+#include "peers/calculix_dat_forces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -191,26 +192,10 @@ std::string CalculixSegmentInput(const SegmentRubberProblem& p, const CalculixSe
 
 CalculixSegmentCurve ParseCalculixSegment(std::string_view dat_text) {
   CalculixSegmentCurve curve;
-  std::istringstream in{std::string(dat_text)};
-  std::string line;
-  while (std::getline(in, line)) {
-    // " total force (fx,fy,fz) for set HEAD and time  0.1000000E+00", a blank line, "  fx fy fz".
-    if (line.find("total force") == std::string::npos || line.find("HEAD") == std::string::npos) continue;
-    const size_t at = line.find("time");
-    if (at == std::string::npos) throw SolverError("ccx .dat: no time in \"" + line + "\"");
-    const double t = std::strtod(line.c_str() + at + 4, nullptr);
-    std::string values;
-    while (std::getline(in, values) && values.find_first_not_of(" \t\r") == std::string::npos) {
-    }
-    std::istringstream v(values);
-    double fx = NAN, fy = NAN, fz = NAN;
-    v >> fx >> fy >> fz;
-    if (!std::isfinite(fx) || !std::isfinite(fy) || !std::isfinite(fz) || !(t > 0.0))
-      throw SolverError("ccx .dat: cannot read the head force \"" + values + "\" at time " + std::to_string(t));
-    curve.time.push_back(t);
-    curve.force_N.emplace_back(-fx, -fy, -fz);  // RF holds the head on its path: the rubber's force is -RF
+  for (const CalculixTotalForce& f : ParseCalculixTotalForces(dat_text, "HEAD")) {
+    curve.time.push_back(f.time);
+    curve.force_N.push_back(-f.force_N);  // RF holds the head on its path: the rubber's force is -RF
   }
-  if (curve.time.empty()) throw SolverError("ccx .dat: no head force block");
   return curve;
 }
 
