@@ -216,33 +216,13 @@ CalculixIndentationCurve RunCalculixIndentation(const IndentationSetup& setup, c
   const CalculixIndentationCurve all = ParseCalculixIndentation(dat, setup, options);
   if (!(all.time.back() > 1.0 - 1e-9))
     throw SolverError("ccx stopped at step time " + std::to_string(all.time.back()) + " for " + setup.name);
-  // Resampled at i/n from ccx's own increments (at most 1/(2n) apart) by the
-  // quadratic through the three nearest, (0, 0) included: a chord would sit
-  // ~2 % above the convex start of the curve.
-  std::vector<double> T{0.0};
-  std::vector<Eigen::Vector2d> F{Eigen::Vector2d::Zero()};
-  T.insert(T.end(), all.time.begin(), all.time.end());
-  F.insert(F.end(), all.force_N.begin(), all.force_N.end());
+  // Resampled at i/n from ccx's own increments (at most 1/(2n) apart).
   CalculixIndentationCurve curve;
   const int n = options.increments;
+  curve.force_N = ResampledAtEqualSteps(all.time, all.force_N, n);
   for (int i = 1; i <= n; ++i) {
-    const double t = static_cast<double>(i) / n;
-    size_t k = 1;
-    while (k + 1 < T.size() && T[k] < t - 1e-12) ++k;
-    const size_t a = std::min(k - 1, T.size() - 3);  // T.size() >= 3 unless ccx made one increment
-    Eigen::Vector2d f = F[k];
-    if (T.size() >= 3) {
-      f.setZero();
-      for (size_t p = a; p < a + 3; ++p) {
-        double l = 1.0;
-        for (size_t q = a; q < a + 3; ++q)
-          if (q != p) l *= (t - T[q]) / (T[p] - T[q]);
-        f += l * F[p];
-      }
-    }
-    curve.time.push_back(t);
-    curve.depth_m.push_back(t * setup.max_depth_m);
-    curve.force_N.push_back(f);
+    curve.time.push_back(static_cast<double>(i) / n);
+    curve.depth_m.push_back(curve.time.back() * setup.max_depth_m);
   }
   return curve;
 }

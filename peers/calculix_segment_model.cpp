@@ -219,29 +219,9 @@ CalculixSegmentCurve RunCalculixSegment(const SegmentRubberProblem& p, const Cal
   const CalculixSegmentCurve all = ParseCalculixSegment(dat);
   if (!(all.time.back() > 1.0 - 1e-9))
     throw SolverError("ccx stopped at step time " + std::to_string(all.time.back()) + " for the 3-D insert segment");
-  std::vector<double> T{0.0};
-  std::vector<Eigen::Vector3d> F{Eigen::Vector3d::Zero()};
-  T.insert(T.end(), all.time.begin(), all.time.end());
-  F.insert(F.end(), all.force_N.begin(), all.force_N.end());
   CalculixSegmentCurve curve;
-  for (int i = 1; i <= o.increments; ++i) {
-    const double t = static_cast<double>(i) / o.increments;
-    size_t k = 1;
-    while (k + 1 < T.size() && T[k] < t - 1e-12) ++k;
-    Eigen::Vector3d f = F[k];
-    if (T.size() >= 3) {
-      const size_t a = std::min(k - 1, T.size() - 3);
-      f.setZero();
-      for (size_t q = a; q < a + 3; ++q) {
-        double l = 1.0;
-        for (size_t r = a; r < a + 3; ++r)
-          if (r != q) l *= (t - T[r]) / (T[q] - T[r]);
-        f += l * F[q];
-      }
-    }
-    curve.time.push_back(t);
-    curve.force_N.push_back(f);
-  }
+  curve.force_N = ResampledAtEqualSteps(all.time, all.force_N, o.increments);
+  for (int i = 1; i <= o.increments; ++i) curve.time.push_back(static_cast<double>(i) / o.increments);
   return curve;
 }
 
