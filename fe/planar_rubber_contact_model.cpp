@@ -1,4 +1,5 @@
 #include "fe/planar_rubber_contact_model.h"
+#include "fe/increment_control.h"
 
 #include <algorithm>
 #include <cmath>
@@ -185,34 +186,17 @@ bool PlanarRubberContactModel::EvaluateFull(const Eigen::VectorXd& u, double s, 
 }
 
 Eigen::VectorXd PlanarRubberContactModel::TangentPredictor(double s) const {
-  // Linearisation about the converged state u_n (prescribed DOFs at their old
-  // values) with the new loads: K_ff dx = -(R_f(u_n; s) + K_fd du_D). Without
-  // it the first iterate moves only the boundary nodes and distorts (even
-  // inverts) the elements next to them.
+  // fe/increment_control.h LinearisedOnFreeDofs: K_ff dx = -(R_f(u_n; s) + K_fD du_D).
   Eigen::VectorXd r;
   Eigen::SparseMatrix<double> K;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(free_dofs_.size());
   if (!EvaluateFull(u_, s, &r, &K)) return x;
   Eigen::VectorXd du_D = Eigen::VectorXd::Zero(u_.size());
   for (const auto& [dof, value] : problem_.prescribed) du_D(dof) = s * value - u_(dof);
-  Eigen::VectorXd rhs(free_dofs_.size());
-  for (size_t i = 0; i < free_dofs_.size(); ++i) rhs(i) = -r(free_dofs_[i]);
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(K.nonZeros());
-  for (int col = 0; col < K.outerSize(); ++col) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
-      const int fr = global_to_free_[it.row()];
-      if (fr < 0) continue;
-      const int fc = global_to_free_[col];
-      if (fc >= 0) t.emplace_back(fr, fc, it.value());
-      else rhs(fr) -= it.value() * du_D(col);
-    }
-  }
-  Eigen::SparseMatrix<double> Kff(free_dofs_.size(), free_dofs_.size());
-  Kff.setFromTriplets(t.begin(), t.end());
+  const FreeDofLinearisation l = LinearisedOnFreeDofs(K, r, du_D, free_dofs_, global_to_free_);
   SparseDirectSolver solver;
   const bool symmetric = !problem_.indenter || problem_.indenter->contact.friction == 0.0;
-  if (!solver.Solve(Kff, symmetric, rhs, &x)) x.setZero();
+  if (!solver.Solve(l.K_ff, symmetric, l.rhs, &x)) x.setZero();
   return x;
 }
 
@@ -233,14 +217,7 @@ Eigen::VectorXd PlanarRubberContactModel::Predict(IncrementSystem& system, doubl
     x.head(n_free) += TangentPredictor(s);
   }
   // Keep the predictor only if it gives an admissible state; else halve it.
-  Eigen::VectorXd r;
-  const Eigen::VectorXd x0 = system.State();
-  Eigen::VectorXd dx = x - x0;
-  for (int k = 0; k < 8 && !system.Evaluate(x, &r, nullptr); ++k) {
-    dx *= 0.5;
-    x = x0 + dx;
-  }
-  return x;
+  return HalvedUntilAdmissible(system, system.State(), x);
 }
 
 double PlanarRubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector2d& centre) const {
@@ -330,27 +307,8 @@ bool PlanarRubberContactModel::TryAdvanceTo(double target, IncrementReport* repo
 }
 
 IncrementReport PlanarRubberContactModel::AdvanceTo(double target, const Log& log) {
-  IncrementReport report;
-  double step = target - load_factor_;
-  while (load_factor_ < target - 1e-14) {
-    step = std::min(step, target - load_factor_);
-    const double s = load_factor_ + step;
-    if (SolveAt(s, &report, log)) {
-      step *= 1.5;  // let the step grow back after a cutback
-      continue;
-    }
-    ++report.cutbacks;
-    step *= 0.5;
-    if (step < problem_.min_step) {
-      std::ostringstream m;
-      m << "rubber contact: Newton-Raphson did not converge from load factor " << load_factor_ << " towards "
-        << target << " even with the step cut back " << report.cutbacks << " times to " << step;
-      throw SolverError(m.str());
-    }
-    if (problem_.newton.verbose) log.Verbose("    cutback: step " + std::to_string(step));
-  }
-  report.load_factor = load_factor_;
-  return report;
+  return AdvanceWithCutbacks(target, problem_.min_step, problem_.newton.verbose, log, [this] { return load_factor_; },
+                             [&](double s, IncrementReport* report) { return SolveAt(s, report, log); });
 }
 
 }  // namespace simchair

@@ -95,6 +95,11 @@ foreach(layer core meshes fe characteristics dynamics stages pipeline peers)
       set(cost 1000)
     endif()
     set_tests_properties(${target} PROPERTIES LABELS "${labels}" TIMEOUT 1200 COST ${cost})
+    if(name MATCHES "segment_mesh_convergence_regression_test$")
+      # The 5.5-min mesh study runs only with SIMCHAIR_MESH_STUDY=1; otherwise
+      # its one test skips itself and ctest shows it skipped, not passed.
+      set_tests_properties(${target} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+    endif()
     if(name MATCHES "_slurm_test$")
       # No cluster here: the program says so on one line and ctest shows it skipped.
       set_tests_properties(${target} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[slurm\\] skipped: ")
