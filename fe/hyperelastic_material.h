@@ -14,6 +14,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cmath>
 #include <Eigen/LU>  // determinant()
 #include <string>
 
@@ -67,6 +69,59 @@ T IsochoricStrainEnergy(const HyperelasticMaterial& m, const Eigen::Matrix<T, 3,
   const T I2 = T(0.5) * (I1 * I1 - (C * C).trace());
   return T(m.c10_Pa) * (pow(J, -2.0 / 3.0) * I1 - T(3.0)) +
          T(m.c01_Pa) * (pow(J, -4.0 / 3.0) * I2 - T(3.0));
+}
+
+// The first Piola stress of the two-field form, P = P_iso(F) + p cof(F), and
+// its derivative in closed form, dP_iJ/dF_kL, for the components (i, J) and
+// (k, L) listed in `components` (a planar element's few). With H = F^-T,
+// C = F^T F, b = F F^T, G = I1 F - F C:
+//   d(J^-2/3 (2F - 2/3 I1 H))_iJ = J^-2/3 [2 d_ik d_JL - 4/3 F_kL H_iJ + 2/3 I1 H_kJ H_iL]
+//                                   - 2/3 H_kL J^-2/3 (2F - 2/3 I1 H)_iJ,
+//   d(J^-4/3 (2G - 4/3 I2 H))_iJ = J^-4/3 [2 dG_iJ - 8/3 G_kL H_iJ + 4/3 I2 H_kJ H_iL]
+//                                   - 4/3 H_kL J^-4/3 (2G - 4/3 I2 H)_iJ,
+//     dG_iJ = 2 F_kL F_iJ + I1 d_ik d_JL - d_ik C_LJ - F_iL F_kJ - b_ik d_JL,
+//   d(p J H)_iJ = p J (H_kL H_iJ - H_kJ H_iL).
+// It replaces forward-mode differentiation of IsochoricFirstPiola in the
+// planar elements' tangent (tests/fe/hyperelastic_material_test.cpp and the
+// element tests compare it with automatic differentiation to round-off).
+// False where det F <= 0.
+template <int N>
+bool FirstPiolaAndDerivative(const HyperelasticMaterial& m, const Eigen::Matrix3d& F, double p_Pa,
+                             const std::array<std::array<int, 2>, N>& components, Eigen::Matrix<double, N, 1>* P,
+                             Eigen::Matrix<double, N, N>* A) {
+  const double J = Determinant3(F);
+  if (!(J > 0.0)) return false;
+  const Eigen::Matrix3d H = Cofactor3(F) / J;
+  const Eigen::Matrix3d C = F.transpose() * F;
+  const Eigen::Matrix3d b = F * F.transpose();
+  const Eigen::Matrix3d FC = F * C;
+  const double I1 = C.trace();
+  const double I2 = 0.5 * (I1 * I1 - (C * C).trace());
+  const double j23 = std::cbrt(1.0 / (J * J));
+  const double j43 = j23 * j23;
+  const Eigen::Matrix3d G = I1 * F - FC;
+  const Eigen::Matrix3d X = 2.0 * F - (2.0 / 3.0) * I1 * H;     // J^2/3 dI1b/dF
+  const Eigen::Matrix3d Y = 2.0 * G - (4.0 / 3.0) * I2 * H;     // J^4/3 dI2b/dF
+  const double c10 = m.c10_Pa * j23, c01 = m.c01_Pa * j43, pJ = p_Pa * J;
+  for (int a = 0; a < N; ++a) {
+    const int i = components[a][0], Jc = components[a][1];
+    (*P)(a) = c10 * X(i, Jc) + c01 * Y(i, Jc) + pJ * H(i, Jc);
+    for (int c = 0; c < N; ++c) {
+      const int k = components[c][0], L = components[c][1];
+      const double d_ik = i == k ? 1.0 : 0.0, d_JL = Jc == L ? 1.0 : 0.0;
+      const double HH = H(k, Jc) * H(i, L);
+      double v = c10 * (2.0 * d_ik * d_JL - (4.0 / 3.0) * F(k, L) * H(i, Jc) + (2.0 / 3.0) * I1 * HH -
+                        (2.0 / 3.0) * H(k, L) * X(i, Jc));
+      if (m.c01_Pa != 0.0) {
+        const double dG = 2.0 * F(k, L) * F(i, Jc) + I1 * d_ik * d_JL - d_ik * C(L, Jc) - F(i, L) * F(k, Jc) -
+                          b(i, k) * d_JL;
+        v += c01 * (2.0 * dG - (8.0 / 3.0) * G(k, L) * H(i, Jc) + (4.0 / 3.0) * I2 * HH -
+                    (4.0 / 3.0) * H(k, L) * Y(i, Jc));
+      }
+      (*A)(a, c) = v + pJ * (H(k, L) * H(i, Jc) - HH);
+    }
+  }
+  return true;
 }
 
 // dU/dJ of the volumetric term U(J) = K/2 (J-1)^2: minus the hydrostatic pressure.

@@ -20,6 +20,7 @@ namespace simchair {
 struct IncrementReport {
   double load_factor = 0.0;
   int newton_iterations = 0;
+  int chord_steps = 0;                              // of them with an earlier tangent (NewtonOptions)
   int cutbacks = 0;
   int augmentations = 0;
   std::vector<double> last_residual_norms;          // of the final Newton solve

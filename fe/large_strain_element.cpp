@@ -111,43 +111,54 @@ Eigen::Matrix<double, NF, kT6Dofs> PlanarFGradient(const T6ReferenceData& d, int
 
 // The chain rule through F instead of automatic differentiation in all 12
 // displacements: the material's P(F) = P_iso(F) + p cof(F) and its
-// derivative A = dP/dF by forward-mode differentiation in the NF components
-// of a planar F (ceres::Jet<NF>), then, with B = dF/du (PlanarFGradient),
+// derivative A = dP/dF in closed form (FirstPiolaAndDerivative) in the NF
+// components of a planar F, then, with B = dF/du (PlanarFGradient),
 //   f_u = sum_g w_g B^T P,  K_uu = sum_g w_g B^T A B,  g = sum_g w_g B^T cof(F),
 // the same exact derivative as differentiating T6MixedInternalForce in u
-// (tests/fe/large_strain_element_test.cpp checks both) at about half the cost
-// (the element kernels were a third of the rubber stage).
+// (tests/fe/large_strain_element_test.cpp checks both). The element kernels
+// were a third of the rubber stage with ceres::Jet<12> through the element,
+// a fifth with Jet<NF> through P(F).
 template <int NF>
 bool MixedForceAndTangentThroughF(const T6ReferenceData& d, const HyperelasticMaterial& m, const T6Vector& u,
                                   double p_Pa, T6MixedTangent* t) {
-  using Jet = ceres::Jet<double, NF>;
+  static constexpr std::array<std::array<int, 2>, NF> components = [] {
+    std::array<std::array<int, 2>, NF> c{};
+    for (int a = 0; a < NF; ++a) c[a] = kPlanarFIndex[a];
+    return c;
+  }();
   t->f_u.setZero();
   t->K_uu.setZero();
   t->g.setZero();
   t->volume = 0.0;
   for (int g = 0; g < kT6GaussPoints; ++g) {
     const Eigen::Matrix3d F = T6DeformationGradient(d, g, u);
-    const double J = Determinant3(F);
-    if (!(J > 0.0)) return false;
-    Eigen::Matrix<Jet, 3, 3> Fj = F.cast<Jet>();
-    for (int alpha = 0; alpha < NF; ++alpha) Fj(kPlanarFIndex[alpha][0], kPlanarFIndex[alpha][1]).v(alpha) = 1.0;
-    const Eigen::Matrix<Jet, 3, 3> P = IsochoricFirstPiola(m, Fj) + Jet(p_Pa) * Cofactor3(Fj);
-    const Eigen::Matrix3d cof = Cofactor3(F);
-    Eigen::Matrix<double, NF, 1> P_alpha, cof_alpha;
+    Eigen::Matrix<double, NF, 1> P_alpha;
     Eigen::Matrix<double, NF, NF> A;
-    for (int alpha = 0; alpha < NF; ++alpha) {
-      const Jet& P_a = P(kPlanarFIndex[alpha][0], kPlanarFIndex[alpha][1]);
-      P_alpha(alpha) = P_a.a;
-      A.row(alpha) = P_a.v.transpose();
-      cof_alpha(alpha) = cof(kPlanarFIndex[alpha][0], kPlanarFIndex[alpha][1]);
-    }
+    if (!FirstPiolaAndDerivative<NF>(m, F, p_Pa, components, &P_alpha, &A)) return false;
+    const Eigen::Matrix3d cof = Cofactor3(F);
+    Eigen::Matrix<double, NF, 1> cof_alpha;
+    for (int alpha = 0; alpha < NF; ++alpha) cof_alpha(alpha) = cof(kPlanarFIndex[alpha][0], kPlanarFIndex[alpha][1]);
     const double w = d.weight[g];
+    // B's column 2a+i has its entries in the rows alpha with kPlanarFIndex[alpha][0] = i
+    // (dN_a/dX_J) and, axisymmetric, row 4 for i = 0 (N_a / R): products over
+    // those alone, a third of the dense ones.
     const Eigen::Matrix<double, NF, kT6Dofs> B = PlanarFGradient<NF>(d, g);
-    const Eigen::Matrix<double, NF, kT6Dofs> wAB = (w * A).lazyProduct(B);
-    t->K_uu.noalias() += B.transpose().lazyProduct(wAB);
+    const Eigen::Matrix<double, NF, NF> wA = w * A;
+    Eigen::Matrix<double, NF, kT6Dofs> wAB;
+    for (int c = 0; c < kT6Dofs; ++c) {
+      const int i = c % 2;
+      wAB.col(c) = wA.col(2 * i) * B(2 * i, c) + wA.col(2 * i + 1) * B(2 * i + 1, c);
+      if constexpr (NF == 5) if (i == 0) wAB.col(c) += wA.col(4) * B(4, c);
+    }
+    for (int r = 0; r < kT6Dofs; ++r) {
+      const int i = r % 2;
+      Eigen::Matrix<double, 1, kT6Dofs> row = B(2 * i, r) * wAB.row(2 * i) + B(2 * i + 1, r) * wAB.row(2 * i + 1);
+      if constexpr (NF == 5) if (i == 0) row += B(4, r) * wAB.row(4);
+      t->K_uu.row(r) += row;
+    }
     t->f_u.noalias() += B.transpose().lazyProduct(w * P_alpha);
     t->g.noalias() += B.transpose().lazyProduct(w * cof_alpha);
-    t->volume += w * J;
+    t->volume += w * Determinant3(F);
   }
   return true;
 }

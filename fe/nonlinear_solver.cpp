@@ -36,11 +36,31 @@ bool BacktrackingStep(NonlinearSystem& system, const Eigen::VectorXd& x, const E
   return true;
 }
 
-void LogNewtonIteration(const Log& log, int it, double norm, const Eigen::VectorXd& dx, double alpha) {
+void LogNewtonIteration(const Log& log, int it, double norm, const Eigen::VectorXd& dx, double alpha,
+                        const char* kind) {
   std::ostringstream s;
   s << "    newton " << it << ": |R| = " << norm << "  |dx| = " << dx.lpNorm<Eigen::Infinity>() << "  (step "
-    << alpha << ")";
+    << alpha << kind << ")";
   log.Verbose(s.str());
+}
+
+// A chord step (NewtonOptions::chord_below): the correction from the
+// solver's last factorisation, the tangent of an earlier iterate. Kept (x, r,
+// norm and dx updated) only if it cuts ||R|| by chord_contraction.
+bool ChordStep(NonlinearSystem& system, SparseDirectSolver& linear, const NewtonOptions& options,
+               Eigen::VectorXd* x, Eigen::VectorXd* r, double* norm, Eigen::VectorXd* dx) {
+  Eigen::VectorXd du, r_trial;
+  if (!linear.SolveWithLastFactorisation(-system.ReducedResidual(*r), &du)) return false;
+  Eigen::VectorXd step = system.RecoverStep(*r, du);
+  Eigen::VectorXd x_trial = *x + step;
+  if (!system.Evaluate(x_trial, &r_trial, nullptr) || !r_trial.allFinite()) return false;
+  const double n_trial = r_trial.norm();
+  if (n_trial > options.chord_contraction * *norm) return false;
+  *x = std::move(x_trial);
+  *r = std::move(r_trial);
+  *norm = n_trial;
+  *dx = std::move(step);
+  return true;
 }
 
 }  // namespace
@@ -52,57 +72,65 @@ NewtonReport SolveNewton(NonlinearSystem& system, Eigen::VectorXd* x, const Newt
   Eigen::SparseMatrix<double> K;
   SparseDirectSolver own_solver;
   SparseDirectSolver& linear = solver ? *solver : own_solver;
-  if (!system.Evaluate(*x, &r, &K)) {
-    report.failure = "the starting state is inadmissible (inverted element)";
+  auto fail = [&report](const std::string& why) {
+    report.failure = why;
     return report;
-  }
+  };
+  if (!system.Evaluate(*x, &r, &K)) return fail("the starting state is inadmissible (inverted element)");
   double norm = r.norm();
   const double r0 = norm;
   report.residual_norms.push_back(norm);
   auto converged = [&](double n) {
     return n <= options.absolute_tolerance || n <= options.relative_tolerance * r0;
   };
+  auto accepted = [&](int it, double alpha, const char* kind) {
+    report.iterations = it;
+    report.residual_norms.push_back(norm);
+    if (options.verbose) LogNewtonIteration(log, it, norm, dx, alpha, kind);
+  };
   if (options.verbose) log.Verbose("    newton 0: |R| = " + std::to_string(norm));
+  bool chord = false;   // the next correction from the last factorisation
   for (int it = 1; it <= options.max_iterations; ++it) {
     if (converged(norm)) {
       report.converged = true;
       return report;
     }
-    if (!std::isfinite(norm)) {
-      report.failure = "the residual is not finite";
-      return report;
+    if (!std::isfinite(norm)) return fail("the residual is not finite");
+    if (chord) {
+      chord = ChordStep(system, linear, options, x, &r, &norm, &dx);
+      if (chord) {
+        ++report.chord_steps;
+        accepted(it, 1.0, " chord");
+        continue;
+      }
+      // Not fast enough (x unchanged): Newton from here, with its tangent.
+      if (!system.Evaluate(*x, &r, &K)) return fail("inadmissible state");
     }
-    if (!linear.Solve(K, system.JacobianIsSymmetric(), -system.ReducedResidual(r), &du)) {
-      report.failure = "the tangent matrix is singular";
-      return report;
-    }
+    if (!linear.Solve(K, system.JacobianIsSymmetric(), -system.ReducedResidual(r), &du))
+      return fail("the tangent matrix is singular");
     dx = system.RecoverStep(r, du);
     const bool negligible_correction = dx.lpNorm<Eigen::Infinity>() <= options.increment_tolerance;
     double alpha = 1.0;
-    if (!BacktrackingStep(system, *x, dx, norm, options, &x_trial, &r_trial, &alpha)) {
-      report.failure = "the line search found no admissible step";
-      return report;
-    }
+    if (!BacktrackingStep(system, *x, dx, norm, options, &x_trial, &r_trial, &alpha))
+      return fail("the line search found no admissible step");
     std::swap(*x, x_trial);
     std::swap(r, r_trial);   // R at the new iterate, from the line search
+    const double previous = norm;
     norm = r.norm();
-    report.iterations = it;
-    report.residual_norms.push_back(norm);
-    if (options.verbose) LogNewtonIteration(log, it, norm, dx, alpha);
+    accepted(it, alpha, "");
     if ((negligible_correction && alpha == 1.0) || converged(norm)) {
       report.converged = true;
       return report;
     }
+    // In Newton's quadratic phase the next correction is a chord step.
+    chord = alpha == 1.0 && norm <= options.chord_below * r0 && norm <= options.chord_contraction * previous;
+    if (chord) continue;
     // Only now the tangent at the new iterate (the last one is never needed).
-    if (it < options.max_iterations && !system.Evaluate(*x, &r, &K)) {
-      report.failure = "inadmissible state";
-      return report;
-    }
+    if (it < options.max_iterations && !system.Evaluate(*x, &r, &K)) return fail("inadmissible state");
     norm = r.norm();
   }
-  report.failure = "no convergence in " + std::to_string(options.max_iterations) + " iterations (|R| = " +
-                   std::to_string(norm) + ")";
-  return report;
+  return fail("no convergence in " + std::to_string(options.max_iterations) + " iterations (|R| = " +
+              std::to_string(norm) + ")");
 }
 
 }  // namespace simchair

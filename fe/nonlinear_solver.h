@@ -36,12 +36,22 @@ struct NewtonOptions {
   int max_iterations = 30;
   int max_line_search_steps = 10;
   double armijo = 1e-4;
+  // Chord steps near the solution: once an accepted full step has brought
+  // ||R|| below chord_below * ||R_0|| and cut it by chord_contraction or
+  // more (Newton's quadratic phase), the next correction reuses the last
+  // factorisation (the tangent of the previous iterate) instead of a new
+  // tangent and factorisation; it is kept if it cuts ||R|| by
+  // chord_contraction again, else undone for a Newton step. The solution
+  // is the same to the tolerances above; 0 turns chord steps off.
+  double chord_below = 1e-3;
+  double chord_contraction = 0.1;
   bool verbose = false;               // print every residual norm (Log::Verbose)
 };
 
 struct NewtonReport {
   bool converged = false;
-  int iterations = 0;
+  int iterations = 0;                   // corrections taken, chord steps included
+  int chord_steps = 0;                  // of them with an earlier iterate's factorisation
   std::vector<double> residual_norms;   // ||R|| at every iterate, starting with x_0
   std::string failure;                  // why not, when not converged
 };

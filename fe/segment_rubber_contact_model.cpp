@@ -234,6 +234,7 @@ bool SegmentRubberContactModel::SolveAugmented(IncrementSystem& system, double s
   for (int aug = 0; aug <= max_aug; ++aug) {
     const NewtonReport nr = SolveNewton(system, x, problem_.newton, log, &linear_solver_);
     report->newton_iterations += nr.iterations;
+    report->chord_steps += nr.chord_steps;
     report->last_residual_norms = nr.residual_norms;
     if (!nr.converged) {
       // Also when an augmentation fails: a state with the rubber pressed into

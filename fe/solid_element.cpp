@@ -1,8 +1,8 @@
 #include "fe/solid_element.h"
 
-#include <ceres/jet.h>
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 
 namespace simchair {
@@ -36,18 +36,17 @@ void AddForce(const Eigen::Matrix<double, 15, 3>& dN_dX, double w, const Eigen::
   F.noalias() += w * P * dN_dX.transpose();
 }
 
-// A = dP/dF at fixed p (rows: P_iJ, columns: F_kL, column-major index i + 3 J).
+// A = dP/dF at fixed p (rows: P_iJ, columns: F_kL, column-major index i + 3 J),
+// in closed form (FirstPiolaAndDerivative, as the planar elements); the
+// callers have checked det F > 0.
 Eigen::Matrix<double, 9, 9> MaterialTangent(const HyperelasticMaterial& m, const Eigen::Matrix3d& F, double p,
                                             Eigen::Matrix3d* P) {
-  using Jet = ceres::Jet<double, 9>;
-  Eigen::Matrix<Jet, 3, 3> Fj;
-  for (int k = 0; k < 9; ++k) Fj(k % 3, k / 3) = Jet(F(k % 3, k / 3), k);
-  const Eigen::Matrix<Jet, 3, 3> Pj = IsochoricFirstPiola(m, Fj) + Jet(p) * Cofactor3(Fj);
+  static constexpr std::array<std::array<int, 2>, 9> kColumnMajor = {
+      {{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {2, 2}}};
+  Eigen::Matrix<double, 9, 1> P_k;
   Eigen::Matrix<double, 9, 9> A;
-  for (int k = 0; k < 9; ++k) {
-    (*P)(k % 3, k / 3) = Pj(k % 3, k / 3).a;
-    A.row(k) = Pj(k % 3, k / 3).v.transpose();
-  }
+  if (!FirstPiolaAndDerivative<9>(m, F, p, kColumnMajor, &P_k, &A)) A.setConstant(std::nan(""));
+  *P = Eigen::Map<const Eigen::Matrix3d>(P_k.data());
   return A;
 }
 

@@ -19,7 +19,15 @@ constexpr double kRefactorResidual = 1e-9;
 
 class KluLU {
  public:
-  KluLU() { klu_defaults(&common_); }
+  KluLU() {
+    klu_defaults(&common_);
+    // No row scaling: the tangent's rows are all forces per length (N/m), so
+    // scaling does not improve the pivot choice; klu_scale was 4 % of the
+    // rubber stage and the scaled pivoting slower (-10 % wall, curves equal
+    // to round-off). -1 also skips the input check: the matrices are Eigen's
+    // compressed columns, valid by construction.
+    common_.scale = -1;
+  }
   ~KluLU() { Reset(); }
   KluLU(const KluLU&) = delete;
   KluLU& operator=(const KluLU&) = delete;
@@ -28,6 +36,12 @@ class KluLU {
     if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
   }
   bool analysed() const { return symbolic_ != nullptr; }
+  bool factorised() const { return numeric_ != nullptr; }
+  bool SolveAgain(const Eigen::VectorXd& b, Eigen::VectorXd* x) {
+    *x = b;
+    return numeric_ && klu_solve(symbolic_, numeric_, static_cast<int>(b.size()), 1, x->data(), &common_) &&
+           x->allFinite();
+  }
   // Solves A x = b; false: A singular (or KLU out of memory).
   bool Solve(Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, Eigen::VectorXd* x) {
     const int n = static_cast<int>(A.rows());
@@ -57,6 +71,8 @@ class KluLU {
 }  // namespace
 
 struct SparseDirectSolver::Impl {
+  enum class Factor { kNone, kLlt, kLdlt, kKlu, kUmfpack };
+  Factor last = Factor::kNone;   // whose factorisation the last successful Solve left
   KluLU klu;
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholmod;
   Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;  // symmetric indefinite
@@ -99,6 +115,7 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
     compressed.makeCompressed();
     return Solve(compressed, symmetric, b, x);
   }
+  impl_->last = Impl::Factor::kNone;
   if (!SamePattern(A)) {  // new sparsity pattern: analyse again
     impl_->cholmod_analysed = impl_->umfpack_analysed = impl_->ldlt_analysed = false;
     impl_->klu.Reset();
@@ -116,6 +133,7 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
       *x = impl_->cholmod.solve(b);
       if (impl_->cholmod.info() == Eigen::Success && x->allFinite()) {
         last_method_ = Method::kCholmod;
+        impl_->last = Impl::Factor::kLlt;
         return true;
       }
     }
@@ -130,6 +148,7 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
       *x = impl_->ldlt.solve(b);
       if (impl_->ldlt.info() == Eigen::Success && x->allFinite()) {
         last_method_ = Method::kCholmod;
+        impl_->last = Impl::Factor::kLdlt;
         return true;
       }
     }
@@ -141,6 +160,7 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
     if (!klu_analysed && impl_->klu.analysed()) ++analyses_;
     if (klu_solved) {
       last_method_ = Method::kKlu;
+      impl_->last = Impl::Factor::kKlu;
       return true;
     }
   }
@@ -153,7 +173,28 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
   if (impl_->umfpack.info() != Eigen::Success) return false;
   *x = impl_->umfpack.solve(b);
   last_method_ = Method::kUmfpack;
-  return impl_->umfpack.info() == Eigen::Success && x->allFinite();
+  const bool solved = impl_->umfpack.info() == Eigen::Success && x->allFinite();
+  if (solved) impl_->last = Impl::Factor::kUmfpack;
+  return solved;
+}
+
+bool SparseDirectSolver::SolveWithLastFactorisation(const Eigen::VectorXd& b, Eigen::VectorXd* x) {
+  switch (impl_->last) {
+    case Impl::Factor::kNone:
+      return false;
+    case Impl::Factor::kLlt:
+      *x = impl_->cholmod.solve(b);
+      return impl_->cholmod.info() == Eigen::Success && x->allFinite();
+    case Impl::Factor::kLdlt:
+      *x = impl_->ldlt.solve(b);
+      return impl_->ldlt.info() == Eigen::Success && x->allFinite();
+    case Impl::Factor::kKlu:
+      return impl_->klu.SolveAgain(b, x);
+    case Impl::Factor::kUmfpack:
+      *x = impl_->umfpack.solve(b);
+      return impl_->umfpack.info() == Eigen::Success && x->allFinite();
+  }
+  return false;
 }
 
 }  // namespace simchair

@@ -37,6 +37,10 @@ class SparseDirectSolver {
   // Factorises A (lower+upper stored, square, compressed) and solves A x = b.
   // Returns false when A is singular. `symmetric` chooses CHOLMOD first.
   bool Solve(const Eigen::SparseMatrix<double>& A, bool symmetric, const Eigen::VectorXd& b, Eigen::VectorXd* x);
+  // Solves A x = b with the factorisation of the last successful Solve (a
+  // chord step of Newton's method: the tangent of an earlier iterate). False
+  // when there is none.
+  bool SolveWithLastFactorisation(const Eigen::VectorXd& b, Eigen::VectorXd* x);
   Method last_method() const { return last_method_; }
   // Unsymmetric systems by UMFPACK directly, not KLU first: KLU's left-looking
   // LU without supernodes suits the 2-D sections' fill, not a 3-D mesh's

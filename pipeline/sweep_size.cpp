@@ -12,13 +12,13 @@
 namespace simchair {
 namespace {
 
-// One run of each stage on the reference, whole process, 2 cores
-// (docs/performance*.md): ring 0.04 s, rubber 15 s (the frictional contact
-// solves), fit-liner 0.13 s, combine 0.24 s, a passage 0.025 s (30 in
+// One run of each stage on the reference, CPU time (docs/performance*.md):
+// ring 0.04 s, rubber 7 s (the frictional contact solves; 4.5 s wall on 2
+// cores, session 13; it was 15 s), fit-liner 0.13 s, combine 0.24 s, a passage 0.025 s (30 in
 // 0.7 s), fatigue ~0.1 s. An estimate, not a promise: finer models cost more.
 double StageCost_s(const StageDescriptor& stage) {
   static const std::map<const StageDescriptor*, double> cost = {
-      {&RingStage(), 0.04},    {&RubberStage(), 15.0},  {&FitLinerStage(), 0.13},
+      {&RingStage(), 0.04},    {&RubberStage(), 7.0},  {&FitLinerStage(), 0.13},
       {&CombineStage(), 0.24}, {&SimulateStage(), 0.025}, {&FatigueStage(), 0.1}};
   const auto it = cost.find(&stage);
   return it == cost.end() ? 1.0 : it->second;

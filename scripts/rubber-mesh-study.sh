@@ -23,11 +23,17 @@ t = open(src).read()
 t = t.replace('"pulltest/', '"' + refdir + '/pulltest/')
 # To 30 % depth in 10 increments (the default's step is 4 % in 10): the
 # comparison depth is an increment, no interpolation between depths.
-def model(th): return ('model = { element_size = %.6g, contact_element_size = %.6g, max_depth_fraction = 0.3 }'
-                       % (th / 4 / k, th / 10 / k))
-t = t.replace('rubber = "hold_down_rubber"', 'rubber = "hold_down_rubber"\n' + model(0.025), 1)
-t = t.replace('thickness = 0.020             # m, rubber sleeve around the ring tube (assumed)',
-              'thickness = 0.020\n' + model(0.020), 1)
+def keys(th): return ('element_size = %.6g\ncontact_element_size = %.6g\nmax_depth_fraction = 0.3\n'
+                      % (th / 4 / k, th / 10 / k))
+# The insert's keys go into the reference's own [hold_down_ring.model] table
+# (which sets max_depth_fraction), the cushion's into an inline table.
+lines = [l for l in t.splitlines(True) if not l.startswith('max_depth_fraction = 0.65')]
+t = ''.join(lines)
+if '[hold_down_ring.model]\n' not in t: raise SystemExit('no [hold_down_ring.model] table in ' + src)
+t = t.replace('[hold_down_ring.model]\n', '[hold_down_ring.model]\n' + keys(0.025), 1)
+cushion = 'thickness = 0.020             # m, rubber sleeve around the ring tube (assumed)'
+if cushion not in t: raise SystemExit('no cushion thickness line in ' + src)
+t = t.replace(cushion, 'thickness = 0.020\nmodel = { ' + keys(0.020).strip().replace('\n', ', ') + ' }', 1)
 open(dst, 'w').write(t)
 PY
   /usr/bin/time -f "refine $refine: %e s wall, %U s user" \

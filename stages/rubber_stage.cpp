@@ -197,7 +197,8 @@ const StageDescriptor& RubberStage() {
   // simulate), the tube's size from the steel ring's section alone.
   static const StageDescriptor stage = WithTasks(WithInputs<RubberStageInputs>({
       "rubber",
-      "rubber-2d-3",  // 2: issue 26 (penalty, base plane, adaptive rows); 3: +e cushion offsets as mirrors of -e
+      "rubber-2d-4",  // 2: issue 26 (penalty, base plane, adaptive rows); 3: +e cushion offsets as mirrors of -e;
+                      // 4: chord steps, the closed-form dP/dF, unscaled KLU (rows placed anew)
       {"hold_down_ring.head_radius", "hold_down_ring.head_length", "hold_down_ring.insert_thickness",
        "hold_down_ring.insert_width", "hold_down_ring.contact_length", "hold_down_ring.friction", "hold_down_ring.rubber", "hold_down_ring.model",
        "rubbers.{hold_down_ring.rubber}", "guide_ring.arm_radius", "guide_ring.friction", "guide_ring.rubber",

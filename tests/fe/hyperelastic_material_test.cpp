@@ -7,6 +7,7 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "core/error.h"
@@ -41,6 +42,38 @@ TEST(HyperelasticMaterial, FirstPiolaIsTheDerivativeOfTheEnergy) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) EXPECT_NEAR(P(i, j), dW_dF(i + 3 * j), 1e-6 * P.norm()) << i << j;
   }
+}
+
+// The closed-form derivative dP/dF of P = P_iso + p cof F (all nine
+// components of a general F, so every term of the formula is exercised) is
+// what forward-mode automatic differentiation of the stress gives, to
+// round-off, and the stress itself is P_iso + p cof F.
+TEST(HyperelasticMaterial, FirstPiolaDerivativeIsTheAutomaticOne) {
+  using Jet9 = ceres::Jet<double, 9>;
+  std::array<std::array<int, 2>, 9> all{};
+  for (int a = 0; a < 9; ++a) all[a] = {a % 3, a / 3};
+  Eigen::Matrix3d F = SomeF();
+  F(0, 2) = 0.05, F(2, 1) = -0.07, F(1, 2) = 0.03;
+  const double p = 0.3e6;
+  for (const auto& m : {kMooneyRivlin, kNeoHookean}) {
+    Eigen::Matrix<double, 9, 1> P;
+    Eigen::Matrix<double, 9, 9> A;
+    ASSERT_TRUE(FirstPiolaAndDerivative<9>(m, F, p, all, &P, &A));
+    Eigen::Matrix<Jet9, 3, 3> Fj = F.cast<Jet9>();
+    for (int a = 0; a < 9; ++a) Fj(all[a][0], all[a][1]).v(a) = 1.0;
+    const Eigen::Matrix<Jet9, 3, 3> Pj = IsochoricFirstPiola(m, Fj) + Jet9(p) * Cofactor3(Fj);
+    Eigen::Matrix<double, 9, 9> A_ad;
+    for (int a = 0; a < 9; ++a) {
+      const Jet9& e = Pj(all[a][0], all[a][1]);
+      EXPECT_NEAR(P(a), e.a, 1e-12 * std::abs(e.a) + 1e-6) << a;
+      A_ad.row(a) = e.v.transpose();
+    }
+    EXPECT_LT((A - A_ad).norm(), 1e-12 * A_ad.norm());
+    EXPECT_LT((A - A.transpose()).norm(), 1e-12 * A.norm());   // hyperelastic: major symmetry
+  }
+  Eigen::Matrix<double, 9, 1> P;
+  Eigen::Matrix<double, 9, 9> A;
+  EXPECT_FALSE(FirstPiolaAndDerivative<9>(kNeoHookean, -Eigen::Matrix3d::Identity(), p, all, &P, &A));
 }
 
 TEST(HyperelasticMaterial, CauchyFromPiolaMatchesTheLeftCauchyGreenForm) {

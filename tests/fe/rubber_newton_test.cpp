@@ -37,6 +37,7 @@ RubberContactProblem ShearedBlock(double shear) {
 TEST(RubberNewton, ConvergesQuadratically) {
   RubberContactProblem prob = ShearedBlock(0.3);
   prob.newton.relative_tolerance = 1e-13;  // run down to the round-off floor
+  prob.newton.chord_below = 0.0;           // Newton's own rate: the tangent is exact (no chord steps)
   PlanarRubberContactModel model(prob);
   model.AdvanceTo(0.5, Log(Log::Level::kQuiet));
   const IncrementReport r = model.AdvanceTo(1.0, Log(Log::Level::kQuiet));
@@ -60,6 +61,32 @@ TEST(RubberNewton, ConvergesQuadratically) {
   }
   EXPECT_GE(checked, 1);
   EXPECT_GT(best, 1.5);
+}
+
+// Chord steps in Newton's quadratic phase (NewtonOptions::chord_below, the
+// default) reach the state of plain Newton to its tolerance, with fewer
+// factorisations: each chord step is one a Newton step would have made.
+TEST(RubberNewton, ChordStepsReachTheNewtonStateWithFewerFactorisations) {
+  RubberContactProblem prob = ShearedBlock(0.3);
+  RubberContactProblem newton_only = prob;
+  newton_only.newton.chord_below = 0.0;
+  PlanarRubberContactModel chord(prob), plain(newton_only);
+  const Log quiet(Log::Level::kQuiet);
+  int chord_factorisations = 0, plain_factorisations = 0, chord_steps = 0;
+  for (double s : {0.25, 0.5, 0.75, 1.0}) {
+    const IncrementReport c = chord.AdvanceTo(s, quiet), p = plain.AdvanceTo(s, quiet);
+    ASSERT_EQ(c.cutbacks + p.cutbacks, 0);
+    EXPECT_EQ(p.chord_steps, 0);
+    chord_steps += c.chord_steps;
+    chord_factorisations += c.newton_iterations - c.chord_steps;
+    plain_factorisations += p.newton_iterations;
+  }
+  std::printf("    factorisations: with chord steps %d (%d chord steps), Newton only %d\n", chord_factorisations,
+              chord_steps, plain_factorisations);
+  EXPECT_GT(chord_steps, 0);
+  EXPECT_LT(chord_factorisations, plain_factorisations);
+  const double scale = plain.displacement().lpNorm<Eigen::Infinity>();
+  EXPECT_LT((chord.displacement() - plain.displacement()).lpNorm<Eigen::Infinity>(), 1e-8 * scale);
 }
 
 // Newton on the two-field elements (the default) and on the condensed

@@ -102,6 +102,30 @@ TEST(SparseDirectSolver, SingularMatrixIsReported) {
   EXPECT_FALSE(solver.Solve(A, false, Eigen::VectorXd::Ones(10), &x));
 }
 
+// A chord step's solve: the factorisation the last successful Solve left,
+// whichever path made it, for a new right-hand side; none before a Solve or
+// after a failed one.
+TEST(SparseDirectSolver, SolvesAgainWithTheLastFactorisation) {
+  const int n = 60;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0), b2 = Eigen::VectorXd::Ones(n);
+  Eigen::VectorXd x;
+  SparseDirectSolver solver;
+  EXPECT_FALSE(solver.SolveWithLastFactorisation(b, &x));
+  for (const bool multifrontal : {false, true}) {
+    for (const bool symmetric : {true, false}) {
+      solver.set_multifrontal_lu(multifrontal);
+      const Eigen::SparseMatrix<double> A = Band(n, 3.0, symmetric ? 0.0 : 0.4);
+      ASSERT_TRUE(solver.Solve(A, symmetric, b, &x));
+      ASSERT_TRUE(solver.SolveWithLastFactorisation(b2, &x));
+      EXPECT_LT(RelativeError(A, b2, x), 1e-12) << "symmetric " << symmetric << ", multifrontal " << multifrontal;
+    }
+  }
+  Eigen::SparseMatrix<double> singular = Band(10, 2.0, 0.0);
+  for (int j = 0; j < 10; ++j) singular.coeffRef(4, j) = 0.0;
+  EXPECT_FALSE(solver.Solve(singular, false, Eigen::VectorXd::Ones(10), &x));
+  EXPECT_FALSE(solver.SolveWithLastFactorisation(Eigen::VectorXd::Ones(10), &x));
+}
+
 TEST(SparseDirectSolver, ACopyStartsWithNothingAnalysed) {
   SparseDirectSolver solver;
   Eigen::VectorXd x;
