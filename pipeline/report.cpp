@@ -11,6 +11,7 @@
 #include "core/content_hash.h"
 #include "core/gnuplot.h"
 #include "pipeline/end_to_end_run.h"
+#include "pipeline/segment_figure.h"
 #include "simchair/version.h"
 #include "stages/all_stages.h"
 #include "stages/table_contract.h"
@@ -73,6 +74,21 @@ std::string Figures(const fs::path& dir) {
   }
   if (svgs.empty()) html = "<p class=\"note\">no plots in " + Escape(dir.filename().string()) + "</p>\n";
   return html;
+}
+
+// The paper's Fig. 8 (pipeline/segment_figure.h), with a 3-D insert.
+std::string Fig8Html(const Installation& installation, const fs::path& rubber_dir) {
+  if (installation.hold_down_ring.model.dimension != RubberModelControls::kSolidDimension) return {};
+  const SegmentFigure fig = Fig8SegmentFigure(installation, rubber_dir);
+  if (fig.svg.empty()) return "<p class=\"note\">Fig. 8 (the 3-D segment at phi = -7.4 deg): " + Escape(fig.note) + "</p>\n";
+  char caption[512];
+  std::snprintf(caption, sizeof caption,
+                "The 3-D insert segment as the paper's Fig. 8: phi = %.1f deg presses the head %.2f mm into the "
+                "insert in the nominal state; drawn is the stage's picture nearest to it, at %.2f mm (%s; von Mises "
+                "in the rubber; a quarter, cut by the symmetry planes through the head's centre)",
+                fig.phi_deg, 1e3 * fig.depth_m, 1e3 * fig.picture_depth_m, fig.picture_file.c_str());
+  return "<figure><img alt=\"Fig. 8\" src=\"data:image/svg+xml;base64," + Base64(fig.svg) + "\"><figcaption>" +
+         Escape(caption) + "</figcaption></figure>\n";
 }
 
 std::string HtmlNumber(double v) {
@@ -324,7 +340,8 @@ fs::path WriteReport(const Installation& installation, const fs::path& run_dir, 
   html << "<h3>Liner moment from the pull test (Fig. 6)</h3>\n" << TensionExtrapolationNote(run_dir)
        << Figures(StageFolder(FitLinerStage(), run_dir));
   html << "<h3>Guide-ring steel stiffness k1 (Fig. 12)</h3>\n" << Figures(StageFolder(RingStage(), run_dir));
-  html << "<h3>Rubber contact curves (Figs. 8, 13, 14)</h3>\n" << Figures(StageFolder(RubberStage(), run_dir));
+  html << "<h3>Rubber contact curves (Figs. 8, 13, 14)</h3>\n" << Figures(StageFolder(RubberStage(), run_dir))
+       << Fig8Html(installation, StageFolder(RubberStage(), run_dir));
   html << "<h3>Effective ring characteristics (Figs. 9, 13)</h3>\n" << Figures(StageFolder(CombineStage(), run_dir));
   html << TimeHistories(installation, run_dir, rows, ids);
 
