@@ -10,31 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/support/vtk_grids.h"
+
 namespace simchair::surface_picture_test {
 namespace {
-
-// Two quadratic wedges stacked along z (sharing the triangle at z = 1):
-// corners (0,0), (1,0), (0,1) of the section, mid-side points between.
-VtkUnstructuredGrid StackedWedges() {
-  VtkUnstructuredGrid grid;
-  const double section[6][2] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
-  // Points: layer z = 0, 1, 2 (corners and mid-side of the section), and the
-  // vertical mid-edge points at z = 0.5 and 1.5.
-  grid.points.resize(3 * 6 + 2 * 3, 3);
-  for (int z = 0; z < 3; ++z)
-    for (int k = 0; k < 6; ++k) grid.points.row(6 * z + k) << section[k][0], section[k][1], z;
-  for (int z = 0; z < 2; ++z)
-    for (int k = 0; k < 3; ++k) grid.points.row(18 + 3 * z + k) << section[k][0], section[k][1], z + 0.5;
-  for (int z = 0; z < 2; ++z) {
-    const int b = 6 * z, t = 6 * (z + 1), m = 18 + 3 * z;
-    grid.cells.push_back({b, b + 1, b + 2, t, t + 1, t + 2, b + 3, b + 4, b + 5, t + 3, t + 4, t + 5, m, m + 1, m + 2});
-    grid.cell_types.push_back(VtkCellType::kQuadraticWedge);
-  }
-  VtkField s{"von_Mises_Pa", Eigen::MatrixXd(2, 1)};
-  s.values << 0.1e6, 0.9e6;
-  grid.cell_data.push_back(s);
-  return grid;
-}
 
 int Count(const std::string& text, const std::string& what) {
   int n = 0;
@@ -43,7 +22,8 @@ int Count(const std::string& text, const std::string& what) {
 }
 
 TEST(SurfacePicture, DrawsTheOuterFacesOfTheWedges) {
-  const VtkUnstructuredGrid grid = StackedWedges();
+  // Two wedges along z, sharing the triangle at z = 1.
+  const VtkUnstructuredGrid grid = testing::QuadraticWedgeStack({0.1e6, 0.9e6});
   EXPECT_EQ(SurfaceFaceCount(grid), 8);   // 2 x 5 faces, the shared triangle twice less
   const std::string svg = SurfacePictureSvg(grid, "von_Mises_Pa", "two wedges & a <test>");
   EXPECT_EQ(Count(svg, "<polygon"), 8);
@@ -57,12 +37,7 @@ TEST(SurfacePicture, DrawsTheOuterFacesOfTheWedges) {
 }
 
 TEST(SurfacePicture, PlanarCellsAreDrawnEach) {
-  VtkUnstructuredGrid grid;
-  grid.points.resize(6, 3);
-  grid.points << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.5, 0, 0, 0.5, 0.5, 0, 0, 0.5, 0;
-  grid.cells = {{0, 1, 2, 3, 4, 5}};
-  grid.cell_types = {VtkCellType::kQuadraticTriangle};
-  grid.cell_data.push_back({"von_Mises_Pa", Eigen::MatrixXd::Constant(1, 1, 2e5)});
+  const VtkUnstructuredGrid grid = testing::OneQuadraticTriangle(2e5);
   EXPECT_EQ(SurfaceFaceCount(grid), 1);
   EXPECT_NO_THROW(SurfacePictureSvg(grid, "von_Mises_Pa", "one triangle"));
   EXPECT_THROW(SurfacePictureSvg(grid, "pressure_Pa", "no such field"), std::invalid_argument);

@@ -12,26 +12,12 @@
 
 #include "core/vtk_writer.h"
 #include "tests/core/reference_installation.h"
+#include "tests/support/vtk_grids.h"
 
 namespace simchair::segment_figure_test {
 namespace {
 
 namespace fs = std::filesystem;
-
-// One quadratic wedge (unit section triangle, z from 0 to 1) with von Mises `vm`.
-VtkUnstructuredGrid OneWedge(double vm) {
-  VtkUnstructuredGrid g;
-  g.points.resize(15, 3);
-  const double c[6][2] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
-  for (int k = 0; k < 3; ++k) g.points.row(k) << c[k][0], c[k][1], 0.0, g.points.row(3 + k) << c[k][0], c[k][1], 1.0;
-  for (int k = 0; k < 3; ++k)
-    g.points.row(6 + k) << c[3 + k][0], c[3 + k][1], 0.0, g.points.row(9 + k) << c[3 + k][0], c[3 + k][1], 1.0;
-  for (int k = 0; k < 3; ++k) g.points.row(12 + k) << c[k][0], c[k][1], 0.5;
-  g.cells = {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14}};
-  g.cell_types = {VtkCellType::kQuadraticWedge};
-  g.cell_data.push_back({"von_Mises_Pa", Eigen::MatrixXd::Constant(1, 1, vm)});
-  return g;
-}
 
 TEST(SegmentFigure, DrawsTheStagesPictureNearestToTheDepthOfMinus7Point4Degrees) {
   const fs::path dir = fs::path(::testing::TempDir()) / "segment_figure";
@@ -43,7 +29,7 @@ TEST(SegmentFigure, DrawsTheStagesPictureNearestToTheDepthOfMinus7Point4Degrees)
   ASSERT_GT(depth, 0.0);
   // Pictures at 0, depth - 0.4 mm and depth + 1 mm: the second is nearest.
   std::vector<PvdEntry> entries = {{0.0, "i_000.vtu"}, {depth - 4e-4, "i_001.vtu"}, {depth + 1e-3, "i_002.vtu"}};
-  for (size_t k = 0; k < entries.size(); ++k) WriteVtu(dir / entries[k].vtu_file, OneWedge(1e5 * (k + 1)));
+  for (size_t k = 0; k < entries.size(); ++k) WriteVtu(dir / entries[k].vtu_file, testing::QuadraticWedgeStack({1e5 * (k + 1)}));
   WritePvd(dir / "hold_down_insert.pvd", entries);
   const SegmentFigure fig = Fig8SegmentFigure(inst, dir);
   EXPECT_NEAR(fig.depth_m, depth, 1e-15);

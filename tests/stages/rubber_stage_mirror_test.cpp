@@ -19,6 +19,7 @@
 #include "fe/indentation_mirror.h"
 #include "stages/rubber_stage.h"
 #include "stages/table_contract.h"
+#include "tests/support/vtk_grids.h"
 
 namespace simchair::rubber_stage_mirror_test {
 namespace {
@@ -62,13 +63,8 @@ TEST(IndentationMirror, CurveNegatesTheForcesYComponentOnly) {
 }
 
 TEST(IndentationMirror, GridKeepsItsCellsCounterClockwiseAndMirrorsVectors) {
-  VtkUnstructuredGrid g;
-  g.points.resize(6, 3);
-  g.points << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.5, 0, 0, 0.5, 0.5, 0, 0, 0.5, 0;
-  g.cells = {{0, 1, 2, 3, 4, 5}};
-  g.cell_types = {VtkCellType::kQuadraticTriangle};
+  VtkUnstructuredGrid g = testing::OneQuadraticTriangle(3.0);
   g.point_data.push_back({"displacement_m", Eigen::MatrixXd::Constant(6, 3, 0.25)});
-  g.cell_data.push_back({"von_Mises_Pa", Eigen::MatrixXd::Constant(1, 1, 3.0)});
   const VtkUnstructuredGrid m = MirroredAcrossXAxis(g);
   const auto& c = m.cells[0];
   auto p = [&](int i) { return Eigen::Vector2d(m.points(c[i], 0), m.points(c[i], 1)); };
