@@ -151,16 +151,12 @@ std::vector<VtkField> Fields(const VtuFile& f, const std::string& section, std::
 
 }  // namespace
 
-VtkUnstructuredGrid ReadVtu(const std::filesystem::path& file) {
-  const VtuFile f(file);
-  std::size_t n_points = 0, n_cells = 0;
-  try {
-    const std::string piece = f.Tag(f.Find("<Piece"));
-    n_points = std::stoull(Attribute(piece, "NumberOfPoints"));
-    n_cells = std::stoull(Attribute(piece, "NumberOfCells"));
-  } catch (const std::logic_error&) {
-    f.Fail("no <Piece NumberOfPoints=... NumberOfCells=...>");
-  }
+namespace {
+
+VtkUnstructuredGrid ReadVtuFile(const VtuFile& f) {
+  const std::string piece = f.Tag(f.Find("<Piece"));
+  const std::size_t n_points = std::stoull(Attribute(piece, "NumberOfPoints"));
+  const std::size_t n_cells = std::stoull(Attribute(piece, "NumberOfCells"));
   VtkUnstructuredGrid grid;
   const std::vector<ArrayTag> points = f.Arrays("Points");
   if (points.size() != 1) f.Fail("expected one <Points> array");
@@ -188,6 +184,17 @@ VtkUnstructuredGrid ReadVtu(const std::filesystem::path& file) {
   grid.point_data = Fields(f, "PointData", n_points);
   grid.cell_data = Fields(f, "CellData", n_cells);
   return grid;
+}
+
+}  // namespace
+
+VtkUnstructuredGrid ReadVtu(const std::filesystem::path& file) {
+  const VtuFile f(file);
+  try {
+    return ReadVtuFile(f);
+  } catch (const std::logic_error& e) {   // a count or offset that is not a number
+    f.Fail(std::string("not a simchair .vtu file (") + e.what() + ")");
+  }
 }
 
 std::vector<PvdEntry> ReadPvd(const std::filesystem::path& file) {

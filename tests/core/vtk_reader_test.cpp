@@ -94,6 +94,15 @@ TEST(VtkReader, ADamagedFileIsAnInputErrorNamingIt) {
   }
   EXPECT_THROW(ReadVtu(dir / "missing.vtu"), InputError);
   {
+    std::string bad = text;
+    const std::size_t at = bad.find("offset=\"0\"");
+    ASSERT_NE(at, std::string::npos);
+    bad.replace(at, 10, "offset=\"zz\"");
+    std::ofstream out(dir / "offset.vtu", std::ios::binary);
+    out << bad;
+  }
+  EXPECT_THROW(ReadVtu(dir / "offset.vtu"), InputError);   // not a std::invalid_argument from stoull
+  {
     std::ofstream pvd(dir / "bad.pvd");
     pvd << "<VTKFile><Collection><DataSet timestep=\"x\" file=\"g.vtu\"/></Collection></VTKFile>\n";
   }
