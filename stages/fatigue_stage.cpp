@@ -93,8 +93,6 @@ std::string CurveText(const FatigueParameters& f) {
          ", m2 = " + G(f.m2) + ", knee " + G(f.knee_cycles) + ", cut-off " + G(f.cutoff_cycles) + " cycles";
 }
 
-bool SameSpeed(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
-
 }  // namespace
 
 const StageDescriptor& FatigueStage() {

@@ -24,8 +24,6 @@ std::vector<StageTask> OneTask(const StageDescriptor& stage, const StageRunConte
   return {{stage.name, StageFolder(stage, run.run_dir), hash, hash, std::move(write)}};
 }
 
-bool SameSpeed(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
-
 // The speed of the run closest to rope.speed: the passages drawn for the report.
 double PlottedSpeed(const Installation& installation, const std::vector<double>& speeds) {
   double plotted = speeds.front();

@@ -8,7 +8,9 @@
 // side; it knows no stage by name.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -64,6 +66,12 @@ std::vector<StageTask> SimulateStageTasks(const Installation& installation, cons
 // None without [fatigue], or (with a warning naming the first one missing)
 // when the run left out a load case or speed of the spectrum.
 std::vector<StageTask> FatigueStageTasks(const Installation& installation, const StageRunContext& run);
+
+// Two rope speeds (m/s) the same run's: equal to 1e-9 relative (a speed read
+// back from a table, or from rope.speeds, has its round-off).
+inline bool SameSpeed(double a_m_per_s, double b_m_per_s) {
+  return std::abs(a_m_per_s - b_m_per_s) <= 1e-9 * std::max(std::abs(a_m_per_s), std::abs(b_m_per_s));
+}
 
 // `stage` with its tasks.
 inline StageDescriptor WithTasks(StageDescriptor stage,
