@@ -50,6 +50,22 @@ Eigen::Matrix<double, 9, 9> MaterialTangent(const HyperelasticMaterial& m, const
   return A;
 }
 
+// K += B^T A_w B with B = dF/du, F_kL += u_bk dN_b/dX_L: B's column (b, k)
+// has three entries, dN_b/dX_L in the rows k + 3 L, so
+//   (A_w B)(:, (b,k)) = sum_L A_w(:, k + 3L) dN_b/dX_L,
+//   K((a,i), (b,k)) = sum_J dN_a/dX_J (A_w B)(i + 3J, (b,k)),
+// a third of the dense product's multiplications (which was 15 % of a 3-D run).
+void AddMaterialStiffness(const Eigen::Matrix<double, 15, 3>& dN_dX, const Eigen::Matrix<double, 9, 9>& A_w,
+                          Wedge15Matrix* K) {
+  Eigen::Matrix<double, 9, 45> AB;
+  for (int b = 0; b < kWedge15Nodes; ++b)
+    for (int k = 0; k < 3; ++k)
+      AB.col(3 * b + k) = A_w.col(k) * dN_dX(b, 0) + A_w.col(k + 3) * dN_dX(b, 1) + A_w.col(k + 6) * dN_dX(b, 2);
+  for (int a = 0; a < kWedge15Nodes; ++a)
+    for (int i = 0; i < 3; ++i)
+      K->row(3 * a + i) += dN_dX(a, 0) * AB.row(i) + dN_dX(a, 1) * AB.row(i + 3) + dN_dX(a, 2) * AB.row(i + 6);
+}
+
 }  // namespace
 
 bool MakeWedge15ReferenceData(const Wedge15Coordinates& X, Wedge15ReferenceData* d) {
@@ -90,7 +106,6 @@ bool Wedge15ForceAndTangent(const Wedge15ReferenceData& d, const HyperelasticMat
   t->f.setZero();
   t->K.setZero();
   t->g.setZero();
-  Eigen::Matrix<double, 9, 45> B;   // dF_kL / du_(b,j): F_kL += u_bk dN_b/dX_L
   for (int g = 0; g < kWedge15GaussPoints; ++g) {
     const double w = d.weight[g];
     const double p = PressureAt(d, m, pressure_Pa, t->volume, F[g]);
@@ -98,11 +113,7 @@ bool Wedge15ForceAndTangent(const Wedge15ReferenceData& d, const HyperelasticMat
     const Eigen::Matrix<double, 9, 9> A = MaterialTangent(m, F[g], p, &P);
     AddForce(d.dN_dX[g], w, P, &t->f);
     AddForce(d.dN_dX[g], w, Cofactor3<double>(F[g]), &t->g);
-    B.setZero();
-    for (int b = 0; b < kWedge15Nodes; ++b)
-      for (int k = 0; k < 3; ++k)
-        for (int L = 0; L < 3; ++L) B(k + 3 * L, 3 * b + k) = d.dN_dX[g](b, L);
-    t->K.noalias() += w * B.transpose() * A * B;
+    AddMaterialStiffness(d.dN_dX[g], w * A, &t->K);
     if (!pressure_Pa && !d.mean_dilatation) {
       // Plain element: p_g = K (J_g - 1) adds K w^2/w (cof:dN)(cof:dN)^T per point.
       Wedge15Vector gg = Wedge15Vector::Zero();
