@@ -24,16 +24,17 @@ constexpr std::array<std::array<int, 8>, 3> kWedgeQuads = {{{0, 6, 1, 13, 4, 9, 
                                                             {2, 8, 0, 12, 3, 11, 5, 14}}};
 constexpr std::array<std::array<int, 6>, 2> kWedgeTriangles = {{{0, 6, 1, 7, 2, 8}, {3, 11, 5, 10, 4, 9}}};
 
-// The faces to draw: a wedge face that no other wedge shares, every planar cell.
+// The faces to draw: every planar cell, and a wedge face that no other wedge
+// shares (a face seen twice is inside).
 std::vector<Face> Faces(const VtkUnstructuredGrid& grid) {
-  std::vector<Face> faces;
-  std::map<std::vector<int>, int> seen;   // sorted corners -> index in `faces`, or -1 once shared
+  std::vector<Face> faces, wedge_faces;
+  std::map<std::vector<int>, int> seen;   // sorted corners -> index in `wedge_faces`, or -1 once shared
   auto add = [&](const std::vector<int>& around, int corners, int cell) {
     std::vector<int> key;
     for (int k = 0; k < corners; ++k) key.push_back(around[static_cast<size_t>(2 * k)]);
     std::sort(key.begin(), key.end());
-    const auto [it, fresh] = seen.emplace(key, static_cast<int>(faces.size()));
-    if (fresh) faces.push_back({around, cell});
+    const auto [it, fresh] = seen.emplace(key, static_cast<int>(wedge_faces.size()));
+    if (fresh) wedge_faces.push_back({around, cell});
     else it->second = -1;
   };
   for (size_t c = 0; c < grid.cells.size(); ++c) {
@@ -50,13 +51,9 @@ std::vector<Face> Faces(const VtkUnstructuredGrid& grid) {
       faces.push_back({{n[0], n[3], n[1], n[4], n[2], n[5]}, cell});
     }
   }
-  std::vector<Face> boundary;
   for (const auto& [key, index] : seen)
-    if (index >= 0) boundary.push_back(faces[static_cast<size_t>(index)]);
-  for (const Face& f : faces)
-    if (f.points.size() == 6 && grid.cell_types[static_cast<size_t>(f.cell)] == VtkCellType::kQuadraticTriangle)
-      boundary.push_back(f);
-  return boundary;
+    if (index >= 0) faces.push_back(wedge_faces[static_cast<size_t>(index)]);
+  return faces;
 }
 
 // A perceptually ordered map (viridis' five anchors), t in [0, 1].

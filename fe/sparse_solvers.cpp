@@ -36,7 +36,7 @@ class KluLU {
     if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
   }
   bool analysed() const { return symbolic_ != nullptr; }
-  bool factorised() const { return numeric_ != nullptr; }
+  // Solves A x = b with the factorisation made last (no new one).
   bool SolveAgain(const Eigen::VectorXd& b, Eigen::VectorXd* x) {
     *x = b;
     return numeric_ && klu_solve(symbolic_, numeric_, static_cast<int>(b.size()), 1, x->data(), &common_) &&
@@ -58,10 +58,7 @@ class KluLU {
  private:
   bool SolveWith(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, Eigen::VectorXd* x,
                  bool check) {
-    *x = b;
-    if (!klu_solve(symbolic_, numeric_, static_cast<int>(b.size()), 1, x->data(), &common_)) return false;
-    if (!x->allFinite()) return false;
-    return !check || (A * *x - b).norm() <= kRefactorResidual * b.norm();
+    return SolveAgain(b, x) && (!check || (A * *x - b).norm() <= kRefactorResidual * b.norm());
   }
   klu_common common_;
   klu_symbolic* symbolic_ = nullptr;

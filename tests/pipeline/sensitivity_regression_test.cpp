@@ -115,12 +115,25 @@ void ExpectLevelEqualsItsOwnRun(const fs::path& root, const std::string& level, 
   }
 }
 
+// The study's seven rows, with row `index` checked to be `input` at `level`
+// and equal to the run of its own modified file in levels/<dir>.
+std::vector<StudyRow> RowsWithLevelEqualToItsOwnRun(const fs::path& root, std::size_t index,
+                                                    const std::string& input, const std::string& level,
+                                                    const std::string& dir) {
+  std::vector<StudyRow> rows = ReadStudy(root / "study" / "sensitivity" / "sensitivity.csv");
+  if (rows.size() != 7u) {
+    ADD_FAILURE() << "the study has " << rows.size() << " rows, expected 7";
+    return {};
+  }
+  EXPECT_EQ(rows[index].input, input);
+  EXPECT_EQ(rows[index].level, level);
+  ExpectLevelEqualsItsOwnRun(root, dir, rows[index]);
+  return rows;
+}
+
 TEST_F(Sensitivity, ALevelReadBySimulateAloneEqualsARunOfTheModifiedFile) {
-  const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
+  const std::vector<StudyRow> rows = RowsWithLevelEqualToItsOwnRun(root_, 1, "liner.swing_damping", "500", "1-low");
   ASSERT_EQ(rows.size(), 7u);
-  EXPECT_EQ(rows[1].input, "liner.swing_damping");
-  EXPECT_EQ(rows[1].level, "500");
-  ExpectLevelEqualsItsOwnRun(root_, "1-low", rows[1]);
   // Less damping, larger loads; the base is the file as it is.
   EXPECT_GT(rows[1].values.at("MC_abs_Nm"), rows[0].values.at("MC_abs_Nm"));
   EXPECT_LT(rows[2].values.at("MC_abs_Nm"), rows[0].values.at("MC_abs_Nm"));
@@ -133,11 +146,7 @@ TEST_F(Sensitivity, ALevelReadBySimulateAloneEqualsARunOfTheModifiedFile) {
 }
 
 TEST_F(Sensitivity, ALevelUpstreamOfTheRubberStageEqualsARunOfTheModifiedFile) {
-  const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
-  ASSERT_EQ(rows.size(), 7u);
-  EXPECT_EQ(rows[4].input, "hold-down rubber shear modulus");
-  EXPECT_EQ(rows[4].level, "x1.2");
-  ExpectLevelEqualsItsOwnRun(root_, "2-high", rows[4]);
+  RowsWithLevelEqualToItsOwnRun(root_, 4, "hold-down rubber shear modulus", "x1.2", "2-high");
   const std::string level = ReadTextFile(root_ / "study" / "sensitivity" / "levels" / "2-high" / "installation.toml");
   EXPECT_THAT(level, AllOf(HasSubstr("c10 = 660000"), HasSubstr("c01 = 168000")));
 }
@@ -146,11 +155,7 @@ TEST_F(Sensitivity, ALevelUpstreamOfTheRubberStageEqualsARunOfTheModifiedFile) {
 // its levels rerun the rubber stage from the study's FE store, not the FE,
 // and still equal a `simchair run` of the modified file, which solves it.
 TEST_F(Sensitivity, AContactLengthLevelTakesTheFeSolutionFromTheStoreAndEqualsARunOfTheModifiedFile) {
-  const std::vector<StudyRow> rows = ReadStudy(root_ / "study" / "sensitivity" / "sensitivity.csv");
-  ASSERT_EQ(rows.size(), 7u);
-  EXPECT_EQ(rows[6].input, "hold_down_ring.contact_length");
-  EXPECT_EQ(rows[6].level, "x2");
-  ExpectLevelEqualsItsOwnRun(root_, "3-high", rows[6]);
+  RowsWithLevelEqualToItsOwnRun(root_, 6, "hold_down_ring.contact_length", "x2", "3-high");
   EXPECT_THAT(study_.output, HasSubstr("rubber: the FE solution of these inputs (all but the effective lengths) from"));
   // One FE solution per distinct FE problem: the file's (also its contact
   // length levels') and the two modulus levels'.
