@@ -38,14 +38,14 @@ std::vector<ContactPoint> MakeContactPoints(const std::vector<std::array<int, 3>
 }
 
 void ContactPointResidualAndTangent(const ContactPoint& cp, const RigidIndenter& indenter,
-                                    const Eigen::Vector2d& centre, const ContactParameters& par,
+                                    const IndenterPose& pose, const ContactParameters& par,
                                     const Eigen::Matrix<double, 3, 2>& x_edge, Eigen::Matrix<double, 6, 1>* r,
                                     Eigen::Matrix<double, 6, 6>* K, ContactPointState* state) {
   using Jet = ceres::Jet<double, 6>;
   Eigen::Matrix<Jet, 2, 1> x(Jet(0.0), Jet(0.0));
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 2; ++j) x(j) += cp.N[i] * Jet(x_edge(i, j), 2 * i + j);
-  const Eigen::Matrix<Jet, 2, 1> q = ContactTraction(cp, indenter, centre, par, x, state);
+  const Eigen::Matrix<Jet, 2, 1> q = ContactTraction(cp, indenter, pose, par, x, state);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 2; ++j) {
       const Jet ri = -cp.weight * cp.N[i] * q(j);

@@ -7,7 +7,9 @@
 // surface (segment-to-analytic-surface), each with its own history:
 //   gap       g = phi(x)                          (< 0: penetration)
 //   pressure  p = < lambda - eps_N g >            (lambda: AL multiplier, fixed in a solve)
-//   slip      dg_T = t . [(x - x_n) - (c - c_n)]  (relative to the indenter since the last converged state)
+//   slip      dg_T = t . [x - (c + R(theta - theta_n)(x_n - c_n))]
+//             (relative to the indenter's surface point that was at x_n in the
+//             last converged state: for a translating indenter (x - x_n) - (c - c_n))
 //   trial     tau* = tau_n - eps_T dg_T
 //   stick     |tau*| <= mu p: tau = tau*;  slip: tau = mu p sign(tau*)
 // The traction on the rubber is p n + tau t (t = n rotated by +90 deg) and the
@@ -20,6 +22,7 @@
 #include <ceres/jet.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <vector>
 
@@ -53,6 +56,7 @@ struct ContactPoint {
   double tangential_traction_Pa = 0.0;        // tau_n
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();   // x_n
   Eigen::Vector2d indenter_centre_m = Eigen::Vector2d::Zero();  // c_n
+  double indenter_angle_rad = 0.0;                              // theta_n
   bool slipping = false;                      // in the converged state (for output)
 };
 
@@ -74,12 +78,13 @@ std::vector<ContactPoint> MakeContactPoints(const std::vector<std::array<int, 3>
 // Traction on the rubber at a point with current position x (templated).
 template <typename T>
 Eigen::Matrix<T, 2, 1> ContactTraction(const ContactPoint& cp, const RigidIndenter& indenter,
-                                       const Eigen::Vector2d& centre, const ContactParameters& par,
+                                       const IndenterPose& pose, const ContactParameters& par,
                                        const Eigen::Matrix<T, 2, 1>& x, ContactPointState* state) {
   using std::abs;
   using std::exp;
   using std::log;
   Eigen::Matrix<T, 2, 1> n;
+  const Eigen::Vector2d& centre = pose.centre_m;
   const T g = indenter.SignedDistance(x, centre, &n);
   const T p_lin = T(cp.multiplier_Pa) - T(par.normal_penalty_Pa_per_m) * g;
   // p = <p_lin> smoothed by a softplus of width w (C-infinity, so Newton keeps
@@ -100,7 +105,11 @@ Eigen::Matrix<T, 2, 1> ContactTraction(const ContactPoint& cp, const RigidIndent
   if (p > T(0.0)) {
     const Eigen::Matrix<T, 2, 1> t(-n.y(), n.x());
     if (par.friction > 0.0) {
-      const Eigen::Matrix<T, 2, 1> dg = (x - cp.position_m.cast<T>()) - (centre - cp.indenter_centre_m).cast<T>();
+      Eigen::Matrix<T, 2, 1> dg = (x - cp.position_m.cast<T>()) - (centre - cp.indenter_centre_m).cast<T>();
+      if (pose.angle_rad != cp.indenter_angle_rad) {   // the turn carries the surface point: (R - I)(x_n - c_n)
+        const Eigen::Vector2d d_n = cp.position_m - cp.indenter_centre_m;
+        dg -= (Eigen::Rotation2Dd(pose.angle_rad - cp.indenter_angle_rad) * d_n - d_n).cast<T>();
+      }
       const T trial = T(cp.tangential_traction_Pa) - T(par.tangential_penalty_Pa_per_m) * t.dot(dg);
       const T limit = T(par.friction) * p;
       if (abs(trial) <= limit) {
@@ -126,7 +135,7 @@ Eigen::Matrix<T, 2, 1> ContactTraction(const ContactPoint& cp, const RigidIndent
 // Contribution of one point to the residual (internal minus external, so the
 // contact force enters with minus sign) and its 6x6 tangent over the edge DOFs.
 void ContactPointResidualAndTangent(const ContactPoint& cp, const RigidIndenter& indenter,
-                                    const Eigen::Vector2d& centre, const ContactParameters& par,
+                                    const IndenterPose& pose, const ContactParameters& par,
                                     const Eigen::Matrix<double, 3, 2>& x_edge, Eigen::Matrix<double, 6, 1>* r,
                                     Eigen::Matrix<double, 6, 6>* K, ContactPointState* state);
 

@@ -1,12 +1,14 @@
 #include "fe/indentation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 #include <utility>
 
 #include "core/error.h"
+#include "meshes/whole_section_mesh.h"
 
 namespace simchair {
 namespace {
@@ -206,6 +208,42 @@ IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, c
                                 const IndentationObserver& observer) {
   const std::unique_ptr<IndentationModel> model = MakeIndentationModel(setup, kPlanarIndentationDimension, log);
   return SolveIndentation(setup, *model, increments, log, observer);
+}
+
+IndentationSetup OnWholeSection(const IndentationSetup& half) {
+  if (!half.half_model || !half.problem.indenter)
+    throw InputError(half.name + ": the whole section of a setup that is not a symmetric half with an indenter");
+  IndentationSetup whole = half;
+  whole.name = half.name + "_whole";
+  whole.half_model = false;
+  RubberContactProblem& p = whole.problem;
+  p.mesh = WholeSectionFromHalf(half.problem.mesh);
+  p.prescribed.clear();
+  p.indenter->contact_edges.clear();
+  ApplyProfileEdgeKinds(&p, &*p.indenter);
+  return whole;
+}
+
+IndentationSetup TurnedAboutPivot(const IndentationSetup& whole, const Eigen::Vector2d& pivot_m) {
+  if (whole.half_model || !whole.problem.indenter)
+    throw InputError(whole.name + ": an indenter turned about a pivot needs the whole section (OnWholeSection)");
+  IndentationSetup turned = whole;
+  turned.name = whole.name + "_turned";
+  IndenterLoading& ind = *turned.problem.indenter;
+  const Eigen::Vector2d arm = ind.start_centre_m - pivot_m;
+  const double L = arm.norm();
+  if (!(L > 0.0) || std::abs(arm.dot(whole.approach)) > 1e-9 * L || !(whole.max_depth_m < L)) {
+    std::ostringstream m;
+    m << whole.name << ": the pivot at (" << pivot_m.x() << ", " << pivot_m.y() << ") m, " << L
+      << " m from the indenter's start: expected it across the approach from the start and farther than the depth "
+      << whole.max_depth_m << " m";
+    throw InputError(m.str());
+  }
+  // A turn theta > 0 (counter-clockwise) moves the centre along z x (c_0 - A).
+  const double sense = (Eigen::Vector2d(-arm.y(), arm.x()).dot(whole.approach) > 0.0) ? 1.0 : -1.0;
+  ind.pivot_m = pivot_m;
+  ind.rotation_rad = sense * std::asin(whole.max_depth_m / L);
+  return turned;
 }
 
 std::vector<IndentationCurve> OnCommonRows(const std::vector<IndentationCurve>& curves) {

@@ -100,6 +100,26 @@ IndentationCurve SolveIndentation(const IndentationSetup& setup, IndentationMode
 IndentationCurve RunIndentation(const IndentationSetup& setup, int increments, const Log& log,
                                 const IndentationObserver& observer = {});
 
+// The setup on the whole section (meshes/whole_section_mesh.h) instead of its
+// symmetric half: the same indenter, obstacles and contact, the supports and
+// contact edges from the whole mesh's edges, forces no longer doubled; for a
+// load that breaks the section's symmetry (TurnedAboutPivot, a sweep about an
+// oblique axis). Throws InputError for a setup that is not a half model.
+IndentationSetup OnWholeSection(const IndentationSetup& half);
+
+// The indenter on the arc about `pivot_m` (model axes) instead of the
+// straight approach, turning with it (IndenterLoading::rotation_rad): the
+// hanger head on the grip turned about A by phi, as the paper loads its 3-D
+// insert ("connected to a very stiff beam mounted at the theoretical point of
+// rotation A"). The arc starts where the approach does and along it (the
+// pivot must lie across the approach from the start: |(c_0 - A) . approach|
+// <= 1e-9 |c_0 - A|), and reaches max_depth along the approach at s = 1, so
+// that the curve's depth is still the advance along the insert's normal; the
+// centre drifts towards A by |c_0 - A| (1 - cos theta) (0.7 mm for 16 mm on
+// 180 mm). Throws InputError for a half model, a pivot not across the
+// approach, or a depth not below |c_0 - A|.
+IndentationSetup TurnedAboutPivot(const IndentationSetup& whole, const Eigen::Vector2d& pivot_m);
+
 // Curves with their own rows on common rows (a grid table over several
 // models, e.g. the cushion's approach offsets): the union of their depths,
 // each curve read linearly there. The rows added to a curve lie on its chords,

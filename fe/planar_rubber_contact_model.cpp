@@ -28,7 +28,7 @@ class PlanarRubberContactModel::IncrementSystem : public NonlinearSystem {
   bool Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K) override {
     for (Eigen::Index i = 0; i < n_free_; ++i) u_(m_.free_dofs_[i]) = x(i);
     if (m_.mixed_) pressures_Pa_ = m_.problem_.material.ShearModulus_Pa() * x.tail(pressures_Pa_.size());
-    return Assemble({m_.problem_, m_.elements_, m_.contact_points_, m_.obstacle_points_}, m_.CentreAt(s_), u_, s_,
+    return Assemble({m_.problem_, m_.elements_, m_.contact_points_, m_.obstacle_points_}, m_.PoseAt(s_), u_, s_,
                     {&m_.global_to_free_, n_free_, m_.mixed_ ? &pressures_Pa_ : nullptr},
                     {r, K, &g_, &m_.tangent_pattern_});
   }
@@ -129,6 +129,11 @@ PlanarRubberContactModel::PlanarRubberContactModel(RubberContactProblem problem)
   if (problem_.newton.increment_tolerance <= 0.0) problem_.newton.increment_tolerance = 1e-11 * L;
   if (problem_.indenter) {
     auto& ind = *problem_.indenter;
+    if (!(std::abs(ind.rotation_rad) < 0.5 * M_PI) ||
+        (ind.rotation_rad != 0.0 && ind.indenter.shape != RigidIndenter::Shape::kCircle))
+      throw InputError("the indenter's rotation about its pivot: got " + std::to_string(ind.rotation_rad) +
+                       " rad, expected below 90 deg either way, and a turning indenter a circle (a turned flat or "
+                       "punch would change its shape)");
     std::vector<std::array<int, 3>> edges;
     for (int i : ind.contact_edges) edges.push_back(mesh.boundary.at(i).nodes);
     contact_points_ = MakeContactPoints(edges, mesh.nodes_m, problem_.kinematics, ind.start_centre_m);
@@ -173,16 +178,19 @@ void ApplyProfileEdgeKinds(RubberContactProblem* p, IndenterLoading* ind) {
                       p->prescribed.end());
 }
 
-Eigen::Vector2d PlanarRubberContactModel::CentreAt(double s) const {
-  if (!problem_.indenter) return Eigen::Vector2d::Zero();
-  return problem_.indenter->start_centre_m + s * (problem_.indenter->end_centre_m - problem_.indenter->start_centre_m);
+IndenterPose PlanarRubberContactModel::PoseAt(double s) const {
+  if (!problem_.indenter) return {};
+  const IndenterLoading& ind = *problem_.indenter;
+  if (ind.rotation_rad == 0.0) return {ind.start_centre_m + s * (ind.end_centre_m - ind.start_centre_m), 0.0};
+  const double angle = std::asin(s * std::sin(ind.rotation_rad));   // advance along the start's tangent: s x L sin(theta)
+  return {ind.pivot_m + Eigen::Rotation2Dd(angle) * (ind.start_centre_m - ind.pivot_m), angle};
 }
 
-Eigen::Vector2d PlanarRubberContactModel::IndenterCentre() const { return CentreAt(load_factor_); }
+Eigen::Vector2d PlanarRubberContactModel::IndenterCentre() const { return PoseAt(load_factor_).centre_m; }
 
 bool PlanarRubberContactModel::EvaluateFull(const Eigen::VectorXd& u, double s, Eigen::VectorXd* residual,
                                       Eigen::SparseMatrix<double>* tangent) const {
-  return Assemble({problem_, elements_, contact_points_, obstacle_points_}, CentreAt(s), u, s, {}, {residual, tangent});
+  return Assemble({problem_, elements_, contact_points_, obstacle_points_}, PoseAt(s), u, s, {}, {residual, tangent});
 }
 
 Eigen::VectorXd PlanarRubberContactModel::TangentPredictor(double s) const {
@@ -220,9 +228,9 @@ Eigen::VectorXd PlanarRubberContactModel::Predict(IncrementSystem& system, doubl
   return HalvedUntilAdmissible(system, system.State(), x);
 }
 
-double PlanarRubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector2d& centre) const {
+double PlanarRubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const IndenterPose& pose) const {
   double max_penetration = 0.0;
-  ForEachContactState(problem_, contact_points_, u, centre,
+  ForEachContactState(problem_, contact_points_, u, pose,
                       [&](const ContactPoint&, const Eigen::Vector2d&, const ContactPointState& st) {
                         if (st.pressure_Pa > 0.0) max_penetration = std::max(max_penetration, -st.gap_m);
                       });
@@ -253,7 +261,7 @@ bool PlanarRubberContactModel::SolveAugmented(IncrementSystem& system, double s,
     if (!problem_.indenter) return true;
     // Augmented Lagrangian (Uzawa) update: lambda <- p; stop once the
     // penetration of every active point is below the tolerance.
-    const Eigen::Vector2d c = CentreAt(s);
+    const IndenterPose c = PoseAt(s);
     Eigen::VectorXd u_full = system.full();
     for (size_t i = 0; i < free_dofs_.size(); ++i) u_full(free_dofs_[i]) = (*x)(i);
     if (MaxPenetration_m(u_full, c) <= problem_.indenter->penetration_tolerance_m || aug == max_aug) return true;
@@ -274,13 +282,14 @@ void PlanarRubberContactModel::Commit(double s, const Eigen::VectorXd& x) {
   if (mixed_) pressures_Pa_ = problem_.material.ShearModulus_Pa() * x.tail(pressures_Pa_.size());
   for (const auto& [dof, value] : problem_.prescribed) u_(dof) = s * value;
   if (problem_.indenter) {
-    const Eigen::Vector2d c = CentreAt(s);
+    const IndenterPose c = PoseAt(s);
     ForEachContactState(problem_, contact_points_, u_, c,
                         [&](ContactPoint& cp, const Eigen::Vector2d& xp, const ContactPointState& st) {
                           cp.tangential_traction_Pa = st.tangential_traction_Pa;
                           cp.slipping = st.slipping;
                           cp.position_m = xp;
-                          cp.indenter_centre_m = c;
+                          cp.indenter_centre_m = c.centre_m;
+                          cp.indenter_angle_rad = c.angle_rad;
                         });
   }
   load_factor_ = s;

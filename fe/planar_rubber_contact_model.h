@@ -7,7 +7,8 @@
 // the indentation models of fe/indentation_model.h.
 //
 // Loading is one parameter s in [0, 1]: prescribed displacements s * u_D,
-// external forces s * f, indenter centre c_0 + s (c_1 - c_0).
+// external forces s * f, indenter centre c_0 + s (c_1 - c_0), or the arc
+// about a pivot A through c_0, turning by s theta (IndenterLoading).
 #pragma once
 
 #include <Eigen/Core>
@@ -40,7 +41,16 @@ struct RigidObstacle {
 struct IndenterLoading {
   RigidIndenter indenter;
   Eigen::Vector2d start_centre_m = Eigen::Vector2d::Zero();   // s = 0, must not touch the rubber
-  Eigen::Vector2d end_centre_m = Eigen::Vector2d::Zero();     // s = 1
+  Eigen::Vector2d end_centre_m = Eigen::Vector2d::Zero();     // s = 1 (a straight path)
+  // rotation_rad != 0: the centre on the arc about pivot_m through
+  // start_centre_m, A + R(theta(s))(c_0 - A), the circle turning with it by
+  // theta(s) = asin(s sin(rotation_rad)) (the advance along the arc's start
+  // tangent in proportion to s, as the straight path's; |rotation| < 90 deg) (the
+  // hanger head on the grip rotated about A by phi, as the paper's 3-D model
+  // loads it: "connected to a very stiff beam mounted at the theoretical point
+  // of rotation A"); end_centre_m is then not used.
+  Eigen::Vector2d pivot_m = Eigen::Vector2d::Zero();
+  double rotation_rad = 0.0;
   std::vector<int> contact_edges;                             // indices into mesh.boundary
   ContactParameters contact;
   int max_augmentations = 10;                                 // augmented-Lagrangian updates per increment
@@ -123,10 +133,10 @@ class PlanarRubberContactModel final : public IndentationModel {
   bool SolveAugmented(IncrementSystem& system, double s, Eigen::VectorXd* x, IncrementReport* report,
                       const Log& log);
   // Largest penetration of the points in contact at displacement u.
-  double MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector2d& centre) const;
+  double MaxPenetration_m(const Eigen::VectorXd& u, const IndenterPose& pose) const;
   void Commit(double s, const Eigen::VectorXd& x);
   Eigen::VectorXd TangentPredictor(double s) const;
-  Eigen::Vector2d CentreAt(double s) const;
+  IndenterPose PoseAt(double s) const;
 
   RubberContactProblem problem_;
   std::vector<T6ReferenceData> elements_;

@@ -44,7 +44,7 @@ std::vector<ContactPointState> PlanarRubberContactModel::ContactStates() const {
   // The traction follows from multiplier and gap; `slipping` is the one of
   // the increment that produced this state (committed with it).
   std::size_t k = 0;
-  ForEachContactState(problem_, contact_points_, u_, IndenterCentre(),
+  ForEachContactState(problem_, contact_points_, u_, PoseAt(load_factor_),
                       [&](const ContactPoint& cp, const Eigen::Vector2d&, const ContactPointState& st) {
                         states[k] = st;
                         states[k].slipping = cp.slipping;

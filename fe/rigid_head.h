@@ -45,4 +45,14 @@ struct RigidHead {
   }
 };
 
+// Where the head is: its centre, and how far it has turned about the Z axis
+// through it since s = 0 (radians, right-handed about +Z: the ring's tangent
+// at the head, the axis of the grip's side swing phi about A). A sphere, or a
+// capsule along Z, is the same shape after the turn; the friction sees its
+// surface move (solid_contact.h).
+struct HeadPose {
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  double angle_rad = 0.0;
+};
+
 }  // namespace simchair

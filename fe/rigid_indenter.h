@@ -4,8 +4,8 @@
 // rounded punch (flat face with rounded corners). Each is a signed distance
 // function phi(x) (> 0 outside the steel, < 0 inside: penetration) with its
 // outward unit normal n = grad phi, templated so that the contact tangent is an
-// exact derivative. The indenter translates rigidly; `centre` is its current
-// reference point.
+// exact derivative. `centre` is the indenter's current reference point; it
+// translates, and may turn (IndenterPose: the friction sees the turn).
 #pragma once
 
 #include <Eigen/Core>
@@ -61,6 +61,17 @@ struct RigidIndenter {
     }
     return T(0.0);
   }
+};
+
+// Where the indenter is: its centre, and how far it has turned about that
+// centre since s = 0 (radians, counter-clockwise). The shape is taken in its
+// own fixed orientation (a circle, the one that turns: the hanger head on the
+// grip rotated about A, IndenterLoading::rotation_rad); the turn moves the
+// indenter's surface under the rubber, which the friction sees
+// (frictional_contact.h).
+struct IndenterPose {
+  Eigen::Vector2d centre_m = Eigen::Vector2d::Zero();
+  double angle_rad = 0.0;
 };
 
 }  // namespace simchair

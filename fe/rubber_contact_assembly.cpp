@@ -78,7 +78,7 @@ bool AssembleElements(const RubberContactProblem& p, const std::vector<T6Referen
 }
 
 void AssembleContact(const RubberContactProblem& p, const RigidIndenter& indenter, const ContactParameters& par,
-                     const std::vector<ContactPoint>& points, const Eigen::Vector2d& centre,
+                     const std::vector<ContactPoint>& points, const IndenterPose& pose,
                      const Eigen::VectorXd& u, const DofRows& rows, Eigen::VectorXd* full,
                      std::vector<Eigen::Triplet<double>>* triplets) {
   Eigen::Matrix<double, 6, 1> rc;
@@ -87,7 +87,7 @@ void AssembleContact(const RubberContactProblem& p, const RigidIndenter& indente
     Eigen::Matrix<double, 3, 2> x_edge;
     for (int i = 0; i < 3; ++i)
       x_edge.row(i) = (p.mesh.nodes_m[cp.nodes[i]] + u.segment<2>(2 * cp.nodes[i])).transpose();
-    ContactPointResidualAndTangent(cp, indenter, centre, par, x_edge, &rc,
+    ContactPointResidualAndTangent(cp, indenter, pose, par, x_edge, &rc,
                                    triplets ? &Kc : nullptr, nullptr);
     for (int i = 0; i < 3; ++i) full->segment<2>(2 * cp.nodes[i]) += rc.segment<2>(2 * i);
     if (triplets) AddBlock(cp.nodes, Kc, rows, triplets);
@@ -143,7 +143,7 @@ T6Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int, 6>&
   return ue;
 }
 
-bool Assemble(const AssemblyModel& model, const Eigen::Vector2d& centre, const Eigen::VectorXd& u, double s,
+bool Assemble(const AssemblyModel& model, const IndenterPose& pose, const Eigen::VectorXd& u, double s,
               const AssemblyOptions& options, const AssemblyOutput& out) {
   const RubberContactProblem& p = model.problem;
   const std::vector<T6ReferenceData>& elements = model.elements;
@@ -169,12 +169,12 @@ bool Assemble(const AssemblyModel& model, const Eigen::Vector2d& centre, const E
     return false;
   }
   if (p.indenter) {
-    AssembleContact(p, p.indenter->indenter, p.indenter->contact, points, centre, u, rows, &full, tangent);
+    AssembleContact(p, p.indenter->indenter, p.indenter->contact, points, pose, u, rows, &full, tangent);
     ContactParameters frictionless = p.indenter->contact;
     frictionless.friction = 0.0;
     for (size_t k = 0; k < obstacle_points.size(); ++k) {
       const RigidObstacle& ob = p.indenter->obstacles[k];
-      AssembleContact(p, ob.shape, frictionless, obstacle_points[k], ob.centre_m, u, rows, &full, tangent);
+      AssembleContact(p, ob.shape, frictionless, obstacle_points[k], {ob.centre_m, 0.0}, u, rows, &full, tangent);
     }
   }
   if (p.external_force.size() == full.size()) full -= s * p.external_force;

@@ -63,9 +63,9 @@ void TangentFromTriplets(const std::vector<Eigen::Triplet<double>>& triplets, Ei
                          TangentPattern* pattern, Eigen::SparseMatrix<double>* K);
 
 // Assembles R(u, s) and (optionally) K: the T6 elements, the indenter's
-// contact points at `centre`, the obstacles' and the external forces s f.
+// contact points at `pose`, the obstacles' and the external forces s f.
 // False: an element is inverted.
-bool Assemble(const AssemblyModel& model, const Eigen::Vector2d& centre, const Eigen::VectorXd& u, double s,
+bool Assemble(const AssemblyModel& model, const IndenterPose& pose, const Eigen::VectorXd& u, double s,
               const AssemblyOptions& options, const AssemblyOutput& out);
 
 // x_p = sum_i N_i (X_i + u_i): where a contact point is at displacement u.
@@ -78,14 +78,14 @@ inline Eigen::Vector2d ContactPointPosition(const TriangleMesh6& mesh, const Con
 
 // Calls f(cp, x_p, state) for every contact point in order, with its
 // position at displacement u and its traction state against the indenter at
-// `centre` (the history of cp as it is before f sees it). p.indenter must be set.
+// `pose` (the history of cp as it is before f sees it). p.indenter must be set.
 template <typename Points, typename F>
 void ForEachContactState(const RubberContactProblem& p, Points& points, const Eigen::VectorXd& u,
-                         const Eigen::Vector2d& centre, F&& f) {
+                         const IndenterPose& pose, F&& f) {
   for (auto& cp : points) {
     const Eigen::Vector2d xp = ContactPointPosition(p.mesh, cp, u);
     ContactPointState state;
-    ContactTraction<double>(cp, p.indenter->indenter, centre, p.indenter->contact, xp, &state);
+    ContactTraction<double>(cp, p.indenter->indenter, pose, p.indenter->contact, xp, &state);
     f(cp, xp, state);
   }
 }
@@ -99,7 +99,7 @@ void ForEachObstacleState(const RubberContactProblem& p, Points& points, const E
     par.friction = 0.0;
     for (auto& cp : points[k]) {
       ContactPointState state;
-      ContactTraction<double>(cp, ob.shape, ob.centre_m, par, ContactPointPosition(p.mesh, cp, u), &state);
+      ContactTraction<double>(cp, ob.shape, {ob.centre_m, 0.0}, par, ContactPointPosition(p.mesh, cp, u), &state);
       f(cp, state);
     }
   }

@@ -59,14 +59,14 @@ bool AssembleElements(const AssemblyModel& model, const Eigen::VectorXd& u, cons
 }
 
 void AssembleSurface(const SegmentRubberProblem& p, const RigidHead& head, const ContactParameters& par,
-                     const std::vector<SurfacePoint>& points, const Eigen::Vector3d& centre, const Eigen::VectorXd& u,
+                     const std::vector<SurfacePoint>& points, const HeadPose& pose, const Eigen::VectorXd& u,
                      const DofRows& rows, Eigen::VectorXd* full, std::vector<Eigen::Triplet<double>>* triplets) {
   Eigen::Matrix<double, 24, 1> r;
   Eigen::Matrix<double, 24, 24> K;
   Eigen::Matrix<double, 8, 3> x;
   for (const auto& sp : points) {
     for (int a = 0; a < 8; ++a) x.row(a) = (p.mesh.nodes_m[sp.nodes[a]] + u.segment<3>(3 * sp.nodes[a])).transpose();
-    SurfacePointResidualAndTangent(sp, head, centre, par, x, &r, triplets ? &K : nullptr, nullptr);
+    SurfacePointResidualAndTangent(sp, head, pose, par, x, &r, triplets ? &K : nullptr, nullptr);
     for (int a = 0; a < 8; ++a) full->segment<3>(3 * sp.nodes[a]) += r.segment<3>(3 * a);
     if (triplets) AddBlock(sp.nodes, K, rows, triplets);
   }
@@ -80,7 +80,7 @@ Wedge15Vector ElementDisplacement(const Eigen::VectorXd& u, const std::array<int
   return ue;
 }
 
-bool Assemble(const AssemblyModel& model, const Eigen::Vector3d& centre, const Eigen::VectorXd& u,
+bool Assemble(const AssemblyModel& model, const HeadPose& pose, const Eigen::VectorXd& u,
               const rubber_contact::AssemblyOptions& options, const AssemblyOutput& out) {
   const SegmentRubberProblem& p = model.problem;
   const std::vector<int>* map = options.map;
@@ -97,12 +97,12 @@ bool Assemble(const AssemblyModel& model, const Eigen::Vector3d& centre, const E
   if (tangent && out.g) out.g->resize(model.elements.size());
   if (!AssembleElements(model, u, pressures, rows, &full, tangent, &pressure_rows, out.g)) return false;
   if (p.head) {
-    AssembleSurface(p, p.head->head, p.head->contact, model.points, centre, u, rows, &full, tangent);
+    AssembleSurface(p, p.head->head, p.head->contact, model.points, pose, u, rows, &full, tangent);
     ContactParameters frictionless = p.head->contact;
     frictionless.friction = 0.0;
     for (std::size_t k = 0; k < model.obstacle_points.size(); ++k) {
       const SegmentObstacle& ob = p.head->obstacles[k];
-      AssembleSurface(p, ob.shape, frictionless, model.obstacle_points[k], ob.centre_m, u, rows, &full, tangent);
+      AssembleSurface(p, ob.shape, frictionless, model.obstacle_points[k], {ob.centre_m, 0.0}, u, rows, &full, tangent);
     }
   }
   out.residual->resize(n_rows + pressure_rows.size());

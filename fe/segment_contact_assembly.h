@@ -34,7 +34,7 @@ struct AssemblyOutput {
 };
 
 // False: an element is inverted.
-bool Assemble(const AssemblyModel& model, const Eigen::Vector3d& centre, const Eigen::VectorXd& u,
+bool Assemble(const AssemblyModel& model, const HeadPose& pose, const Eigen::VectorXd& u,
               const rubber_contact::AssemblyOptions& options, const AssemblyOutput& out);
 
 inline Eigen::Vector3d SurfacePointPosition(const WedgeMesh15& mesh, const SurfacePoint& sp,
@@ -44,14 +44,14 @@ inline Eigen::Vector3d SurfacePointPosition(const WedgeMesh15& mesh, const Surfa
   return x;
 }
 
-// f(sp, x, state) for every head point at displacement u, head at `centre`.
+// f(sp, x, state) for every head point at displacement u, head at `pose`.
 template <typename Points, typename F>
 void ForEachHeadState(const SegmentRubberProblem& p, Points& points, const Eigen::VectorXd& u,
-                      const Eigen::Vector3d& centre, F&& f) {
+                      const HeadPose& pose, F&& f) {
   for (auto& sp : points) {
     const Eigen::Vector3d x = SurfacePointPosition(p.mesh, sp, u);
     SurfacePointState state;
-    SurfaceTraction<double>(sp, p.head->head, centre, p.head->contact, x, &state);
+    SurfaceTraction<double>(sp, p.head->head, pose, p.head->contact, x, &state);
     f(sp, x, state);
   }
 }
@@ -65,7 +65,7 @@ void ForEachObstacleState(const SegmentRubberProblem& p, Points& points, const E
     par.friction = 0.0;
     for (auto& sp : points[k]) {
       SurfacePointState state;
-      SurfaceTraction<double>(sp, ob.shape, ob.centre_m, par, SurfacePointPosition(p.mesh, sp, u), &state);
+      SurfaceTraction<double>(sp, ob.shape, {ob.centre_m, 0.0}, par, SurfacePointPosition(p.mesh, sp, u), &state);
       f(sp, state);
     }
   }

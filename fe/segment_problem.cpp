@@ -52,6 +52,8 @@ SegmentRubberProblem SegmentProblemFromSection(const RubberContactProblem& plana
   head.head.axis = Eigen::Vector3d::UnitZ();
   head.start_centre_m = InSection(ind.start_centre_m);
   head.end_centre_m = InSection(ind.end_centre_m);
+  head.pivot_m = InSection(ind.pivot_m);   // the section's rotation about z is the segment's about Z
+  head.rotation_rad = ind.rotation_rad;
   head.contact = ind.contact;
   head.max_augmentations = ind.max_augmentations;
   head.penetration_tolerance_m = ind.penetration_tolerance_m;

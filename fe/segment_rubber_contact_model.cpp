@@ -27,7 +27,7 @@ class SegmentRubberContactModel::IncrementSystem : public NonlinearSystem {
   bool Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* r, Eigen::SparseMatrix<double>* K) override {
     for (Eigen::Index i = 0; i < n_free_; ++i) u_(m_.free_dofs_[i]) = x(i);
     pressures_Pa_ = m_.problem_.material.ShearModulus_Pa() * x.tail(pressures_Pa_.size());
-    return Assemble({m_.problem_, m_.elements_, m_.contact_points_, m_.obstacle_points_}, m_.CentreAt(s_), u_,
+    return Assemble({m_.problem_, m_.elements_, m_.contact_points_, m_.obstacle_points_}, m_.PoseAt(s_), u_,
                     {&m_.global_to_free_, n_free_, &pressures_Pa_}, {r, K, &g_, &m_.tangent_pattern_});
   }
   bool JacobianIsSymmetric() const override {
@@ -120,6 +120,12 @@ SegmentRubberContactModel::SegmentRubberContactModel(SegmentRubberProblem proble
   if (problem_.newton.increment_tolerance <= 0.0) problem_.newton.increment_tolerance = 1e-11 * L;
   if (!problem_.head) return;
   const auto& head = *problem_.head;
+  if (!(std::abs(head.rotation_rad) < 0.5 * M_PI) ||
+      (head.rotation_rad != 0.0 && head.head.shape == RigidHead::Shape::kCapsule && head.head.length_m > 0.0 &&
+       (head.head.axis - Eigen::Vector3d::UnitZ()).norm() > 1e-12))
+    throw InputError("rubber segment model: the head's rotation about its pivot: got " +
+                     std::to_string(head.rotation_rad) +
+                     " rad, expected below 90 deg either way, and a turning capsule along Z (the axis of the turn)");
   std::vector<std::array<int, 8>> faces;
   for (int i : head.contact_faces) {
     if (mesh.faces.at(i).node_count != 8) throw InputError("rubber segment model: a contact face is not a quad face");
@@ -171,14 +177,17 @@ void ApplySegmentFaceKinds(SegmentRubberProblem* p, SegmentHeadLoading* head, En
                       p->prescribed.end());
 }
 
-Eigen::Vector3d SegmentRubberContactModel::CentreAt(double s) const {
-  if (!problem_.head) return Eigen::Vector3d::Zero();
-  return problem_.head->start_centre_m + s * (problem_.head->end_centre_m - problem_.head->start_centre_m);
+HeadPose SegmentRubberContactModel::PoseAt(double s) const {
+  if (!problem_.head) return {};
+  const SegmentHeadLoading& h = *problem_.head;
+  if (h.rotation_rad == 0.0) return {h.start_centre_m + s * (h.end_centre_m - h.start_centre_m), 0.0};
+  const double angle = std::asin(s * std::sin(h.rotation_rad));   // advance along the start's tangent: s x L sin(theta)
+  return {h.pivot_m + Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) * (h.start_centre_m - h.pivot_m), angle};
 }
 
 bool SegmentRubberContactModel::EvaluateFull(const Eigen::VectorXd& u, double s, Eigen::VectorXd* residual,
                                              Eigen::SparseMatrix<double>* tangent) const {
-  return Assemble({problem_, elements_, contact_points_, obstacle_points_}, CentreAt(s), u, {}, {residual, tangent});
+  return Assemble({problem_, elements_, contact_points_, obstacle_points_}, PoseAt(s), u, {}, {residual, tangent});
 }
 
 Eigen::VectorXd SegmentRubberContactModel::TangentPredictor(double s) const {
@@ -216,9 +225,9 @@ Eigen::VectorXd SegmentRubberContactModel::Predict(IncrementSystem& system, doub
   return HalvedUntilAdmissible(system, system.State(), x);
 }
 
-double SegmentRubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector3d& centre) const {
+double SegmentRubberContactModel::MaxPenetration_m(const Eigen::VectorXd& u, const HeadPose& pose) const {
   double max_penetration = 0.0;
-  ForEachHeadState(problem_, contact_points_, u, centre,
+  ForEachHeadState(problem_, contact_points_, u, pose,
                       [&](const SurfacePoint&, const Eigen::Vector3d&, const SurfacePointState& st) {
                         if (st.pressure_Pa > 0.0) max_penetration = std::max(max_penetration, -st.gap_m);
                       });
@@ -249,7 +258,7 @@ bool SegmentRubberContactModel::SolveAugmented(IncrementSystem& system, double s
     if (!problem_.head) return true;
     // Augmented Lagrangian (Uzawa) update: lambda <- p; stop once the
     // penetration of every active point is below the tolerance.
-    const Eigen::Vector3d c = CentreAt(s);
+    const HeadPose c = PoseAt(s);
     Eigen::VectorXd u_full = system.full();
     for (size_t i = 0; i < free_dofs_.size(); ++i) u_full(free_dofs_[i]) = (*x)(i);
     if (MaxPenetration_m(u_full, c) <= problem_.head->penetration_tolerance_m || aug == max_aug) return true;
@@ -270,13 +279,14 @@ void SegmentRubberContactModel::Commit(double s, const Eigen::VectorXd& x) {
   pressures_Pa_ = problem_.material.ShearModulus_Pa() * x.tail(pressures_Pa_.size());
   for (const auto& [dof, value] : problem_.prescribed) u_(dof) = s * value;
   if (problem_.head) {
-    const Eigen::Vector3d c = CentreAt(s);
+    const HeadPose c = PoseAt(s);
     ForEachHeadState(problem_, contact_points_, u_, c,
                         [&](SurfacePoint& cp, const Eigen::Vector3d& xp, const SurfacePointState& st) {
                           cp.tangential_traction_Pa = st.tangential_traction_Pa;
                           cp.slipping = st.slipping;
                           cp.position_m = xp;
-                          cp.head_centre_m = c;
+                          cp.head_centre_m = c.centre_m;
+                          cp.head_angle_rad = c.angle_rad;
                         });
   }
   load_factor_ = s;

@@ -42,7 +42,14 @@ struct SegmentObstacle {
 struct SegmentHeadLoading {
   RigidHead head;
   Eigen::Vector3d start_centre_m = Eigen::Vector3d::Zero();   // s = 0, clear of the rubber
-  Eigen::Vector3d end_centre_m = Eigen::Vector3d::Zero();     // s = 1
+  Eigen::Vector3d end_centre_m = Eigen::Vector3d::Zero();     // s = 1 (a straight path)
+  // rotation_rad != 0: the centre on the arc about the axis through pivot_m
+  // along Z, A + R_Z(theta(s))(c_0 - A), theta(s) = asin(s sin(rotation_rad)),
+  // the head turning with it (the grip
+  // rotated about A by phi, the paper's loading; IndenterLoading likewise);
+  // end_centre_m is then not used. A capsule head must lie along Z.
+  Eigen::Vector3d pivot_m = Eigen::Vector3d::Zero();
+  double rotation_rad = 0.0;
   std::vector<int> contact_faces;                             // into mesh.faces (8-node)
   ContactParameters contact;
   int max_augmentations = 10;
@@ -78,7 +85,7 @@ class SegmentRubberContactModel final : public IndentationModel {
 
   double load_factor() const override { return load_factor_; }
   const Eigen::VectorXd& displacement() const { return u_; }   // 3 per node
-  Eigen::Vector3d HeadCentre() const { return CentreAt(load_factor_); }
+  Eigen::Vector3d HeadCentre() const { return PoseAt(load_factor_).centre_m; }
   Eigen::Vector3d IndenterForce_N() const override;           // of the model (its symmetric part)
   // Across `approach` in the section plane (X): the contact zone's chord at
   // the symmetry plane's side, doubled when `mirrored` (about X = 0).
@@ -104,10 +111,10 @@ class SegmentRubberContactModel final : public IndentationModel {
   Eigen::VectorXd Predict(IncrementSystem& system, double s) const;
   bool SolveAugmented(IncrementSystem& system, double s, Eigen::VectorXd* x, IncrementReport* report,
                       const Log& log);
-  double MaxPenetration_m(const Eigen::VectorXd& u, const Eigen::Vector3d& centre) const;
+  double MaxPenetration_m(const Eigen::VectorXd& u, const HeadPose& pose) const;
   void Commit(double s, const Eigen::VectorXd& x);
   Eigen::VectorXd TangentPredictor(double s) const;
-  Eigen::Vector3d CentreAt(double s) const;
+  HeadPose PoseAt(double s) const;
 
   SegmentRubberProblem problem_;
   std::vector<Wedge15ReferenceData> elements_;

@@ -19,7 +19,7 @@ std::vector<SurfacePointState> SegmentRubberContactModel::ContactStates() const 
   std::vector<SurfacePointState> states(contact_points_.size());
   if (!problem_.head) return states;
   size_t k = 0;
-  ForEachHeadState(problem_, contact_points_, u_, HeadCentre(),
+  ForEachHeadState(problem_, contact_points_, u_, PoseAt(load_factor_),
                    [&](const SurfacePoint& sp, const Eigen::Vector3d&, const SurfacePointState& st) {
                      states[k] = st;
                      states[k].slipping = sp.slipping;

@@ -54,7 +54,7 @@ std::vector<SurfacePoint> MakeSurfacePoints(const std::vector<std::array<int, 8>
   return points;
 }
 
-void SurfacePointResidualAndTangent(const SurfacePoint& sp, const RigidHead& head, const Eigen::Vector3d& centre,
+void SurfacePointResidualAndTangent(const SurfacePoint& sp, const RigidHead& head, const HeadPose& pose,
                                     const ContactParameters& par, const Eigen::Matrix<double, 8, 3>& x_face,
                                     Eigen::Matrix<double, 24, 1>* r, Eigen::Matrix<double, 24, 24>* K,
                                     SurfacePointState* state) {
@@ -62,7 +62,7 @@ void SurfacePointResidualAndTangent(const SurfacePoint& sp, const RigidHead& hea
   Eigen::Matrix<Jet, 3, 1> x(Jet(0.0), Jet(0.0), Jet(0.0));
   for (int a = 0; a < 8; ++a)
     for (int j = 0; j < 3; ++j) x(j) += sp.N[a] * Jet(x_face(a, j), 3 * a + j);
-  const Eigen::Matrix<Jet, 3, 1> q = SurfaceTraction(sp, head, centre, par, x, state);
+  const Eigen::Matrix<Jet, 3, 1> q = SurfaceTraction(sp, head, pose, par, x, state);
   for (int a = 0; a < 8; ++a)
     for (int j = 0; j < 3; ++j) {
       const Jet ri = -sp.weight * sp.N[a] * q(j);

@@ -9,7 +9,8 @@
 // would pull them). Each point has its own history:
 //   gap       g = phi(x)                              (< 0: penetration)
 //   pressure  p = < lambda - eps_N g >, softplus-smoothed  (lambda: AL multiplier)
-//   slip      dg = (x - x_n) - (c - c_n),  dg_T = (I - n n^T) dg
+//   slip      dg = x - (c + R_Z(theta - theta_n)(x_n - c_n)),  dg_T = (I - n n^T) dg
+//             (the head's surface point that was at x_n; (x - x_n) - (c - c_n) for a head that only translates)
 //   trial     tau* = (I - n n^T) tau_n - eps_T dg_T        (a vector in the tangent plane)
 //   stick     |tau*| <= mu p: tau = tau*;   slip: tau = mu p tau* / |tau*|
 // Traction on the rubber q = p n + tau; force on the head minus its integral.
@@ -17,6 +18,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <vector>
 
@@ -36,6 +38,7 @@ struct SurfacePoint {
   Eigen::Vector3d tangential_traction_Pa = Eigen::Vector3d::Zero();   // tau_n
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();               // x_n
   Eigen::Vector3d head_centre_m = Eigen::Vector3d::Zero();            // c_n
+  double head_angle_rad = 0.0;                                        // theta_n (HeadPose)
   bool slipping = false;
 };
 
@@ -57,13 +60,14 @@ std::vector<SurfacePoint> MakeSurfacePoints(const std::vector<std::array<int, 8>
                                             const Eigen::Vector3d& head_centre_m);
 
 template <typename T>
-Eigen::Matrix<T, 3, 1> SurfaceTraction(const SurfacePoint& sp, const RigidHead& head, const Eigen::Vector3d& centre,
+Eigen::Matrix<T, 3, 1> SurfaceTraction(const SurfacePoint& sp, const RigidHead& head, const HeadPose& pose,
                                        const ContactParameters& par, const Eigen::Matrix<T, 3, 1>& x,
                                        SurfacePointState* state) {
   using std::exp;
   using std::log;
   using std::sqrt;
   Eigen::Matrix<T, 3, 1> n;
+  const Eigen::Vector3d& centre = pose.centre_m;
   const T g = head.SignedDistance(x, centre, &n);
   const T p_lin = T(sp.multiplier_Pa) - T(par.normal_penalty_Pa_per_m) * g;
   T p = T(0.0);   // softplus of width w, as frictional_contact.h's ContactTraction
@@ -78,7 +82,11 @@ Eigen::Matrix<T, 3, 1> SurfaceTraction(const SurfacePoint& sp, const RigidHead& 
   Eigen::Matrix<T, 3, 1> tau = Eigen::Matrix<T, 3, 1>::Zero();
   bool slipping = false;
   if (p > T(0.0) && par.friction > 0.0) {
-    const Eigen::Matrix<T, 3, 1> dg = (x - sp.position_m.cast<T>()) - (centre - sp.head_centre_m).cast<T>();
+    Eigen::Matrix<T, 3, 1> dg = (x - sp.position_m.cast<T>()) - (centre - sp.head_centre_m).cast<T>();
+    if (pose.angle_rad != sp.head_angle_rad) {   // the turn carries the surface point: (R - I)(x_n - c_n)
+      const Eigen::Vector3d d_n = sp.position_m - sp.head_centre_m;
+      dg -= (Eigen::AngleAxisd(pose.angle_rad - sp.head_angle_rad, Eigen::Vector3d::UnitZ()) * d_n - d_n).cast<T>();
+    }
     const Eigen::Matrix<T, 3, 1> tau_n = sp.tangential_traction_Pa.cast<T>();
     const Eigen::Matrix<T, 3, 1> trial =
         (tau_n - n * n.dot(tau_n)) - T(par.tangential_penalty_Pa_per_m) * (dg - n * n.dot(dg));
@@ -106,7 +114,7 @@ Eigen::Matrix<T, 3, 1> SurfaceTraction(const SurfacePoint& sp, const RigidHead& 
 
 // One point's residual -w N_a q (internal minus external) over the face's
 // 24 DOFs and its tangent. x_face: the face nodes' current positions (rows).
-void SurfacePointResidualAndTangent(const SurfacePoint& sp, const RigidHead& head, const Eigen::Vector3d& centre,
+void SurfacePointResidualAndTangent(const SurfacePoint& sp, const RigidHead& head, const HeadPose& pose,
                                     const ContactParameters& par, const Eigen::Matrix<double, 8, 3>& x_face,
                                     Eigen::Matrix<double, 24, 1>* r, Eigen::Matrix<double, 24, 24>* K,
                                     SurfacePointState* state);

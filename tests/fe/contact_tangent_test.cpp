@@ -1,7 +1,9 @@
 // Consistent contact tangents (fe/frictional_contact.h): the 6x6 tangent of a
 // contact Gauss point equals central finite differences of its residual for
-// every indenter shape, frictionless, sticking and slipping; the whole model's
-// tangent (elements + contact) equals finite differences of its residual.
+// every indenter shape, frictionless, sticking and slipping, and for a circle
+// that has turned since the last converged state (the head on the grip turned
+// about A); the whole model's tangent (elements + contact) equals finite
+// differences of its residual.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +19,8 @@ struct Case {
   const char* name;
   RigidIndenter indenter;
   Eigen::Vector2d centre;
+  double angle_rad = 0.0;   // turned since the history's state (theta - theta_n)
+  IndenterPose pose() const { return {centre, angle_rad}; }
 };
 
 std::vector<Case> Cases() {
@@ -34,7 +38,8 @@ std::vector<Case> Cases() {
   // Each centre puts the edge below (0.000 .. 0.004, 0.0100) slightly inside the steel.
   return {{"circle", circle, Eigen::Vector2d(0.001, 0.0100 + 0.03 - 0.0004)},
           {"flat", flat, Eigen::Vector2d(0.0, 0.0096)},
-          {"punch_corner", punch, Eigen::Vector2d(-0.0045, 0.0100 + 0.02 - 0.0003)}};
+          {"punch_corner", punch, Eigen::Vector2d(-0.0045, 0.0100 + 0.02 - 0.0003)},
+          {"turned_circle", circle, Eigen::Vector2d(0.001, 0.0100 + 0.03 - 0.0004), 0.05}};
 }
 
 Eigen::Matrix<double, 3, 2> Edge() {
@@ -49,7 +54,7 @@ bool CheckPoint(const ContactPoint& cp, const Case& c, const ContactParameters& 
   Eigen::Matrix<double, 6, 1> r;
   Eigen::Matrix<double, 6, 6> K;
   ContactPointState st;
-  ContactPointResidualAndTangent(cp, c.indenter, c.centre, par, x, &r, &K, &st);
+  ContactPointResidualAndTangent(cp, c.indenter, c.pose(), par, x, &r, &K, &st);
   if (st.pressure_Pa < 1e5) return false;
   if (par.friction > 0.0) {
     EXPECT_EQ(st.slipping, expect_slip) << c.name;
@@ -59,7 +64,7 @@ bool CheckPoint(const ContactPoint& cp, const Case& c, const ContactParameters& 
     Eigen::Matrix<double, 3, 2> y;
     for (int j = 0; j < 6; ++j) y(j / 2, j % 2) = flat(j);
     Eigen::Matrix<double, 6, 1> ry;
-    ContactPointResidualAndTangent(cp, c.indenter, c.centre, par, y, &ry, nullptr, nullptr);
+    ContactPointResidualAndTangent(cp, c.indenter, c.pose(), par, y, &ry, nullptr, nullptr);
     return Eigen::VectorXd(ry);
   };
   Eigen::VectorXd flat(6);
@@ -86,17 +91,27 @@ TEST(ContactTangent, FrictionlessStickAndSlipMatchFiniteDifferences) {
       ContactParameters par{1e10, 1e10, 0.0};
       if (!CheckPoint(cp, c, par, false)) continue;
       ++checked;
-      // Stick: history at (almost) the current position, the indenter where it is.
+      // Stick: the history where the indenter's surface point now under the
+      // rubber point was (almost: 0.1 um off), the indenter's centre where it
+      // is; for the turned circle the surface point turned back about it.
       par.friction = 0.5;
       cp.indenter_centre_m = c.centre;
+      cp.indenter_angle_rad = 0.0;
       Eigen::Vector2d x = Eigen::Vector2d::Zero();
       const auto e = Edge();
       for (int i = 0; i < 3; ++i) x += cp.N[i] * e.row(i).transpose();
-      cp.position_m = x - Eigen::Vector2d(1e-7, 0.0);
+      const Eigen::Rotation2Dd back(-c.angle_rad);
+      cp.position_m = c.centre + back * (x - Eigen::Vector2d(1e-7, 0.0) - c.centre);
       CheckPoint(cp, c, par, false);
       // Slip: a large tangential motion since the last converged state.
-      cp.position_m = x - Eigen::Vector2d(5e-3, 0.0);
+      cp.position_m = c.centre + back * (x - Eigen::Vector2d(5e-3, 0.0) - c.centre);
       CheckPoint(cp, c, par, true);
+      if (c.angle_rad != 0.0) {
+        // The turn alone, 0.05 rad at 30 mm (1.5 mm at the surface), slips a
+        // point whose history is where the rubber point is now.
+        cp.position_m = x;
+        CheckPoint(cp, c, par, true);
+      }
     }
     EXPECT_GE(checked, 2) << c.name;
   }

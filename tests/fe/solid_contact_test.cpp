@@ -88,7 +88,8 @@ TEST(SurfacePoints, WeightsIntegrateTheFaceArea) {
   EXPECT_NEAR(area, 0.005 * 0.004, 1e-18);
 }
 
-void CheckTangent(double friction, double slip_m, bool expect_slip) {
+// turn_rad: how far the head has turned about Z since the history's state.
+void CheckTangent(double friction, double slip_m, bool expect_slip, double turn_rad = 0.0) {
   const Face f;
   RigidHead head = Capsule(0.006);
   head.radius_m = 0.05;
@@ -105,7 +106,7 @@ void CheckTangent(double friction, double slip_m, bool expect_slip) {
       Eigen::Matrix<double, 8, 3> xf;
       for (int a = 0; a < 8; ++a) xf.row(a) = x.segment<3>(3 * a).transpose();
       Eigen::Matrix<double, 24, 1> r;
-      SurfacePointResidualAndTangent(sp, head, c, par, xf, &r, nullptr, nullptr);
+      SurfacePointResidualAndTangent(sp, head, {c, turn_rad}, par, xf, &r, nullptr, nullptr);
       return Eigen::VectorXd(r);
     };
     const Eigen::VectorXd x = f.Positions();
@@ -114,7 +115,7 @@ void CheckTangent(double friction, double slip_m, bool expect_slip) {
     Eigen::Matrix<double, 24, 1> r;
     Eigen::Matrix<double, 24, 24> K;
     SurfacePointState st;
-    SurfacePointResidualAndTangent(sp, head, c, par, xf, &r, &K, &st);
+    SurfacePointResidualAndTangent(sp, head, {c, turn_rad}, par, xf, &r, &K, &st);
     if (st.pressure_Pa <= 1e3) continue;
     ++pressed;
     slipping += st.slipping;
@@ -141,6 +142,10 @@ void CheckTangent(double friction, double slip_m, bool expect_slip) {
 TEST(SurfaceContact, FrictionlessTangentMatchesCentralDifferences) { CheckTangent(0.0, 0.0, false); }
 TEST(SurfaceContact, StickTangentMatchesCentralDifferences) { CheckTangent(0.5, 1e-9, false); }
 TEST(SurfaceContact, SlipTangentMatchesCentralDifferences) { CheckTangent(0.3, 2e-4, true); }
+// The head turned about Z (the grip about A): 1e-8 rad at 50 mm sticks, 0.01
+// rad (0.5 mm at the surface) slips without the centre moving sideways.
+TEST(SurfaceContact, TurnedHeadStickTangentMatchesCentralDifferences) { CheckTangent(0.5, 1e-9, false, 1e-8); }
+TEST(SurfaceContact, TurnedHeadSlipTangentMatchesCentralDifferences) { CheckTangent(0.3, 0.0, true, 0.01); }
 
 }  // namespace
 }  // namespace simchair::solid_contact_test
