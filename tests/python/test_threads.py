@@ -10,20 +10,25 @@ from conftest import REFERENCE, REFERENCE_TABLES
 PASSAGES = [(4, 2.6), (5, 2.6), (6, 2.6), (6, 2.8)] * 4  # ~0.7 s a set
 
 
-def passages(inst, results, key):
-    results[key] = [simchair.simulate(inst, lc, v, tables=REFERENCE_TABLES) for lc, v in PASSAGES]
+def passages(inst, results, key, done=None):
+    try:
+        results[key] = [simchair.simulate(inst, lc, v, tables=REFERENCE_TABLES) for lc, v in PASSAGES]
+    finally:
+        if done is not None:
+            done.set()  # also when simulate raises: the watcher below must not wait for ever
 
 
 def test_python_runs_while_a_passage_runs():
     """A thread counting in Python while a passage runs on another makes progress throughout."""
     inst = simchair.Installation.load(REFERENCE)
     results, done, ticks = {}, threading.Event(), []
-    worker = threading.Thread(target=lambda: (passages(inst, results, 0), done.set()))
+    worker = threading.Thread(target=passages, args=(inst, results, 0, done))
     worker.start()
     while not done.is_set():
         ticks.append(time.perf_counter())
         time.sleep(0.002)
     worker.join()
+    assert 0 in results, "the passages raised (see the thread's traceback above)"
     assert len(results[0]) == len(PASSAGES)
     gaps = [b - a for a, b in zip(ticks, ticks[1:])]
     assert len(ticks) > 50 and max(gaps) < 0.1, max(gaps)  # a held GIL would stall it for a whole passage
