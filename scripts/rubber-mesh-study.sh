@@ -27,7 +27,7 @@ def keys(th): return ('element_size = %.6g\ncontact_element_size = %.6g\nmax_dep
                       % (th / 4 / k, th / 10 / k))
 # The insert's keys go into the reference's own [hold_down_ring.model] table
 # (which sets max_depth_fraction), the cushion's into an inline table.
-lines = [l for l in t.splitlines(True) if not l.startswith('max_depth_fraction = 0.65')]
+lines = [l for l in t.splitlines(True) if not l.startswith('max_depth_fraction = ')]
 t = ''.join(lines)
 if '[hold_down_ring.model]\n' not in t: raise SystemExit('no [hold_down_ring.model] table in ' + src)
 t = t.replace('[hold_down_ring.model]\n', '[hold_down_ring.model]\n' + keys(0.025), 1)

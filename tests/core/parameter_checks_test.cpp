@@ -69,7 +69,7 @@ TEST(ParameterChecks, ValidateNamesTheTableTheKeyAndTheValue) {
 // The reader's message is the check's, after the file's name.
 TEST(ParameterChecks, TheReaderReportsTheChecksMessage) {
   const std::string file = testing::kReferenceInstallation.string() + ": ";
-  EXPECT_EQ(testing::InstallationErrorOf(Edited("max_depth_fraction = 0.65", "max_depth_fraction = 0.95")),
+  EXPECT_EQ(testing::InstallationErrorOf(Edited("max_depth_fraction = 0.85", "max_depth_fraction = 0.95")),
             file + "hold_down_ring.model.max_depth_fraction: got 0.95, expected a fraction of the rubber thickness "
                    "below 0.9");
   EXPECT_EQ(testing::InstallationErrorOf(Edited("feet = 12 ", "feet = 2 ")),

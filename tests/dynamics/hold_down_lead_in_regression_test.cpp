@@ -110,9 +110,11 @@ TEST(HoldDownLeadIn, LoadCase5sEntryPeakFallsWithALongEnoughLeadInAndTheLoadMove
   EXPECT_EQ(at5.at(0.0).first_contact_after_entry_s, 0.0);
   // ... with 20 deg the head meets the rising insert only 0.19 s after entry
   // (from zero force), and the entry peak falls to the ring-free chair's (the
-  // reference's, with no contact then) ...
+  // reference's, with no contact then): 2144 -> 1909 N m with the calibrated
+  // insert (contact_length 18 mm, issue 30; by 30 % with the 80 mm assumed
+  // before, whose stiffer insert added more to the entry peak) ...
   EXPECT_GT(at5.at(20.0).first_contact_after_entry_s, 0.15);
-  EXPECT_LT(at5.at(20.0).entry_mc, 0.7 * at5.at(0.0).entry_mc);
+  EXPECT_LT(at5.at(20.0).entry_mc, 0.95 * at5.at(0.0).entry_mc);
   EXPECT_NEAR(at5.at(20.0).entry_mc, figures[-11.0][0.0].entry_mc, 1e-6 * figures[-11.0][0.0].entry_mc);
   // ... but the later peak is larger than the paper's model's entry peak.
   EXPECT_GT(at5.at(20.0).peak_mc, at5.at(0.0).peak_mc);

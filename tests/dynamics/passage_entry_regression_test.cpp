@@ -163,10 +163,11 @@ TEST_F(EntryAndExit, TheRingCurvesCoverTheMotionOfAllThirtyPassages) {
     }
   }
   std::printf("30 passages: deepest insert depth %.2f mm of the computed %.2f mm; liner range left in %d\n",
-              1e3 * deepest, 1e3 * 0.65 * inst.hold_down_ring.insert_thickness_m, liner_beyond);
+              1e3 * deepest, 1e3 * inst.hold_down_ring.model.max_depth_fraction * inst.hold_down_ring.insert_thickness_m,
+              liner_beyond);
   EXPECT_EQ(passages, 30);
   EXPECT_GT(deepest, 0.010);  // the old 10 mm curve did not cover it
-  EXPECT_LT(deepest, 0.65 * inst.hold_down_ring.insert_thickness_m);
+  EXPECT_LT(deepest, inst.hold_down_ring.model.max_depth_fraction * inst.hold_down_ring.insert_thickness_m);
 }
 
 // "start" makes the loads hinge on the arbitrary straight_before; "entry" does not.
@@ -213,7 +214,7 @@ double MaxAbsOver(const PassageResult& r, double t0, double t1, int coordinate, 
 
 // The paper's statements with the defaults on the revised reference (issue 14
 // "a reference on which the paper holds", data/reference/SOURCE.md): all
-// hold. tests/pipeline/reference_run_regression_test.cpp checks the same on
+// hold but LC5's greatest load at entry since issue 30 (below). tests/pipeline/reference_run_regression_test.cpp checks the same on
 // `simchair run`'s files; here on the 1 ms samples of SimulatePassage. A
 // change of any is a change of the model or the data and must be looked at.
 TEST_F(EntryAndExit, PaperFindingsWithTheDefaults) {
@@ -285,7 +286,14 @@ TEST_F(EntryAndExit, PaperFindingsWithTheDefaults) {
   EXPECT_TRUE(lc6_most);
   EXPECT_TRUE(dwell);
   EXPECT_TRUE(torsion);
-  EXPECT_TRUE(lc5_entry);
+  // Held until issue 30 calibrated the insert's contact_length (0.080 -> 0.018
+  // m, data/reference/SOURCE.md): the 4.4 x softer insert lets LC5 swing out
+  // farther, and its largest |M_C| now comes 1.8 s after entry, late on the
+  // wheel (2865 N m; the first compression gives way at 0.75 s). The paper's
+  // mechanism, the insert pressed from the instant of entry, still gives the
+  // entry peak (passage_findings_regression_test.cpp,
+  // LoadCase5GreatestLoadAtEntryWhenTheHoldDownRingActsAtEntry).
+  EXPECT_FALSE(lc5_entry);
   EXPECT_TRUE(fig8);
 }
 

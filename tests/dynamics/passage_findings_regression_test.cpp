@@ -125,7 +125,12 @@ TEST_F(PaperFindings, LoadCase6LoadsTheGripMostOfTheSix) {
 // righting forces occur in the case of large initial displacements
 // (phi0 ~ -7 degrees). However, these cause the large constrained forces in
 // joint C." Stress on the grip: the section forces at A-A and the joint
-// loads at C (Fig. 22); "at entry": within 0.1 s of the entry instant.
+// loads at C (Fig. 22); "at entry": in the insert's first compression after
+// the entry instant, within 0.15 s of it (the compression's rise takes 0.05-0.1 s
+// with the stiff insert of the 80 mm contact length assumed before issue 30,
+// 0.11-0.13 s with the calibrated one, 4.4 x softer: the rise time goes as
+// 1 / sqrt(stiffness); the window was 0.1 s before).
+constexpr double kEntryWindow_s = 0.15;
 constexpr const char* kEntryLoads[] = {"MC_abs_Nm", "MC_y_Nm", "C_abs_N", "Mb_AA_y_Nm", "N_AA_N", "Q_AA_x_N"};
 
 void ExpectGreatestLoadsAtEntry(const PassageSimulation& p) {
@@ -133,7 +138,7 @@ void ExpectGreatestLoadsAtEntry(const PassageSimulation& p) {
   for (const char* name : kEntryLoads) {
     const PeakValue& peak = p.summary.Peak(name);
     EXPECT_GE(peak.t_s, t0) << name << " peak " << peak.value << " at " << peak.t_s << " s, entry " << t0 << " s";
-    EXPECT_LE(peak.t_s, t0 + 0.1) << name << " peak " << peak.value << " at " << peak.t_s << " s, entry " << t0 << " s";
+    EXPECT_LE(peak.t_s, t0 + kEntryWindow_s) << name << " peak " << peak.value << " at " << peak.t_s << " s, entry " << t0 << " s";
   }
 }
 
@@ -203,7 +208,7 @@ bool GreatestLoadsAtEntry(const PassageSimulation& p) {
   const double t0 = p.summary.t_entry_s;
   for (const char* name : kEntryLoads) {
     const PeakValue& peak = p.summary.Peak(name);
-    if (peak.t_s < t0 || peak.t_s > t0 + 0.1) return false;
+    if (peak.t_s < t0 || peak.t_s > t0 + kEntryWindow_s) return false;
   }
   return true;
 }

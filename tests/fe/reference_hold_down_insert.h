@@ -13,7 +13,7 @@ inline HoldDownRingParameters CoarseReferenceInsert() {
   hd.head_radius_m = 0.03;
   hd.insert_thickness_m = 0.025;
   hd.insert_width_m = 0.06;
-  hd.contact_length_m = 0.08;
+  hd.contact_length_m = 0.08;   // the length assumed before issue 30 calibrated 0.018 m (no test here depends on it)
   hd.friction = 0.0;
   hd.rubber = RubberMaterial{"hold_down_rubber", RubberMaterial::Model::kMooneyRivlin, 0.55e6, 0.14e6, 1.0e9};
   hd.model.element_size_m = 0.025 / 3.0;

@@ -238,7 +238,13 @@ TEST_F(ReferenceRun, PaperStatement4TorsionIsSetOffAtEntryAndExitAndDiesOut) {
 // its largest so far). Not within 0.1 s of the entry instant: with the liner
 // of the pull test, no insert position gives that without putting the empty
 // chair on the ring (docs/dynamics.md "A reference on which the paper holds").
-TEST_F(ReferenceRun, PaperStatement5TheInsideLoadedChairsGreatestLoadComesAtEntry) {
+// Held until issue 30 calibrated the insert's contact_length (0.080 -> 0.018 m,
+// data/reference/SOURCE.md): the contact still begins within the entry jolt,
+// but the 4.4 x softer insert gives way sooner and LC5's largest loads now come
+// late on the wheel, after its first compression. Asserted as it is now; the
+// paper's mechanism (the insert pressed from the instant of entry) is
+// tests/dynamics/passage_findings_regression_test.cpp's.
+TEST_F(ReferenceRun, PaperStatement5NoLongerHoldsTheInsideLoadedChairsGreatestLoadComesLate) {
   ASSERT_EQ(result_.exit_code, 0) << result_.output;
   const nlohmann::json lc5 = Summary(out_, "lc5_v2.60");
   const auto columns = ReadColumns(out_ / "simulate/lc5_v2.60/timeseries.csv");
@@ -269,8 +275,7 @@ TEST_F(ReferenceRun, PaperStatement5TheInsideLoadedChairsGreatestLoadComesAtEntr
   for (const char* name : {"MC_abs_Nm", "MC_y_Nm", "C_abs_N", "Mb_AA_y_Nm", "N_AA_N", "Q_AA_x_N"}) {
     const double t_peak = lc5.at("peaks").at(name).at("t_s").get<double>();
     std::printf("    peak %-10s %9.1f at %.3f s after entry\n", name, PeakOf(lc5, name), t_peak - t_entry);
-    EXPECT_GE(t_peak, t_entry) << name;
-    EXPECT_LE(t_peak, t_gives_way) << name;
+    EXPECT_GT(t_peak, t_gives_way) << name;
   }
 }
 

@@ -33,7 +33,10 @@ TEST(RubberExtension, RunRerunsTheRubberDeeperWhenAPassageIsOnTheSteel) {
   const fs::path root = fs::temp_directory_path() / ("simchair_rubber_extension_" + std::to_string(::getpid()));
   fs::remove_all(root);
   const fs::path file = testing::WriteCoarseInstallation(
-      root / "design", {{"model = { element_size = 0.0125,", "model = { max_depth_fraction = 0.2, element_size = 0.0125,"}});
+      root / "design", {{"model = { element_size = 0.0125,", "model = { max_depth_fraction = 0.2, element_size = 0.0125,"},
+                        // A stiffer insert than the reference's calibrated one (issue 30): the
+                        // 80 mm contact length assumed before, which this scenario was made with.
+                        {"contact_length = 0.018 ", "contact_length = 0.080 "}});
   const fs::path out = root / "out";
   const auto run = RunSimchair("run " + file.string() + " --out " + out.string() + " --load-cases 6 --speeds 2.6 --jobs 2");
   ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -59,7 +62,12 @@ TEST(RubberExtension, RunRerunsTheRubberDeeperWhenAPassageIsOnTheSteel) {
 }
 
 TEST(RubberExtension, NothingToExtendAtTheMaximumOrOffTheSteel) {
-  const Installation inst = LoadInstallation(fs::path(SIMCHAIR_SOURCE_DIR) / "data/reference/saloberkopf-like.toml");
+  // The reference's insert is computed to the maximum (issue 30): a design computed to 65 %.
+  const fs::path root = fs::temp_directory_path() / ("simchair_rubber_extension_65_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const Installation inst = LoadInstallation(testing::WriteCoarseInstallation(
+      root, {{"model = { element_size = 0.0125,", "model = { max_depth_fraction = 0.65, element_size = 0.0125,"}}));
+  ASSERT_DOUBLE_EQ(inst.hold_down_ring.model.max_depth_fraction, 0.65);
   SummaryRow row;
   row.load_case_id = 6;
   row.speed_m_per_s = 12.0;
@@ -79,11 +87,12 @@ TEST(RubberExtension, NothingToExtendAtTheMaximumOrOffTheSteel) {
   EXPECT_DOUBLE_EQ(deeper.guide_ring.model.max_depth_fraction, inst.guide_ring.model.max_depth_fraction);
   // An installation that is not its file's (a study level in memory) is refused.
   const std::string text = ReadTextFile(inst.source);
-  const std::string from = "friction = 0.5                # rubber on steel";
+  const std::string from = "max_depth_fraction = 0.65";
   ASSERT_NE(text.find(from), std::string::npos);
   const Installation edited =
-      ParseInstallation(std::string(text).replace(text.find(from), from.size(), "friction = 0.3 #"), inst.source);
+      ParseInstallation(std::string(text).replace(text.find(from), from.size(), "max_depth_fraction = 0.6"), inst.source);
   EXPECT_THROW(ExtendedInstallation(edited, e), InputError);
+  fs::remove_all(root);
 }
 
 }  // namespace

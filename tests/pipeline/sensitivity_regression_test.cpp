@@ -46,9 +46,13 @@ inputs = [
 ]
 )";
 
-// The coarse installation with `table` as its [sensitivity] (in place of the reference's).
+// The coarse installation with `table` as its [sensitivity] (in place of the
+// reference's), and the insert's contact length the 80 mm assumed before
+// issue 30 calibrated the reference's to 18 mm: the stiffer insert this study
+// was made with (its base on the insert's steel, the stiffest liner damping
+// off it: both regimes in one study).
 fs::path WriteStudyInstallation(const fs::path& dir, const std::string& table) {
-  const fs::path file = testing::WriteCoarseInstallation(dir);
+  const fs::path file = testing::WriteCoarseInstallation(dir, {{"contact_length = 0.018 ", "contact_length = 0.080 "}});
   std::string text = ReadTextFile(file);
   text = text.substr(0, text.find("\n[sensitivity]")) + "\n" + table;
   std::ofstream(file) << text;

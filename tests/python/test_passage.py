@@ -99,18 +99,18 @@ def test_bad_input_is_the_clis_message(reference, tmp_path):
 
 
 def test_ctrl_c_stops_a_long_passage():
-    """SIGINT 0.3 s into a passage of 8 entry phases at 0.2 m/s (~2 s): KeyboardInterrupt within the
+    """SIGINT 0.3 s into a passage of 12 entry phases at 0.2 m/s (~1.5 s): KeyboardInterrupt within the
     100 ms poll and a step, well before its end."""
     inst = simchair.Installation.load(REFERENCE)
     start = time.perf_counter()
-    simchair.simulate(inst, 6, 0.2, tables=REFERENCE_TABLES, entry_swing_phases=8)
+    simchair.simulate(inst, 6, 0.2, tables=REFERENCE_TABLES, entry_swing_phases=12)
     full = time.perf_counter() - start
     assert full > 1.0, "the passage is too short to interrupt"
     timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     start = time.perf_counter()
     with pytest.raises(KeyboardInterrupt):
-        simchair.simulate(inst, 6, 0.2, tables=REFERENCE_TABLES, entry_swing_phases=8)
+        simchair.simulate(inst, 6, 0.2, tables=REFERENCE_TABLES, entry_swing_phases=12)
     stopped = time.perf_counter() - start
     timer.join()
     assert stopped < 0.3 + 0.1 + 0.3 and stopped < 0.5 * full  # polled every 100 ms, one step after

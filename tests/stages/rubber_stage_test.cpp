@@ -195,7 +195,7 @@ TEST(RubberCommand, BadInputsAreInputErrorsNamingTheKey) {
   };
   const std::vector<Case> cases = {
       {"self_intersecting",
-       edited("max_depth_fraction = 0.65", "max_depth_fraction = 0.65\nprofile = [[0.0, 0.0], [0.03, 0.02], [0.03, 0.0], [0.0, 0.02]]"),
+       edited("max_depth_fraction = 0.85", "max_depth_fraction = 0.85\nprofile = [[0.0, 0.0], [0.03, 0.02], [0.03, 0.0], [0.0, 0.02]]"),
        {"hold_down_ring.model.profile", "self-intersecting"}},
       {"zero_thickness", edited("thickness = 0.020 ", "thickness = 0.0 "), {"guide_ring.cushion.thickness", "got 0"}},
       {"negative_modulus", edited("c10 = 0.40e6", "c10 = -0.40e6"), {"rubbers.guide_ring_rubber.c10", "-400000"}},
