@@ -154,6 +154,13 @@ struct RubberModelControls {
   // its half by the symmetry plane through the head's centre (the paper's 5 deg).
   double segment_deg = kDefaultSegmentDeg;
   static constexpr double kDefaultSegmentDeg = 5.0, kMaximumSegmentDeg = 30.0;
+  // Key sweep: how the 3-D insert's section is swept, "arc" (along the ring's
+  // arc about the wheel's axis, the whole section: that axis is oblique to the
+  // section's symmetry line) or "straight" (a prism of the half section: the
+  // ring's curvature neglected, half the cost; the CalculiX peer's model).
+  std::string sweep = kArcSweep;
+  static constexpr const char* kArcSweep = "arc";
+  static constexpr const char* kStraightSweep = "straight";
   std::vector<Eigen::Vector2d> profile_m;   // optional user cross-section polygon; empty = generated
 };
 

@@ -62,6 +62,7 @@ RubberModelControls ReadModelControls(std::optional<TableReader> reader, double 
   controls.depth_increments = AnyInteger(*reader, "depth_increments", controls.depth_increments);
   controls.dimension = AnyInteger(*reader, "dimension", controls.dimension);
   controls.segment_deg = reader->NumberOr("segment_deg", controls.segment_deg);
+  if (reader->Has("sweep")) controls.sweep = reader->String("sweep");
   if (reader->Has("profile")) {
     const toml::array& points = reader->Array("profile");
     if (points.empty()) reader->Fail("profile", "got 0 points, expected a polygon of at least 3 [x, y] points (m)");

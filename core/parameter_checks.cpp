@@ -46,6 +46,10 @@ std::vector<ParameterProblem> Problems(const RubberModelControls& controls) {
   if (c.Positive("segment_deg", controls.segment_deg) && controls.segment_deg > RubberModelControls::kMaximumSegmentDeg)
     c.Fail("segment_deg", "got " + ValueText(controls.segment_deg) +
                               " deg, expected the 3-D insert's segment of the ring, above 0 and at most 30 deg");
+  if (controls.sweep != RubberModelControls::kArcSweep && controls.sweep != RubberModelControls::kStraightSweep)
+    c.Fail("sweep", "got \"" + controls.sweep +
+                        "\", expected \"arc\" (the 3-D insert's section swept along the ring's arc, the whole "
+                        "section) or \"straight\" (a straight prism of the half section)");
   if (!controls.profile_m.empty() && controls.profile_m.size() < 3)
     c.Fail("profile", "got " + std::to_string(controls.profile_m.size()) +
                           " points, expected a polygon of at least 3 [x, y] points (m)");

@@ -149,6 +149,7 @@ void VisitFields(P& p, V&& v) {
   v("depth_increments", p.depth_increments);
   v("dimension", p.dimension);
   v("segment_deg", p.segment_deg);
+  v("sweep", p.sweep);
   v("profile", p.profile_m);
 }
 

@@ -7,26 +7,27 @@ namespace {
 
 Eigen::Vector3d InSection(const Eigen::Vector2d& x) { return Eigen::Vector3d(x.x(), x.y(), 0.0); }
 
-// The section's flat steel swept: the same plane for a straight segment; for
-// R > 0 the base plane y = b (normal +y) becomes the cylinder of radius R + b
-// about the sweep axis, the rubber outside it (a capsule along X, long
-// enough to have no ends near the segment).
-SegmentObstacle SweptObstacle(const RigidObstacle& ob, double R) {
+// The section's flat steel swept: the same plane for a straight segment; on
+// a curved one the section's line turned about the sweep's axis (a cone, a
+// cylinder when the line is parallel to the axis). The steel's side of the
+// line, (p - c) . n < 0, in the axis's coordinates p - o = a d + (rho - R) m:
+// phi = (d . n) a + (m . n) rho + (o - c) . n - R (m . n).
+SegmentObstacle SweptObstacle(const RigidObstacle& ob, const SegmentSweep& sweep) {
   SegmentObstacle o3;
-  if (R == 0.0) {
+  const Eigen::Vector2d& n = ob.shape.face_normal;
+  if (sweep.radius_m == 0.0) {
     o3.shape.shape = RigidHead::Shape::kFlat;
-    o3.shape.face_normal = InSection(ob.shape.face_normal);
+    o3.shape.face_normal = InSection(n);
     o3.centre_m = InSection(ob.centre_m);
     return o3;
   }
-  if (!(R > 0.0) || (ob.shape.face_normal - Eigen::Vector2d(0.0, 1.0)).norm() > 1e-12)
-    throw InputError("rubber segment model: a curved segment's steel is the base plane y = const facing +y, the "
-                     "rubber on the side away from the sweep axis (radius > 0)");
-  o3.shape.shape = RigidHead::Shape::kCapsule;
-  o3.shape.radius_m = R + ob.centre_m.y();
-  o3.shape.length_m = 1e3 * R;
-  o3.shape.axis = Eigen::Vector3d::UnitX();
-  o3.centre_m = Eigen::Vector3d(ob.centre_m.x(), -R, 0.0);
+  const Eigen::Vector2d& d = sweep.axis_direction;
+  const Eigen::Vector2d m = sweep.RadialDirection();
+  o3.shape.shape = RigidHead::Shape::kRevolvedLine;
+  o3.shape.axis = InSection(d);
+  o3.shape.meridian_normal = Eigen::Vector2d(d.dot(n), m.dot(n));
+  o3.shape.offset_m = (sweep.reference_point_m - ob.centre_m).dot(n) - sweep.radius_m * m.dot(n);
+  o3.centre_m = sweep.AxisPoint_m();
   return o3;
 }
 
@@ -60,7 +61,7 @@ SegmentRubberProblem SegmentProblemFromSection(const RubberContactProblem& plana
   for (const RigidObstacle& ob : ind.obstacles) {
     if (ob.shape.shape != RigidIndenter::Shape::kFlat)
       throw InputError("rubber segment model: only flat obstacles (the steel's planes) have a 3-D form");
-    head.obstacles.push_back(SweptObstacle(ob, o.sweep.radius_m));
+    head.obstacles.push_back(SweptObstacle(ob, o.sweep));
   }
   ApplySegmentFaceKinds(&p, &head, o.end_face);
   p.head = head;

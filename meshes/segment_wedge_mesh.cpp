@@ -65,20 +65,43 @@ SegmentFaceKind FromEdgeKind(ProfileEdgeKind k) {
 
 }  // namespace
 
+Eigen::Vector3d SegmentSweep::AxisPoint_m() const {
+  const Eigen::Vector2d q = reference_point_m - radius_m * RadialDirection();
+  return Eigen::Vector3d(q.x(), q.y(), 0.0);
+}
+
+Eigen::Vector3d SweptPoint(const Eigen::Vector2d& p, double s, const SegmentSweep& sweep) {
+  const double R = sweep.radius_m;
+  if (R == 0.0) return Eigen::Vector3d(p.x(), p.y(), s);
+  const Eigen::Vector2d& d = sweep.axis_direction;
+  const Eigen::Vector2d m = sweep.RadialDirection(), o = sweep.reference_point_m;
+  const double a = d.dot(p - o), rho = R + m.dot(p - o), th = s / R;
+  const Eigen::Vector2d q = o + a * d + (rho * std::cos(th) - R) * m;
+  return Eigen::Vector3d(q.x(), q.y(), rho * std::sin(th));
+}
+
 Eigen::Vector3d SweptPoint(double x, double y, double s, double R) {
-  if (R == 0.0) return Eigen::Vector3d(x, y, s);
-  const double th = s / R;
-  return Eigen::Vector3d(x, (R + y) * std::cos(th) - R, (R + y) * std::sin(th));
+  SegmentSweep sweep;
+  sweep.radius_m = R;
+  return SweptPoint(Eigen::Vector2d(x, y), s, sweep);
 }
 
 WedgeMesh15 SweepSection(const TriangleMesh6& section, const SegmentSweep& sweep) {
   WedgeMesh15 mesh;
   mesh.radius_m = sweep.radius_m;
+  mesh.sweep = sweep;
+  if (!(std::abs(sweep.axis_direction.norm() - 1.0) <= 1e-12)) {
+    std::ostringstream s;
+    s << "segment sweep: axis direction (" << sweep.axis_direction.x() << ", " << sweep.axis_direction.y()
+      << "): expected a unit vector in the section plane";
+    throw InputError(s.str());
+  }
   mesh.layer_s_m = LayerPlanes(sweep);
   const int n = static_cast<int>(mesh.layer_s_m.size()) - 1;
   const int ns = static_cast<int>(section.nodes_m.size());
   for (const auto& p : section.nodes_m) {
-    if (sweep.radius_m != 0.0 && !(1.0 + p.y() / sweep.radius_m > 0.0)) {
+    if (sweep.radius_m != 0.0 &&
+        !(1.0 + sweep.RadialDirection().dot(p - sweep.reference_point_m) / sweep.radius_m > 0.0)) {
       std::ostringstream s;
       s << "segment sweep: radius " << sweep.radius_m << " m does not clear the section point (" << p.x() << ", "
         << p.y() << ") m (expected the sweep axis outside the section)";
@@ -86,7 +109,7 @@ WedgeMesh15 SweepSection(const TriangleMesh6& section, const SegmentSweep& sweep
     }
   }
   for (int k = 0; k <= n; ++k)
-    for (const auto& p : section.nodes_m) mesh.nodes_m.push_back(SweptPoint(p.x(), p.y(), mesh.layer_s_m[k], sweep.radius_m));
+    for (const auto& p : section.nodes_m) mesh.nodes_m.push_back(SweptPoint(p, mesh.layer_s_m[k], sweep));
   // Vertical mid-side nodes: one per section corner per layer, at the layer's mid-arc.
   std::vector<int> vertical(static_cast<size_t>(n) * ns, -1);
   for (int k = 0; k < n; ++k) {
@@ -97,7 +120,7 @@ WedgeMesh15 SweepSection(const TriangleMesh6& section, const SegmentSweep& sweep
         if (id >= 0) continue;
         id = static_cast<int>(mesh.nodes_m.size());
         const Eigen::Vector2d& p = section.nodes_m[t[c]];
-        mesh.nodes_m.push_back(SweptPoint(p.x(), p.y(), s_mid, sweep.radius_m));
+        mesh.nodes_m.push_back(SweptPoint(p, s_mid, sweep));
       }
   }
   const int nt = static_cast<int>(section.triangles.size());

@@ -12,13 +12,19 @@
 // volume constraints than modes, so neither locks.
 //
 // Section axes (x across the insert, y along its normal away from the steel);
-// 3-D axes: X = x, Y and Z in the plane of the arc, Z along the arc at the
-// symmetry plane. Sweep axis parallel to X through (Y, Z) = (-R, 0), R the
-// signed radius of the section's line y = 0 (R > 0: the rubber on the side
-// away from the axis; R < 0 towards it; R = 0: a straight prism, Z = s).
-//   X = x,  Y = (R + y) cos(s / R) - R,  Z = (R + y) sin(s / R).
-// Volume by Pappus: V = L A (1 + y_c / R) (L the arc length at y = 0, A and
-// y_c the section's area and centroid height), V = L A for a prism.
+// 3-D axes: X, Y the section's at the symmetry plane, Z along the arc there.
+// The sweep turns the section about an axis in its plane: along the unit
+// d (axis_direction), at distance R (the signed radius) from the reference
+// point o on the side -m, m = (-d_y, d_x). A section point p has the radius
+// rho = R + m . (p - o) and the coordinate a = d . (p - o) along the axis;
+// at arc length s (at the reference point, angle s / R) it is at
+//   (X, Y) = o + a d + (rho cos(s / R) - R) m,  Z = rho sin(s / R)
+// (R > 0: the rubber on the side away from the axis; R < 0 towards it; R = 0:
+// a straight prism, Z = s). The default, d = x and o = 0, is the axis parallel
+// to X through (Y, Z) = (-R, 0); the hold-down insert on the ring is swept
+// about the wheel's axis, oblique to its section (the stage's
+// HoldDownInsertSetup). Volume by Pappus: V = (L / R) A rho_c (L the arc length
+// at o, A and rho_c the section's area and centroid radius), V = L A for a prism.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,11 +40,16 @@ namespace simchair {
 // at most element_size; the layers then scaled to end at half_length exactly.
 struct SegmentSweep {
   double radius_m = 0.0;                 // R, signed (0: straight)
-  double half_length_m = 0.0;            // arc length at y = 0, symmetry plane to end face
+  double half_length_m = 0.0;            // arc length at the reference point, symmetry plane to end face
   double layer_size_m = 0.0;             // element_size
   double contact_layer_size_m = 0.0;     // at the head
   double contact_length_m = 0.0;         // fine zone from s = 0
   double grading = 0.3;
+  Eigen::Vector2d axis_direction = Eigen::Vector2d::UnitX();   // d, unit, in the section plane
+  Eigen::Vector2d reference_point_m = Eigen::Vector2d::Zero();  // o, at radius R
+  // The axis's m = (-d_y, d_x) and a point on the axis, o - R m (3-D, Z = 0).
+  Eigen::Vector2d RadialDirection() const { return Eigen::Vector2d(-axis_direction.y(), axis_direction.x()); }
+  Eigen::Vector3d AxisPoint_m() const;
 };
 
 enum class SegmentFaceKind {
@@ -71,17 +82,20 @@ struct WedgeMesh15 {
   // 3 4 5 (layer k + 1), mid-sides 01 12 20, 34 45 53, then 03 14 25.
   std::vector<std::array<int, 15>> wedges;
   std::vector<SegmentFace> faces;
-  std::vector<double> layer_s_m;         // layer planes, arc length at y = 0 (0 .. half_length)
+  std::vector<double> layer_s_m;         // layer planes, arc length at the reference point (0 .. half_length)
   double radius_m = 0.0;
+  SegmentSweep sweep;                    // the sweep it was made by (its axis)
   double Volume_m3() const;              // of the straight-sided-in-section, exactly swept wedges (Gauss)
   WedgeMeshQuality Quality(double min_section_angle_deg) const;
 };
 
-// Where the section point (x, y) is at arc length s of a sweep of radius R.
+// Where the section point p is at arc length s of the sweep.
+Eigen::Vector3d SweptPoint(const Eigen::Vector2d& p, double s, const SegmentSweep& sweep);
+// The same about the default axis (parallel to X through (Y, Z) = (-R, 0)).
 Eigen::Vector3d SweptPoint(double x, double y, double s, double radius_m);
 
-// Throws InputError for a non-positive length or size, or |R| not beyond the
-// section (1 + y / R <= 0 somewhere).
+// Throws InputError for a non-positive length or size, an axis direction not
+// a unit vector, or |R| not beyond the section (rho / R <= 0 somewhere).
 WedgeMesh15 SweepSection(const TriangleMesh6& section, const SegmentSweep& sweep);
 
 }  // namespace simchair

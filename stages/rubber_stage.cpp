@@ -59,6 +59,27 @@ void AddCircularIndenter(double radius_m, const Eigen::Vector2d& start_m, double
   setup->stepping.first_row_depth_m = 0.02 * thickness_m;
 }
 
+// The section swept about the wheel's axis (issue 30: "the insert's
+// cross-section swept along the ring's arc"). In the wheel's (r, z)
+// half-plane the section's y is the insert's normal (-cos a, -sin a) (towards
+// the axis and down, a = normal_rad) and its x = (sin a, -cos a); the radial
+// direction e_r is then m = (sin a, -cos a) in section axes, the wheel's axis
+// the line along d = (-cos a, -sin a) at R = radius_m from the contact point
+// on the side of -m (meshes/segment_wedge_mesh.h). That axis is oblique to
+// the section's symmetry line, so the sweep is of the whole section; the steel
+// beside the insert follows as a cone (fe/segment_problem.cpp). Which way x
+// points is a choice: the mirror image gives the same force along the normal.
+IndentationSetup SweptAlongTheRingsArc(const IndentationSetup& half_or_whole, double radius_m, double normal_rad,
+                                       const Eigen::Vector2d& contact_point_m) {
+  IndentationSetup s = half_or_whole.half_model ? OnWholeSection(half_or_whole) : half_or_whole;
+  s.name = half_or_whole.name;
+  const Eigen::Vector2d m(std::sin(normal_rad), -std::cos(normal_rad));
+  s.segment.sweep.radius_m = radius_m;
+  s.segment.sweep.axis_direction = Eigen::Vector2d(m.y(), -m.x());
+  s.segment.sweep.reference_point_m = contact_point_m;
+  return s;
+}
+
 std::string Format(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.6g", v);
@@ -109,7 +130,7 @@ IndentationSetup HoldDownInsertSetup(const HoldDownInsertInputs& hd) {
   sizing.contact_radius_m = 1.3 * a_max + sizing.contact_element_size_m;
   p.mesh = MeshRubberSection(profile, sizing);
   // The 3-D segment (dimension 3): half the arc, layers as the section's
-  // elements, straight (the ring's radius ~ 100 x the head's; issue 30).
+  // elements; straight, or along the ring's arc below.
   s.segment.sweep = {0.0, 0.5 * hd.segment_arc_m, sizing.element_size_m, sizing.contact_element_size_m,
                      sizing.contact_radius_m + 0.5 * hd.head_length_m, sizing.grading};
   s.segment.head_length_m = hd.head_length_m;
@@ -124,6 +145,7 @@ IndentationSetup HoldDownInsertSetup(const HoldDownInsertInputs& hd) {
   base.shape.face_normal = Eigen::Vector2d(0.0, 1.0);
   base.centre_m = Eigen::Vector2d(centre_x, base_y);
   p.indenter->obstacles.push_back(base);
+  if (hd.arc_radius_m > 0.0) s = SweptAlongTheRingsArc(s, hd.arc_radius_m, hd.arc_normal_rad, Eigen::Vector2d(centre_x, top));
   return s;
 }
 

@@ -26,9 +26,11 @@ ElasticRubber::operator RubberMaterial() const {
 
 HoldDownInsertInputs HoldDownInsertInputs::From(const HoldDownRingParameters& hd) {
   const bool solid = hd.model.dimension == RubberModelControls::kSolidDimension;
+  const bool arc = solid && hd.model.sweep == RubberModelControls::kArcSweep;
   return {hd.head_radius_m, hd.insert_thickness_m,         hd.insert_width_m, hd.contact_length_m,
           hd.friction,      ElasticRubber::From(hd.rubber), hd.model,
-          hd.head_length_m, solid ? hd.insert_radius_m * hd.model.segment_deg * std::numbers::pi / 180.0 : 0.0};
+          hd.head_length_m, solid ? hd.insert_radius_m * hd.model.segment_deg * std::numbers::pi / 180.0 : 0.0,
+          arc ? hd.insert_radius_m : 0.0, arc ? hd.insert_normal_rad : 0.0};
 }
 
 GuideRingCushionInputs GuideRingCushionInputs::From(const GuideRingParameters& gr) {

@@ -60,6 +60,10 @@ struct HoldDownInsertInputs {
   // the segment's arc at the insert's radius (0 for the 2-D model, whose
   // curve does not depend on where the insert sits).
   double head_length_m = 0.0, segment_arc_m = 0.0;
+  // The 3-D segment swept along the ring's arc (model.sweep "arc"): the
+  // contact point's radius from the wheel's axis and the insert's normal below
+  // the horizontal (0 for a straight sweep and for the 2-D model).
+  double arc_radius_m = 0.0, arc_normal_rad = 0.0;
   static HoldDownInsertInputs From(const HoldDownRingParameters& hold_down_ring);
 };
 struct GuideRingCushionInputs {
@@ -134,6 +138,7 @@ void VisitFields(P& p, V&& v) {
   v("head_radius", p.head_radius_m), v("insert_thickness", p.insert_thickness_m), v("insert_width", p.insert_width_m);
   v("contact_length", p.contact_length_m), v("friction", p.friction), v("rubber", p.rubber), v("model", p.model);
   v("head_length", p.head_length_m), v("segment_arc", p.segment_arc_m);
+  v("insert_radius", p.arc_radius_m), v("insert_normal", p.arc_normal_rad);
 }
 template <class P, class V> requires ParameterOf<P, GuideRingCushionInputs>
 void VisitFields(P& p, V&& v) {

@@ -74,6 +74,19 @@ TEST(InstallationModelDimension, SegmentAndHeadLengthAreReadAndChecked) {
                       HasSubstr("0.218")));
 }
 
+TEST(InstallationModelDimension, SweepIsArcOrStraight) {
+  EXPECT_EQ(ParseInstallation(WithInsertDimension("3"), testing::kReferenceInstallation).hold_down_ring.model.sweep,
+            "arc");
+  const Installation straight = ParseInstallation(
+      WithLines("[hold_down_ring.model]", "dimension = 3\nsweep = \"straight\""), testing::kReferenceInstallation);
+  EXPECT_EQ(straight.hold_down_ring.model.sweep, "straight");
+  EXPECT_THAT(testing::InstallationErrorOf(WithLines("[hold_down_ring.model]", "sweep = \"helix\"")),
+              AllOf(HasSubstr("saloberkopf-like.toml"), HasSubstr("hold_down_ring.model.sweep"),
+                    HasSubstr("got \"helix\""), HasSubstr("expected \"arc\"")));
+  EXPECT_THAT(testing::InstallationErrorOf(WithLines("[hold_down_ring.model]", "sweep = 3")),
+              AllOf(HasSubstr("hold_down_ring.model.sweep"), HasSubstr("expected a string")));
+}
+
 TEST(InstallationModelDimension, RefusesOtherValuesAndTypes) {
   EXPECT_THAT(testing::InstallationErrorOf(WithInsertDimension("1")),
               AllOf(HasSubstr("hold_down_ring.model.dimension"), HasSubstr("got 1"), HasSubstr("expected 2")));

@@ -43,6 +43,7 @@ IndentationCurve SegmentCurve(double refine, int* wedges) {
   hd.model.depth_increments = kIncrements;
   hd.model.dimension = RubberModelControls::kSolidDimension;
   hd.model.segment_deg = 1.2;
+  hd.model.sweep = RubberModelControls::kStraightSweep;   // the peer's model
   hd.head_length_m = 0.0;
   IndentationSetup setup = HoldDownInsertSetup(hd);
   setup.stepping.adaptive = false;

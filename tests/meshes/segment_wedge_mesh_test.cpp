@@ -3,6 +3,7 @@
 // form, node and face counts from the section's, the faces' tags and
 // orientation, the layers graded towards the head, and the element quality.
 #include "meshes/segment_wedge_mesh.h"
+#include "meshes/whole_section_mesh.h"
 
 #include <gtest/gtest.h>
 
@@ -128,6 +129,41 @@ TEST(SegmentWedgeMesh, CurvedSweepHasPappusVolumeBothSides) {
         }
   }
   EXPECT_THROW(SweepSection(section, Sweep(-0.01)), InputError);  // the axis inside the section
+}
+
+// About an axis oblique to the section (the wheel's axis for the hold-down
+// insert, 30.9 deg off its section's x): every node at its section point's
+// distance from the axis and its coordinate along it; the volume Pappus'
+// theta A rho_c. The whole section (the sweep breaks its symmetry).
+TEST(SegmentWedgeMesh, SweepAboutAnObliqueAxisKeepsEachPointsRadiusAndHasPappusVolume) {
+  const TriangleMesh6 section = WholeSectionFromHalf(Section());
+  const double alpha = 30.944 * M_PI / 180.0, A = 2.0 * kHalfWidth * kThickness;
+  const Eigen::Vector2d o(0.0, kThickness), m(std::sin(alpha), -std::cos(alpha));
+  for (double R : {0.6, 2.5}) {
+    SegmentSweep w = Sweep(R);
+    w.axis_direction = Eigen::Vector2d(m.y(), -m.x());
+    w.reference_point_m = o;
+    const WedgeMesh15 mesh = SweepSection(section, w);
+    const Eigen::Vector3d q = w.AxisPoint_m(), d(w.axis_direction.x(), w.axis_direction.y(), 0.0);
+    for (int k = 0; k < static_cast<int>(section.nodes_m.size()); ++k) {
+      const Eigen::Vector2d p = section.nodes_m[k];
+      const double rho = R + m.dot(p - o), a = w.axis_direction.dot(p - o);
+      for (int layer : {0, static_cast<int>(mesh.layer_s_m.size()) - 1}) {
+        const Eigen::Vector3d x = mesh.nodes_m[layer * section.nodes_m.size() + k] - q;
+        EXPECT_NEAR((x - x.dot(d) * d).norm(), rho, 1e-14);
+        EXPECT_NEAR(x.dot(d) - (o - Eigen::Vector2d(q.x(), q.y())).dot(w.axis_direction), a, 1e-14);
+      }
+    }
+    // The section's centroid radius: R + m . (centroid - o), the centroid (0, t/2).
+    const double rho_c = R + m.dot(Eigen::Vector2d(0.0, 0.5 * kThickness) - o);
+    const double pappus = (0.04 / R) * A * rho_c;
+    EXPECT_NEAR(mesh.Volume_m3(), pappus, 1e-8 * pappus) << R;
+    EXPECT_GT(mesh.Volume_m3(), 0.04 * A) << R;   // the rubber lies outside the contact point's radius
+    EXPECT_EQ(mesh.sweep.axis_direction, w.axis_direction);
+  }
+  SegmentSweep not_unit = Sweep(0.6);
+  not_unit.axis_direction = Eigen::Vector2d(1.0, 1.0);
+  EXPECT_THROW(SweepSection(section, not_unit), InputError);
 }
 
 TEST(SegmentWedgeMesh, QualityIsReportedAsFor2D) {

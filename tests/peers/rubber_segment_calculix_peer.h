@@ -38,6 +38,7 @@ inline IndentationSetup SegmentSetup() {
   hd.model.depth_increments = kSegmentIncrements;
   hd.model.dimension = RubberModelControls::kSolidDimension;
   hd.model.segment_deg = 1.2;
+  hd.model.sweep = RubberModelControls::kStraightSweep;   // the quarter model (half section, straight)
   hd.head_length_m = 0.0;
   IndentationSetup s = HoldDownInsertSetup(hd);
   s.stepping.adaptive = false;  // rows at i/n, where ccx's curve is resampled
