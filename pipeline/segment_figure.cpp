@@ -54,9 +54,13 @@ SegmentFigure Fig8SegmentFigure(const Installation& installation, const std::fil
   // segment's half extends to +z), from above the insert's surface.
   SurfaceView view;
   view.towards_eye = Eigen::Vector3d(0.55, 0.45, -0.70);
+  // The half section (straight sweep) has x >= 0: a quarter of the segment;
+  // the whole section (swept along the arc) half of it.
+  const bool whole_section = grid.points.rows() > 0 && grid.points.col(0).minCoeff() < -1e-9;
   char title[160];
-  std::snprintf(title, sizeof title, "3-D insert segment (a quarter), phi = %.1f deg: pressed %s, picture at %s",
-                phi_deg, Millimetres(fig.depth_m).c_str(), Millimetres(fig.picture_depth_m).c_str());
+  std::snprintf(title, sizeof title, "3-D insert segment (%s), phi = %.1f deg: pressed %s, picture at %s",
+                whole_section ? "half" : "a quarter", phi_deg, Millimetres(fig.depth_m).c_str(),
+                Millimetres(fig.picture_depth_m).c_str());
   fig.svg = SurfacePictureSvg(grid, "von_Mises_Pa", title, view);
   return fig;
 }
