@@ -13,13 +13,10 @@
 namespace simchair::whole_section_mesh_test {
 namespace {
 
+// The reference insert's half (60 x 25 mm), t/4 away from the head, t/12 within 10 mm of it.
 TriangleMesh6 HalfInsert() {
-  MeshSizing s;
-  s.element_size_m = 0.025 / 4.0;
-  s.contact_element_size_m = 0.025 / 12.0;
-  s.contact_centre_m = Eigen::Vector2d(0.0, 0.025);
-  s.contact_radius_m = 0.010;
-  return MeshRubberSection(RectangularInsertHalfProfile(0.030, 0.025), s);
+  const MeshSizing sizing{0.025 / 4.0, 0.025 / 12.0, Eigen::Vector2d(0.0, 0.025), 0.010};
+  return MeshRubberSection(RectangularInsertHalfProfile(0.030, 0.025), sizing);
 }
 
 double SignedTriangleArea(const TriangleMesh6& m, const std::array<int, 6>& t) {
