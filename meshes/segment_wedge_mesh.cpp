@@ -89,7 +89,6 @@ Eigen::Vector3d SweptPoint(double x, double y, double s, double R) {
 WedgeMesh15 SweepSection(const TriangleMesh6& section, const SegmentSweep& sweep) {
   WedgeMesh15 mesh;
   mesh.radius_m = sweep.radius_m;
-  mesh.sweep = sweep;
   if (!(std::abs(sweep.axis_direction.norm() - 1.0) <= 1e-12)) {
     std::ostringstream s;
     s << "segment sweep: axis direction (" << sweep.axis_direction.x() << ", " << sweep.axis_direction.y()

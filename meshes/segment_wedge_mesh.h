@@ -84,7 +84,6 @@ struct WedgeMesh15 {
   std::vector<SegmentFace> faces;
   std::vector<double> layer_s_m;         // layer planes, arc length at the reference point (0 .. half_length)
   double radius_m = 0.0;
-  SegmentSweep sweep;                    // the sweep it was made by (its axis)
   double Volume_m3() const;              // of the straight-sided-in-section, exactly swept wedges (Gauss)
   WedgeMeshQuality Quality(double min_section_angle_deg) const;
 };

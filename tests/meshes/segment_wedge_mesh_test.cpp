@@ -159,7 +159,6 @@ TEST(SegmentWedgeMesh, SweepAboutAnObliqueAxisKeepsEachPointsRadiusAndHasPappusV
     const double pappus = (0.04 / R) * A * rho_c;
     EXPECT_NEAR(mesh.Volume_m3(), pappus, 1e-8 * pappus) << R;
     EXPECT_GT(mesh.Volume_m3(), 0.04 * A) << R;   // the rubber lies outside the contact point's radius
-    EXPECT_EQ(mesh.sweep.axis_direction, w.axis_direction);
   }
   SegmentSweep not_unit = Sweep(0.6);
   not_unit.axis_direction = Eigen::Vector2d(1.0, 1.0);
