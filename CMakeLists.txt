@@ -16,6 +16,22 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED)          # cmake/FindSuiteSparse.cmake
 find_package(CGAL REQUIRED)
 find_package(Ceres REQUIRED)
+# BLAS: OpenBLAS, serial (libopenblas-serial-dev). The 3-D insert's sparse LU
+# (UMFPACK) spends most of its time in dense dgemm; OpenBLAS's kernels take a
+# third off the 3-D curve's wall time against Debian's generic ATLAS
+# (docs/rubber-model.md). Serial: the stage runs its models on its own threads
+# (--jobs), a threaded BLAS would oversubscribe the cores. Debian's Ceres
+# config names ATLAS's libraries by path (libceres.a was built beside ATLAS),
+# and a library linked first supplies dgemm_ to all: they are replaced.
+set(BLA_VENDOR OpenBLAS)
+find_package(BLAS REQUIRED)
+get_target_property(_ceres_links Ceres::ceres INTERFACE_LINK_LIBRARIES)
+list(FILTER _ceres_links EXCLUDE REGEX "lib(f77blas|atlas)\\.so$")
+list(APPEND _ceres_links ${BLAS_LIBRARIES})
+set_target_properties(Ceres::ceres PROPERTIES INTERFACE_LINK_LIBRARIES "${_ceres_links}")
+# UMFPACK and CHOLMOD reach BLAS through libblas.so.3, whichever the machine's
+# alternative is; the fe layer calls OpenBLAS itself (DenseKernelLibrary), so
+# every program that links it loads OpenBLAS first, before libblas.so.3.
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -107,7 +107,7 @@ SegmentRubberContactModel::SegmentRubberContactModel(SegmentRubberProblem proble
     free_dofs_.push_back(g);
   }
   u_ = Eigen::VectorXd::Zero(n_dofs);
-  linear_solver_.set_multifrontal_lu(true);
+  linear_solver_.set_solid_mesh(true);
   pressures_Pa_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(elements_.size()));
   previous_pressures_Pa_ = pressures_Pa_;
   // Default tolerances from the model's scales (as the planar model's): force
@@ -200,7 +200,7 @@ Eigen::VectorXd SegmentRubberContactModel::TangentPredictor(double s) const {
   for (const auto& [dof, value] : problem_.prescribed) du_D(dof) = s * value - u_(dof);
   const FreeDofLinearisation l = LinearisedOnFreeDofs(K, r, du_D, free_dofs_, global_to_free_);
   SparseDirectSolver solver;
-  solver.set_multifrontal_lu(true);
+  solver.set_solid_mesh(true);
   const bool symmetric = !problem_.head || problem_.head->contact.friction == 0.0;
   if (!solver.Solve(l.K_ff, symmetric, l.rhs, &x)) x.setZero();
   return x;

@@ -5,7 +5,16 @@
 #include <algorithm>
 #include <klu.h>
 
+// OpenBLAS's (libopenblas-serial-dev); not in a header of its own that the
+// machine's cblas.h alternative would not shadow.
+extern "C" char* openblas_get_config(void);
+
 namespace simchair {
+
+std::string DenseKernelLibrary() {
+  const char* config = openblas_get_config();
+  return config ? std::string(config) : std::string("OpenBLAS");
+}
 
 namespace {
 
@@ -71,7 +80,7 @@ struct SparseDirectSolver::Impl {
   enum class Factor { kNone, kLlt, kLdlt, kKlu, kUmfpack };
   Factor last = Factor::kNone;   // whose factorisation the last successful Solve left
   KluLU klu;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholmod;
+  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> cholmod;  // LL^T, mode per mesh
   Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;  // symmetric indefinite
   bool ldlt_analysed = false;
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> umfpack;
@@ -97,6 +106,12 @@ SparseDirectSolver& SparseDirectSolver::operator=(const SparseDirectSolver& othe
 SparseDirectSolver::SparseDirectSolver(SparseDirectSolver&&) noexcept = default;
 SparseDirectSolver& SparseDirectSolver::operator=(SparseDirectSolver&&) noexcept = default;
 
+void SparseDirectSolver::set_solid_mesh(bool on) {
+  if (on == solid_mesh_) return;
+  solid_mesh_ = on;
+  impl_->cholmod_analysed = impl_->umfpack_analysed = false;   // the mode and the ordering are the analysis's
+}
+
 bool SparseDirectSolver::SamePattern(const Eigen::SparseMatrix<double>& A) const {
   const auto n = static_cast<std::size_t>(A.outerSize()) + 1;
   const auto nnz = static_cast<std::size_t>(A.nonZeros());
@@ -121,6 +136,7 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
   }
   if (symmetric) {
     if (!impl_->cholmod_analysed) {
+      impl_->cholmod.setMode(solid_mesh_ ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
       impl_->cholmod.analyzePattern(A);
       impl_->cholmod_analysed = true;
       ++analyses_;
@@ -151,7 +167,7 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
     }
   }
   // KLU reads the values through non-const pointers (it does not write them).
-  if (!multifrontal_lu_) {
+  if (!solid_mesh_) {
     const bool klu_analysed = impl_->klu.analysed();
     const bool klu_solved = impl_->klu.Solve(const_cast<Eigen::SparseMatrix<double>&>(A), b, x);
     if (!klu_analysed && impl_->klu.analysed()) ++analyses_;
@@ -162,6 +178,7 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
     }
   }
   if (!impl_->umfpack_analysed) {
+    impl_->umfpack.umfpackControl()(UMFPACK_ORDERING) = solid_mesh_ ? UMFPACK_ORDERING_METIS : UMFPACK_ORDERING_AMD;
     impl_->umfpack.analyzePattern(A);
     impl_->umfpack_analysed = true;
     ++analyses_;

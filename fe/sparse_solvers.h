@@ -13,16 +13,24 @@
 // included). A changed pattern is detected (compared entry by entry) and
 // analysed again.
 //
-// Internal to fe: the nonlinear solver and the rubber contact model (which
-// keeps one per model) use it.
+// SparseDirectSolver is internal to fe: the nonlinear solver and the rubber
+// contact model (which keeps one per model) use it.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace simchair {
+
+// The BLAS that supplies the factorisations' dense kernels (UMFPACK's frontal
+// updates, CHOLMOD's supernodes: most of a 3-D segment's time): OpenBLAS's own
+// configuration string ("OpenBLAS 0.3.21 DYNAMIC_ARCH ... Haswell ..."), which
+// `simchair --version` prints. Calling it is also what makes the linker keep
+// OpenBLAS ahead of the libblas.so.3 the SuiteSparse libraries name.
+std::string DenseKernelLibrary();
 
 class SparseDirectSolver {
  public:
@@ -42,10 +50,17 @@ class SparseDirectSolver {
   // when there is none.
   bool SolveWithLastFactorisation(const Eigen::VectorXd& b, Eigen::VectorXd* x);
   Method last_method() const { return last_method_; }
-  // Unsymmetric systems by UMFPACK directly, not KLU first: KLU's left-looking
-  // LU without supernodes suits the 2-D sections' fill, not a 3-D mesh's
-  // (the 3-D segment spent 97 % of its time in klu_refactor).
-  void set_multifrontal_lu(bool on) { multifrontal_lu_ = on; }
+  // Systems of 3-D meshes (the insert's segment): unsymmetric ones by UMFPACK
+  // directly, not KLU first (KLU's left-looking LU without supernodes suits
+  // the 2-D sections' fill, not a 3-D mesh's: the segment spent 97 % of its
+  // time in klu_refactor), ordered by METIS's nested dissection (half the
+  // 3-D curve's time of UMFPACK's default AMD: less fill); symmetric ones by
+  // CHOLMOD's supernodal Cholesky. Both factorise in dense blocks (BLAS).
+  // Off (2-D sections): KLU and CHOLMOD's simplicial Cholesky, which call no
+  // BLAS -- OpenBLAS's kernels round differently with the alignment of the
+  // heap blocks they get, which threads change, and a 2-D table must not
+  // depend on `--jobs` (RubberStage.ThreadsDoNotChangeTheTables).
+  void set_solid_mesh(bool on);   // a change analyses again
   int analyses() const { return analyses_; }   // symbolic analyses done so far (for the tests)
 
  private:
@@ -53,7 +68,7 @@ class SparseDirectSolver {
   bool SamePattern(const Eigen::SparseMatrix<double>& A) const;
   std::unique_ptr<Impl> impl_;
   Method last_method_ = Method::kCholmod;
-  bool multifrontal_lu_ = false;
+  bool solid_mesh_ = false;
   int analyses_ = 0;
 };
 

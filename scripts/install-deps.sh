@@ -8,7 +8,7 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libsuitesparse-dev libcgal-dev libgmp-dev libmpfr-dev
+  libeigen3-dev libsuitesparse-dev libopenblas-serial-dev libcgal-dev libgmp-dev libmpfr-dev
   libceres-dev libgoogle-glog-dev libgflags-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libboost-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev

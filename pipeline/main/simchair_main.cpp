@@ -17,6 +17,7 @@
 #include "characteristics/solver_log.h"
 #include "core/error.h"
 #include "core/process_tuning.h"
+#include "fe/sparse_solvers.h"
 #include "pipeline/command.h"
 #include "pipeline/run_directory.h"
 #include "simchair/version.h"
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
   TuneAllocatorForLargeSolves();  // as every test and benchmark program does (core/process_tuning.h)
   CLI::App app{"simchair: dynamic loads on a chair-lift rope grip passing the bull wheel.\n"
                "SI units throughout (m, kg, s, N, Pa); angles in degrees on the command line."};
-  app.set_version_flag("--version", std::string("simchair ") + kVersion);
+  app.set_version_flag("--version", std::string("simchair ") + kVersion + "\nBLAS: " + DenseKernelLibrary());
   app.require_subcommand(1);
   app.fallthrough();
   bool quiet = false;

@@ -46,12 +46,12 @@ TEST(SparseDirectSolver, EachPathSolvesToRoundOff) {
   EXPECT_LT(RelativeError(unsym, b, x), 1e-12);
 }
 
-TEST(SparseDirectSolver, MultifrontalLuSolvesUnsymmetricSystemsByUmfpack) {
+TEST(SparseDirectSolver, SolidMeshSystemsGoToUmfpackOrCholmod) {
   const int n = 60;
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
   Eigen::VectorXd x;
   SparseDirectSolver solver;
-  solver.set_multifrontal_lu(true);   // the 3-D segment model's choice
+  solver.set_solid_mesh(true);   // the 3-D segment model's
   const Eigen::SparseMatrix<double> unsym = Band(n, 3.0, 0.4);
   for (int k = 0; k < 2; ++k) {
     ASSERT_TRUE(solver.Solve(unsym, false, b, &x));
@@ -59,6 +59,14 @@ TEST(SparseDirectSolver, MultifrontalLuSolvesUnsymmetricSystemsByUmfpack) {
     EXPECT_LT(RelativeError(unsym, b, x), 1e-12);
   }
   EXPECT_EQ(solver.analyses(), 1);
+  const Eigen::SparseMatrix<double> spd = Band(n, 3.0, 0.0);   // supernodal: the same solution as simplicial
+  ASSERT_TRUE(solver.Solve(spd, true, b, &x));
+  EXPECT_EQ(solver.last_method(), SparseDirectSolver::Method::kCholmod);
+  EXPECT_LT(RelativeError(spd, b, x), 1e-12);
+  solver.set_solid_mesh(false);   // a 2-D section's: analysed again, simplicial
+  ASSERT_TRUE(solver.Solve(spd, true, b, &x));
+  EXPECT_LT(RelativeError(spd, b, x), 1e-12);
+  EXPECT_EQ(solver.analyses(), 3);
 }
 
 TEST(SparseDirectSolver, AnalysesOncePerPatternAndRefactorisesNewValues) {
@@ -111,13 +119,13 @@ TEST(SparseDirectSolver, SolvesAgainWithTheLastFactorisation) {
   Eigen::VectorXd x;
   SparseDirectSolver solver;
   EXPECT_FALSE(solver.SolveWithLastFactorisation(b, &x));
-  for (const bool multifrontal : {false, true}) {
+  for (const bool solid : {false, true}) {
     for (const bool symmetric : {true, false}) {
-      solver.set_multifrontal_lu(multifrontal);
+      solver.set_solid_mesh(solid);
       const Eigen::SparseMatrix<double> A = Band(n, 3.0, symmetric ? 0.0 : 0.4);
       ASSERT_TRUE(solver.Solve(A, symmetric, b, &x));
       ASSERT_TRUE(solver.SolveWithLastFactorisation(b2, &x));
-      EXPECT_LT(RelativeError(A, b2, x), 1e-12) << "symmetric " << symmetric << ", multifrontal " << multifrontal;
+      EXPECT_LT(RelativeError(A, b2, x), 1e-12) << "symmetric " << symmetric << ", solid mesh " << solid;
     }
   }
   Eigen::SparseMatrix<double> singular = Band(10, 2.0, 0.0);
