@@ -150,7 +150,12 @@ bool SparseDirectSolver::Solve(const Eigen::SparseMatrix<double>& A, bool symmet
         return true;
       }
     }
-    // Not positive definite (away from a stable equilibrium): CHOLMOD's LDL^T.
+    // Not positive definite (away from a stable equilibrium): CHOLMOD's LDL^T,
+    // for a 2-D section. Not for a 3-D mesh: CHOLMOD's LDL^T is simplicial (no
+    // dense kernels), which on a 3-D mesh is slower than UMFPACK's LU by far
+    // (the frictionless segment's halved peer mesh: minutes per factorisation).
+  }
+  if (symmetric && !solid_mesh_) {
     if (!impl_->ldlt_analysed) {
       impl_->ldlt.analyzePattern(A);
       impl_->ldlt_analysed = true;

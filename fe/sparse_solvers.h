@@ -4,7 +4,7 @@
 // KLU (sparse LU that refactorises a known pattern keeping its pivot order)
 // when Coulomb slip makes it unsymmetric, UMFPACK (multifrontal LU) where
 // KLU fails. A Cholesky failure (tangent not positive definite, e.g. far
-// from equilibrium) falls back to the LU.
+// from equilibrium) falls back to CHOLMOD's LDL^T (2-D sections) or to the LU.
 //
 // The symbolic analysis (fill-reducing ordering, elimination tree) depends on
 // the sparsity pattern alone; it is kept while the pattern stays the same, so

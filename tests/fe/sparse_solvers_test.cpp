@@ -69,6 +69,24 @@ TEST(SparseDirectSolver, SolidMeshSystemsGoToUmfpackOrCholmod) {
   EXPECT_EQ(solver.analyses(), 3);
 }
 
+// Symmetric but indefinite (the Cholesky fails): a 2-D section's solver takes
+// CHOLMOD's LDL^T, a 3-D mesh's the LU (CHOLMOD's LDL^T is simplicial only,
+// far too slow on a 3-D mesh's fill).
+TEST(SparseDirectSolver, AnIndefiniteSymmetricSystemGoesToLdltOnASectionAndToTheLuOnASolid) {
+  const int n = 60;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  const Eigen::SparseMatrix<double> indefinite = Band(n, 0.5, 0.0);
+  ASSERT_LT(Eigen::MatrixXd(indefinite).selfadjointView<Eigen::Lower>().eigenvalues().minCoeff(), -0.5);
+  for (const bool solid : {false, true}) {
+    SparseDirectSolver solver;
+    solver.set_solid_mesh(solid);
+    Eigen::VectorXd x;
+    ASSERT_TRUE(solver.Solve(indefinite, true, b, &x)) << "solid mesh " << solid;
+    EXPECT_EQ(solver.last_method(), solid ? SparseDirectSolver::Method::kUmfpack : SparseDirectSolver::Method::kCholmod);
+    EXPECT_LT(RelativeError(indefinite, b, x), 1e-10) << "solid mesh " << solid;
+  }
+}
+
 TEST(SparseDirectSolver, AnalysesOncePerPatternAndRefactorisesNewValues) {
   const int n = 80;
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(n);
