@@ -91,15 +91,10 @@ foreach(layer core meshes fe characteristics dynamics stages pipeline peers)
     set(cost 100)
     if(name MATCHES "rubber_cushion_calculix")
       set(cost 2000)  # the longest of all: about 1 min of one core
-    elseif(name MATCHES "calculix")
+    elseif(name MATCHES "calculix|segment_mesh_convergence")
       set(cost 1000)
     endif()
     set_tests_properties(${target} PROPERTIES LABELS "${labels}" TIMEOUT 1200 COST ${cost})
-    if(name MATCHES "segment_mesh_convergence_regression_test$")
-      # The 5.5-min mesh study runs only with SIMCHAIR_MESH_STUDY=1; otherwise
-      # its one test skips itself and ctest shows it skipped, not passed.
-      set_tests_properties(${target} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
-    endif()
     if(name MATCHES "_slurm_test$")
       # No cluster here: the program says so on one line and ctest shows it skipped.
       set_tests_properties(${target} PROPERTIES SKIP_REGULAR_EXPRESSION "\\[slurm\\] skipped: ")

@@ -8,15 +8,17 @@
 // thickness in 4 fixed increments. Prints both curves for the doc and
 // asserts the coarse curve within the difference measured plus a margin.
 //
-// Measured (2026-12-25): 435 wedges (12.7 s) against 3177 (321 s; 334 s wall,
-// 253 s CPU for the program on the shared machine), at 5 / 10 / 15 / 20 %
+// Measured (2026-12-25): 435 wedges (3.2 s) against 3177 (59.9 s; 321 s
+// before session 15's METIS ordering and OpenBLAS), at 5 / 10 / 15 / 20 %
 // depth h 70.07 / 229.80 / 479.03 / 816.57 N, h/2 72.88 / 237.66 / 489.26 /
 // 832.81 N: h - h/2 = -3.9 / -3.3 / -2.1 / -2.0 % (the coarse mesh softer,
 // converging with depth as the contact zone spans more faces). Asserted:
 // 4.5 % at every depth (the measured 3.9 % and a margin), the fine mesh stiffer.
 //
-// Opt-in (SIMCHAIR_MESH_STUDY=1): at over 5 min it would take the whole of
-// CI's test phase; without the variable the program says so and skips.
+// Slow (about a minute on one core; an opt-in run before session 15, when h/2
+// alone took 321 s). h/4 (t/8, t/16, ~25 000 wedges) was tried in session 15:
+// its first increment did not converge (cut back 12 times, after 10 min;
+// docs/rubber-model.md).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -59,8 +61,6 @@ IndentationCurve SegmentCurve(double refine, int* wedges) {
 }
 
 TEST(SegmentMeshConvergence, CoarsePeerMeshAgainstItsHalving) {
-  if (std::getenv("SIMCHAIR_MESH_STUDY") == nullptr)
-    GTEST_SKIP() << "the 3-D mesh study takes over 5 min: set SIMCHAIR_MESH_STUDY=1 to run it";
   int coarse_wedges = 0, fine_wedges = 0;
   const IndentationCurve h = SegmentCurve(1.0, &coarse_wedges);
   const IndentationCurve h2 = SegmentCurve(2.0, &fine_wedges);

@@ -89,13 +89,15 @@ def test_run_compare_and_sweep(coarse_file, coarse_tables, tmp_path):
     assert at5[0] == pytest.approx(rows["C_abs_N"][1], rel=1e-9)
 
 
-def test_ctrl_c_stops_the_rubber_stage_and_it_writes_nothing(coarse_file, tmp_path):
-    """SIGINT 0.5 s into the coarse rubber stage (~5 s): KeyboardInterrupt at the models' next increment."""
+def test_ctrl_c_stops_the_rubber_stage_and_it_writes_nothing(reference, tmp_path):
+    """SIGINT 0.5 s into the reference's rubber stage (~5 s; the coarse variant's frictionless models
+    take 0.6 s since their Cholesky is simplicial, session 15): KeyboardInterrupt at the models' next
+    increment."""
     import os
     import signal
     import threading
     import time
-    inst = simchair.Installation.load(coarse_file)
+    inst = reference
     timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     start = time.perf_counter()
@@ -103,17 +105,18 @@ def test_ctrl_c_stops_the_rubber_stage_and_it_writes_nothing(coarse_file, tmp_pa
         simchair.rubber(inst, tmp_path)
     stopped = time.perf_counter() - start
     timer.join()
-    assert stopped < 2.5, stopped  # the whole stage takes 4-7 s here
+    assert stopped < 2.5, stopped  # the whole stage takes 5-7 s here
     assert not (tmp_path / "hold_down_insert.csv").exists() and not (tmp_path / "guide_ring_cushion.csv").exists()
 
 
-def test_ctrl_c_stops_a_run_and_its_directory_says_so(coarse_file, tmp_path):
-    """SIGINT 0.5 s into a cold run (its rubber stage ~5 s): KeyboardInterrupt, no summary, the marker says why."""
+def test_ctrl_c_stops_a_run_and_its_directory_says_so(reference, tmp_path):
+    """SIGINT 0.5 s into a cold run of the reference (its rubber stage ~5 s): KeyboardInterrupt, no
+    summary, the marker says why."""
     import os
     import signal
     import threading
     import time
-    inst = simchair.Installation.load(coarse_file)
+    inst = reference
     timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     start = time.perf_counter()
@@ -121,7 +124,7 @@ def test_ctrl_c_stops_a_run_and_its_directory_says_so(coarse_file, tmp_path):
         simchair.run(inst, tmp_path / "run", load_cases=[6], report=False, extend_rubber_curves=False)
     stopped = time.perf_counter() - start
     timer.join()
-    assert stopped < 2.5, stopped  # the run takes 5-8 s here
+    assert stopped < 2.5, stopped  # the run takes 6-9 s here
     assert not (tmp_path / "run" / "summary.csv").exists()
     assert not (tmp_path / "run" / "rubber").exists()  # the stage stopped writes nothing
     assert (tmp_path / "run" / "run-incomplete.txt").exists()
