@@ -30,10 +30,11 @@ constexpr double kSegmentDepthFraction = 0.25;
 // The reference insert in 3-D: 1.2 deg of the ring (half arc 26.2 mm, beyond
 // the contact radius at 25 % depth, sqrt(2 R d) = 19.4 mm), a sphere of the
 // head's radius. Small, so that ccx runs in about a minute.
-inline IndentationSetup SegmentSetup() {
+// `refine` divides both element sizes (2: the halved mesh, t/4 and t/8).
+inline IndentationSetup SegmentSetup(double refine = 1.0) {
   Installation inst = Reference();
   HoldDownRingParameters& hd = inst.hold_down_ring;
-  PeerControls(&hd.model, hd.insert_thickness_m, 4.0, 2.0);
+  PeerControls(&hd.model, hd.insert_thickness_m, 4.0 * refine, 2.0 * refine);
   hd.model.max_depth_fraction = kSegmentDepthFraction;
   hd.model.depth_increments = kSegmentIncrements;
   hd.model.dimension = RubberModelControls::kSolidDimension;
@@ -52,8 +53,9 @@ inline double Seconds(std::chrono::steady_clock::time_point since) {
 // Both curves (force along the approach, whole head), the differences
 // F_simchair / F_ccx - 1 per depth; prints the table for docs/rubber-model.md.
 // bulk_over_shear > 0 replaces the rubber's K/mu (725 in the reference).
-inline std::vector<double> CompareSegment(bool friction, const std::string& label, double bulk_over_shear = 0.0) {
-  IndentationSetup setup = SegmentSetup();
+inline std::vector<double> CompareSegment(bool friction, const std::string& label, double bulk_over_shear = 0.0,
+                                          double refine = 1.0) {
+  IndentationSetup setup = SegmentSetup(refine);
   if (!friction) setup.problem.indenter->contact.friction = 0.0;
   HyperelasticMaterial& rubber = setup.problem.material;
   if (bulk_over_shear > 0.0) rubber.bulk_modulus_Pa = bulk_over_shear * rubber.ShearModulus_Pa();

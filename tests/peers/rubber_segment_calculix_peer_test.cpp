@@ -21,5 +21,23 @@ TEST(RubberSegmentCalculixPeer, SphereFrictionless) {
   ExpectWithinTolerances(CompareSegment(false, "segment mu=0"), 0.05);
 }
 
+// The same on the halved mesh (t/4, t/8 at the contact: the mesh study's h/2,
+// tests/fe/segment_mesh_convergence_regression_test.cpp), where the first two
+// depths' contact zones span twice the faces: 5 % at every depth. Measured
+// (2026-12-25; 3249 wedges, 9603 nodes, 225 contact faces): 72.20 / 232.38 /
+// 469.98 / 780.72 / 1165.21 N against ccx's 73.69 / 234.75 / 472.55 / 784.99 /
+// 1174.31 N: -2.0 / -1.0 / -0.5 / -0.5 / -0.8 % -- the coarse mesh's -8.0 /
+// -4.3 % at the first two depths were the two contact discretisations on too
+// few faces, both curves moving towards each other (simchair +3.6 %, ccx -2.7 %
+// at 5 %). Opt-in: simchair 153 s, ccx 1026 s (20 min wall, one thread).
+TEST(RubberSegmentCalculixPeer, SphereFrictionlessOnTheHalvedMesh) {
+  if (std::getenv("SIMCHAIR_PEER_FINE") == nullptr)
+    GTEST_SKIP() << "ccx on the halved segment mesh takes 17 min: set SIMCHAIR_PEER_FINE=1 to run it";
+  if (!CcxOnPath()) GTEST_SKIP() << "ccx is not on PATH (Debian package calculix-ccx)";
+  const std::vector<double> relative = CompareSegment(false, "segment mu=0 h/2", 0.0, 2.0);
+  ASSERT_EQ(relative.size(), static_cast<size_t>(kSegmentIncrements));
+  for (size_t i = 0; i < relative.size(); ++i) EXPECT_LT(std::abs(relative[i]), 0.05) << "depth point " << i + 1;
+}
+
 }  // namespace
 }  // namespace simchair::rubber_peer
