@@ -23,15 +23,14 @@ TEST(RubberSegmentCalculixPeer, SphereWithFriction) {
 }
 
 // The same on the halved mesh (t/4, t/8; as the frictionless
-// SphereFrictionlessOnTheHalvedMesh): 5 % at every depth ccx reaches.
+// SphereFrictionlessOnTheHalvedMesh): 5 % at every depth (ccx reaches the
+// whole depth here, 42 min on the shared machine, 2026-12-25).
 // Opt-in: over 20 min (simchair 82 s; ccx frictionless on this mesh alone 17 min).
 TEST(RubberSegmentCalculixPeer, SphereWithFrictionOnTheHalvedMesh) {
   if (std::getenv("SIMCHAIR_PEER_FINE") == nullptr)
     GTEST_SKIP() << "ccx on the halved segment mesh takes over 20 min: set SIMCHAIR_PEER_FINE=1 to run it";
   if (!CcxOnPath()) GTEST_SKIP() << "ccx is not on PATH (Debian package calculix-ccx)";
-  const std::vector<double> relative = CompareSegment(true, "segment mu=0.5 h/2", 0.0, 2.0);
-  ASSERT_FALSE(relative.empty());
-  for (size_t i = 0; i < relative.size(); ++i) EXPECT_LT(std::abs(relative[i]), 0.05) << "depth point " << i + 1;
+  ExpectWithinTolerances(CompareSegment(true, "segment mu=0.5 h/2", 0.0, 2.0), 0.05, 0.05);
 }
 
 }  // namespace

@@ -110,10 +110,12 @@ inline std::vector<double> CompareSegment(bool friction, const std::string& labe
 // discretisations differ most: simchair's 4 x 3 Gauss points per face on the
 // analytic sphere with augmentation against ccx's integration of the faces
 // on the quadratic cap, pure penalty) within `tolerance`; those two within 10 %.
-inline void ExpectWithinTolerances(const std::vector<double>& relative, double tolerance) {
+// `first_two`: the tolerance at the first two depths (on the coarse mesh the
+// contact zone spans too few faces there; the halved mesh needs no exception).
+inline void ExpectWithinTolerances(const std::vector<double>& relative, double tolerance, double first_two = 0.10) {
   ASSERT_EQ(relative.size(), static_cast<size_t>(kSegmentIncrements));
   for (size_t i = 0; i < relative.size(); ++i)
-    EXPECT_LT(std::abs(relative[i]), i < 2 ? 0.10 : tolerance) << "depth point " << i + 1;
+    EXPECT_LT(std::abs(relative[i]), i < 2 ? first_two : tolerance) << "depth point " << i + 1;
 }
 
 }  // namespace simchair::rubber_peer

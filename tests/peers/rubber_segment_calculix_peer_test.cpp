@@ -34,9 +34,7 @@ TEST(RubberSegmentCalculixPeer, SphereFrictionlessOnTheHalvedMesh) {
   if (std::getenv("SIMCHAIR_PEER_FINE") == nullptr)
     GTEST_SKIP() << "ccx on the halved segment mesh takes 17 min: set SIMCHAIR_PEER_FINE=1 to run it";
   if (!CcxOnPath()) GTEST_SKIP() << "ccx is not on PATH (Debian package calculix-ccx)";
-  const std::vector<double> relative = CompareSegment(false, "segment mu=0 h/2", 0.0, 2.0);
-  ASSERT_EQ(relative.size(), static_cast<size_t>(kSegmentIncrements));
-  for (size_t i = 0; i < relative.size(); ++i) EXPECT_LT(std::abs(relative[i]), 0.05) << "depth point " << i + 1;
+  ExpectWithinTolerances(CompareSegment(false, "segment mu=0 h/2", 0.0, 2.0), 0.05, 0.05);
 }
 
 }  // namespace
